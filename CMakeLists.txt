@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(mxkit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Validate, package, evaluate and bake MaterialX node libraries")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MXKIT_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(MXKIT_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+
+# Every dependency comes from the system (Debian packages); nothing is downloaded or vendored.
+find_package(pugixml REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(lib)
+add_subdirectory(apps)
+
+if(MXKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MXKIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY libraries/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mxkit/libraries)
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mxkitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mxkitConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mxkit)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mxkitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mxkitConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/mxkitConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mxkit)
+install(EXPORT mxkitTargets NAMESPACE mxkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mxkit)

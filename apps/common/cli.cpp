@@ -1,0 +1,60 @@
+#include "common/cli.h"
+
+#include <cstdlib>
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include "mxkit/version.h"
+
+namespace mxkit::cli {
+
+std::string versionText(const std::string& tool) {
+    return fmt::format("{} {} (mxkit, MaterialX {})", tool, MXKIT_VERSION, kMaterialXVersion);
+}
+
+bool useColor(std::FILE* stream, bool disabledByFlag) {
+    if (disabledByFlag) return false;
+    if (const char* no = std::getenv("NO_COLOR"); no && *no) return false;
+    return ::isatty(::fileno(stream)) == 1;
+}
+
+void printDiagnostic(std::FILE* stream, const Diagnostic& diagnostic, bool color) {
+    if (!color) {
+        fmt::print(stream, "{}\n", formatDiagnostic(diagnostic));
+        return;
+    }
+    const char* tint = diagnostic.severity == Severity::Error     ? "\x1b[1;31m"
+                       : diagnostic.severity == Severity::Warning ? "\x1b[1;35m"
+                                                                  : "\x1b[1;36m";
+    std::string where = diagnostic.location.str();
+    if (!where.empty()) fmt::print(stream, "\x1b[1m{}:\x1b[0m ", where);
+    fmt::print(stream, "{}{}:\x1b[0m {}", tint, severityName(diagnostic.severity), diagnostic.message);
+    if (!diagnostic.code.empty()) fmt::print(stream, " \x1b[2m[{}]\x1b[0m", diagnostic.code);
+    fmt::print(stream, "\n");
+    for (const Diagnostic::Related& r : diagnostic.related) {
+        std::string at = r.location.str();
+        fmt::print(stream, "  {}{}\x1b[1;36mnote:\x1b[0m {}\n", at, at.empty() ? "" : ": ", r.message);
+    }
+}
+
+void addVersionFlag(CLI::App& app, const std::string& tool) {
+    app.set_version_flag("--version", versionText(tool));
+}
+
+int parse(CLI::App& app, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        fmt::print(stderr, "{}: error: {}\nRun '{} --help' for usage.\n", app.get_name(), e.what(), app.get_name());
+        return kExitUsage;
+    }
+    return -1;
+}
+
+}  // namespace mxkit::cli

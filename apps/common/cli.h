@@ -1,0 +1,35 @@
+#pragma once
+// What every mxkit tool shares on its command line: exit codes, colour, version text, diagnostics output.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+
+#include "mxkit/model/diagnostic.h"
+
+namespace mxkit::cli {
+
+// Exit codes of every tool (docs/exit-codes.md).
+enum ExitCode : int {
+    kExitOk = 0,        // done, nothing at error level
+    kExitFindings = 1,  // done, and something is wrong with the input (findings, failed bakes)
+    kExitUsage = 2,     // could not run: bad flag, unreadable path, bad configuration
+};
+
+// "mxlint 0.1.0 (mxkit, MaterialX 1.39)"
+std::string versionText(const std::string& tool);
+
+// Colour on a terminal unless NO_COLOR is set (https://no-color.org) or --no-color was given.
+bool useColor(std::FILE* stream, bool disabledByFlag);
+
+// Prints one diagnostic in the shared text format, with the severity coloured when `color`.
+void printDiagnostic(std::FILE* stream, const Diagnostic& diagnostic, bool color);
+
+// Adds --version to an app (CLI11 2.1 has set_version_flag, printing the text and exiting 0).
+void addVersionFlag(CLI::App& app, const std::string& tool);
+
+// Runs CLI11 parsing; on a usage error prints it with a hint and returns kExitUsage, on --help/--version
+// prints and returns kExitOk; returns -1 when the tool should go on.
+int parse(CLI::App& app, int argc, char** argv);
+
+}  // namespace mxkit::cli

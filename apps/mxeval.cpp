@@ -1,0 +1,22 @@
+// mxeval: Evaluate a node's value at a point, and run node-library unit tests, on the CPU.
+//
+// Not yet in this version: the CPU evaluator. The tool exists so that scripts and packaging can rely on its name,
+// --help and --version; run on any input, it says that it cannot do the work yet and exits 2.
+
+#include <fmt/core.h>
+
+#include "common/cli.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"Evaluate a node's value at a point, and run node-library unit tests, on the CPU.\n\n"
+                 "Not yet in this version: the CPU evaluator. Running it on a document\n"
+                 "exits with status 2 and says so.",
+                 "mxeval"};
+    std::vector<std::string> args;
+    app.add_option("ARGS", args, "Arguments (not processed yet)");
+    app.allow_extras();
+    mxkit::cli::addVersionFlag(app, "mxeval");
+    if (int rc = mxkit::cli::parse(app, argc, argv); rc >= 0) return rc;
+    fmt::print(stderr, "mxeval: error: not available yet in this version of mxkit (the CPU evaluator is still to come)\n");
+    return mxkit::cli::kExitUsage;
+}

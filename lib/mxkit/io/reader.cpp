@@ -1,0 +1,341 @@
+#include "mxkit/io/reader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <pugixml.hpp>
+#include <system_error>
+
+namespace mxkit {
+
+// ---------------------------------------------------------------------------------------------------------
+// LineTable
+
+LineTable::LineTable(std::string_view text) : text_(text) {
+    lineStarts_.push_back(0);
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    for (const char* p = begin; p < end;) {
+        const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        if (!nl) break;
+        p = static_cast<const char*>(nl) + 1;
+        lineStarts_.push_back(static_cast<std::size_t>(p - begin));
+    }
+}
+
+LineTable::Position LineTable::locate(std::size_t offset) const {
+    offset = std::min(offset, text_.size());
+    auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+    std::size_t lineIndex = static_cast<std::size_t>(it - lineStarts_.begin()) - 1;
+    std::size_t lineStart = lineStarts_[lineIndex];
+    std::uint32_t line = static_cast<std::uint32_t>(lineIndex + 1);
+
+    std::size_t from = lineStart;
+    std::uint32_t column = 1;
+    if (lastPosition_.line == line && lastOffset_ >= lineStart && lastOffset_ <= offset) {
+        from = lastOffset_;
+        column = lastPosition_.column;
+    }
+    for (std::size_t i = from; i < offset; ++i)
+        if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // count code points
+    lastOffset_ = offset;
+    lastPosition_ = {line, column};
+    return lastPosition_;
+}
+
+namespace {
+
+constexpr const char* kXIncludeNamespace = "http://www.w3.org/2001/XInclude";
+
+// Offset of the first byte that does not belong to well-formed UTF-8, or npos.
+std::size_t findInvalidUtf8(std::string_view text) {
+    const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+    std::size_t n = text.size(), i = 0;
+    while (i < n) {
+        unsigned char c = s[i];
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        std::size_t len;
+        std::uint32_t cp;
+        if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
+        else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
+        else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
+        else return i;
+        if (i + len > n) return i;
+        for (std::size_t k = 1; k < len; ++k) {
+            if ((s[i + k] & 0xC0) != 0x80) return i;
+            cp = (cp << 6) | (s[i + k] & 0x3F);
+        }
+        // Overlong forms, UTF-16 surrogates and values past U+10FFFF are not UTF-8.
+        if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+            (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+            return i;
+        i += len;
+    }
+    return std::string_view::npos;
+}
+
+class Reader {
+public:
+    Reader(std::string_view text, const std::string& path, const ReadLimits& limits)
+        : original_(text), file_(std::make_shared<const std::string>(path)), lines_(text), limits_(limits) {}
+
+    ReadResult run();
+
+private:
+    SourceLocation at(std::size_t offset) const {
+        LineTable::Position p = lines_.locate(offset);
+        return SourceLocation{file_, p.line, p.column};
+    }
+    // Location of a string pugixml parsed in place, or unknown when it does not point into the buffer.
+    SourceLocation atPointer(const char* p, std::ptrdiff_t adjust = 0) const {
+        const char* begin = buffer_.data();
+        if (!p || p < begin || p >= begin + buffer_.size()) return SourceLocation{file_, 0, 0};
+        std::ptrdiff_t off = (p - begin) + adjust;
+        return at(static_cast<std::size_t>(std::max<std::ptrdiff_t>(off, 0)));
+    }
+    void error(std::string code, std::string message, SourceLocation where) {
+        result_.diagnostics.push_back(Diagnostic{Severity::Error, std::move(code), std::move(message), std::move(where), {}});
+    }
+    void note(Document& doc, std::string code, std::string message, SourceLocation where) {
+        doc.leniencies.push_back(Diagnostic{Severity::Note, std::move(code), std::move(message), std::move(where), {}});
+    }
+
+    void convertAttributes(const pugi::xml_node& node, Element& element, Document& doc);
+    bool convertTree(const pugi::xml_node& rootNode, Document& doc);
+
+    std::string_view original_;
+    std::shared_ptr<const std::string> file_;
+    LineTable lines_;
+    ReadLimits limits_;
+    std::string buffer_;  // the copy pugixml parses in place
+    ReadResult result_;
+    bool reportedRawLt_ = false;
+};
+
+void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Document& doc) {
+    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+        Attribute attr{a.name(), a.value(), atPointer(a.name())};
+        // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
+        const char* v = a.value();
+        const char* begin = buffer_.data();
+        if (v >= begin && v < begin + buffer_.size() && v > begin) {
+            std::size_t start = static_cast<std::size_t>(v - begin);
+            char quote = original_[start - 1];
+            if (quote == '"' || quote == '\'') {
+                std::size_t end = original_.find(quote, start);
+                std::size_t lt = original_.find('<', start);
+                if (lt != std::string_view::npos && (end == std::string_view::npos || lt < end)) {
+                    note(doc, "xml/raw-lt-in-attribute",
+                         "attribute '" + attr.name + "' holds a raw '<', which strict XML forbids (write &lt;)",
+                         at(lt));
+                }
+            }
+        }
+        element.attributes.push_back(std::move(attr));
+    }
+}
+
+bool Reader::convertTree(const pugi::xml_node& rootNode, Document& doc) {
+    struct Frame {
+        pugi::xml_node next;
+        Element* element;
+    };
+    std::vector<Frame> stack;
+    stack.push_back({rootNode.first_child(), &doc.root});
+    while (!stack.empty()) {
+        pugi::xml_node node = stack.back().next;
+        if (!node) {
+            stack.pop_back();
+            continue;
+        }
+        stack.back().next = node.next_sibling();
+        Element* parent = stack.back().element;
+        switch (node.type()) {
+            case pugi::node_element: {
+                Element e;
+                e.category = node.name();
+                e.location = atPointer(node.name(), -1);
+                if (stack.size() >= limits_.maxElementDepth) {
+                    error("xml/too-deep",
+                          "elements nest deeper than " + std::to_string(limits_.maxElementDepth) +
+                              " levels (mxkit's limit; MaterialX documents nest a few levels)",
+                          e.location);
+                    return false;
+                }
+                convertAttributes(node, e, doc);
+                parent->children.push_back(std::move(e));
+                stack.push_back({node.first_child(), &parent->children.back()});
+                break;
+            }
+            case pugi::node_comment: {
+                Element c = makeComment(node.value());
+                c.location = atPointer(node.value(), -4);
+                parent->children.push_back(std::move(c));
+                break;
+            }
+            case pugi::node_pcdata:
+            case pugi::node_cdata: {
+                Element t;
+                t.kind = NodeKind::Text;
+                t.text = node.value();
+                t.location = atPointer(node.value());
+                parent->children.push_back(std::move(t));
+                break;
+            }
+            default: break;  // declarations and processing instructions carry nothing of MaterialX
+        }
+    }
+    return true;
+}
+
+ReadResult Reader::run() {
+    if (original_.empty() || original_.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+        error("xml/empty", "the file is empty, not a MaterialX document", SourceLocation{file_, 0, 0});
+        return std::move(result_);
+    }
+    std::string_view text = original_;
+    std::size_t bom = 0;
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") bom = 3;
+    if (text.size() >= 2 && (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF")) {
+        error("xml/encoding", "the file is UTF-16; MaterialX documents are UTF-8", at(0));
+        return std::move(result_);
+    }
+    if (std::size_t bad = findInvalidUtf8(text); bad != std::string_view::npos) {
+        error("xml/encoding", "invalid UTF-8 (byte 0x" + [&] {
+            static const char* hex = "0123456789ABCDEF";
+            unsigned char c = static_cast<unsigned char>(text[bad]);
+            return std::string{hex[c >> 4], hex[c & 15]};
+        }() + "); MaterialX documents are UTF-8", at(bad));
+        return std::move(result_);
+    }
+    if (text.find('\0') != std::string_view::npos) {
+        error("xml/encoding", "the file holds a NUL byte; it is binary, not a MaterialX document",
+              at(text.find('\0')));
+        return std::move(result_);
+    }
+
+    buffer_.assign(text.data(), text.size());
+    pugi::xml_document xml;
+    // parse_default without parse_doctype: a DOCTYPE is skipped and its entities are never expanded.
+    unsigned options = pugi::parse_default | pugi::parse_comments;
+    pugi::xml_parse_result parsed = xml.load_buffer_inplace(buffer_.data(), buffer_.size(), options, pugi::encoding_utf8);
+    (void)bom;
+    if (!parsed) {
+        error("xml/syntax", std::string("malformed XML: ") + parsed.description(),
+              at(static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0))));
+        return std::move(result_);
+    }
+
+    pugi::xml_node root;
+    for (pugi::xml_node n = xml.first_child(); n; n = n.next_sibling()) {
+        if (n.type() != pugi::node_element) continue;
+        if (root) {
+            error("xml/syntax", "malformed XML: more than one root element", atPointer(n.name(), -1));
+            return std::move(result_);
+        }
+        root = n;
+    }
+    if (!root) {
+        error("xml/no-root", "no root element; a MaterialX document has one <materialx> element", at(0));
+        return std::move(result_);
+    }
+    if (std::strcmp(root.name(), "materialx") != 0) {
+        error("xml/not-materialx", std::string("the root element is <") + root.name() +
+                                       ">, not <materialx>: this is not a MaterialX document",
+              atPointer(root.name(), -1));
+        return std::move(result_);
+    }
+
+    Document doc;
+    doc.file = file_;
+    doc.root.category = "materialx";
+    doc.root.location = atPointer(root.name(), -1);
+    convertAttributes(root, doc.root, doc);
+    if (std::size_t dt = text.find("<!DOCTYPE"); dt != std::string_view::npos && dt < static_cast<std::size_t>(root.name() - buffer_.data())) {
+        result_.diagnostics.push_back(Diagnostic{Severity::Warning, "xml/doctype",
+            "a DOCTYPE is ignored: MaterialX documents have none, and the entities it declares are not expanded",
+            at(dt), {}});
+    }
+
+    // The XInclude prefix: whichever one the root binds to the XInclude namespace, else "xi" leniently.
+    bool declared = false;
+    for (const Attribute& a : doc.root.attributes) {
+        if (a.name.rfind("xmlns:", 0) == 0 && a.value == kXIncludeNamespace) {
+            doc.xincludePrefix = a.name.substr(6);
+            declared = true;
+        }
+    }
+    if (!convertTree(root, doc)) return std::move(result_);
+
+    if (!declared) {
+        // Find the first include element, if any, to point at; MaterialX accepts xi: undeclared.
+        std::vector<const Element*> todo{&doc.root};
+        while (!todo.empty()) {
+            const Element* e = todo.back();
+            todo.pop_back();
+            if (e->category == "xi:include" && !e->hasAttribute("xmlns:xi")) {
+                note(doc, "xml/undeclared-xinclude-prefix",
+                     "the xi: prefix is used without xmlns:xi=\"http://www.w3.org/2001/XInclude\" on the root",
+                     e->location);
+                break;
+            }
+            for (auto it = e->children.rbegin(); it != e->children.rend(); ++it)
+                if (it->isElement()) todo.push_back(&*it);
+        }
+    }
+    result_.document = std::move(doc);
+    return std::move(result_);
+}
+
+}  // namespace
+
+ReadResult readDocumentFromString(std::string_view text, const std::string& path, const ReadLimits& limits) {
+    if (text.size() > limits.maxFileBytes) {
+        ReadResult r;
+        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/too-large",
+            "the file is " + std::to_string(text.size()) + " bytes, over mxkit's limit of " +
+                std::to_string(limits.maxFileBytes),
+            SourceLocation{std::make_shared<const std::string>(path), 0, 0}, {}});
+        return r;
+    }
+    return Reader(text, path, limits).run();
+}
+
+ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLimits& limits) {
+    ReadResult r;
+    auto where = SourceLocation{std::make_shared<const std::string>(path.string()), 0, 0};
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: it is a directory", where, {}});
+        return r;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        int err = errno;
+        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable",
+                                           std::string("cannot read: ") + std::strerror(err ? err : ENOENT), where, {}});
+        return r;
+    }
+    in.seekg(0, std::ios::end);
+    std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if (size < 0) size = 0;
+    if (static_cast<std::uint64_t>(size) > limits.maxFileBytes) {
+        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/too-large",
+            "the file is " + std::to_string(size) + " bytes, over mxkit's limit of " + std::to_string(limits.maxFileBytes),
+            where, {}});
+        return r;
+    }
+    std::string text(static_cast<std::size_t>(size), '\0');
+    if (size > 0 && !in.read(text.data(), size)) {
+        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: read failed", where, {}});
+        return r;
+    }
+    return readDocumentFromString(text, path.string(), limits);
+}
+
+}  // namespace mxkit

@@ -1,0 +1,50 @@
+#pragma once
+// Reading .mtlx text into the document model (one file; XIncludes are expanded by resolve/loader.h).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/document.h"
+
+namespace mxkit {
+
+// Explicit limits, each reported with its own message when a document exceeds it.
+struct ReadLimits {
+    std::size_t maxElementDepth = 256;              // MaterialX documents nest a handful of levels
+    std::size_t maxFileBytes = std::size_t(1) << 30;  // 1 GiB
+};
+
+struct ReadResult {
+    std::optional<Document> document;  // absent when the text could not be read as a MaterialX document
+    Diagnostics diagnostics;           // errors that stopped reading, and warnings
+};
+
+// `path` names the text in every location; it need not exist on disk.
+ReadResult readDocumentFromString(std::string_view text, const std::string& path, const ReadLimits& limits = {});
+ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLimits& limits = {});
+
+// Maps byte offsets in a text to 1-based line and column (columns count UTF-8 code points).
+class LineTable {
+public:
+    explicit LineTable(std::string_view text);
+    struct Position {
+        std::uint32_t line;
+        std::uint32_t column;
+    };
+    Position locate(std::size_t offset) const;
+
+private:
+    std::string_view text_;
+    std::vector<std::size_t> lineStarts_;
+    // Locations are asked for in document order; remembering the last answer keeps long lines linear.
+    mutable std::size_t lastOffset_ = 0;
+    mutable Position lastPosition_{1, 1};
+};
+
+}  // namespace mxkit

@@ -1,0 +1,170 @@
+#include "mxkit/io/writer.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <random>
+#include <unistd.h>
+
+namespace mxkit {
+namespace {
+
+void appendEscaped(std::string& out, std::string_view text, bool attribute) {
+    for (char c : text) {
+        switch (c) {
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '&': out += "&amp;"; break;
+            case '"':
+                if (attribute) out += "&quot;";
+                else out += c;
+                break;
+            // Attribute-value normalisation would turn these into spaces on reading; keep them as written.
+            case '\n': out += attribute ? "&#10;" : "\n"; break;
+            case '\r': out += attribute ? "&#13;" : "&#13;"; break;
+            case '\t': out += attribute ? "&#9;" : "\t"; break;
+            default: out += c;
+        }
+    }
+}
+
+// A comment cannot hold "--" or end in "-"; such text (only possible in a model built in memory) is spaced.
+void appendComment(std::string& out, std::string_view text) {
+    std::string safe;
+    for (char c : text) {
+        if (c == '-' && !safe.empty() && safe.back() == '-') safe += ' ';
+        safe += c;
+    }
+    if (!safe.empty() && safe.back() == '-') safe += ' ';
+    out += "<!--";
+    out += safe;
+    out += "-->";
+}
+
+bool hasText(const Element& e) {
+    for (const Element& c : e.children)
+        if (c.kind == NodeKind::Text) return true;
+    return false;
+}
+
+void writeElement(std::string& out, const Element& root, int indent) {
+    // Iterative, like the reader: a frame is an element whose children are being written. An element with
+    // text among its children is written compactly (no indentation inside), so the text reads back as it was.
+    struct Frame {
+        const Element* element;
+        std::size_t next;
+        int depth;
+        bool compact;
+    };
+    auto pad = [&](int depth, bool compact) {
+        if (!compact) out.append(static_cast<std::size_t>(depth * indent), ' ');
+    };
+    auto endLine = [&](bool compact) {
+        if (!compact) out += '\n';
+    };
+    std::vector<Frame> stack;
+    auto open = [&](const Element& e, int depth, bool compact) {
+        pad(depth, compact);
+        if (e.kind == NodeKind::Comment) {
+            appendComment(out, e.text);
+        } else if (e.kind == NodeKind::Text) {
+            appendEscaped(out, e.text, false);
+        } else {
+            out += '<';
+            out += e.category;
+            for (const Attribute& a : e.attributes) {
+                out += ' ';
+                out += a.name;
+                out += "=\"";
+                appendEscaped(out, a.value, true);
+                out += '"';
+            }
+            if (e.children.empty()) {
+                out += " />";
+            } else {
+                out += '>';
+                bool inner = compact || hasText(e);
+                endLine(inner);
+                stack.push_back({&e, 0, depth, inner});
+                return;
+            }
+        }
+        endLine(compact);
+    };
+
+    open(root, 0, false);
+    while (!stack.empty()) {
+        Frame& f = stack.back();
+        if (f.next == f.element->children.size()) {
+            bool outerCompact = stack.size() > 1 && stack[stack.size() - 2].compact;
+            pad(f.depth, f.compact);
+            out += "</";
+            out += f.element->category;
+            out += '>';
+            stack.pop_back();
+            endLine(outerCompact);
+            continue;
+        }
+        const Element& child = f.element->children[f.next++];
+        open(child, f.depth + 1, f.compact);  // may push, invalidating f
+    }
+}
+
+}  // namespace
+
+std::string writeDocumentToString(const Document& document, const WriteOptions& options) {
+    std::string out = "<?xml version=\"1.0\"?>\n";
+    writeElement(out, document.root, options.indent);
+    return out;
+}
+
+std::optional<Diagnostic> writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
+    auto fail = [&](const std::string& what) {
+        return Diagnostic{Severity::Error, "io/write", "cannot write: " + what,
+                          SourceLocation{std::make_shared<const std::string>(path.string()), 0, 0}, {}};
+    };
+    std::filesystem::path dir = path.parent_path();
+    if (dir.empty()) dir = ".";
+    std::random_device rd;
+    std::string tmpName = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
+    std::filesystem::path tmp = dir / tmpName;
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) return fail(std::strerror(errno));
+    const char* p = contents.data();
+    std::size_t left = contents.size();
+    while (left > 0) {
+        ssize_t n = ::write(fd, p, left);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            int err = errno;
+            ::close(fd);
+            ::unlink(tmp.c_str());
+            return fail(std::strerror(err));
+        }
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+        int err = errno;
+        ::unlink(tmp.c_str());
+        return fail(std::strerror(err));
+    }
+    // Keep an existing file's permissions.
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0) ::chmod(tmp.c_str(), st.st_mode & 07777);
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        int err = errno;
+        ::unlink(tmp.c_str());
+        return fail(std::strerror(err));
+    }
+    return std::nullopt;
+}
+
+std::optional<Diagnostic> writeDocumentToFile(const Document& document, const std::filesystem::path& path,
+                                              const WriteOptions& options) {
+    return writeFileAtomically(path, writeDocumentToString(document, options));
+}
+
+}  // namespace mxkit

@@ -1,0 +1,65 @@
+#pragma once
+// Filename values as the specification resolves them: fileprefix inheritance, [interfacetoken]s,
+// geometry tokens (<UDIM>, <UVTILE>, <name>), host tokens ({frame}, {0Nframe}, {name}), and relative paths
+// taken against the document that holds the value.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/element.h"
+#include "mxkit/resolve/search_path.h"
+
+namespace mxkit {
+
+// The chain from the document root down to an element, root first: what fileprefix and tokens inherit
+// through. Elements of the model have no parent pointers, so walkers carry this.
+using ElementPath = std::vector<const Element*>;
+
+// The fileprefix in force for the last element of `path`: the nearest one on it or its ancestors.
+std::string effectiveFilePrefix(const ElementPath& path);
+
+// Token values visible from the last element of `path`: <token> children of that element and of each
+// ancestor, the nearest winning. Values given in `interfaceTokens` (for instance by the instance node of a
+// nodegraph's nodedef) are used for names no element on the path declares.
+std::map<std::string, std::string> visibleTokens(const ElementPath& path,
+                                                 const std::map<std::string, std::string>& interfaceTokens = {});
+
+// What the geometry and the host supply. Tokens with no value stay in the result as written (the
+// specification asks that they be kept on export), and are listed in SubstitutionResult::unresolved.
+struct SubstitutionContext {
+    std::map<std::string, std::string> tokens;    // [name] -> value
+    std::optional<int> udim;                       // <UDIM> -> "1001"...
+    std::optional<std::pair<int, int>> uvTile;     // <UVTILE> -> "u1_v1" (1-based as given)
+    std::map<std::string, std::string> geometry;   // other <name> tokens
+    std::optional<int> frame;                      // {frame}, {0Nframe}
+    std::map<std::string, std::string> host;       // other {name} tokens
+};
+
+struct SubstitutionResult {
+    std::string text;
+    std::vector<std::string> unresolved;  // tokens left in place, as written: "[Image_Name]", "<UDIM>"
+};
+
+SubstitutionResult substituteFilename(std::string_view filename, const SubstitutionContext& context);
+
+// Whether a filename still holds a token of the given bracket kind.
+bool hasGeometryToken(std::string_view filename);   // <...>
+bool hasInterfaceToken(std::string_view filename);  // [...]
+bool hasHostToken(std::string_view filename);       // {...}
+
+// The value of a filename input as the specification resolves it, short of geometry and host tokens: the
+// effective fileprefix prepended, [interfacetoken]s substituted. `path` ends at the input element.
+SubstitutionResult resolveFilenameValue(const ElementPath& path,
+                                        const std::map<std::string, std::string>& interfaceTokens = {});
+
+// A resolved filename located on disk: absolute as it is, else relative to the directory of the document
+// holding the value (`documentFile`), else through the search path. Returns nothing when no file exists.
+std::optional<std::filesystem::path> locateFile(std::string_view filename, const std::string& documentFile,
+                                                const SearchPath& searchPath);
+
+}  // namespace mxkit

@@ -1,0 +1,31 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
+
+# The shared test corpus (official MaterialX libraries and test suite). A user's clone has none: the tests
+# that need it then report themselves skipped.
+set(MXKIT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "The shared MaterialX test corpus")
+get_filename_component(MXKIT_CORPUS_DIR "${MXKIT_CORPUS_DIR}" ABSOLUTE)
+set(MXKIT_TEST_ENV "MXKIT_CORPUS_DIR=${MXKIT_CORPUS_DIR}" "MXKIT_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Unit tests: small, self-contained, no corpus.
+file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
+target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest)
+target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}")
+
+# Corpus tests: one process walks the shared corpus; exit 77 (skipped) when it is absent.
+file(GLOB MXKIT_CORPUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*.cpp)
+add_executable(mxkit_corpus_tests ${MXKIT_CORPUS_TESTS})
+target_link_libraries(mxkit_corpus_tests PRIVATE mxkit::mxkit doctest::doctest)
+add_test(NAME "corpus" COMMAND mxkit_corpus_tests)
+set_tests_properties("corpus" PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}" SKIP_RETURN_CODE 77)
+
+# CLI tests: each script drives the installed-layout tools as a user would.
+file(GLOB MXKIT_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
+foreach(script ${MXKIT_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME "cli: ${name}" COMMAND bash ${script})
+  set_tests_properties("cli: ${name}" PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "${MXKIT_TEST_ENV};MXKIT_BIN=$<TARGET_FILE_DIR:mxlint>;MXKIT_SOURCE=${PROJECT_SOURCE_DIR}")
+endforeach()
