@@ -13,8 +13,9 @@ int main(int argc, char** argv) {
                  "exits with status 2 and says so.",
                  "mxeval"};
     std::vector<std::string> args;
+    std::string output;
     app.add_option("ARGS", args, "Arguments (not processed yet)");
-    app.allow_extras();
+    app.add_option("-o,--output", output, "Output path (not processed yet)");
     mxkit::cli::addVersionFlag(app, "mxeval");
     if (int rc = mxkit::cli::parse(app, argc, argv); rc >= 0) return rc;
     fmt::print(stderr, "mxeval: error: not available yet in this version of mxkit (the CPU evaluator is still to come)\n");

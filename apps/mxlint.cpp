@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs, paths, libraries;
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
     app.add_option("PATH", inputs, "Files and folders to check (folders are searched for *.mtlx)");
-    app.add_option("--path", paths, "Add a search-path directory (repeatable; searched first)")->type_name("DIR");
-    app.add_option("--library", libraries, "Add a library root folder (repeatable)")->type_name("DIR");
+    app.add_option("--path", paths, "Add a search-path directory (repeatable; searched first)")->type_name("DIR")->allow_extra_args(false);
+    app.add_option("--library", libraries, "Add a library root folder (repeatable)")->type_name("DIR")->allow_extra_args(false);
     app.add_flag("--no-default-libraries", noDefaultLibraries, "Do not use mxkit's embedded libraries");
     app.add_flag("--print-search-path", printSearchPath, "Print the effective search path, in order, and exit");
     app.add_flag("-q,--quiet", quiet, "Print nothing but errors");

@@ -1,1 +1,3 @@
-# Benchmarks (see bench/README.md)
+# Benchmarks print figures; they are not tests. See bench/README.md.
+add_executable(mxkit_bench_read read_corpus.cpp)
+target_link_libraries(mxkit_bench_read PRIVATE mxkit::mxkit fmt::fmt)

@@ -198,8 +198,6 @@ ReadResult Reader::run() {
         return std::move(result_);
     }
     std::string_view text = original_;
-    std::size_t bom = 0;
-    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") bom = 3;
     if (text.size() >= 2 && (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF")) {
         error("xml/encoding", "the file is UTF-16; MaterialX documents are UTF-8", at(0));
         return std::move(result_);
@@ -223,10 +221,18 @@ ReadResult Reader::run() {
     // parse_default without parse_doctype: a DOCTYPE is skipped and its entities are never expanded.
     unsigned options = pugi::parse_default | pugi::parse_comments;
     pugi::xml_parse_result parsed = xml.load_buffer_inplace(buffer_.data(), buffer_.size(), options, pugi::encoding_utf8);
-    (void)bom;
     if (!parsed) {
-        error("xml/syntax", std::string("malformed XML: ") + parsed.description(),
-              at(static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0))));
+        std::size_t offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0));
+        std::string what = parsed.description();
+        if (parsed.status == pugi::status_end_element_mismatch) {
+            // pugixml points at the closing tag's name; say which tag it is.
+            std::size_t end = std::min(text.find_first_of("> \t\r\n", offset), text.size());
+            what = "closing tag </" + std::string(text.substr(offset, end - offset)) +
+                   "> does not match the element it closes";
+        } else if (parsed.offset >= static_cast<std::ptrdiff_t>(text.size())) {
+            what += " (the file ends too early: is it truncated?)";
+        }
+        error("xml/syntax", "malformed XML: " + what, at(offset));
         return std::move(result_);
     }
 

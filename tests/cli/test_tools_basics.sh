@@ -1,0 +1,24 @@
+# Every tool answers --help and --version, and refuses bad flags with exit code 2.
+. "$(dirname "$0")/lib.sh"
+
+for tool in mxlint mxflatten mxeval mxbake; do
+  run "$tool --help" "$tool" --help
+  expect_rc 0
+  expect_out "Usage|usage"
+  run "$tool --version" "$tool" --version
+  expect_rc 0
+  expect_out "^$tool [0-9]+\.[0-9]+\.[0-9]+ \(mxkit, MaterialX 1\.39\)$"
+  run "$tool --no-such-flag" "$tool" --no-such-flag
+  expect_rc 2
+  expect_err "--help"
+done
+
+# The tools not yet implemented say so and exit 2, rather than pretend.
+for tool in mxflatten mxeval mxbake; do
+  run "$tool on a document" "$tool" "$SOURCE/tests/data/read/ok.mtlx"
+  expect_rc 2
+  expect_err "not available yet"
+  run "$tool --help says what is missing" "$tool" --help
+  expect_out "Not yet in this version"
+done
+finish
