@@ -26,3 +26,7 @@ install(TARGETS mxkit EXPORT mxkitTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY mxkit/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mxkit FILES_MATCHING PATTERN "*.h")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/mxkit/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mxkit)
+
+# Native CPU kernels live beside the embedded libraries' cpu implementation files, as the seed's layout asks.
+file(GLOB_RECURSE MXKIT_CPU_KERNELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libraries/*/cpu/*.cpp)
+target_sources(mxkit PRIVATE ${MXKIT_CPU_KERNELS})

@@ -1,0 +1,110 @@
+#pragma once
+// The contract between the evaluator's runtime and a node kernel.
+//
+// A kernel computes one node for a batch of points. Every port holds one value per lane, stored
+// component-major ("structure of arrays"): component c of lane i is data[c * kBatchSize + i], so each kernel
+// is a few tight loops over lanes that the compiler vectorises. Kernels know nothing of images, threads,
+// files or documents: whatever a node needs beyond its ports (a loaded image, a colour matrix, an enum
+// decoded from a string) is built once, at compile time, by the kernel's optional `prepare` function.
+//
+// Numeric types live in float registers: float (1 component), vector2 (2), color3/vector3 (3),
+// color4/vector4 (4), matrix33 (9, row-major), matrix44 (16); integer and boolean are floats holding whole
+// numbers (0/1 for booleans). String and filename inputs have no register: they are uniform by definition
+// and reach the kernel as text (filenames already resolved).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mxkit/model/diagnostic.h"
+
+namespace mxkit::eval {
+
+inline constexpr int kBatchSize = 64;
+
+struct InPort {
+    const float* data = nullptr;       // components * kBatchSize floats; null for string inputs
+    int components = 0;                // 0 for string inputs
+    const std::string* text = nullptr;  // the value of a string or filename input, else null
+
+    float at(int component, int lane) const { return data[component * kBatchSize + lane]; }
+    const float* component(int c) const { return data + c * kBatchSize; }
+};
+
+struct OutPort {
+    float* data = nullptr;
+    int components = 0;
+
+    float* component(int c) const { return data + c * kBatchSize; }
+};
+
+// Per-lane geometric data of one batch: what geometric nodes (texcoord, position, normal, ...) read.
+// Each array is component-major like a register; an array may be null when the context does not provide
+// it (the kernel then uses the nodedef's documented default).
+struct GeometryBatch {
+    const float* texcoord = nullptr;   // vector2, index 0
+    const float* position = nullptr;   // vector3, object space
+    const float* normal = nullptr;     // vector3, object space, unit length
+    const float* tangent = nullptr;    // vector3
+    const float* bitangent = nullptr;  // vector3
+    const float* geomcolor = nullptr;  // color4 (a color3 node reads the first three)
+    float frame = 1.0f;
+    float time = 0.0f;
+};
+
+struct KernelCall {
+    int count = 0;                    // lanes in use, 1..kBatchSize
+    const InPort* inputs = nullptr;   // in the nodedef's input order
+    int inputCount = 0;
+    const OutPort* outputs = nullptr;  // in the nodedef's output order
+    int outputCount = 0;
+    const void* state = nullptr;      // what prepare() built, or null
+    const GeometryBatch* geometry = nullptr;
+
+    const InPort& in(int i) const { return inputs[i]; }
+    const OutPort& out(int i = 0) const { return outputs[i]; }
+};
+
+using KernelFunction = void (*)(const KernelCall& call);
+
+// What prepare() sees of a node at compile time: the node's constant inputs and where to report problems.
+struct PrepareContext {
+    struct Input {
+        std::string name;
+        std::string type;
+        bool constant = false;            // known at compile time
+        std::vector<float> value;         // the constant value, for numeric inputs
+        std::string text;                 // the constant value, for string and filename inputs
+    };
+    std::vector<Input> inputs;           // in the nodedef's input order
+    std::vector<std::string> outputTypes;
+    SourceLocation location;             // of the node, for messages
+    Diagnostics* diagnostics = nullptr;  // warnings go here (an unreadable image, ...)
+
+    const Input* find(std::string_view name) const {
+        for (const Input& i : inputs)
+            if (i.name == name) return &i;
+        return nullptr;
+    }
+};
+
+using PrepareFunction = std::shared_ptr<const void> (*)(const PrepareContext& context);
+
+struct KernelDefinition {
+    const char* function;   // the `function` attribute of the node's <implementation target="cpu">
+    KernelFunction run;
+    PrepareFunction prepare = nullptr;
+};
+
+// Every kernel mxkit knows, from libraries/*/cpu/*.cpp (each file registers its group with a static
+// KernelRegistration). Lookup by function name.
+const KernelDefinition* findKernel(std::string_view function);
+std::vector<const KernelDefinition*> allKernels();
+
+struct KernelRegistration {
+    KernelRegistration(const KernelDefinition* definitions, std::size_t count);
+};
+
+}  // namespace mxkit::eval
