@@ -96,6 +96,9 @@ struct KernelDefinition {
     const char* function;   // the `function` attribute of the node's <implementation target="cpu">
     KernelFunction run;
     PrepareFunction prepare = nullptr;
+    // True for kernels that read call.geometry (texcoord, position, frame, ...): they vary per point even
+    // when every input is constant, so the compiler never folds them.
+    bool readsGeometry = false;
 };
 
 // Every kernel mxkit knows, from libraries/*/cpu/*.cpp (each file registers its group with a static
