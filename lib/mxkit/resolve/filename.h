@@ -33,8 +33,11 @@ std::map<std::string, std::string> visibleTokens(const ElementPath& path,
 // specification asks that they be kept on export), and are listed in SubstitutionResult::unresolved.
 struct SubstitutionContext {
     std::map<std::string, std::string> tokens;    // [name] -> value
-    std::optional<int> udim;                       // <UDIM> -> "1001"...
-    std::optional<std::pair<int, int>> uvTile;     // <UVTILE> -> "u1_v1" (1-based as given)
+    std::optional<int> udim;                       // <UDIM> -> "1001"...; see udimOfTile
+    // <UVTILE> -> "u<first>_v<second>". The pair holds the Mudbox numbers themselves (1 + the integer part
+    // of u and of v), so the tile at the origin is {1, 1} -> "u1_v1": the string is what the pair says,
+    // with no offset hidden in the substitution.
+    std::optional<std::pair<int, int>> uvTile;
     std::map<std::string, std::string> geometry;   // other <name> tokens
     std::optional<int> frame;                      // {frame}, {0Nframe}
     std::map<std::string, std::string> host;       // other {name} tokens
@@ -45,6 +48,11 @@ struct SubstitutionResult {
     std::vector<std::string> unresolved;  // tokens left in place, as written: "[Image_Name]", "<UDIM>"
 };
 
+// The Mari UDIM number of the tile whose integer uv parts are (u, v): 1001 + u + 10 * v.
+int udimOfTile(int u, int v);
+
+// Replaces every token the context has a value for. Malformed brackets (an unclosed '[', an empty "[]")
+// are text, not tokens. Each unresolved token is listed once, in order of first appearance.
 SubstitutionResult substituteFilename(std::string_view filename, const SubstitutionContext& context);
 
 // Whether a filename still holds a token of the given bracket kind.
@@ -53,12 +61,15 @@ bool hasInterfaceToken(std::string_view filename);  // [...]
 bool hasHostToken(std::string_view filename);       // {...}
 
 // The value of a filename input as the specification resolves it, short of geometry and host tokens: the
-// effective fileprefix prepended, [interfacetoken]s substituted. `path` ends at the input element.
+// effective fileprefix prepended, [interfacetoken]s substituted. `path` ends at the input element. Only an
+// input whose type is exactly "filename" is resolved; any other gives its value unchanged. `unresolved`
+// lists only [interfacetoken]s, since geometry and host tokens are expected to remain at this stage.
 SubstitutionResult resolveFilenameValue(const ElementPath& path,
                                         const std::map<std::string, std::string>& interfaceTokens = {});
 
 // A resolved filename located on disk: absolute as it is, else relative to the directory of the document
-// holding the value (`documentFile`), else through the search path. Returns nothing when no file exists.
+// holding the value (`documentFile`), else through the search path. Returns nothing when no file exists,
+// and for a URI ("https://...", "cmsscheme:..."), which names something other than a local file.
 std::optional<std::filesystem::path> locateFile(std::string_view filename, const std::string& documentFile,
                                                 const SearchPath& searchPath);
 
