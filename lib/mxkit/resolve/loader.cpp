@@ -131,8 +131,13 @@ void Expander::expand(Document& doc, std::vector<Step>& chain) {
     while (!todo.empty()) {
         Element* e = todo.back();
         todo.pop_back();
+        // Children that came from an included file were expanded with that file's XInclude prefix; scanning
+        // them again with this document's prefix would take an element the included file does not call an
+        // include (say xi:include where it binds inc:) for one.
+        std::vector<bool> ownChild;
         for (std::size_t i = 0; i < e->children.size();) {
             if (!isIncludeElement(e->children[i], doc.xincludePrefix)) {
+                ownChild.push_back(true);
                 ++i;
                 continue;
             }
@@ -142,11 +147,14 @@ void Expander::expand(Document& doc, std::vector<Step>& chain) {
             e->children.insert(e->children.begin() + static_cast<std::ptrdiff_t>(i),
                                std::make_move_iterator(replacement.begin()),
                                std::make_move_iterator(replacement.end()));
-            i += replacement.size();  // already expanded
+            ownChild.insert(ownChild.end(), replacement.size(), false);
+            i += replacement.size();
         }
         // Pointers are taken only after this element's children stop changing.
-        for (Element& c : e->children)
-            if (c.isElement() && !c.children.empty()) todo.push_back(&c);
+        for (std::size_t i = 0; i < e->children.size(); ++i) {
+            Element& c = e->children[i];
+            if (ownChild[i] && c.isElement() && !c.children.empty()) todo.push_back(&c);
+        }
     }
 }
 
