@@ -331,6 +331,12 @@ private:
         Span last = t.sub(start, close - start);
         // "{}" has no members at all rather than one empty one.
         if (!parts.empty() || !trim(last).text.empty()) parts.push_back(last);
+        // The specification's own example writes a nested two-float struct as "{0.0,1.0}". When every member
+        // is a single number the commas cannot be misread, so that spelling is accepted too.
+        if (parts.size() == 1 && def.members.size() > 1 && allSingleNumbers(def)) {
+            std::vector<Span> commaParts = splitComponents(parts[0]);
+            if (commaParts.size() == def.members.size()) parts = std::move(commaParts);
+        }
 
         if (parts.size() != def.members.size()) {
             std::size_t at = parts.size() > def.members.size() ? trim(parts[def.members.size()]).offset
@@ -354,6 +360,15 @@ private:
             v.members.push_back(std::move(*mv));
         }
         return v;
+    }
+
+    static bool allSingleNumbers(const TypeDef& def) {
+        for (const TypeMember& m : def.members) {
+            std::optional<TypeKind> kind = builtinType(m.type);
+            if (!kind || (*kind != TypeKind::Float && *kind != TypeKind::Integer && *kind != TypeKind::Boolean))
+                return false;
+        }
+        return true;
     }
 
     const TypeTable* types_;
