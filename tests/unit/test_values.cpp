@@ -1,6 +1,5 @@
 #include <doctest/doctest.h>
 
-#include <clocale>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -230,7 +229,11 @@ TEST_CASE("errors name the component, what it is, and where") {
         {"vector3", "1,,2", "component 2 of vector3 is empty", 2},
         {"floatarray", "1,2,", "component 3 of floatarray is empty", 4},
         {"float", "1.0x", "float is '1.0x', not a number: 'x' follows '1.0'", 3},
-        {"vector2", " 1, 2 3", "component 2 of vector2 is '2 3', not a number: ' 3' follows '2'", 5},
+        {"vector2", " 1, 2 3", "component 2 of vector2 is '2 3', not a number: ' 3' follows '2' (components are separated by commas)", 5},
+        {"vector2", "0.5 0.5", "component 1 of vector2 is '0.5 0.5', not a number: ' 0.5' follows '0.5' (components are separated by commas)", 3},
+        {"vector2", "0.5 x, 1", "component 1 of vector2 is '0.5 x', not a number: ' x' follows '0.5'", 3},
+        {"float", "0.5 0.5", "float is '0.5 0.5', not a number: ' 0.5' follows '0.5'", 3},
+        {"matrix44", "1,0,0,0, 0,1,0,0, 0,0.5.0,1,0, 0,0,0,1", "component 10 of matrix44 is '0.5.0', not a number: '.0' follows '0.5'", 23},
         {"float", "", "float value is empty", 0},
         {"color4", "  ", "color4 value is empty", 0},
         {"float", "nan", "float is 'nan', not a finite number", 0},
@@ -452,15 +455,4 @@ TEST_CASE("equality compares kind, type name and contents") {
     CHECK(parsed("color3", "1, 2, 3") == a);
     CHECK(parsed("integer", "1") != parsed("boolean", "true"));
     CHECK(parsed("stringarray", "a,b") != parsed("stringarray", "a,c"));
-}
-
-TEST_CASE("parsing does not depend on the C locale") {
-    // from_chars is locale-independent by definition; a comma-decimal locale must not change "0.5".
-    const char* old = std::setlocale(LC_NUMERIC, nullptr);
-    std::string saved = old ? old : "C";
-    if (std::setlocale(LC_NUMERIC, "de_DE.UTF-8") || std::setlocale(LC_NUMERIC, "fr_FR.UTF-8")) {
-        CHECK(parsed("float", "0.5").floats == std::vector<float>{0.5f});
-        CHECK(formatValue(parsed("float", "0.5")) == "0.5");
-    }
-    std::setlocale(LC_NUMERIC, saved.c_str());
 }

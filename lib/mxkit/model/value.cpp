@@ -212,7 +212,7 @@ private:
             if (part.text.empty()) return fail(subject + " is empty", part.offset);
             bool ok = element == TypeKind::Integer   ? readIntegerInto(v, subject, part)
                       : element == TypeKind::Boolean ? readBooleanInto(v, subject, part)
-                                                     : readFloatInto(v, subject, part);
+                                                     : readFloatInto(v, subject, part, array || width > 1);
             if (!ok) return std::nullopt;
         }
         if (!array && parts.size() < static_cast<std::size_t>(width))
@@ -229,7 +229,7 @@ private:
                ", got " + std::to_string(got);
     }
 
-    bool readFloatInto(Value& v, const std::string& subject, Span part) {
+    bool readFloatInto(Value& v, const std::string& subject, Span part, bool multiComponent) {
         float f = 0;
         NumberRead r = readFloat(part.text, f);
         switch (r.status) {
@@ -239,11 +239,19 @@ private:
         case NumberStatus::NotNumber:
             fail(subject + " is " + quote(part.text) + ", not a number", part.offset);
             return false;
-        case NumberStatus::Trailing:
-            fail(subject + " is " + quote(part.text) + ", not a number: " + quote(part.text.substr(r.consumed)) +
-                     " follows " + quote(part.text.substr(0, r.consumed)),
-                 part.offset + r.consumed);
+        case NumberStatus::Trailing: {
+            std::string_view rest = part.text.substr(r.consumed);
+            std::string message = subject + " is " + quote(part.text) + ", not a number: " + quote(rest) +
+                                  " follows " + quote(part.text.substr(0, r.consumed));
+            // "0.5 0.5" is the mistake real documents make most: say what the separator is.
+            Span restTrimmed = trim(Span{rest, 0});
+            float ignored = 0;
+            bool anotherNumber = readFloat(restTrimmed.text, ignored).status != NumberStatus::NotNumber;
+            if (multiComponent && restTrimmed.offset > 0 && anotherNumber)
+                message += " (components are separated by commas)";
+            fail(std::move(message), part.offset + r.consumed);
             return false;
+        }
         case NumberStatus::NotFinite:
             fail(subject + " is " + quote(part.text) + ", not a finite number", part.offset);
             return false;
