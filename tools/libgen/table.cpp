@@ -1,6 +1,7 @@
 #include "table.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -99,7 +100,7 @@ int matrixSize(const std::string& type) {
 }
 
 // The value a table gives for a port of this type: a single number stands for all components of a vector or
-// color, and for the diagonal of a matrix (0 elsewhere); a comma list is written with ", " between items.
+// color, and for the diagonal of a matrix (0.0 elsewhere); a comma list is written with ", " between items.
 std::string expandValue(const std::string& type, const std::string& text) {
     int n = componentCount(type), m = matrixSize(type);
     if ((n == 0 && m == 0) || text.empty()) return text;
@@ -110,6 +111,10 @@ std::string expandValue(const std::string& type, const std::string& text) {
         items.push_back(item);
     }
     if (items.size() == 1) {
+        // Only a number is spread; anything else (a geomprop name such as Nworld) stands as written.
+        char* end = nullptr;
+        std::strtod(items[0].c_str(), &end);
+        if (items[0].empty() || *end != '\0') return text;
         std::string scalar = items[0];
         items.clear();
         if (n) items.assign(static_cast<std::size_t>(n), scalar);

@@ -1,0 +1,203 @@
+// mxkit's libraries/ against the official MaterialX libraries: every nodedef's interface, the stdlib data
+// types and units, the targets and the CPU implementations. The interface is every attribute of the nodedef
+// and of each of its inputs, outputs and tokens, except documentation and purely-UI attributes
+// (docs/libraries.md, "What is kept"); values compare after normalising whitespace.
+#include <doctest/doctest.h>
+
+#include <map>
+#include <set>
+
+#include "../unit/our_libraries.h"
+#include "corpus.h"
+#include "mxkit/io/reader.h"
+
+using namespace mxkit;
+
+namespace {
+
+const std::set<std::string>& leftOut() {
+    static const std::set<std::string> names = {"doc",       "uiname",    "uifolder", "uimin",      "uimax",
+                                                "uisoftmin", "uisoftmax", "uistep",   "uiadvanced", "hint"};
+    return names;
+}
+
+// Runs of whitespace become one space, and none is kept at either end or beside a comma.
+std::string normalise(std::string_view text) {
+    std::string out;
+    bool space = false;
+    for (char c : text) {
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            space = true;
+            continue;
+        }
+        if (space && !out.empty() && out.back() != ',' && c != ',') out += ' ';
+        space = false;
+        out += c;
+    }
+    return out;
+}
+
+std::map<std::string, std::string> interfaceAttributes(const Element& e) {
+    std::map<std::string, std::string> out;
+    for (const Attribute& a : e.attributes)
+        if (!leftOut().count(a.name)) out[a.name] = normalise(a.value);
+    return out;
+}
+
+void compareAttributes(const std::string& where, const Element& ours, const Element& official,
+                       std::vector<std::string>& differences) {
+    auto a = interfaceAttributes(ours), b = interfaceAttributes(official);
+    for (const auto& [name, value] : b) {
+        auto at = a.find(name);
+        if (at == a.end()) differences.push_back(where + ": attribute '" + name + "' is missing (official '" + value + "')");
+        else if (at->second != value)
+            differences.push_back(where + ": attribute '" + name + "' is '" + at->second + "', official '" + value + "'");
+    }
+    for (const auto& [name, value] : a)
+        if (!b.count(name)) differences.push_back(where + ": attribute '" + name + "' ('" + value + "') is not official");
+}
+
+// Attributes, then the children in order (category and name), then each child recursively.
+void compareElements(const std::string& where, const Element& ours, const Element& official,
+                     std::vector<std::string>& differences) {
+    compareAttributes(where, ours, official, differences);
+    std::vector<const Element*> a = ours.childElements(), b = official.childElements();
+    auto describe = [](const std::vector<const Element*>& list) {
+        std::string s;
+        for (const Element* e : list) s += (s.empty() ? "" : " ") + e->category + ":" + std::string(e->name());
+        return s;
+    };
+    if (describe(a) != describe(b)) {
+        differences.push_back(where + ": children are [" + describe(a) + "], official [" + describe(b) + "]");
+        return;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i)
+        compareElements(where + " " + a[i]->category + " '" + std::string(a[i]->name()) + "'", *a[i], *b[i], differences);
+}
+
+Document readOfficial(const std::string& relative) {
+    ReadResult read = readDocumentFromFile(corpusRoot() / "materialx/libraries" / relative);
+    REQUIRE_MESSAGE(read.document, "cannot read the official " << relative);
+    return std::move(*read.document);
+}
+
+std::map<std::string, const Element*> byName(const std::vector<Document>& documents, std::string_view category) {
+    std::map<std::string, const Element*> out;
+    for (const Document& d : documents)
+        for (const Element* e : d.root.childElements(category)) out[std::string(e->name())] = e;
+    return out;
+}
+
+void report(const std::vector<std::string>& differences) {
+    for (const std::string& d : differences) FAIL_CHECK(d);
+    CHECK(differences.empty());
+}
+
+}  // namespace
+
+TEST_CASE("every official stdlib, pbrlib and bxdf nodedef has the same interface in libraries/") {
+    std::vector<Document> ours;
+    for (const char* file : {"stdlib/stdlib_defs.mtlx", "pbrlib/pbrlib_defs.mtlx", "bxdf/bxdf_defs.mtlx"})
+        ours.push_back(ourlibs::load(file));
+    std::vector<Document> stdlib, others;
+    stdlib.push_back(readOfficial("stdlib/stdlib_defs.mtlx"));
+    for (const char* file : {"pbrlib/pbrlib_defs.mtlx", "bxdf/standard_surface.mtlx", "bxdf/open_pbr_surface.mtlx",
+                             "bxdf/gltf_pbr.mtlx", "bxdf/usd_preview_surface.mtlx", "bxdf/disney_principled.mtlx"})
+        others.push_back(readOfficial(file));
+    auto officialStdlib = byName(stdlib, "nodedef");
+    REQUIRE(officialStdlib.size() == 703);
+    auto official = byName(others, "nodedef");
+    official.insert(officialStdlib.begin(), officialStdlib.end());
+    auto mine = byName(ours, "nodedef");
+
+    std::vector<std::string> differences;
+    std::size_t compared = 0;
+    for (const auto& [name, nd] : official) {
+        auto at = mine.find(name);
+        if (at == mine.end()) {
+            differences.push_back("nodedef " + name + " is missing from libraries/");
+            continue;
+        }
+        compareElements("nodedef " + name, *at->second, *nd, differences);
+        ++compared;
+    }
+    for (const auto& [name, nd] : mine)
+        if (!official.count(name)) differences.push_back("nodedef " + name + " is not an official nodedef");
+    report(differences);
+    CHECK(compared == 703 + 42 + 26);
+    MESSAGE("compared " << compared << " nodedefs, " << differences.size() << " differences");
+}
+
+TEST_CASE("stdlib's data types, units and geometric properties are the official ones") {
+    Document ours = ourlibs::load("stdlib/stdlib_defs.mtlx");
+    Document official = readOfficial("stdlib/stdlib_defs.mtlx");
+    std::vector<std::string> differences;
+    std::size_t compared = 0;
+    for (const char* category : {"typedef", "unittypedef", "unitdef", "geompropdef"}) {
+        std::vector<const Element*> a = ours.root.childElements(category), b = official.root.childElements(category);
+        if (a.size() != b.size()) {
+            differences.push_back(std::string(category) + ": " + std::to_string(a.size()) + " in libraries/, " +
+                                  std::to_string(b.size()) + " official");
+            continue;
+        }
+        for (std::size_t i = 0; i < a.size(); ++i, ++compared)
+            compareElements(std::string(category) + " '" + std::string(b[i]->name()) + "'", *a[i], *b[i], differences);
+    }
+    report(differences);
+    CHECK(compared == 28 + 2 + 2 + 9);
+}
+
+TEST_CASE("the targets library holds the official targetdefs, with their inherit relations, and cpu") {
+    Document ours = ourlibs::load("targets/targets_defs.mtlx");
+    std::map<std::string, const Element*> mine;
+    for (const Element* t : ours.root.childElements("targetdef")) mine[std::string(t->name())] = t;
+    std::vector<std::string> differences;
+    std::size_t compared = 0;
+    for (const char* file : {"genglsl", "genosl", "genmdl", "genmsl", "genslangl", "essl"}) {
+        Document official = readOfficial(std::string("targets/") + file + ".mtlx");
+        for (const Element* t : official.root.childElements("targetdef")) {
+            auto at = mine.find(std::string(t->name()));
+            if (at == mine.end()) differences.push_back("targetdef " + std::string(t->name()) + " is missing");
+            else compareElements("targetdef " + at->first, *at->second, *t, differences), ++compared;
+        }
+    }
+    report(differences);
+    CHECK(compared == 6);
+    REQUIRE(mine.count("cpu"));
+    CHECK(mine["cpu"]->attribute("inherit").empty());
+    CHECK(mine.size() == 7);
+}
+
+TEST_CASE("stdlib's cpu implementations cover every data-typed nodedef the supplemental nodegraphs do not") {
+    Document defs = ourlibs::load("stdlib/stdlib_defs.mtlx");
+    Document impls = ourlibs::load("stdlib/cpu/stdlib_cpu_impl.mtlx");
+    const std::set<std::string> byGraphs = {"tiledimage", "triplanarprojection", "ramp4",     "place2d",
+                                            "safepower",  "contrast",            "range",     "hsvadjust",
+                                            "saturate",   "separate2",           "separate3", "separate4"};
+    const std::set<std::string> closures = {"BSDF", "EDF", "VDF", "surfaceshader", "displacementshader",
+                                            "volumeshader", "lightshader", "material"};
+    std::map<std::string, const Element*> implementationOf;
+    for (const Element* im : impls.root.childElements("implementation")) {
+        std::string nodedef(im->attribute("nodedef"));
+        CHECK_MESSAGE(implementationOf.emplace(nodedef, im).second, nodedef << " has two cpu implementations");
+        CHECK(im->attribute("target") == "cpu");
+    }
+    std::size_t expected = 0;
+    for (const Element* nd : defs.root.childElements("nodedef")) {
+        std::string name(nd->name());
+        bool data = true;
+        for (const Element* out : nd->childElements("output")) data = data && !closures.count(std::string(out->type()));
+        bool wanted = data && !byGraphs.count(std::string(nd->attribute("node")));
+        auto at = implementationOf.find(name);
+        CHECK_MESSAGE(wanted == (at != implementationOf.end()),
+                      name << (wanted ? " has no cpu implementation" : " must not have a cpu implementation"));
+        if (at == implementationOf.end()) continue;
+        ++expected;
+        CHECK(at->second->name() == "IM_" + name.substr(3) + "_cpu");
+        CHECK(at->second->attribute("function") == "mx_" + name.substr(3));
+        implementationOf.erase(at);
+    }
+    for (const auto& [nodedef, im] : implementationOf) FAIL_CHECK(im->name() << " implements unknown nodedef " << nodedef);
+    CHECK(expected > 550);
+    MESSAGE(expected << " cpu implementations");
+}
