@@ -24,3 +24,11 @@ if(MXKIT_BUILD_TESTS)
             -DCOMMITTED=${PROJECT_SOURCE_DIR}/libraries -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/up_to_date
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_up_to_date.cmake)
 endif()
+
+if(MXKIT_BUILD_TESTS)
+  # A malformed table stops the generator with the table's file and line.
+  add_test(NAME "libgen: rejects a variant that binds no types"
+    COMMAND mxkit-libgen -o ${CMAKE_CURRENT_BINARY_DIR}/rejected ${CMAKE_CURRENT_SOURCE_DIR}/testdata/unbound_variant.table)
+  set_tests_properties("libgen: rejects a variant that binds no types" PROPERTIES
+    PASS_REGULAR_EXPRESSION "unbound_variant.table:3: variant color3FA of add does not name its types")
+endif()
