@@ -194,7 +194,7 @@ TEST_CASE("stdlib's cpu implementations cover every data-typed nodedef the suppl
         if (at == implementationOf.end()) continue;
         ++expected;
         CHECK(at->second->name() == "IM_" + name.substr(3) + "_cpu");
-        CHECK(at->second->attribute("function") == "mx_" + name.substr(3));
+        CHECK(at->second->attribute("function") == "mx_" + std::string(nd->attribute("node")));
         implementationOf.erase(at);
     }
     for (const auto& [nodedef, im] : implementationOf) FAIL_CHECK(im->name() << " implements unknown nodedef " << nodedef);

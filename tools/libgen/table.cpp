@@ -225,7 +225,7 @@ private:
 
     // @implementations of=<file> target=<target> [except=node,node,...]: one implementation for every
     // nodedef of that generated file whose outputs all have data types, named IM_<rest of ND name>_<target>,
-    // with function="mx_<rest of ND name>".
+    // with function="mx_<node>".
     void implementations(const std::vector<std::string>& tokens) {
         std::string of, target;
         std::set<std::string> except;
@@ -258,7 +258,8 @@ private:
             Element im = mxkit::makeElement("implementation", "IM_" + name.substr(3) + "_" + target);
             im.setAttribute("nodedef", name);
             im.setAttribute("target", target);
-            im.setAttribute("function", "mx_" + name.substr(3));
+            // One kernel serves every type variant of a node: it reads its ports' sizes.
+            im.setAttribute("function", "mx_" + std::string(nd.attribute("node")));
             root->addChild(std::move(im));
         }
     }

@@ -25,7 +25,7 @@ struct Element {
     std::string text;      // the content of a comment or text node
     std::vector<Attribute> attributes;
     std::vector<Element> children;  // elements, comments and text, in document order
-    SourceLocation location;        // of the tag name (or the comment)
+    SourceLocation location;        // of the opening "<" of the tag (or of the comment)
 
     bool isElement() const { return kind == NodeKind::Element; }
     bool isComment() const { return kind == NodeKind::Comment; }
