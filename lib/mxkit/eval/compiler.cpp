@@ -1,0 +1,658 @@
+#include "mxkit/eval/compiler.h"
+
+#include <deque>
+#include <map>
+#include <set>
+
+#include "mxkit/model/value.h"
+#include "mxkit/resolve/filename.h"
+
+namespace mxkit::eval {
+
+int registerComponents(std::string_view type) {
+    if (type == "float" || type == "integer" || type == "boolean") return 1;
+    if (type == "vector2") return 2;
+    if (type == "color3" || type == "vector3") return 3;
+    if (type == "color4" || type == "vector4") return 4;
+    if (type == "matrix33") return 9;
+    if (type == "matrix44") return 16;
+    if (type == "string" || type == "filename" || type == "geomname") return 0;
+    return -1;
+}
+
+namespace {
+
+// What an input is bound to: a register, or text for string and filename inputs.
+struct Binding {
+    int reg = -1;
+    std::string text;
+    std::string type;
+};
+
+// One instance of a graph being compiled: the document root, a compound nodegraph, or a functional
+// nodegraph expanded for one node instance.
+struct Scope {
+    int id = 0;
+    const Element* container = nullptr;  // whose children are the nodes of this scope
+    ElementPath path;                    // root..container, for fileprefix and tokens
+    const Scope* parent = nullptr;       // where a compound graph's input connections point
+    bool functional = false;
+    std::map<std::string, Binding> interface;         // functional graph: its nodedef's inputs, bound
+    std::map<std::string, std::string> tokens;        // interface token values for filenames
+    std::string prefix;                               // name path prefix for messages
+    std::string documentFile;                         // file the container was read from
+};
+
+struct NodeResult {
+    std::vector<std::string> names;  // nodedef output names, in order
+    std::vector<int> regs;
+};
+
+class Compiler {
+public:
+    Compiler(const Document& doc, const DefinitionLookup& defs, const CompileOptions& options)
+        : doc_(doc), defs_(defs), options_(options) {}
+
+    CompileResult run(std::string_view elementPath, std::string_view output);
+
+private:
+    Scope& newScope() {
+        scopes_.emplace_back();
+        scopes_.back().id = static_cast<int>(scopes_.size());
+        return scopes_.back();
+    }
+    void error(const std::string& message, const SourceLocation& where, const char* code = "eval/compile") {
+        result_.diagnostics.push_back(Diagnostic{Severity::Error, code, message, where, {}});
+    }
+    int newRegister(const std::string& type) {
+        RegisterInfo r;
+        r.components = registerComponents(type);
+        r.offset = program_.registerFileFloats;
+        r.type = type;
+        program_.registerFileFloats += static_cast<std::size_t>(r.components) * kBatchSize;
+        program_.registers.push_back(r);
+        return static_cast<int>(program_.registers.size()) - 1;
+    }
+    int constantRegister(const std::string& type, const std::vector<float>& value) {
+        int reg = newRegister(type);
+        RegisterInfo& r = program_.registers[static_cast<std::size_t>(reg)];
+        r.constant = true;
+        r.constantOffset = program_.constants.size();
+        program_.constants.insert(program_.constants.end(), value.begin(), value.end());
+        program_.constants.resize(r.constantOffset + static_cast<std::size_t>(r.components), 0.0f);
+        return reg;
+    }
+    bool isConstant(int reg) const { return reg < 0 || program_.registers[static_cast<std::size_t>(reg)].constant; }
+
+    std::optional<Binding> valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
+                                        const Scope& scope);
+    std::optional<Binding> connection(const Element& port, const Scope& scope, const std::string& type,
+                                      std::size_t depth, bool& present);
+    std::optional<Binding> pickOutput(const NodeResult& node, const Element& nodeElement, const Element& port,
+                                      const std::string& prefix);
+    std::optional<NodeResult> compileNode(const Element& node, const Scope& scope, std::size_t depth);
+    std::optional<Binding> bindInput(const Element& ndInput, const Element* instance, const Scope& scope,
+                                     const Element& node, std::size_t depth);
+    std::optional<Binding> geometricDefault(const std::string& geomprop, const std::string& type,
+                                            const SourceLocation& where, std::size_t depth);
+    std::optional<NodeResult> expandGraph(const Element& graph, const Element& nodedef, const Element* instance,
+                                          std::map<std::string, Binding> interface, const Scope& instanceScope,
+                                          std::size_t depth);
+    std::optional<Binding> compileGraphOutput(const Element& out, const Scope& scope, std::size_t depth);
+    bool emit(Instruction ins, const std::vector<std::string>& outputTypes, std::vector<int>& outRegs);
+
+    const Document& doc_;
+    const DefinitionLookup& defs_;
+    const CompileOptions& options_;
+    CompileResult result_;
+    Program program_;
+    std::deque<Scope> scopes_;
+    std::deque<Element> synthetic_;  // geometric nodes made for defaultgeomprop, kept alive
+    std::map<std::string, const Element*> geometricNodes_;
+    std::map<std::pair<int, const Element*>, NodeResult> memo_;
+    std::set<std::pair<int, const Element*>> inProgress_;
+};
+
+std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types) {
+    std::vector<std::string> names;
+    for (const Element* o : nodedef.childElements("output")) {
+        names.emplace_back(o->name());
+        types.emplace_back(o->type());
+    }
+    if (names.empty() && !nodedef.type().empty()) {  // pre-1.38 style: the type on the nodedef itself
+        names.emplace_back("out");
+        types.emplace_back(nodedef.type());
+    }
+    return names;
+}
+
+std::optional<Binding> Compiler::valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
+                                              const Scope& scope) {
+    std::string_view text = holder.attribute("value");
+    int comps = registerComponents(type);
+    if (comps == 0) {
+        Binding b;
+        b.type = type;
+        if (type == "filename" && !text.empty()) {
+            SubstitutionResult resolved = resolveFilenameValue(path, scope.tokens);
+            b.text = resolved.text;
+            const std::string& file = holder.location.path().empty() ? scope.documentFile : holder.location.path();
+            // A filename with <UDIM> or other geometry tokens cannot be found as it is; the image kernel
+            // substitutes them per tile, so it receives the name rebased on the folder that holds the tiles.
+            std::string probe = resolved.text;
+            if (hasGeometryToken(probe)) {
+                SubstitutionContext tile;
+                tile.udim = 1001;
+                tile.uvTile = std::make_pair(1, 1);
+                probe = substituteFilename(probe, tile).text;
+            }
+            const SearchPath empty;
+            if (auto found = locateFile(probe, file, options_.searchPath ? *options_.searchPath : empty)) {
+                std::string located = found->string();
+                if (probe == resolved.text) {
+                    b.text = located;
+                } else if (located.size() >= probe.size() &&
+                           located.compare(located.size() - probe.size(), probe.size(), probe) == 0) {
+                    b.text = located.substr(0, located.size() - probe.size()) + resolved.text;
+                }
+            }
+        } else {
+            b.text = std::string(text);
+        }
+        return b;
+    }
+    if (comps < 0) {
+        error("cannot evaluate a value of type '" + type + "': mxkit evaluates data types only", holder.location);
+        return std::nullopt;
+    }
+    ValueResult parsed = parseValue(type, text);
+    if (!parsed) {
+        error("bad " + type + " value '" + std::string(text) + "': " + (parsed.error ? parsed.error->message : ""),
+              holder.location, "eval/value");
+        return std::nullopt;
+    }
+    std::vector<float> floats = parsed.value->floats;
+    for (int i : parsed.value->integers) floats.push_back(static_cast<float>(i));
+    Binding b;
+    b.type = type;
+    b.reg = constantRegister(type, floats);
+    return b;
+}
+
+std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Element& nodeElement, const Element& port,
+                                            const std::string& prefix) {
+    std::string_view wanted = port.attribute("output");
+    if (wanted.empty()) {
+        if (node.regs.size() == 1) return Binding{node.regs[0], {}, program_.registers[static_cast<std::size_t>(node.regs[0])].type};
+        error("'" + std::string(port.name()) + "' connects to multi-output node '" + prefix + std::string(nodeElement.name()) +
+                  "' without saying which output",
+              port.location);
+        return std::nullopt;
+    }
+    for (std::size_t i = 0; i < node.names.size(); ++i)
+        if (node.names[i] == wanted)
+            return Binding{node.regs[i], {}, program_.registers[static_cast<std::size_t>(node.regs[i])].type};
+    error("node '" + prefix + std::string(nodeElement.name()) + "' has no output '" + std::string(wanted) + "'", port.location);
+    return std::nullopt;
+}
+
+std::optional<Binding> Compiler::connection(const Element& port, const Scope& scope, const std::string& type,
+                                            std::size_t depth, bool& present) {
+    present = true;
+    auto checkType = [&](std::optional<Binding> b) -> std::optional<Binding> {
+        if (b && !type.empty() && b->type != type) {
+            error("'" + std::string(port.name()) + "' is " + type + " but is connected to a " + b->type + " output",
+                  port.location, "eval/type");
+            return std::nullopt;
+        }
+        return b;
+    };
+    if (std::string_view nodename = port.attribute("nodename"); !nodename.empty()) {
+        const Element* node = scope.container->findChild(nodename);
+        if (!node) {
+            error("'" + std::string(port.name()) + "' connects to '" + std::string(nodename) + "', which is not a node in " +
+                      (scope.prefix.empty() ? std::string("the document") : "'" + scope.prefix.substr(0, scope.prefix.size() - 1) + "'"),
+                  port.location, "eval/connection");
+            return std::nullopt;
+        }
+        std::optional<NodeResult> r = compileNode(*node, scope, depth + 1);
+        if (!r) return std::nullopt;
+        return checkType(pickOutput(*r, *node, port, scope.prefix));
+    }
+    if (std::string_view graphName = port.attribute("nodegraph"); !graphName.empty()) {
+        const Element* graph = doc_.root.findChild(graphName);
+        if (!graph || graph->category != "nodegraph") {
+            error("'" + std::string(port.name()) + "' connects to nodegraph '" + std::string(graphName) + "', which does not exist",
+                  port.location, "eval/connection");
+            return std::nullopt;
+        }
+        std::vector<const Element*> outs = graph->childElements("output");
+        std::string_view wanted = port.attribute("output");
+        const Element* out = nullptr;
+        for (const Element* o : outs)
+            if (wanted.empty() ? outs.size() == 1 : o->name() == wanted) out = o;
+        if (!out) {
+            error("nodegraph '" + std::string(graphName) + "' has no output " +
+                      (wanted.empty() ? std::string("(it has several: name one)") : "'" + std::string(wanted) + "'"),
+                  port.location, "eval/connection");
+            return std::nullopt;
+        }
+        Scope& g = newScope();
+        g.container = graph;
+        g.path = {&doc_.root, graph};
+        g.parent = &scopes_.front();
+        g.prefix = std::string(graphName) + "/";
+        g.documentFile = graph->location.path();
+        return checkType(compileGraphOutput(*out, g, depth + 1));
+    }
+    if (std::string_view iface = port.attribute("interfacename"); !iface.empty()) {
+        if (scope.functional) {
+            auto it = scope.interface.find(std::string(iface));
+            if (it == scope.interface.end()) {
+                error("interfacename '" + std::string(iface) + "' names no input of the nodedef", port.location, "eval/connection");
+                return std::nullopt;
+            }
+            return checkType(it->second);
+        }
+        const Element* graphInput = scope.container->findChild(iface);
+        if (!graphInput || (graphInput->category != "input" && graphInput->category != "token")) {
+            error("interfacename '" + std::string(iface) + "' names no input of '" +
+                      (scope.prefix.empty() ? std::string("the document") : scope.prefix.substr(0, scope.prefix.size() - 1)) + "'",
+                  port.location, "eval/connection");
+            return std::nullopt;
+        }
+        // A compound graph's input connects outward, or holds a value.
+        bool inner = false;
+        const Scope& outer = scope.parent ? *scope.parent : scope;
+        std::optional<Binding> b = connection(*graphInput, outer, type, depth + 1, inner);
+        if (inner || !b) return b;
+        return checkType(b);
+    }
+    if (port.hasAttribute("value")) {
+        ElementPath path = scope.path;
+        path.push_back(&port);
+        return checkType(valueBinding(type.empty() ? std::string(port.type()) : type, port, path, scope));
+    }
+    present = false;
+    return std::nullopt;
+}
+
+std::optional<Binding> Compiler::geometricDefault(const std::string& geomprop, const std::string& type,
+                                                  const SourceLocation& where, std::size_t depth) {
+    auto known = geometricNodes_.find(geomprop);
+    const Element* node = known == geometricNodes_.end() ? nullptr : known->second;
+    if (!node) {
+        // The standard geometric properties, and custom ones declared by <geompropdef>.
+        std::string category, space, index;
+        if (geomprop == "UV0") { category = "texcoord"; index = "0"; }
+        else if (geomprop.size() > 1 && (geomprop.compare(1, std::string::npos, "object") == 0 ||
+                                         geomprop.compare(1, std::string::npos, "world") == 0)) {
+            static const std::map<char, std::string> kinds{{'P', "position"}, {'N', "normal"}, {'T', "tangent"}, {'B', "bitangent"}};
+            auto k = kinds.find(geomprop[0]);
+            if (k != kinds.end()) {
+                category = k->second;
+                space = geomprop.substr(1);
+            }
+        } else if (const Element* def = defs_.findGeomPropDef(geomprop)) {
+            category = std::string(def->attribute("geomprop"));
+            space = std::string(def->attribute("space"));
+            index = std::string(def->attribute("index"));
+        }
+        if (category.empty()) {
+            error("unknown defaultgeomprop '" + geomprop + "'", where, "eval/geomprop");
+            return std::nullopt;
+        }
+        Element e = makeElement(category, "geomprop_" + geomprop);
+        e.setAttribute("type", type);
+        e.location = where;
+        if (!space.empty()) {
+            Element in = makeElement("input", "space");
+            in.setAttribute("type", "string");
+            in.setAttribute("value", space);
+            e.addChild(std::move(in));
+        }
+        if (!index.empty()) {
+            Element in = makeElement("input", "index");
+            in.setAttribute("type", "integer");
+            in.setAttribute("value", index);
+            e.addChild(std::move(in));
+        }
+        synthetic_.push_back(std::move(e));
+        node = &synthetic_.back();
+        geometricNodes_[geomprop] = node;
+    }
+    std::optional<NodeResult> r = compileNode(*node, scopes_.front(), depth + 1);
+    if (!r || r->regs.size() != 1) return std::nullopt;
+    return Binding{r->regs[0], {}, program_.registers[static_cast<std::size_t>(r->regs[0])].type};
+}
+
+std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element* instance, const Scope& scope,
+                                           const Element& node, std::size_t depth) {
+    std::string type(ndInput.type());
+    if (instance) {
+        bool present = false;
+        std::optional<Binding> b = connection(*instance, scope, type, depth, present);
+        if (present) return b;
+    }
+    if (ndInput.hasAttribute("value")) {
+        ElementPath path{&ndInput};
+        return valueBinding(type, ndInput, path, scope);
+    }
+    if (std::string_view geomprop = ndInput.attribute("defaultgeomprop"); !geomprop.empty())
+        return geometricDefault(std::string(geomprop), type, node.location, depth);
+    int comps = registerComponents(type);
+    if (comps == 0) return Binding{-1, {}, type};
+    if (comps < 0) {
+        error("input '" + std::string(ndInput.name()) + "' has type '" + type + "', which cannot be evaluated", node.location);
+        return std::nullopt;
+    }
+    return Binding{constantRegister(type, {}), {}, type};
+}
+
+bool Compiler::emit(Instruction ins, const std::vector<std::string>& outputTypes, std::vector<int>& outRegs) {
+    bool foldable = options_.foldConstants && !ins.kernel->readsGeometry;
+    for (int reg : ins.inputs) foldable = foldable && isConstant(reg);
+    if (foldable) {
+        // Run the kernel once now, on one lane, and keep its results as constants.
+        std::vector<std::vector<float>> inData(ins.inputs.size());
+        std::vector<InPort> inPorts(ins.inputs.size());
+        for (std::size_t i = 0; i < ins.inputs.size(); ++i) {
+            if (ins.inputs[i] < 0) {
+                inPorts[i].text = &ins.texts[i];
+                continue;
+            }
+            const RegisterInfo& r = program_.registers[static_cast<std::size_t>(ins.inputs[i])];
+            inData[i].assign(static_cast<std::size_t>(r.components) * kBatchSize, 0.0f);
+            for (int c = 0; c < r.components; ++c)
+                inData[i][static_cast<std::size_t>(c) * kBatchSize] = program_.constants[r.constantOffset + static_cast<std::size_t>(c)];
+            inPorts[i].data = inData[i].data();
+            inPorts[i].components = r.components;
+        }
+        std::vector<std::vector<float>> outData(outputTypes.size());
+        std::vector<OutPort> outPorts(outputTypes.size());
+        for (std::size_t o = 0; o < outputTypes.size(); ++o) {
+            int comps = registerComponents(outputTypes[o]);
+            outData[o].assign(static_cast<std::size_t>(comps) * kBatchSize, 0.0f);
+            outPorts[o] = {outData[o].data(), comps};
+        }
+        GeometryBatch none;
+        KernelCall call;
+        call.count = 1;
+        call.inputs = inPorts.data();
+        call.inputCount = static_cast<int>(inPorts.size());
+        call.outputs = outPorts.data();
+        call.outputCount = static_cast<int>(outPorts.size());
+        call.state = ins.state.get();
+        call.geometry = &none;
+        ins.kernel->run(call);
+        for (std::size_t o = 0; o < outputTypes.size(); ++o) {
+            std::vector<float> v;
+            for (int c = 0; c < outPorts[o].components; ++c) v.push_back(outData[o][static_cast<std::size_t>(c) * kBatchSize]);
+            outRegs.push_back(constantRegister(outputTypes[o], v));
+        }
+        return true;
+    }
+    if (program_.instructions.size() >= options_.maxInstructions) {
+        error("the graph compiles to more than " + std::to_string(options_.maxInstructions) + " kernel calls (mxkit's limit)",
+              ins.location, "eval/too-large");
+        return false;
+    }
+    for (const std::string& t : outputTypes) outRegs.push_back(newRegister(t));
+    ins.outputs = outRegs;
+    program_.instructions.push_back(std::move(ins));
+    return true;
+}
+
+std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope& scope, std::size_t depth) {
+    auto key = std::make_pair(scope.id, &node);
+    if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    std::string path = scope.prefix + std::string(node.name());
+    if (inProgress_.count(key)) {
+        error("node '" + path + "' is part of a cycle: its value depends on itself", node.location, "eval/cycle");
+        return std::nullopt;
+    }
+    if (depth > options_.maxGraphDepth) {
+        error("the graph is deeper than " + std::to_string(options_.maxGraphDepth) + " nodes (mxkit's limit)", node.location,
+              "eval/too-deep");
+        return std::nullopt;
+    }
+    inProgress_.insert(key);
+    struct Done {
+        std::set<std::pair<int, const Element*>>& set;
+        std::pair<int, const Element*> key;
+        ~Done() { set.erase(key); }
+    } done{inProgress_, key};
+
+    std::string why;
+    const Element* nodedef = defs_.nodedefFor(node, why);
+    if (!nodedef) {
+        error("no nodedef for <" + node.category + "> '" + path + "'" + (why.empty() ? "" : ": " + why), node.location,
+              "eval/no-nodedef");
+        return std::nullopt;
+    }
+    std::vector<std::string> outTypes;
+    std::vector<std::string> outNames = outputNames(*nodedef, outTypes);
+    for (std::size_t i = 0; i < outTypes.size(); ++i) {
+        if (registerComponents(outTypes[i]) <= 0) {
+            error("'" + path + "' outputs " + outTypes[i] + ", which mxkit does not evaluate (closures and shaders are not data)",
+                  node.location, "eval/not-data");
+            return std::nullopt;
+        }
+    }
+    std::optional<Implementation> impl = defs_.implementationFor(*nodedef, options_.target);
+    if (!impl) {
+        error("nodedef '" + std::string(nodedef->name()) + "' of '" + path + "' has no implementation for target '" +
+                  options_.target + "'",
+              node.location, "eval/no-implementation");
+        return std::nullopt;
+    }
+
+    // Bind every input of the nodedef, in its order.
+    std::map<std::string, Binding> bound;
+    std::vector<const Element*> ndInputs = nodedef->childElements("input");
+    std::vector<Binding> bindings;
+    for (const Element* ndInput : ndInputs) {
+        const Element* instance = nullptr;
+        for (const Element* c : node.childElements("input"))
+            if (c->name() == ndInput->name()) instance = c;
+        std::optional<Binding> b = bindInput(*ndInput, instance, scope, node, depth);
+        if (!b) return std::nullopt;
+        bound[std::string(ndInput->name())] = *b;
+        bindings.push_back(*b);
+    }
+    for (const Element* c : node.childElements("input")) {
+        if (!nodedef->findChild(c->name()))
+            result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/unknown-input",
+                "input '" + std::string(c->name()) + "' of '" + path + "' is not on nodedef '" + std::string(nodedef->name()) +
+                    "'; it is ignored",
+                c->location, {}});
+    }
+
+    NodeResult result;
+    result.names = outNames;
+    if (impl->nodegraph) {
+        std::optional<NodeResult> expanded = expandGraph(*impl->nodegraph, *nodedef, &node, bound, scope, depth);
+        if (!expanded) return std::nullopt;
+        result.regs = expanded->regs;
+    } else {
+        const KernelDefinition* kernel = findKernel(impl->function);
+        if (!kernel) {
+            error("no CPU kernel '" + impl->function + "' for nodedef '" + std::string(nodedef->name()) + "' (node '" + path + "')",
+                  impl->element ? impl->element->location : node.location, "eval/no-kernel");
+            return std::nullopt;
+        }
+        Instruction ins;
+        ins.kernel = kernel;
+        ins.node = path;
+        ins.location = node.location;
+        PrepareContext prep;
+        prep.location = node.location;
+        prep.diagnostics = &result_.diagnostics;
+        prep.outputTypes = outTypes;
+        for (std::size_t i = 0; i < bindings.size(); ++i) {
+            const Binding& b = bindings[i];
+            ins.inputs.push_back(b.reg);
+            ins.texts.push_back(b.reg < 0 ? b.text : std::string());
+            PrepareContext::Input pi;
+            pi.name = std::string(ndInputs[i]->name());
+            pi.type = b.type;
+            pi.constant = isConstant(b.reg);
+            pi.text = b.text;
+            if (b.reg >= 0 && pi.constant) {
+                const RegisterInfo& r = program_.registers[static_cast<std::size_t>(b.reg)];
+                pi.value.assign(program_.constants.begin() + static_cast<std::ptrdiff_t>(r.constantOffset),
+                                program_.constants.begin() + static_cast<std::ptrdiff_t>(r.constantOffset) + r.components);
+            }
+            prep.inputs.push_back(std::move(pi));
+        }
+        if (kernel->prepare) {
+            std::size_t errorsBefore = result_.diagnostics.size();
+            ins.state = kernel->prepare(prep);
+            for (std::size_t i = errorsBefore; i < result_.diagnostics.size(); ++i)
+                if (result_.diagnostics[i].severity == Severity::Error) return std::nullopt;
+        }
+        if (!emit(std::move(ins), outTypes, result.regs)) return std::nullopt;
+    }
+    memo_[key] = result;
+    return result;
+}
+
+std::optional<Binding> Compiler::compileGraphOutput(const Element& out, const Scope& scope, std::size_t depth) {
+    bool present = false;
+    std::optional<Binding> b = connection(out, scope, std::string(out.type()), depth, present);
+    if (present) return b;
+    error("output '" + scope.prefix + std::string(out.name()) + "' is connected to nothing", out.location, "eval/connection");
+    return std::nullopt;
+}
+
+std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Element& nodedef, const Element* instance,
+                                                std::map<std::string, Binding> interface, const Scope& instanceScope,
+                                                std::size_t depth) {
+    Scope& s = newScope();
+    s.container = &graph;
+    s.path = {&graph};
+    s.parent = &instanceScope;
+    s.functional = true;
+    s.interface = std::move(interface);
+    s.prefix = instanceScope.prefix + (instance ? std::string(instance->name()) : std::string(graph.name())) + "/";
+    s.documentFile = graph.location.path();
+    // Interface tokens: the nodedef's defaults, overridden by the instance's own <token> values.
+    for (const Element* t : nodedef.childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
+    if (instance)
+        for (const Element* t : instance->childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
+
+    NodeResult r;
+    std::vector<std::string> types;
+    r.names = outputNames(nodedef, types);
+    for (const std::string& name : r.names) {
+        const Element* out = graph.findChild(name);
+        if (!out || out->category != "output") {
+            error("nodegraph '" + std::string(graph.name()) + "' has no output '" + name + "' for nodedef '" +
+                      std::string(nodedef.name()) + "'",
+                  graph.location, "eval/connection");
+            return std::nullopt;
+        }
+        std::optional<Binding> b = compileGraphOutput(*out, s, depth + 1);
+        if (!b) return std::nullopt;
+        r.regs.push_back(b->reg);
+    }
+    return r;
+}
+
+CompileResult Compiler::run(std::string_view elementPath, std::string_view output) {
+    Scope& root = newScope();
+    root.container = &doc_.root;
+    root.path = {&doc_.root};
+    root.documentFile = doc_.path();
+
+    std::string first(elementPath.substr(0, elementPath.find('/')));
+    std::string second = elementPath.find('/') == std::string_view::npos ? std::string()
+                                                                          : std::string(elementPath.substr(elementPath.find('/') + 1));
+    const Element* top = doc_.root.findChild(first);
+    if (!top || (!second.empty() && top->category != "nodegraph") || second.find('/') != std::string::npos) {
+        error("no element '" + std::string(elementPath) + "' to evaluate in the document", doc_.root.location, "eval/no-element");
+        return std::move(result_);
+    }
+
+    auto addOutput = [&](const std::string& name, const Binding& b) {
+        program_.outputs.push_back(ProgramOutput{name, b.type, b.reg});
+    };
+    const Element* target = top;
+    const Scope* scope = &root;
+    if (!second.empty()) {
+        Scope& g = newScope();
+        g.container = top;
+        g.path = {&doc_.root, top};
+        g.parent = &root;
+        g.prefix = first + "/";
+        g.documentFile = top->location.path();
+        if (std::string_view nd = top->attribute("nodedef"); !nd.empty()) {
+            // A functional graph evaluated on its own: its interface takes the nodedef's defaults.
+            const Element* nodedef = defs_.findNodeDef(nd);
+            if (!nodedef) {
+                error("nodegraph '" + first + "' implements nodedef '" + std::string(nd) + "', which does not exist",
+                      top->location, "eval/no-nodedef");
+                return std::move(result_);
+            }
+            g.functional = true;
+            for (const Element* in : nodedef->childElements("input")) {
+                std::optional<Binding> b = bindInput(*in, nullptr, root, *top, 0);
+                if (!b) return std::move(result_);
+                g.interface[std::string(in->name())] = *b;
+            }
+        }
+        scope = &g;
+        target = top->findChild(second);
+        if (!target) {
+            error("nodegraph '" + first + "' has no element '" + second + "'", top->location, "eval/no-element");
+            return std::move(result_);
+        }
+    }
+
+    if (target->category == "output") {
+        std::optional<Binding> b = compileGraphOutput(*target, *scope, 0);
+        if (b) addOutput(std::string(target->name()), *b);
+    } else if (target->category == "nodegraph") {
+        Scope& g = newScope();
+        g.container = target;
+        g.path = {&doc_.root, target};
+        g.parent = &root;
+        g.prefix = first + "/";
+        g.documentFile = target->location.path();
+        for (const Element* out : target->childElements("output")) {
+            if (!output.empty() && out->name() != output) continue;
+            std::optional<Binding> b = compileGraphOutput(*out, g, 0);
+            if (b) addOutput(std::string(out->name()), *b);
+        }
+    } else if (target->category == "nodedef" || target->category == "input" || target->category == "typedef" ||
+               target->category == "implementation") {
+        error("'" + std::string(elementPath) + "' is a <" + target->category + ">, which has no value to evaluate",
+              target->location, "eval/no-element");
+    } else {
+        std::optional<NodeResult> r = compileNode(*target, *scope, 0);
+        if (r) {
+            for (std::size_t i = 0; i < r->names.size(); ++i) {
+                if (!output.empty() && r->names[i] != output) continue;
+                addOutput(r->names[i], Binding{r->regs[i], {}, program_.registers[static_cast<std::size_t>(r->regs[i])].type});
+            }
+        }
+    }
+    if (!hasErrors(result_.diagnostics) && program_.outputs.empty()) {
+        error("'" + std::string(elementPath) + "' has no output" + (output.empty() ? std::string() : " '" + std::string(output) + "'"),
+              target->location, "eval/no-element");
+    }
+    if (hasErrors(result_.diagnostics)) return std::move(result_);
+    for (const ProgramOutput& o : program_.outputs)
+        program_.readsGeometry = program_.readsGeometry || !isConstant(o.reg);
+    result_.program = std::move(program_);
+    return std::move(result_);
+}
+
+}  // namespace
+
+CompileResult compile(const Document& document, std::string_view elementPath, std::string_view output,
+                      const DefinitionLookup& definitions, const CompileOptions& options) {
+    return Compiler(document, definitions, options).run(elementPath, output);
+}
+
+}  // namespace mxkit::eval

@@ -1,0 +1,65 @@
+#include "mxkit/eval/context.h"
+
+#include <algorithm>
+
+#include "mxkit/eval/runtime.h"
+
+namespace mxkit::eval {
+
+GeometryBatch GeometryBuffers::batch() const {
+    GeometryBatch g;
+    g.texcoord = texcoord.data();
+    g.position = position.data();
+    g.normal = normal.data();
+    g.tangent = tangent.data();
+    g.bitangent = bitangent.data();
+    g.geomcolor = geomcolor.data();
+    g.frame = frame;
+    g.time = time;
+    return g;
+}
+
+int GeometryBuffers::fill(const EvalPoint* points, int count) {
+    count = std::min(count, kBatchSize);
+    texcoord.assign(2 * kBatchSize, 0.0f);
+    position.assign(3 * kBatchSize, 0.0f);
+    normal.assign(3 * kBatchSize, 0.0f);
+    tangent.assign(3 * kBatchSize, 0.0f);
+    bitangent.assign(3 * kBatchSize, 0.0f);
+    geomcolor.assign(4 * kBatchSize, 0.0f);
+    for (int i = 0; i < count; ++i) {
+        const EvalPoint& p = points[i];
+        for (int c = 0; c < 2; ++c) texcoord[c * kBatchSize + i] = p.uv[c];
+        std::array<float, 3> pos = p.position ? *p.position : std::array<float, 3>{p.uv[0], p.uv[1], 0.0f};
+        for (int c = 0; c < 3; ++c) {
+            position[c * kBatchSize + i] = pos[c];
+            normal[c * kBatchSize + i] = p.normal[c];
+            tangent[c * kBatchSize + i] = p.tangent[c];
+            bitangent[c * kBatchSize + i] = p.bitangent[c];
+        }
+        for (int c = 0; c < 4; ++c) geomcolor[c * kBatchSize + i] = p.geomcolor[c];
+    }
+    if (count > 0) {
+        frame = points[0].frame;
+        time = points[0].time;
+    }
+    return count;
+}
+
+std::vector<std::vector<float>> evaluateAt(const Program& program, const EvalPoint& point) {
+    Runtime runtime(program);
+    GeometryBuffers buffers;
+    buffers.fill(&point, 1);
+    GeometryBatch g = buffers.batch();
+    runtime.run(g, 1);
+    std::vector<std::vector<float>> values;
+    for (std::size_t o = 0; o < program.outputs.size(); ++o) {
+        const float* data = runtime.output(o);
+        std::vector<float> v;
+        for (int c = 0; c < runtime.outputComponents(o); ++c) v.push_back(data[c * kBatchSize]);
+        values.push_back(std::move(v));
+    }
+    return values;
+}
+
+}  // namespace mxkit::eval

@@ -1,0 +1,38 @@
+#pragma once
+// The geometric context points are evaluated in, and evaluation of a compiled program at points.
+//
+// With no mesh (a UV bake, or mxeval without --position), a point lies on a unit plane: position (u, v, 0),
+// normal +Z, tangent +X, bitangent +Y, in object space; object, world and model space are the same.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "mxkit/eval/program.h"
+
+namespace mxkit::eval {
+
+struct EvalPoint {
+    std::array<float, 2> uv{0.5f, 0.5f};
+    std::optional<std::array<float, 3>> position;  // default: (u, v, 0)
+    std::array<float, 3> normal{0.0f, 0.0f, 1.0f};
+    std::array<float, 3> tangent{1.0f, 0.0f, 0.0f};
+    std::array<float, 3> bitangent{0.0f, 1.0f, 0.0f};
+    std::array<float, 4> geomcolor{1.0f, 1.0f, 1.0f, 1.0f};
+    float frame = 1.0f;
+    float time = 0.0f;
+};
+
+// The values of every program output at one point: one vector of components per output.
+std::vector<std::vector<float>> evaluateAt(const Program& program, const EvalPoint& point);
+
+// Geometry for a batch of points sharing frame and time; arrays component-major, sized for kBatchSize.
+struct GeometryBuffers {
+    std::vector<float> texcoord, position, normal, tangent, bitangent, geomcolor;
+    GeometryBatch batch() const;
+    float frame = 1.0f, time = 0.0f;
+    // Lays out up to kBatchSize points; returns how many were taken.
+    int fill(const EvalPoint* points, int count);
+};
+
+}  // namespace mxkit::eval

@@ -1,0 +1,35 @@
+#pragma once
+// What the compiler needs to know of node definitions: which nodedef a node instance uses, and how that
+// nodedef is implemented for a target. The library layer answers these for the loaded libraries together
+// with the document's own definitions (library_definitions.h); tests can answer them directly.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/element.h"
+
+namespace mxkit::eval {
+
+struct Implementation {
+    const Element* nodegraph = nullptr;  // a nodegraph implementing the nodedef, or
+    std::string function;                // the function of a native <implementation>
+    const Element* element = nullptr;    // the <implementation> element, for messages
+};
+
+class DefinitionLookup {
+public:
+    virtual ~DefinitionLookup() = default;
+    // The nodedef a node instance uses (by its nodedef attribute, else by category, type and input types).
+    // Null when there is none; `why` then says what was looked for.
+    virtual const Element* nodedefFor(const Element& node, std::string& why) const = 0;
+    virtual const Element* findNodeDef(std::string_view name) const = 0;
+    // How `nodedef` is implemented for `target` (following nodedef and target inheritance); nothing when
+    // it is not.
+    virtual std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const = 0;
+    // A <geompropdef> by name (custom geometric properties), or null.
+    virtual const Element* findGeomPropDef(std::string_view name) const { (void)name; return nullptr; }
+};
+
+}  // namespace mxkit::eval
