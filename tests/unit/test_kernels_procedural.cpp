@@ -27,6 +27,15 @@ float grey(const char* fn, std::vector<Input> in) {
 
 }  // namespace
 
+TEST_CASE("procedural: constant passes its value through, any component count") {
+    checkNear(run("mx_constant", {Input{{0.25f}}}, {1}).lane(0), {0.25f});
+    checkNear(run("mx_constant", {Input{{1, 2, 3, 4}}}, {4}).lane(0), {1, 2, 3, 4});
+    std::vector<float> m(16);
+    for (int k = 0; k < 16; ++k) m[k] = static_cast<float>(k * k);
+    auto r = run("mx_constant", {Input{std::vector<std::vector<float>>{m}}}, {16});
+    checkNear(r.lane(0), m);
+}
+
 TEST_CASE("procedural: ramplr and ramptb blend by the clamped u or v") {
     std::vector<std::vector<float>> uv = {{0.25f, 0.9f}, {-1.0f, 0.0f}, {2.0f, 0.0f}};
     auto r = run("mx_ramplr", {Input{{0, 1, 2}}, Input{{4, 5, 6}}, Input{uv}}, {3}, 3);

@@ -1,4 +1,4 @@
-// Kernels of the stdlib procedural pattern nodes: ramplr/ramptb, splitlr/splittb, ramp and ramp_gradient,
+// Kernels of the stdlib procedural nodes: constant, ramplr/ramptb, splitlr/splittb, ramp and ramp_gradient,
 // checkerboard, line, circle, cloverleaf, hexagon, grid, crosshatch, tiledcircles/cloverleafs/hexagons and
 // flake2d/3d. Most of these are node graphs in the official library; each kernel computes what its graph
 // computes, node for node, in float. The pattern for one point (*what*) is a small function at the top; the
@@ -384,7 +384,19 @@ void runFlake(const KernelCall& call) {
     }
 }
 
+// <constant>: the value, whatever its numeric type (strings have no register and need no kernel).
+void constant(const KernelCall& call) {
+    const InPort& value = call.in(0);
+    const eval::OutPort& out = call.out();
+    for (int c = 0; c < out.components && c < value.components; ++c) {
+        const float* v = value.component(c);
+        float* o = out.component(c);
+        for (int i = 0; i < call.count; ++i) o[i] = v[i];
+    }
+}
+
 const eval::KernelDefinition kKernels[] = {
+    {"mx_constant", constant},
     {"mx_ramplr", ramplr},
     {"mx_ramptb", ramptb},
     {"mx_splitlr", splitlr},
