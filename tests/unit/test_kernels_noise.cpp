@@ -139,6 +139,23 @@ std::vector<double> refWorley2(double x, double y, double jitter) {
     return d;
 }
 
+// 3D Worley distances by brute force over a 5x5x5 neighbourhood, sorted.
+std::vector<double> refWorley3(double x, double y, double z, double jitter) {
+    long long X = static_cast<long long>(std::floor(x)), Y = static_cast<long long>(std::floor(y)),
+              Z = static_cast<long long>(std::floor(z));
+    std::vector<double> d;
+    for (long long k = Z - 2; k <= Z + 2; ++k)
+        for (long long j = Y - 2; j <= Y + 2; ++j)
+            for (long long i = X - 2; i <= X + 2; ++i) {
+                double o[3];
+                for (int c = 0; c < 3; ++c) o[c] = (toUnit(refCell3Hash(i, j, k, c)) - 0.5) * jitter + 0.5;
+                double dx = i + o[0] - x, dy = j + o[1] - y, dz = k + o[2] - z;
+                d.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
+            }
+    std::sort(d.begin(), d.end());
+    return d;
+}
+
 float f(double v) { return static_cast<float>(v); }
 
 }  // namespace
@@ -322,6 +339,16 @@ TEST_CASE("noise: worley with full jitter matches a brute-force nearest search")
     auto r = run("mx_worleynoise2d", {Input{pts}, Input{{1.0f}}, Input{{0.0f}}}, {3}, n);
     for (int i = 0; i < n; ++i) {
         std::vector<double> d = refWorley2(pts[i][0], pts[i][1], 1.0);
+        checkNear(r.lane(i), {f(d[0]), f(d[1]), f(d[2])}, 1e-4f);
+    }
+}
+
+TEST_CASE("noise: worleynoise3d with jitter 0.8 matches a brute-force nearest search") {
+    std::vector<std::vector<float>> pts = {{0.3f, 0.7f, 0.1f}, {-4.2f, 2.9f, 7.3f}, {10.01f, -3.5f, -0.8f}};
+    const int n = static_cast<int>(pts.size());
+    auto r = run("mx_worleynoise3d", {Input{pts}, Input{{0.8f}}, Input{{0.0f}}}, {3}, n);
+    for (int i = 0; i < n; ++i) {
+        std::vector<double> d = refWorley3(pts[i][0], pts[i][1], pts[i][2], 0.8);
         checkNear(r.lane(i), {f(d[0]), f(d[1]), f(d[2])}, 1e-4f);
     }
 }
