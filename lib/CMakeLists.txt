@@ -30,3 +30,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/mxkit/version.h DESTINATION 
 # Native CPU kernels live beside the embedded libraries' cpu implementation files, as the seed's layout asks.
 file(GLOB_RECURSE MXKIT_CPU_KERNELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libraries/*/cpu/*.cpp)
 target_sources(mxkit PRIVATE ${MXKIT_CPU_KERNELS})
+# Kernels are the evaluator's inner loops (components outside, lanes inside, a lane count known only at run
+# time); -O2's cheap vectoriser leaves such loops scalar, so they are built at -O3 whatever the build type.
+set_source_files_properties(${MXKIT_CPU_KERNELS} PROPERTIES COMPILE_OPTIONS "-O3")
