@@ -61,6 +61,25 @@ TEST_CASE("conditional: switch follows the official chain of ifgreater nodes") {
     for (int i = 0; i < 9; ++i) checkNear(r.lane(i), {picked[i], 10 * picked[i]});
 }
 
+TEST_CASE("conditional: switch with a constant which decided by prepare()") {
+    // in_k = (k, -k); the `which` port holds 0, but the prepared constant decides:
+    //   2.7 -> in3 (3 > 2.7 is the first true test); -1 -> in1; 10 -> zero; 9.5 -> in10
+    std::vector<Input> inputs;
+    std::vector<mxkit::eval::PrepareContext::Input> prepare;
+    for (int k = 1; k <= 10; ++k) {
+        inputs.push_back({static_cast<float>(k), -static_cast<float>(k)});
+        prepare.push_back({"in" + std::to_string(k), "vector2", false, {}, ""});
+    }
+    inputs.push_back({0});
+    prepare.push_back({"which", "float", true, {0}, ""});
+    const float whiches[] = {2.7f, -1, 10, 9.5f};
+    const float picked[] = {3, 1, 0, 10};
+    for (int t = 0; t < 4; ++t) {
+        prepare.back().value = {whiches[t]};
+        checkNear(run("mx_switch", inputs, {2}, 3, nullptr, prepare).lane(2), {picked[t], -picked[t]});
+    }
+}
+
 TEST_CASE("conditional: switch of matrices with an integer which") {
     std::vector<Input> inputs;
     for (int k = 1; k <= 10; ++k) {

@@ -34,10 +34,10 @@ inline void perComponent1(const KernelCall& call, Op op) {
 }
 
 template <class Op>
-inline void perComponent2(const KernelCall& call, Op op, int first = 0) {
+inline void perComponent2(const KernelCall& call, Op op) {
     const OutPort& out = call.out();
-    const InPort& a = call.in(first);
-    const InPort& b = call.in(first + 1);
+    const InPort& a = call.in(0);
+    const InPort& b = call.in(1);
     const int n = call.count;
     for (int c = 0; c < out.components; ++c) {
         const float* pa = paired(a, c);

@@ -5,6 +5,8 @@
 // tells apart: value1, value2, in1, in2 (any output type; value1/value2 float, integer or boolean) or just
 // value1, value2 (boolean output: the comparison itself). Selections are per lane and branch-free.
 
+#include <memory>
+
 #include "kernel_loops.h"
 
 namespace mxkit::stdlib_cpu {
@@ -40,11 +42,44 @@ void mx_ifequal(const KernelCall& call) { chooseBy(call, [](float a, float b) { 
 // switch: in1..in10 then `which` (float or integer). The official nodegraph is the chain
 //   1 > which ? in1 : 2 > which ? in2 : ... : 10 > which ? in10 : 0
 // so which < 1 (negative included) picks in1, k - 1 <= which < k picks ink, and which >= 10 (or NaN) gives 0.
-// Evaluated from in10 down to in1, each step a select, exactly as that chain nests.
+
+// The input the chain picks for one value of `which`: 0-based, or -1 for the zero fallback.
+int switchChoice(float which, int inputs) {
+    for (int k = 1; k <= inputs; ++k)
+        if (static_cast<float>(k) > which) return k - 1;
+    return -1;
+}
+
+// `which` is most often a constant; prepare() then decides the choice once and the kernel is a copy.
+struct SwitchState {
+    int choice;
+};
+
+std::shared_ptr<const void> prepareSwitch(const eval::PrepareContext& context) {
+    const eval::PrepareContext::Input* which = context.find("which");
+    if (!which && !context.inputs.empty()) which = &context.inputs.back();
+    if (!which || !which->constant || which->value.empty()) return nullptr;
+    const int inputs = static_cast<int>(context.inputs.size()) - 1;
+    return std::make_shared<SwitchState>(SwitchState{switchChoice(which->value[0], inputs)});
+}
+
 void mx_switch(const KernelCall& call) {
     const int inputs = call.inputCount - 1;
-    const float* which = call.in(inputs).component(0);
     const OutPort& out = call.out();
+    if (const auto* state = static_cast<const SwitchState*>(call.state)) {
+        for (int c = 0; c < out.components; ++c) {
+            float* po = out.component(c);
+            if (state->choice < 0) {
+                for (int i = 0; i < call.count; ++i) po[i] = 0.0f;
+            } else {
+                const float* pk = call.in(state->choice).component(c);
+                for (int i = 0; i < call.count; ++i) po[i] = pk[i];
+            }
+        }
+        return;
+    }
+    // A varying `which`: evaluated from in10 down to in1, each step a select, exactly as the chain nests.
+    const float* which = call.in(inputs).component(0);
     for (int c = 0; c < out.components; ++c) {
         float* po = out.component(c);
         for (int i = 0; i < call.count; ++i) po[i] = 0.0f;
@@ -77,7 +112,7 @@ const eval::KernelDefinition kKernels[] = {
     {"mx_ifgreater", mx_ifgreater},
     {"mx_ifgreatereq", mx_ifgreatereq},
     {"mx_ifequal", mx_ifequal},
-    {"mx_switch", mx_switch},
+    {"mx_switch", mx_switch, prepareSwitch},
     {"mx_and", mx_and},
     {"mx_or", mx_or},
     {"mx_xor", mx_xor},
