@@ -48,9 +48,8 @@ std::vector<float> parseValue(std::string_view text, int components) {
     return v;
 }
 
-// The kernel a nodedef's <implementation target="cpu"> names: mx_<node>, or the documented exception.
+// The kernel a nodedef's <implementation target="cpu"> names: mx_<node>.
 std::string kernelFor(const Element& nodedef) {
-    if (nodedef.name() == "ND_convert_integer_boolean") return "mx_convert_integer_boolean";
     return "mx_" + std::string(nodedef.attribute("node"));
 }
 

@@ -39,7 +39,8 @@ struct Result {
 // default every numeric input is treated as varying and strings as constants.
 inline Result run(const char* function, std::vector<Input> inputs, std::vector<int> outputComponents, int count = 1,
                   const mxkit::eval::GeometryBatch* geometry = nullptr,
-                  std::vector<mxkit::eval::PrepareContext::Input> prepareInputs = {}) {
+                  std::vector<mxkit::eval::PrepareContext::Input> prepareInputs = {},
+                  std::vector<std::string> outputTypes = {}) {
     const mxkit::eval::KernelDefinition* k = mxkit::eval::findKernel(function);
     REQUIRE_MESSAGE(k, "no kernel registered as " << function);
     std::vector<std::vector<float>> storage(inputs.size());
@@ -77,6 +78,7 @@ inline Result run(const char* function, std::vector<Input> inputs, std::vector<i
             }
         }
         ctx.inputs = prepareInputs;
+        ctx.outputTypes = outputTypes;
         ctx.diagnostics = &diagnostics;
         state = k->prepare(ctx);
     }

@@ -43,7 +43,8 @@ TEST_CASE("channel: convert between colorN and vectorN") {
 }
 
 TEST_CASE("channel: convert integer -> boolean is true for any non-zero value") {
-    auto r = run("mx_convert_integer_boolean", {scalars({0, 1, -3, 42})}, {1}, 4);
+    // Ports alone cannot tell this from integer -> float: prepare() reads the output type.
+    auto r = run("mx_convert", {scalars({0, 1, -3, 42})}, {1}, 4, nullptr, {{"in", "integer", false, {}, {}}}, {"boolean"});
     checkNear(r.lane(0), {0});
     checkNear(r.lane(1), {1});
     checkNear(r.lane(2), {1});

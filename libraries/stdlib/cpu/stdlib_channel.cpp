@@ -1,10 +1,9 @@
 // CPU kernels for the stdlib nodes of nodegroup "channel": convert, combine2/3/4 and extract.
 // (separate2/3/4 are nodegraphs in the official library and need no kernel.)
 //
-// One kernel per node serves every type variant, read from the ports' component counts, except:
-//   mx_convert_integer_boolean  ND_convert_integer_boolean. Its ports (one component in, one out) look like
-//                               those of integer->float and boolean->integer, but it alone maps every
-//                               non-zero value to 1, so it has its own kernel.
+// One kernel per node serves every type variant, read from the ports' component counts. convert to boolean
+// is the one variant ports cannot tell apart (one component in, one out, like integer -> float); it alone
+// maps every non-zero value to 1, so mx_convert's prepare() looks at the output type.
 
 #include <memory>
 
@@ -17,7 +16,21 @@ namespace {
 // min(N, M) are copied and missing ones are 0, except the fourth, which is 1 (color3 -> color4 gets alpha 1,
 // vector2 -> vector4 gets (x, y, 0, 1)). Booleans and integers are already floats, so boolean/integer ->
 // float, integer and colorN/vectorN are the same copy.
+struct ConvertState {
+    bool toBoolean;
+};
+
+std::shared_ptr<const void> prepareConvert(const eval::PrepareContext& context) {
+    bool toBoolean = !context.outputTypes.empty() && context.outputTypes[0] == "boolean";
+    return std::make_shared<ConvertState>(ConvertState{toBoolean});
+}
+
+void convertToBoolean(const KernelCall& call) {
+    perComponent1(call, [](float x) { return x != 0.0f ? 1.0f : 0.0f; });
+}
+
 void mx_convert(const KernelCall& call) {
+    if (call.state && static_cast<const ConvertState*>(call.state)->toBoolean) return convertToBoolean(call);
     const InPort& in = call.in(0);
     const OutPort& out = call.out();
     for (int c = 0; c < out.components; ++c) {
@@ -30,10 +43,6 @@ void mx_convert(const KernelCall& call) {
             for (int i = 0; i < call.count; ++i) po[i] = fill;
         }
     }
-}
-
-void mx_convert_integer_boolean(const KernelCall& call) {
-    perComponent1(call, [](float x) { return x != 0.0f ? 1.0f : 0.0f; });
 }
 
 // combine2/3/4: the inputs' components, in input order, fill the output's components (float + float ->
@@ -94,8 +103,7 @@ void mx_extract(const KernelCall& call) {
 }
 
 const eval::KernelDefinition kKernels[] = {
-    {"mx_convert", mx_convert},
-    {"mx_convert_integer_boolean", mx_convert_integer_boolean},
+    {"mx_convert", mx_convert, prepareConvert},
     {"mx_combine2", combine},
     {"mx_combine3", combine},
     {"mx_combine4", combine},
