@@ -1,0 +1,258 @@
+// Loading library files into a LibrarySet and indexing their top-level elements (see library.h for the rules).
+#include "mxkit/library/library.h"
+
+#include <algorithm>
+#include <system_error>
+
+#include "mxkit/library/default_libraries.h"
+#include "mxkit/resolve/loader.h"
+
+namespace mxkit {
+namespace {
+
+std::filesystem::path canonicalOf(const std::filesystem::path& p) {
+    std::error_code ec;
+    std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
+    return ec ? std::filesystem::absolute(p, ec).lexically_normal() : c;
+}
+
+std::string qualify(const std::string& prefix, std::string_view name) {
+    if (name.empty() || prefix.empty() || name.find(':') != std::string_view::npos) return std::string(name);
+    return prefix + ":" + std::string(name);
+}
+
+bool isTrue(std::string_view value) { return value == "true"; }
+
+}  // namespace
+
+LibrarySet::LibrarySet(LibraryOptions options) : options_(std::move(options)) {}
+
+void LibrarySet::report(Severity severity, std::string code, std::string message, SourceLocation where,
+                        std::vector<Diagnostic::Related> related) {
+    diagnostics_.push_back(
+        Diagnostic{severity, std::move(code), std::move(message), std::move(where), std::move(related)});
+}
+
+bool LibrarySet::addRoot(const std::filesystem::path& directory) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(directory, ec)) {
+        SourceLocation where;
+        where.file = std::make_shared<const std::string>(directory.string());
+        report(Severity::Error, "library/missing-root", "library root '" + directory.string() + "' is not a folder",
+               where);
+        return false;
+    }
+    roots_.push_back(directory);
+    options_.searchPath.addLibraryRoot(directory);
+
+    std::vector<std::filesystem::path> found;
+    std::filesystem::recursive_directory_iterator it(
+        directory, std::filesystem::directory_options::follow_directory_symlink, ec);
+    for (; !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        std::error_code fileEc;
+        if (it->path().extension() == ".mtlx" && it->is_regular_file(fileEc)) found.push_back(it->path());
+    }
+    if (ec) {
+        SourceLocation where;
+        where.file = std::make_shared<const std::string>(directory.string());
+        report(Severity::Error, "library/scan", "cannot scan library root: " + ec.message(), where);
+    }
+    std::sort(found.begin(), found.end());
+    for (const std::filesystem::path& file : found) {
+        std::vector<std::filesystem::path> chain;
+        loadFile(file, directory, {}, chain);
+    }
+    return true;
+}
+
+bool LibrarySet::addFile(const std::filesystem::path& file) {
+    std::size_t before = files_.size();
+    std::vector<std::filesystem::path> chain;
+    loadFile(file, {}, {}, chain);
+    return files_.size() > before || loaded_.count(canonicalOf(file)) != 0;
+}
+
+void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
+                          const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain) {
+    std::filesystem::path canonical = canonicalOf(file);
+    if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
+
+    ReadResult read = readDocumentFromFile(file, options_.limits);
+    for (Diagnostic& d : read.diagnostics) {
+        if (includedAt.known()) d.related.push_back({"included from here", includedAt});
+        diagnostics_.push_back(std::move(d));
+    }
+    if (!read.document) return;
+
+    auto entry = std::make_unique<LibraryFile>();
+    entry->path = file;
+    entry->root = root;
+    entry->includedAt = includedAt;
+    const LibraryFile* libraryFile = entry.get();
+    files_.push_back(std::move(entry));
+    loaded_[canonical] = libraryFile;
+    documents_.push_back(std::make_unique<Document>(std::move(*read.document)));
+    const Document& doc = *documents_.back();
+
+    // The file's own namespace qualifies its names; the including file's does not pass into it.
+    std::string ns(doc.root.attribute("namespace"));
+    std::filesystem::path here = file.parent_path();
+    chain.push_back(canonical);
+    for (const Element& child : doc.root.children) {
+        if (!child.isElement()) continue;
+        if (!isIncludeElement(child, doc.xincludePrefix)) {
+            indexElement(child, ns, libraryFile);
+            for (const Element* nested : child.childElements())
+                if (isIncludeElement(*nested, doc.xincludePrefix))
+                    report(Severity::Warning, "library/nested-include",
+                           "an XInclude inside <" + child.category +
+                               "> is not followed in a library; only top-level includes add definitions",
+                           nested->location);
+            continue;
+        }
+        std::string href(child.attribute("href"));
+        if (href.empty()) {
+            report(Severity::Error, "xinclude/missing-href", "<" + child.category + "> has no href attribute",
+                   child.location);
+            continue;
+        }
+        std::optional<std::filesystem::path> target = options_.searchPath.find(href, &here);
+        if (!target) {
+            report(Severity::Error, "xinclude/unresolved",
+                   "cannot find included file '" + href + "' (looked beside '" + here.string() +
+                       "', then in the search path)",
+                   child.location);
+            continue;
+        }
+        std::filesystem::path targetCanonical = canonicalOf(*target);
+        if (std::find(chain.begin(), chain.end(), targetCanonical) != chain.end()) {
+            // Harmless for loading (the file is taken once already) but a sign of a tangled library.
+            report(Severity::Warning, "xinclude/cycle",
+                   "'" + href + "' is already being loaded: the library's includes form a cycle", child.location);
+            continue;
+        }
+        loadFile(*target, root, child.location, chain);
+    }
+    chain.pop_back();
+}
+
+void LibrarySet::indexElement(const Element& element, const std::string& ns, const LibraryFile* file) {
+    std::string name = qualify(ns, element.name());
+    if (!name.empty()) {
+        auto [it, inserted] = byName_.emplace(name, &element);
+        if (!inserted) {
+            const Element* winner = it->second;
+            duplicates_.push_back({name, winner->category, element.category, winner->location, element.location});
+            report(Severity::Warning, "library/duplicate-definition",
+                   "<" + element.category + " name=\"" + name + "\"> is defined again; the first definition is "
+                   "kept and this one ignored",
+                   element.location, {{"first defined here", winner->location}});
+            return;
+        }
+    }
+    ordered_.push_back(&element);
+    fileOf_[&element] = file;
+
+    const std::string& category = element.category;
+    if (category == "typedef") {
+        TypeDef def;
+        def.name = name;
+        def.semantic = element.hasAttribute("semantic") ? std::string(element.attribute("semantic")) : "default";
+        def.inherit = std::string(element.attribute("inherit"));
+        for (const Element* member : element.childElements("member"))
+            def.members.push_back({std::string(member->name()), std::string(member->type()),
+                                   std::string(member->attribute("value"))});
+        def.location = element.location;
+        typeDefs_.push_back(std::move(def));
+    } else if (category == "nodedef") {
+        auto nd = std::make_unique<NodeDef>();
+        nd->element = &element;
+        nd->name = name;
+        nd->node = qualify(ns, element.attribute("node"));
+        nd->version = std::string(element.attribute("version"));
+        nd->isDefaultVersion = isTrue(element.attribute("isdefaultversion"));
+        nd->inherit = qualify(ns, element.attribute("inherit"));
+        nd->target = std::string(element.attribute("target"));
+        for (const Element* child : element.childElements()) {
+            PortDef port{std::string(child->name()), std::string(child->type()), child};
+            if (child->category == "input" || child->category == "token") nd->inputs.push_back(std::move(port));
+            else if (child->category == "output") nd->outputs.push_back(std::move(port));
+        }
+        // Before 1.38 a single-output nodedef could give its type on itself instead of an <output>.
+        if (nd->outputs.empty() && !element.type().empty() && element.type() != "multioutput")
+            nd->outputs.push_back({"out", std::string(element.type()), &element});
+        nd->type = nd->outputs.size() == 1 ? nd->outputs.front().type
+                   : nd->outputs.empty()   ? std::string(element.type())
+                                           : std::string("multioutput");
+        nd->file = file;
+        nodeDefByName_[nd->name] = nd.get();
+        nodeDefsByCategory_[nd->node].push_back(nd.get());
+        nodeDefs_.push_back(std::move(nd));
+    } else if (category == "implementation" || (category == "nodegraph" && element.hasAttribute("nodedef"))) {
+        auto impl = std::make_unique<ImplementationDef>();
+        impl->kind = category == "nodegraph" ? ImplementationDef::Kind::NodeGraph
+                                             : ImplementationDef::Kind::Implementation;
+        impl->element = &element;
+        impl->name = name;
+        impl->nodedef = qualify(ns, element.attribute("nodedef"));
+        impl->target = std::string(element.attribute("target"));
+        impl->file = file;
+        implementationByName_[impl->name] = impl.get();
+        if (!impl->nodedef.empty()) implementationsByNodeDef_[impl->nodedef].push_back(impl.get());
+        implementations_.push_back(std::move(impl));
+    } else if (category == "targetdef") {
+        targetInherit_[name] = std::string(element.attribute("inherit"));
+    }
+}
+
+std::vector<const LibraryFile*> LibrarySet::files() const {
+    std::vector<const LibraryFile*> out;
+    for (const auto& f : files_) out.push_back(f.get());
+    return out;
+}
+
+const TypeDef* LibrarySet::typeDef(std::string_view name) const {
+    for (const TypeDef& def : typeDefs_)
+        if (def.name == name) return &def;
+    return nullptr;
+}
+
+const Element* LibrarySet::element(std::string_view name) const {
+    auto it = byName_.find(name);
+    return it == byName_.end() ? nullptr : it->second;
+}
+
+std::vector<const Element*> LibrarySet::elements(std::string_view category) const {
+    std::vector<const Element*> out;
+    for (const Element* e : ordered_)
+        if (e->category == category) out.push_back(e);
+    return out;
+}
+
+const LibraryFile* LibrarySet::fileOf(const Element* element) const {
+    auto it = fileOf_.find(element);
+    return it == fileOf_.end() ? nullptr : it->second;
+}
+
+std::vector<std::filesystem::path> libraryRoots(const LibraryRootOptions& options) {
+    std::vector<std::filesystem::path> roots;
+    if (options.useDefaultLibraries)
+        if (std::optional<std::filesystem::path> embedded = embeddedLibraryRoot()) roots.push_back(*embedded);
+    roots.insert(roots.end(), options.extraRoots.begin(), options.extraRoots.end());
+    return roots;
+}
+
+LibrarySet loadLibraries(const LibraryRootOptions& rootOptions, LibraryOptions options) {
+    LibrarySet set(std::move(options));
+    if (rootOptions.useDefaultLibraries && !embeddedLibraryRoot()) {
+        // Without it almost every node is unknown; say so once rather than letting each lookup fail.
+        set.addDiagnostic({Severity::Error, "library/no-embedded-root",
+                           "the embedded libraries were not found (set MXKIT_LIBRARIES_DIR, or pass "
+                           "--no-default-libraries with --library folders)",
+                           {}, {}});
+    }
+    for (const std::filesystem::path& root : libraryRoots(rootOptions)) set.addRoot(root);
+    return set;
+}
+
+}  // namespace mxkit

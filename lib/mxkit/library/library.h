@@ -1,0 +1,202 @@
+#pragma once
+// Node libraries: the definitions (typedefs, nodedefs, nodegraphs, implementations, targetdefs, ...) that
+// documents use without including them, loaded from library root folders and indexed for lookup.
+//
+// Loading (docs/libraries.md):
+//  * Roots are loaded in the order they are added. libraryRoots() gives the order the tools use: the
+//    embedded root first (unless --no-default-libraries), then each --library folder in the order given.
+//  * Within a root, every .mtlx file below it is taken in sorted path order (MaterialX scans folders too;
+//    sorting makes the result independent of the file system). When a file XIncludes another, the included
+//    file is loaded at the point of the include, before the rest of the including file.
+//  * Every file is read exactly once across the whole set: a file that a scan finds and another file
+//    includes (stdlib_ng.mtlx, included by stdlib_defs.mtlx) is taken once, wherever it is met first.
+//  * First loaded wins: when two top-level elements share a name (in any file of the set, in any category),
+//    the one loaded first is indexed and the later one is recorded in duplicates() with both locations.
+//    This is also what MaterialX's Document::importLibrary does (it skips names already present).
+//  * Problems (unreadable files, unresolved includes, missing roots) become diagnostics; nothing throws.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mxkit/io/reader.h"
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/document.h"
+#include "mxkit/model/types.h"
+#include "mxkit/resolve/search_path.h"
+
+namespace mxkit {
+
+// One .mtlx file of a library set.
+struct LibraryFile {
+    std::filesystem::path path;       // as found (scan) or resolved (include)
+    std::filesystem::path root;       // the root whose loading reached it; empty for addFile()
+    SourceLocation includedAt;        // where it was first included from; unknown when a scan found it first
+};
+
+// An input, token or output of a nodedef.
+struct PortDef {
+    std::string name;
+    std::string type;
+    const Element* element = nullptr;
+};
+
+struct NodeDef {
+    const Element* element = nullptr;
+    std::string name;      // qualified by the file's namespace when it declares one ("ns:ND_x")
+    std::string node;      // the node category it defines, qualified the same way
+    std::string type;      // its own outputs' type, or "multioutput" when several (see outputType())
+    std::string version;   // empty when unversioned
+    bool isDefaultVersion = false;
+    std::string inherit;   // the nodedef it inherits from (qualified), empty when none
+    std::string target;    // the target(s) it is restricted to, empty for all
+    std::vector<PortDef> inputs;   // its own <input> and <token> children, in order (not inherited ones)
+    std::vector<PortDef> outputs;  // its own outputs; a legacy nodedef with only a type gets one "out"
+    const LibraryFile* file = nullptr;
+};
+
+// An <implementation> element, or a <nodegraph> with a nodedef attribute.
+struct ImplementationDef {
+    enum class Kind { Implementation, NodeGraph };
+    Kind kind = Kind::Implementation;
+    const Element* element = nullptr;
+    std::string name;
+    std::string nodedef;  // qualified
+    std::string target;   // comma-separated targets, empty for all
+    const LibraryFile* file = nullptr;
+};
+
+// A later top-level element whose name was already taken; the winner stays indexed.
+struct DuplicateDefinition {
+    std::string name;
+    std::string winnerCategory, loserCategory;
+    SourceLocation winner, loser;
+};
+
+// The outcome of finding the nodedef of a node instance.
+struct NodeDefResolution {
+    enum class Via {
+        None,       // no nodedef found (see message)
+        Explicit,   // the instance's nodedef= attribute
+        Signature,  // category, output type and the types of the inputs the instance sets
+    };
+    const NodeDef* nodedef = nullptr;
+    Via via = Via::None;
+    std::string message;  // why nothing was found
+};
+
+struct LibraryOptions {
+    // Used for XIncludes a library file makes that are not beside it; every added root is appended.
+    SearchPath searchPath;
+    ReadLimits limits;
+};
+
+class LibrarySet {
+public:
+    explicit LibrarySet(LibraryOptions options = {});
+    LibrarySet(const LibrarySet&) = delete;  // the indexes point into the set's own documents
+    LibrarySet& operator=(const LibrarySet&) = delete;
+    LibrarySet(LibrarySet&&) = default;
+    LibrarySet& operator=(LibrarySet&&) = default;
+
+    // Loads every .mtlx file below `directory` (and what they include). False when it is not a folder.
+    bool addRoot(const std::filesystem::path& directory);
+    // Loads one file (and what it includes), e.g. a definitions file outside any root.
+    bool addFile(const std::filesystem::path& file);
+
+    const std::vector<std::filesystem::path>& roots() const { return roots_; }
+    std::vector<const LibraryFile*> files() const;
+    const Diagnostics& diagnostics() const { return diagnostics_; }
+    // For callers that find a problem about the set as a whole (loadLibraries: no embedded root).
+    void addDiagnostic(Diagnostic diagnostic) { diagnostics_.push_back(std::move(diagnostic)); }
+    const std::vector<DuplicateDefinition>& duplicates() const { return duplicates_; }
+
+    // Any indexed top-level element by (qualified) name, and all of one category in load order.
+    const Element* element(std::string_view name) const;
+    std::vector<const Element*> elements(std::string_view category) const;
+    // The file a top-level element was read from.
+    const LibraryFile* fileOf(const Element* element) const;
+
+    // The <typedef>s, in load order (built-in types are declared by stdlib's typedefs too). TypeTable is
+    // the model's view of them; filling one is the caller's choice.
+    const std::vector<TypeDef>& typeDefs() const { return typeDefs_; }
+    const TypeDef* typeDef(std::string_view name) const;
+
+    const std::vector<std::unique_ptr<NodeDef>>& nodeDefs() const { return nodeDefs_; }
+    const NodeDef* nodeDef(std::string_view name) const;
+    // Nodedefs for a node category, in load order.
+    std::vector<const NodeDef*> nodeDefsFor(std::string_view category) const;
+    // The nodedef and those it inherits from, nearest first; stops at a missing base or a cycle.
+    std::vector<const NodeDef*> inheritChain(const NodeDef& nodedef) const;
+    // The inputs (and tokens) of a nodedef including inherited ones; its own override a base's.
+    std::vector<PortDef> allInputs(const NodeDef& nodedef) const;
+    std::vector<PortDef> allOutputs(const NodeDef& nodedef) const;
+    // The output type with inherited outputs counted: that of the single output, or "multioutput".
+    std::string outputType(const NodeDef& nodedef) const;
+    const PortDef* findInput(const NodeDef& nodedef, std::string_view inputName) const;
+
+    // Finds the nodedef of a node instance, as MaterialX does: the nodedef= attribute when present; else
+    // the first nodedef, in load order, for the instance's category whose output type equals the instance's
+    // type ("multioutput" for several outputs), whose version fits (the instance's version= exactly, or
+    // else an unversioned or isdefaultversion="true" nodedef) and that declares every input the instance
+    // sets, each with the instance's type. `target` restricts to nodedefs for that target (or for all).
+    NodeDefResolution resolveNodeDef(const Element& node, std::string_view target = {}) const;
+
+    const ImplementationDef* implementation(std::string_view name) const;  // <implementation> or nodegraph
+    const Element* nodeGraph(std::string_view name) const;
+    // Every implementation and implementing nodegraph of a nodedef, in load order.
+    std::vector<const ImplementationDef*> implementationsOf(std::string_view nodedefName) const;
+    // The implementation of a nodedef for a target: one declared for the target itself, then for each
+    // target it inherits from (nearest first), then one declared for all targets. Nothing when none fits.
+    // An empty target takes the first implementation of any target.
+    const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const;
+
+    // The target and the targets it inherits from through <targetdef inherit=...>, nearest first.
+    std::vector<std::string> matchingTargets(std::string_view target) const;
+
+private:
+    void loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
+                  const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain);
+    void indexElement(const Element& element, const std::string& namespacePrefix, const LibraryFile* file);
+    void report(Severity severity, std::string code, std::string message, SourceLocation where,
+                std::vector<Diagnostic::Related> related = {});
+
+    LibraryOptions options_;
+    std::vector<std::filesystem::path> roots_;
+    std::vector<std::unique_ptr<LibraryFile>> files_;
+    std::vector<std::unique_ptr<Document>> documents_;
+    std::map<std::filesystem::path, const LibraryFile*> loaded_;  // by canonical path
+    Diagnostics diagnostics_;
+    std::vector<DuplicateDefinition> duplicates_;
+
+    std::map<std::string, const Element*, std::less<>> byName_;
+    std::vector<const Element*> ordered_;  // every indexed element, load order
+    std::map<const Element*, const LibraryFile*> fileOf_;
+    std::vector<TypeDef> typeDefs_;
+    std::vector<std::unique_ptr<NodeDef>> nodeDefs_;
+    std::map<std::string, const NodeDef*, std::less<>> nodeDefByName_;
+    std::map<std::string, std::vector<const NodeDef*>, std::less<>> nodeDefsByCategory_;
+    std::vector<std::unique_ptr<ImplementationDef>> implementations_;
+    std::map<std::string, const ImplementationDef*, std::less<>> implementationByName_;
+    std::map<std::string, std::vector<const ImplementationDef*>, std::less<>> implementationsByNodeDef_;
+    std::map<std::string, std::string, std::less<>> targetInherit_;
+};
+
+// The library roots a tool loads, in order: the embedded root (embeddedLibraryRoot()) unless
+// `useDefaultLibraries` is false (--no-default-libraries), then `extraRoots` (each --library DIR) in order.
+// Since the first definition loaded wins, a --library folder cannot replace an embedded definition; its
+// clashes are reported as duplicates.
+struct LibraryRootOptions {
+    bool useDefaultLibraries = true;
+    std::vector<std::filesystem::path> extraRoots;
+};
+std::vector<std::filesystem::path> libraryRoots(const LibraryRootOptions& options);
+
+// Loads libraryRoots(rootOptions) into one set.
+LibrarySet loadLibraries(const LibraryRootOptions& rootOptions, LibraryOptions options = {});
+
+}  // namespace mxkit

@@ -1,0 +1,178 @@
+// Lookups over an indexed LibrarySet: nodedef inheritance, nodedef resolution for node instances, and
+// implementations per target.
+#include <algorithm>
+#include <set>
+
+#include "mxkit/library/library.h"
+
+namespace mxkit {
+namespace {
+
+// A target attribute may list several targets ("genglsl,genmsl"); it matches when any of them is `target`.
+bool targetListHas(std::string_view list, std::string_view target) {
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        std::size_t end = list.find(',', start);
+        if (end == std::string_view::npos) end = list.size();
+        std::string_view item = list.substr(start, end - start);
+        while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+        while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+        if (item == target) return true;
+        start = end + 1;
+    }
+    return false;
+}
+
+}  // namespace
+
+const NodeDef* LibrarySet::nodeDef(std::string_view name) const {
+    auto it = nodeDefByName_.find(name);
+    return it == nodeDefByName_.end() ? nullptr : it->second;
+}
+
+std::vector<const NodeDef*> LibrarySet::nodeDefsFor(std::string_view category) const {
+    auto it = nodeDefsByCategory_.find(category);
+    return it == nodeDefsByCategory_.end() ? std::vector<const NodeDef*>{} : it->second;
+}
+
+std::vector<const NodeDef*> LibrarySet::inheritChain(const NodeDef& nodedef) const {
+    std::vector<const NodeDef*> chain{&nodedef};
+    std::set<const NodeDef*> seen{&nodedef};
+    for (const NodeDef* nd = &nodedef; !nd->inherit.empty();) {
+        nd = nodeDef(nd->inherit);
+        if (!nd || !seen.insert(nd).second) break;  // a missing base or a cycle is the linter's to report
+        chain.push_back(nd);
+    }
+    return chain;
+}
+
+namespace {
+
+std::vector<PortDef> mergePorts(const std::vector<const NodeDef*>& chain, bool inputs) {
+    // Walk from the farthest base to the nodedef itself, so that a nearer definition replaces the port in
+    // place (keeping the base's order) and new ports are appended.
+    std::vector<PortDef> merged;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        for (const PortDef& port : inputs ? (*it)->inputs : (*it)->outputs) {
+            auto same = std::find_if(merged.begin(), merged.end(),
+                                     [&](const PortDef& p) { return p.name == port.name; });
+            if (same != merged.end()) *same = port;
+            else merged.push_back(port);
+        }
+    }
+    return merged;
+}
+
+}  // namespace
+
+std::vector<PortDef> LibrarySet::allInputs(const NodeDef& nodedef) const {
+    return mergePorts(inheritChain(nodedef), true);
+}
+
+std::vector<PortDef> LibrarySet::allOutputs(const NodeDef& nodedef) const {
+    return mergePorts(inheritChain(nodedef), false);
+}
+
+std::string LibrarySet::outputType(const NodeDef& nodedef) const {
+    if (!nodedef.outputs.empty() || nodedef.inherit.empty()) return nodedef.type;
+    std::vector<PortDef> outputs = allOutputs(nodedef);
+    if (outputs.empty()) return nodedef.type;
+    return outputs.size() == 1 ? outputs.front().type : std::string("multioutput");
+}
+
+const PortDef* LibrarySet::findInput(const NodeDef& nodedef, std::string_view inputName) const {
+    for (const NodeDef* nd : inheritChain(nodedef))
+        for (const PortDef& port : nd->inputs)
+            if (port.name == inputName) return &port;
+    return nullptr;
+}
+
+NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_view target) const {
+    NodeDefResolution result;
+    if (node.hasAttribute("nodedef")) {
+        std::string_view name = node.attribute("nodedef");
+        result.nodedef = nodeDef(name);
+        if (result.nodedef) result.via = NodeDefResolution::Via::Explicit;
+        else result.message = "no nodedef named '" + std::string(name) + "'";
+        return result;
+    }
+
+    std::vector<const NodeDef*> candidates = nodeDefsFor(node.category);
+    if (candidates.empty()) {
+        result.message = "no nodedef for node category '" + node.category + "'";
+        return result;
+    }
+    std::string_view type = node.type();
+    std::string_view version = node.attribute("version");
+    std::vector<const Element*> setInputs;
+    for (const Element* child : node.childElements())
+        if (child->category == "input" || child->category == "token") setInputs.push_back(child);
+
+    std::size_t typeMatches = 0;
+    for (const NodeDef* nd : candidates) {
+        if (!target.empty() && !nd->target.empty() && !targetListHas(nd->target, target)) continue;
+        // An untyped instance is already wrong; matching on inputs alone still lets a linter name the
+        // nodedef it was probably meant to be.
+        if (!type.empty() && outputType(*nd) != type) continue;
+        if (version.empty() ? !(nd->version.empty() || nd->isDefaultVersion) : nd->version != version) continue;
+        ++typeMatches;
+        bool inputsFit = std::all_of(setInputs.begin(), setInputs.end(), [&](const Element* in) {
+            const PortDef* port = findInput(*nd, in->name());
+            return port && (in->type().empty() || port->type == in->type());
+        });
+        if (!inputsFit) continue;
+        result.nodedef = nd;
+        result.via = NodeDefResolution::Via::Signature;
+        return result;
+    }
+    std::string what = "<" + node.category + (type.empty() ? "" : " type=\"" + std::string(type) + "\"") +
+                       (version.empty() ? "" : " version=\"" + std::string(version) + "\"") + ">";
+    if (typeMatches == 0)
+        result.message = "no nodedef of " + what + " has that output type and version (" +
+                         std::to_string(candidates.size()) + " nodedefs for the category)";
+    else
+        result.message = "no nodedef of " + what + " declares every input the node sets with the node's types";
+    return result;
+}
+
+const ImplementationDef* LibrarySet::implementation(std::string_view name) const {
+    auto it = implementationByName_.find(name);
+    return it == implementationByName_.end() ? nullptr : it->second;
+}
+
+const Element* LibrarySet::nodeGraph(std::string_view name) const {
+    const Element* e = element(name);
+    return e && e->category == "nodegraph" ? e : nullptr;
+}
+
+std::vector<const ImplementationDef*> LibrarySet::implementationsOf(std::string_view nodedefName) const {
+    auto it = implementationsByNodeDef_.find(nodedefName);
+    return it == implementationsByNodeDef_.end() ? std::vector<const ImplementationDef*>{} : it->second;
+}
+
+std::vector<std::string> LibrarySet::matchingTargets(std::string_view target) const {
+    std::vector<std::string> chain;
+    std::string current(target);
+    while (!current.empty() && std::find(chain.begin(), chain.end(), current) == chain.end()) {
+        chain.push_back(current);
+        auto it = targetInherit_.find(current);
+        current = it == targetInherit_.end() ? std::string() : it->second;
+    }
+    return chain;
+}
+
+const ImplementationDef* LibrarySet::implementationFor(std::string_view nodedefName, std::string_view target) const {
+    std::vector<const ImplementationDef*> impls = implementationsOf(nodedefName);
+    if (impls.empty()) return nullptr;
+    if (target.empty()) return impls.front();
+    // A target-specific implementation (of the target or a base) beats a generic one, so that a
+    // native genglsl function is preferred over a nodegraph that works everywhere.
+    for (const std::string& t : matchingTargets(target))
+        for (const ImplementationDef* impl : impls)
+            if (!impl->target.empty() && targetListHas(impl->target, t)) return impl;
+    for (const ImplementationDef* impl : impls)
+        if (impl->target.empty()) return impl;
+    return nullptr;
+}
+
+}  // namespace mxkit
