@@ -18,6 +18,8 @@ doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONM
 file(GLOB MXKIT_CORPUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*.cpp)
 add_executable(mxkit_corpus_tests ${MXKIT_CORPUS_TESTS})
 target_link_libraries(mxkit_corpus_tests PRIVATE mxkit::mxkit doctest::doctest)
+# Some corpus tests check the project's own libraries/ against the official ones.
+target_compile_definitions(mxkit_corpus_tests PRIVATE MXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME "corpus" COMMAND mxkit_corpus_tests)
 set_tests_properties("corpus" PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}" SKIP_RETURN_CODE 77)
 
