@@ -30,9 +30,63 @@ inline std::string deliveredType(const LibrarySet& set, const Element& source, s
     return {};
 }
 
+// Checks the nodes of one container (a nodegraph, or a document's top level): every node resolves to a
+// nodedef; every interfacename names an input of the implemented nodedef (or of the graph itself) with the
+// same type; every nodename names a node of the same container, and nodegraph= a graph of the document,
+// delivering the input's type. `document` is the top level connections may reach (null inside libraries).
+inline void checkNodes(const LibrarySet& set, const Element& container, const NodeDef* implemented,
+                       const Element* document) {
+    for (const Element* node : container.childElements()) {
+        const std::string& category = node->category;
+        if (category == "output" || category == "input" || category == "nodegraph" || category == "nodedef" ||
+            category == "implementation" || category == "typedef")
+            continue;
+        std::string nodeName(node->name());
+        CAPTURE(nodeName);
+        NodeDefResolution r = set.resolveNodeDef(*node);
+        CHECK_MESSAGE(r.nodedef, r.message);
+        for (const Element* in : node->childElements("input")) {
+            std::string inputName(in->name());
+            CAPTURE(inputName);
+            if (in->hasAttribute("interfacename")) {
+                std::string_view iface = in->attribute("interfacename");
+                std::string ifaceType;
+                if (implemented) {
+                    const PortDef* port = set.findInput(*implemented, iface);
+                    REQUIRE_MESSAGE(port, "interfacename names an input of the nodedef");
+                    ifaceType = port->type;
+                } else {
+                    const Element* port = container.findChild(iface);
+                    REQUIRE_MESSAGE(port, "interfacename names an input of the graph");
+                    ifaceType = std::string(port->type());
+                }
+                CHECK(ifaceType == in->type());
+            }
+            if (in->hasAttribute("nodename")) {
+                const Element* source = container.findChild(in->attribute("nodename"));
+                REQUIRE_MESSAGE(source, "nodename names a node beside this one");
+                CHECK(deliveredType(set, *source, in->attribute("output")) == in->type());
+            }
+            if (in->hasAttribute("nodegraph")) {
+                REQUIRE(document);
+                const Element* graph = document->findChild(in->attribute("nodegraph"));
+                REQUIRE_MESSAGE(graph, "nodegraph names a graph of the document");
+                const Element* out = graph->findChild(in->attribute("output"));
+                REQUIRE_MESSAGE(out, "output names an output of that graph");
+                CHECK(out->type() == in->type());
+            }
+        }
+    }
+    for (const Element* out : container.childElements("output")) {
+        if (!out->hasAttribute("nodename")) continue;
+        const Element* source = container.findChild(out->attribute("nodename"));
+        REQUIRE(source);
+        CHECK(deliveredType(set, *source, out->attribute("output")) == out->type());
+    }
+}
+
 // Every nodegraph that names a nodedef implements it faithfully: the nodedef exists, the graph's outputs
-// are the nodedef's (names and types), every interfacename names a nodedef input of the same type, every
-// node inside resolves to a nodedef, and every nodename connection names a sibling delivering that type.
+// are the nodedef's (names and types), and its nodes pass checkNodes.
 inline void checkImplementingNodeGraphs(const LibrarySet& set) {
     for (const Element* ng : set.elements("nodegraph")) {
         if (!ng->hasAttribute("nodedef")) continue;
@@ -46,33 +100,17 @@ inline void checkImplementingNodeGraphs(const LibrarySet& set) {
         for (const Element* out : ng->childElements("output"))
             provided.insert({std::string(out->name()), std::string(out->type())});
         CHECK(declared == provided);
+        checkNodes(set, *ng, nd, nullptr);
+    }
+}
 
-        for (const Element* node : ng->childElements()) {
-            if (node->category == "output" || node->category == "input") continue;
-            std::string nodeName(node->name());
-            CAPTURE(nodeName);
-            NodeDefResolution r = set.resolveNodeDef(*node);
-            CHECK_MESSAGE(r.nodedef, r.message);
-            for (const Element* in : node->childElements("input")) {
-                std::string inputName(in->name());
-                CAPTURE(inputName);
-                if (in->hasAttribute("interfacename")) {
-                    const PortDef* port = set.findInput(*nd, in->attribute("interfacename"));
-                    REQUIRE_MESSAGE(port, "interfacename names an input of the nodedef");
-                    CHECK(port->type == in->type());
-                }
-                if (in->hasAttribute("nodename")) {
-                    const Element* source = ng->findChild(in->attribute("nodename"));
-                    REQUIRE_MESSAGE(source, "nodename names a node of the same graph");
-                    CHECK(deliveredType(set, *source, in->attribute("output")) == in->type());
-                }
-            }
-        }
-        for (const Element* out : ng->childElements("output")) {
-            const Element* source = ng->findChild(out->attribute("nodename"));
-            REQUIRE(source);
-            CHECK(deliveredType(set, *source, out->attribute("output")) == out->type());
-        }
+// A document's own graphs and top-level nodes, against the library set.
+inline void checkDocumentNodes(const LibrarySet& set, const Element& root) {
+    checkNodes(set, root, nullptr, &root);
+    for (const Element* ng : root.childElements("nodegraph")) {
+        CAPTURE(ng->name());
+        const NodeDef* nd = ng->hasAttribute("nodedef") ? set.nodeDef(ng->attribute("nodedef")) : nullptr;
+        checkNodes(set, *ng, nd, &root);
     }
 }
 

@@ -8,6 +8,7 @@
 #include "corpus.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/library/library.h"
+#include "mxkit/resolve/loader.h"
 
 using namespace mxkit;
 namespace fs = std::filesystem;
@@ -110,4 +111,51 @@ TEST_CASE("our supplemental nodegraphs implement the official nodedefs") {
     test::checkCleanLoad(set);
     test::checkSupplementalCoverage(set);
     test::checkImplementingNodeGraphs(set);
+}
+
+TEST_CASE("the example library and materials use only nodes that resolve, wired with matching types") {
+    // The official libraries stand in for our embedded pbrlib/bxdf until those land; the example library is
+    // added as a --library root would be, after them.
+    LibrarySet set;
+    set.addRoot(officialLibraries());
+    set.addRoot(fs::path(MXKIT_SOURCE_DIR) / "examples" / "libraries");
+    test::checkCleanLoad(set);
+    for (const char* nd : {"ND_studio_tint_color3", "ND_studio_brick_color3", "ND_studio_plastic_surfaceshader"}) {
+        CAPTURE(nd);
+        REQUIRE(set.nodeDef(nd));
+        REQUIRE(set.implementationFor(nd, "genosl"));
+        CHECK(set.implementationFor(nd, "genosl")->kind == ImplementationDef::Kind::NodeGraph);
+    }
+    // The native GLSL tint wins on genglsl and on the targets that inherit from it.
+    for (const char* target : {"genglsl", "essl", "genmsl"}) {
+        const ImplementationDef* impl = set.implementationFor("ND_studio_tint_color3", target);
+        REQUIRE(impl);
+        CHECK(impl->name == "IM_studio_tint_color3_genglsl");
+        fs::path source = fs::path(impl->file->path).parent_path() / std::string(impl->element->attribute("file"));
+        CHECK(fs::exists(source));
+    }
+    test::checkImplementingNodeGraphs(set);
+
+    std::vector<fs::path> documents = {fs::path(MXKIT_SOURCE_DIR) / "examples/libraries/studiolib/studiolib_mtls.mtlx"};
+    for (const auto& entry : fs::directory_iterator(fs::path(MXKIT_SOURCE_DIR) / "examples" / "materials"))
+        if (entry.path().extension() == ".mtlx") documents.push_back(entry.path());
+    CHECK(documents.size() >= 3);
+    for (const fs::path& path : documents) {
+        CAPTURE(path.string());
+        SearchPath searchPath;
+        LoadResult loaded = loadDocument(path, searchPath);
+        REQUIRE(loaded.document);
+        for (const Diagnostic& d : loaded.diagnostics) CHECK_MESSAGE(d.severity == Severity::Note, formatDiagnostic(d));
+        test::checkDocumentNodes(set, loaded.document->root);
+        // Bakeable as they are: no file inputs to go missing.
+        std::vector<const Element*> todo{&loaded.document->root};
+        while (!todo.empty()) {
+            const Element* e = todo.back();
+            todo.pop_back();
+            if (e->category == "input") CHECK(e->type() != "filename");
+            for (const Element* c : e->childElements()) todo.push_back(c);
+        }
+        std::size_t materials = loaded.document->root.childElements("surfacematerial").size();
+        CHECK(materials >= 1);
+    }
 }
