@@ -130,6 +130,13 @@ inline void checkSupplementalCoverage(const LibrarySet& set) {
             CHECK(impl->kind == ImplementationDef::Kind::NodeGraph);
             CHECK(impl->name == "NG_" + nd->name.substr(3));
             CHECK(set.implementationsOf(nd->name).size() == 1);
+            // Every input of the current interface reaches the graph (frame inputs, upaxis, blend,
+            // operationorder, lumacoeffs were added or changed since the seed).
+            std::set<std::string> used;
+            for (const Element* node : impl->element->childElements())
+                for (const Element* in : node->childElements("input"))
+                    if (in->hasAttribute("interfacename")) used.insert(std::string(in->attribute("interfacename")));
+            for (const PortDef& in : set.allInputs(*nd)) CHECK_MESSAGE(used.count(in.name), in.name << " is unused");
         }
     }
     // The official stdlib has 61 variants of these twelve nodes.
