@@ -114,8 +114,8 @@ inline void checkDocumentNodes(const LibrarySet& set, const Element& root) {
     }
 }
 
-// Every variant of every supplemental node has a nodegraph named by the seed's convention, and nothing
-// else claims to implement it.
+// Every variant of every supplemental node has exactly one nodegraph, named by the seed's convention, for
+// all targets, and every input of the nodedef reaches it.
 inline void checkSupplementalCoverage(const LibrarySet& set) {
     std::size_t variants = 0;
     for (const std::string& node : supplementalNodes()) {
@@ -125,11 +125,30 @@ inline void checkSupplementalCoverage(const LibrarySet& set) {
         for (const NodeDef* nd : defs) {
             ++variants;
             CAPTURE(nd->name);
-            const ImplementationDef* impl = set.implementationFor(nd->name, "");
-            REQUIRE(impl);
-            CHECK(impl->kind == ImplementationDef::Kind::NodeGraph);
+            // An instance setting every input with the nodedef's types resolves to exactly this variant
+            // (the FA variants differ from the others only in their parameters' types).
+            Element probe = makeElement(node, "probe");
+            probe.setAttribute("type", set.outputType(*nd));
+            for (const PortDef& in : set.allInputs(*nd)) {
+                Element input = makeElement("input", in.name);
+                input.setAttribute("type", in.type);
+                probe.addChild(std::move(input));
+            }
+            NodeDefResolution resolved = set.resolveNodeDef(probe);
+            REQUIRE_MESSAGE(resolved.nodedef, resolved.message);
+            CHECK(resolved.nodedef == nd);
+
+            // Native implementations for some targets (a CPU kernel, say) may exist beside it; the graph
+            // is the one that serves every other target.
+            const ImplementationDef* impl = nullptr;
+            for (const ImplementationDef* candidate : set.implementationsOf(nd->name)) {
+                if (candidate->kind != ImplementationDef::Kind::NodeGraph) continue;
+                CHECK_MESSAGE(impl == nullptr, "a second nodegraph " << candidate->name);
+                impl = candidate;
+            }
+            REQUIRE_MESSAGE(impl, "a nodegraph implements it");
             CHECK(impl->name == "NG_" + nd->name.substr(3));
-            CHECK(set.implementationsOf(nd->name).size() == 1);
+            CHECK(impl->target.empty());
             // Every input of the current interface reaches the graph (frame inputs, upaxis, blend,
             // operationorder, lumacoeffs were added or changed since the seed).
             std::set<std::string> used;
@@ -141,7 +160,9 @@ inline void checkSupplementalCoverage(const LibrarySet& set) {
     }
     // The official stdlib has 61 variants of these twelve nodes.
     CHECK(variants == 61);
-    CHECK(set.implementationsOf("ND_extract_color3").empty());
+    // extract is native now: no graph of ours (or anyone's) implements it.
+    for (const ImplementationDef* impl : set.implementationsOf("ND_extract_color3"))
+        CHECK(impl->kind != ImplementationDef::Kind::NodeGraph);
 }
 
 // No definition is given twice and nothing failed to load.
