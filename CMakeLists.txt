@@ -20,6 +20,10 @@ find_package(pugixml REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake package for it names the command-line tools and Python
+# bindings of other packages (openimageio-tools, python3-imath), and fails without them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -27,6 +27,7 @@ struct Binding {
     int reg = -1;
     std::string text;
     std::string type;
+    std::string colorspace;  // of a filename value: the colour space its image is in
 };
 
 // One instance of a graph being compiled: the document root, a compound nodegraph, or a functional
@@ -86,8 +87,10 @@ private:
 
     std::optional<Binding> valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
                                         const Scope& scope);
+    // `owner` is the node holding `port` (null for graph outputs and graph inputs): it is part of the
+    // element path that fileprefix, tokens and colorspace inherit through.
     std::optional<Binding> connection(const Element& port, const Scope& scope, const std::string& type,
-                                      std::size_t depth, bool& present);
+                                      std::size_t depth, bool& present, const Element* owner = nullptr);
     std::optional<Binding> pickOutput(const NodeResult& node, const Element& nodeElement, const Element& port,
                                       const std::string& prefix);
     std::optional<NodeResult> compileNode(const Element& node, const Scope& scope, std::size_t depth);
@@ -134,6 +137,12 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
         Binding b;
         b.type = type;
         if (type == "filename" && !text.empty()) {
+            // The colour space in force: the nearest colorspace attribute on the input or its ancestors.
+            for (auto it = path.rbegin(); it != path.rend(); ++it)
+                if (std::string_view cs = (*it)->attribute("colorspace"); !cs.empty()) {
+                    b.colorspace = std::string(cs);
+                    break;
+                }
             SubstitutionResult resolved = resolveFilenameValue(path, scope.tokens);
             b.text = resolved.text;
             const std::string& file = holder.location.path().empty() ? scope.documentFile : holder.location.path();
@@ -197,7 +206,7 @@ std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Elemen
 }
 
 std::optional<Binding> Compiler::connection(const Element& port, const Scope& scope, const std::string& type,
-                                            std::size_t depth, bool& present) {
+                                            std::size_t depth, bool& present, const Element* owner) {
     present = true;
     auto checkType = [&](std::optional<Binding> b) -> std::optional<Binding> {
         if (b && !type.empty() && b->type != type) {
@@ -270,6 +279,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     }
     if (port.hasAttribute("value")) {
         ElementPath path = scope.path;
+        if (owner) path.push_back(owner);
         path.push_back(&port);
         return checkType(valueBinding(type.empty() ? std::string(port.type()) : type, port, path, scope));
     }
@@ -331,7 +341,7 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
     std::string type(ndInput.type());
     if (instance) {
         bool present = false;
-        std::optional<Binding> b = connection(*instance, scope, type, depth, present);
+        std::optional<Binding> b = connection(*instance, scope, type, depth, present, &node);
         if (present) return b;
     }
     if (ndInput.hasAttribute("value")) {
@@ -489,6 +499,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
         prep.location = node.location;
         prep.diagnostics = &result_.diagnostics;
         prep.outputTypes = outTypes;
+        prep.workingColorspace = std::string(doc_.root.attribute("colorspace"));
         for (std::size_t i = 0; i < bindings.size(); ++i) {
             const Binding& b = bindings[i];
             ins.inputs.push_back(b.reg);
@@ -498,6 +509,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
             pi.type = b.type;
             pi.constant = isConstant(b.reg);
             pi.text = b.text;
+            pi.colorspace = b.colorspace;
             if (b.reg >= 0 && pi.constant) {
                 const RegisterInfo& r = program_.registers[static_cast<std::size_t>(b.reg)];
                 pi.value.assign(program_.constants.begin() + static_cast<std::ptrdiff_t>(r.constantOffset),

@@ -52,6 +52,9 @@ struct GeometryBatch {
     const float* geomcolor = nullptr;  // color4 (a color3 node reads the first three)
     float frame = 1.0f;
     float time = 0.0f;
+    // The size of one texel (or pixel footprint) in uv units, for nodes that filter or differentiate
+    // (blur, heighttonormal, image filtering). A baker sets it from its resolution.
+    float texelSize[2] = {1.0f / 1024.0f, 1.0f / 1024.0f};
 };
 
 struct KernelCall {
@@ -77,9 +80,12 @@ struct PrepareContext {
         bool constant = false;            // known at compile time
         std::vector<float> value;         // the constant value, for numeric inputs
         std::string text;                 // the constant value, for string and filename inputs
+        std::string colorspace;           // the colour space in force for the input (its own colorspace
+                                          // attribute, else its node's, graph's or document's); may be empty
     };
     std::vector<Input> inputs;           // in the nodedef's input order
     std::vector<std::string> outputTypes;
+    std::string workingColorspace;       // the document's colorspace attribute; empty when it has none
     SourceLocation location;             // of the node, for messages
     Diagnostics* diagnostics = nullptr;  // warnings go here (an unreadable image, ...)
 

@@ -72,6 +72,18 @@ bool LibrarySet::addFile(const std::filesystem::path& file) {
     return files_.size() > before || loaded_.count(canonicalOf(file)) != 0;
 }
 
+void LibrarySet::addDocument(const Document& document) {
+    auto entry = std::make_unique<LibraryFile>();
+    entry->path = document.path();
+    const LibraryFile* libraryFile = entry.get();
+    files_.push_back(std::move(entry));
+    documents_.push_back(std::make_unique<Document>(document));
+    const Document& doc = *documents_.back();
+    std::string ns(doc.root.attribute("namespace"));
+    for (const Element& child : doc.root.children)
+        if (child.isElement() && !isIncludeElement(child, doc.xincludePrefix)) indexElement(child, ns, libraryFile);
+}
+
 void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                           const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain) {
     std::filesystem::path canonical = canonicalOf(file);

@@ -108,6 +108,10 @@ public:
     bool addRoot(const std::filesystem::path& directory);
     // Loads one file (and what it includes), e.g. a definitions file outside any root.
     bool addFile(const std::filesystem::path& file);
+    // Indexes the definitions of a document already in memory (its XIncludes expanded or not: top-level
+    // includes are skipped, not followed). The set keeps its own copy. This is how a document's own
+    // nodedefs and nodegraphs are found alongside the libraries'.
+    void addDocument(const Document& document);
 
     const std::vector<std::filesystem::path>& roots() const { return roots_; }
     std::vector<const LibraryFile*> files() const;
