@@ -28,6 +28,7 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(lib)
+add_subdirectory(plugins)
 add_subdirectory(apps)
 
 if(MXKIT_BUILD_TESTS)

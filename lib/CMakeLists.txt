@@ -10,7 +10,7 @@ target_include_directories(mxkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)
+target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 set_target_properties(mxkit PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   CXX_VISIBILITY_PRESET default)

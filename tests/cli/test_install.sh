@@ -8,7 +8,7 @@ current="cmake --install"
 cmake --install "$BUILD_DIR" --prefix "$prefix" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
 for f in bin/mxlint bin/mxflatten bin/mxeval bin/mxbake include/mxkit/io/reader.h include/mxkit/version.h \
-         lib/cmake/mxkit/mxkitConfig.cmake share/mxkit/libraries; do
+         lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so share/mxkit/libraries; do
   [ -e "$prefix/$f" ] && ok || fail "$f is not installed"
 done
 ls "$prefix"/lib*/libmxkit.so* >/dev/null 2>&1 && ok || fail "libmxkit.so is not installed"

@@ -14,7 +14,7 @@ for tool in mxlint mxflatten mxeval mxbake; do
 done
 
 # The tools not yet implemented say so and exit 2, rather than pretend.
-for tool in mxflatten mxeval mxbake; do
+for tool in mxflatten mxbake; do
   run "$tool on a document" "$tool" "$SOURCE/tests/data/read/ok.mtlx"
   expect_rc 2
   expect_err "not available yet"

@@ -1,0 +1,82 @@
+#include "mxkit/image/image_io.h"
+
+#include <cstdlib>
+#include <dlfcn.h>
+#include <mutex>
+#include <random>
+#include <unistd.h>
+
+namespace mxkit::image {
+namespace {
+
+struct Loaded {
+    const Backend* backend = nullptr;
+    std::string error;
+};
+
+// The plugin lives beside libmxkit (the build tree's lib/, or <prefix>/lib); MXKIT_IMAGE_PLUGIN overrides.
+std::filesystem::path pluginPath() {
+    if (const char* over = std::getenv("MXKIT_IMAGE_PLUGIN"); over && *over) return over;
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&pluginPath), &info) && info.dli_fname)
+        return std::filesystem::path(info.dli_fname).parent_path() / "libmxkit_oiio.so";
+    return "libmxkit_oiio.so";
+}
+
+const Loaded& loaded() {
+    static Loaded result;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        std::filesystem::path path = pluginPath();
+        void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+            const char* e = dlerror();
+            result.error = "cannot load the image plugin '" + path.string() + "': " + (e ? e : "unknown error");
+            return;
+        }
+        using Entry = const Backend* (*)();
+        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v1"));
+        if (!entry) {
+            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v1)";
+            return;
+        }
+        result.backend = entry();  // the handle stays open for the life of the process
+    });
+    return result;
+}
+
+}  // namespace
+
+bool available(std::string* why) {
+    const Loaded& l = loaded();
+    if (!l.backend && why) *why = l.error;
+    return l.backend != nullptr;
+}
+
+ReadResult readImage(const std::filesystem::path& path, const std::string& layer) {
+    const Loaded& l = loaded();
+    if (!l.backend) return ReadResult{std::nullopt, l.error};
+    return l.backend->read(path, layer);
+}
+
+std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, const WriteSpec& spec, std::string& error) {
+    const Loaded& l = loaded();
+    if (!l.backend) {
+        error = l.error;
+        return nullptr;
+    }
+    std::random_device rd;
+    std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    // Keep the extension last: the plugin picks the format from it.
+    std::filesystem::path temporary =
+        dir / ("." + path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd()) +
+               path.extension().string());
+    return l.backend->openWriter(path, temporary, spec, error);
+}
+
+bool supportsTiles(const std::filesystem::path& path) {
+    const Loaded& l = loaded();
+    return l.backend && l.backend->supportsTiles(path.extension().string());
+}
+
+}  // namespace mxkit::image

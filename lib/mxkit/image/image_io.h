@@ -1,0 +1,85 @@
+#pragma once
+// Reading and writing image files.
+//
+// The work is done by OpenImageIO, in a plugin (libmxkit_oiio.so) that libmxkit loads on first use rather
+// than links: Debian's OpenImageIO pulls in some 260 shared libraries (OpenCV, GDAL, FFmpeg, OpenVDB...)
+// and costs most of a second to start, which every mxlint or mxeval run would otherwise pay before doing
+// anything. Only the processes that really read or write an image load it.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mxkit::image {
+
+// Pixels as floats, row-major, the top scanline first, channels interleaved.
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    std::vector<float> pixels;
+    std::string colorspace;  // what the file says about itself (OIIO's oiio:ColorSpace), may be empty
+    int bitsPerChannel = 0;  // of the file: 8, 16, 32 (float), 16 for half
+
+    float at(int x, int y, int c) const {
+        return pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) *
+                          static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
+    }
+};
+
+struct ReadResult {
+    std::optional<Image> image;
+    std::string error;  // why not, when there is no image
+};
+
+// Reads the whole image (the named layer's channels when `layer` is not empty: channels "layer.R", ...).
+ReadResult readImage(const std::filesystem::path& path, const std::string& layer = {});
+
+enum class PixelDepth { UInt8, UInt16, Half, Float };
+
+struct WriteSpec {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    PixelDepth depth = PixelDepth::UInt8;
+    std::string colorspace;  // tagged into the file's metadata when the format keeps it
+    int tileSize = 0;        // > 0: a tiled file (EXR, TIFF) written tile by tile
+};
+
+// Writes an image piece by piece: scanline bands, or tiles for a tiled spec. The file appears under its
+// final name only when close() succeeds: it is written beside it under a temporary name and renamed.
+class ImageWriter {
+public:
+    virtual ~ImageWriter() = default;
+    // Rows [y, y + rows) of the whole width, `channels` floats per pixel, top row first.
+    virtual bool writeRows(int y, int rows, const float* pixels) = 0;
+    // One tile whose top-left texel is (x, y); pixels are tileSize x tileSize (clipped at the edges).
+    virtual bool writeTile(int x, int y, const float* pixels) = 0;
+    // Finishes the file and renames it into place; false (and the temporary file removed) on failure.
+    virtual bool close() = 0;
+    virtual std::string error() const = 0;
+};
+
+// Opens a writer for `path` (format from its extension). Null, with `error` set, when it cannot.
+std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, const WriteSpec& spec, std::string& error);
+
+// Whether the format (by extension: ".png") can be written tile by tile.
+bool supportsTiles(const std::filesystem::path& path);
+
+// Whether the image plugin can be loaded here; `why` says what went wrong when not.
+bool available(std::string* why = nullptr);
+
+// ---------------------------------------------------------------------------------------------------------
+// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v1, with C linkage).
+struct Backend {
+    ReadResult (*read)(const std::filesystem::path& path, const std::string& layer);
+    std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
+                                               const std::filesystem::path& temporaryPath, const WriteSpec& spec,
+                                               std::string& error);
+    bool (*supportsTiles)(const std::string& extension);
+};
+
+}  // namespace mxkit::image
