@@ -21,7 +21,6 @@ namespace {
 const std::set<std::string> kPending = {
     "image", "latlongimage", "hextiledimage", "hextilednormalmap",  // and the graphs built on image:
     "tiledimage", "triplanarprojection",                            // (tiledimage, triplanarprojection)
-    "blur", "heighttonormal", "bump",                               // convolution
 };
 
 }  // namespace

@@ -38,8 +38,16 @@ struct Scope {
     ElementPath path;                    // root..container, for fileprefix and tokens
     const Scope* parent = nullptr;       // where a compound graph's input connections point
     bool functional = false;
-    std::map<std::string, Binding> interface;         // functional graph: its nodedef's inputs, bound
+    // A functional graph's interface: the nodedef's inputs, bound on first use to the instance's inputs
+    // (compiled in the instance's scope) or to the nodedef's defaults. Binding lazily compiles only the
+    // inputs the graph reads, and lets a shifted copy of the scope bind them again, shifted.
+    const Element* nodedef = nullptr;
+    const Element* instance = nullptr;        // null when the graph is evaluated on its own
+    const Scope* instanceScope = nullptr;
+    mutable std::map<std::string, Binding> interface;
     std::map<std::string, std::string> tokens;        // interface token values for filenames
+    // 0: the geometry as given; 1, 2: one texel further in u, in v (for nodes that differentiate).
+    int geometryVariant = 0;
     std::string prefix;                               // name path prefix for messages
     std::string documentFile;                         // file the container was read from
 };
@@ -61,6 +69,25 @@ private:
         scopes_.emplace_back();
         scopes_.back().id = static_cast<int>(scopes_.size());
         return scopes_.back();
+    }
+    // The same scope with the geometry shifted one texel (variant 1: in u, 2: in v); its enclosing scopes
+    // are shifted too, so that everything upstream reads the shifted geometry.
+    const Scope* shifted(const Scope* scope, int variant) {
+        if (!scope || scope->geometryVariant == variant) return scope;
+        auto key = std::make_pair(scope->id, variant);
+        if (auto it = shiftedScopes_.find(key); it != shiftedScopes_.end()) return it->second;
+        const Scope* parent = shifted(scope->parent, variant);
+        const Scope* instanceScope = shifted(scope->instanceScope, variant);
+        Scope& s = newScope();
+        int id = s.id;
+        s = *scope;
+        s.id = id;
+        s.parent = parent;
+        s.instanceScope = instanceScope;
+        s.interface.clear();
+        s.geometryVariant = variant;
+        shiftedScopes_[key] = &s;
+        return &s;
     }
     void error(const std::string& message, const SourceLocation& where, const char* code = "eval/compile") {
         result_.diagnostics.push_back(Diagnostic{Severity::Error, code, message, where, {}});
@@ -97,10 +124,9 @@ private:
     std::optional<Binding> bindInput(const Element& ndInput, const Element* instance, const Scope& scope,
                                      const Element& node, std::size_t depth);
     std::optional<Binding> geometricDefault(const std::string& geomprop, const std::string& type,
-                                            const SourceLocation& where, std::size_t depth);
+                                            const SourceLocation& where, const Scope& scope, std::size_t depth);
     std::optional<NodeResult> expandGraph(const Element& graph, const Element& nodedef, const Element* instance,
-                                          std::map<std::string, Binding> interface, const Scope& instanceScope,
-                                          std::size_t depth);
+                                          const Scope& instanceScope, std::size_t depth);
     std::optional<Binding> compileGraphOutput(const Element& out, const Scope& scope, std::size_t depth);
     bool emit(Instruction ins, const std::vector<std::string>& outputTypes, std::vector<int>& outRegs);
 
@@ -114,6 +140,7 @@ private:
     std::map<std::string, const Element*> geometricNodes_;
     std::map<std::pair<int, const Element*>, NodeResult> memo_;
     std::set<std::pair<int, const Element*>> inProgress_;
+    std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
 };
 
 std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types) {
@@ -256,12 +283,23 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     }
     if (std::string_view iface = port.attribute("interfacename"); !iface.empty()) {
         if (scope.functional) {
-            auto it = scope.interface.find(std::string(iface));
-            if (it == scope.interface.end()) {
-                error("interfacename '" + std::string(iface) + "' names no input of the nodedef", port.location, "eval/connection");
+            std::string key(iface);
+            if (auto it = scope.interface.find(key); it != scope.interface.end()) return checkType(it->second);
+            const Element* ndInput = scope.nodedef->findChild(iface);
+            if (!ndInput || ndInput->category != "input") {
+                error("interfacename '" + key + "' names no input of nodedef '" + std::string(scope.nodedef->name()) + "'",
+                      port.location, "eval/connection");
                 return std::nullopt;
             }
-            return checkType(it->second);
+            const Element* instanceInput = nullptr;
+            if (scope.instance)
+                for (const Element* c : scope.instance->childElements("input"))
+                    if (c->name() == iface) instanceInput = c;
+            const Element& owner = scope.instance ? *scope.instance : *scope.container;
+            std::optional<Binding> b = bindInput(*ndInput, instanceInput, *scope.instanceScope, owner, depth + 1);
+            if (!b) return std::nullopt;
+            scope.interface[key] = *b;
+            return checkType(b);
         }
         const Element* graphInput = scope.container->findChild(iface);
         if (!graphInput || (graphInput->category != "input" && graphInput->category != "token")) {
@@ -288,7 +326,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
 }
 
 std::optional<Binding> Compiler::geometricDefault(const std::string& geomprop, const std::string& type,
-                                                  const SourceLocation& where, std::size_t depth) {
+                                                  const SourceLocation& where, const Scope& scope, std::size_t depth) {
     auto known = geometricNodes_.find(geomprop);
     const Element* node = known == geometricNodes_.end() ? nullptr : known->second;
     if (!node) {
@@ -331,7 +369,7 @@ std::optional<Binding> Compiler::geometricDefault(const std::string& geomprop, c
         node = &synthetic_.back();
         geometricNodes_[geomprop] = node;
     }
-    std::optional<NodeResult> r = compileNode(*node, scopes_.front(), depth + 1);
+    std::optional<NodeResult> r = compileNode(*node, *shifted(&scopes_.front(), scope.geometryVariant), depth + 1);
     if (!r || r->regs.size() != 1) return std::nullopt;
     return Binding{r->regs[0], {}, program_.registers[static_cast<std::size_t>(r->regs[0])].type};
 }
@@ -349,7 +387,7 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
         return valueBinding(type, ndInput, path, scope);
     }
     if (std::string_view geomprop = ndInput.attribute("defaultgeomprop"); !geomprop.empty())
-        return geometricDefault(std::string(geomprop), type, node.location, depth);
+        return geometricDefault(std::string(geomprop), type, node.location, scope, depth);
     int comps = registerComponents(type);
     if (comps == 0) return Binding{-1, {}, type};
     if (comps < 0) {
@@ -457,19 +495,6 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
         return std::nullopt;
     }
 
-    // Bind every input of the nodedef, in its order.
-    std::map<std::string, Binding> bound;
-    std::vector<const Element*> ndInputs = nodedef->childElements("input");
-    std::vector<Binding> bindings;
-    for (const Element* ndInput : ndInputs) {
-        const Element* instance = nullptr;
-        for (const Element* c : node.childElements("input"))
-            if (c->name() == ndInput->name()) instance = c;
-        std::optional<Binding> b = bindInput(*ndInput, instance, scope, node, depth);
-        if (!b) return std::nullopt;
-        bound[std::string(ndInput->name())] = *b;
-        bindings.push_back(*b);
-    }
     for (const Element* c : node.childElements("input")) {
         if (!nodedef->findChild(c->name()))
             result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/unknown-input",
@@ -477,11 +502,17 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
                     "'; it is ignored",
                 c->location, {}});
     }
+    auto instanceInput = [&](const Element* ndInput) -> const Element* {
+        for (const Element* c : node.childElements("input"))
+            if (c->name() == ndInput->name()) return c;
+        return nullptr;
+    };
 
     NodeResult result;
     result.names = outNames;
     if (impl->nodegraph) {
-        std::optional<NodeResult> expanded = expandGraph(*impl->nodegraph, *nodedef, &node, bound, scope, depth);
+        // The graph binds the interface inputs it reads, when it reads them.
+        std::optional<NodeResult> expanded = expandGraph(*impl->nodegraph, *nodedef, &node, scope, depth);
         if (!expanded) return std::nullopt;
         result.regs = expanded->regs;
     } else {
@@ -491,8 +522,28 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
                   impl->element ? impl->element->location : node.location, "eval/no-kernel");
             return std::nullopt;
         }
+        // Bind every input of the nodedef, in its order.
+        std::vector<const Element*> ndInputs = nodedef->childElements("input");
+        std::vector<Binding> bindings;
+        for (const Element* ndInput : ndInputs) {
+            std::optional<Binding> b = bindInput(*ndInput, instanceInput(ndInput), scope, node, depth);
+            if (!b) return std::nullopt;
+            bindings.push_back(*b);
+        }
+        // A kernel that differentiates an input gets it again one texel further in u and in v: the upstream
+        // graph is compiled a second and third time in shifted scopes (after the ports of the nodedef).
+        if (int k = kernel->differentiatedInput; k >= 0 && k < static_cast<int>(ndInputs.size())) {
+            for (int variant : {1, 2}) {
+                const Element* ndInput = ndInputs[static_cast<std::size_t>(k)];
+                std::optional<Binding> b = bindInput(*ndInput, instanceInput(ndInput), *shifted(&scope, variant), node, depth);
+                if (!b) return std::nullopt;
+                bindings.push_back(*b);
+                ndInputs.push_back(ndInput);
+            }
+        }
         Instruction ins;
         ins.kernel = kernel;
+        ins.geometryVariant = kernel->readsGeometry ? scope.geometryVariant : 0;
         ins.node = path;
         ins.location = node.location;
         PrepareContext prep;
@@ -538,14 +589,16 @@ std::optional<Binding> Compiler::compileGraphOutput(const Element& out, const Sc
 }
 
 std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Element& nodedef, const Element* instance,
-                                                std::map<std::string, Binding> interface, const Scope& instanceScope,
-                                                std::size_t depth) {
+                                                const Scope& instanceScope, std::size_t depth) {
     Scope& s = newScope();
     s.container = &graph;
     s.path = {&graph};
     s.parent = &instanceScope;
     s.functional = true;
-    s.interface = std::move(interface);
+    s.nodedef = &nodedef;
+    s.instance = instance;
+    s.instanceScope = &instanceScope;
+    s.geometryVariant = instanceScope.geometryVariant;
     s.prefix = instanceScope.prefix + (instance ? std::string(instance->name()) : std::string(graph.name())) + "/";
     s.documentFile = graph.location.path();
     // Interface tokens: the nodedef's defaults, overridden by the instance's own <token> values.
@@ -607,11 +660,8 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
                 return std::move(result_);
             }
             g.functional = true;
-            for (const Element* in : nodedef->childElements("input")) {
-                std::optional<Binding> b = bindInput(*in, nullptr, root, *top, 0);
-                if (!b) return std::move(result_);
-                g.interface[std::string(in->name())] = *b;
-            }
+            g.nodedef = nodedef;
+            g.instanceScope = &root;
         }
         scope = &g;
         target = top->findChild(second);

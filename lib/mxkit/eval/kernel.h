@@ -105,6 +105,10 @@ struct KernelDefinition {
     // True for kernels that read call.geometry (texcoord, position, frame, ...): they vary per point even
     // when every input is constant, so the compiler never folds them.
     bool readsGeometry = false;
+    // The index of an input the kernel differentiates (heighttonormal's height), or -1. The compiler then
+    // appends two more ports after the nodedef's inputs: that input's value one texel further in u
+    // (GeometryBatch::texelSize), and one texel further in v, computed from the shifted geometry.
+    int differentiatedInput = -1;
 };
 
 // Every kernel mxkit knows, from libraries/*/cpu/*.cpp (each file registers its group with a static

@@ -26,6 +26,7 @@ struct Instruction {
     std::vector<std::string> texts;     // value per input for string inputs (empty otherwise)
     std::vector<int> outputs;           // register per output
     std::shared_ptr<const void> state;  // what the kernel's prepare() built
+    int geometryVariant = 0;            // 0: the geometry as given; 1, 2: shifted one texel in u, in v
     std::string node;                   // name path of the node, for messages: "graph1/noise1"
     SourceLocation location;
 };

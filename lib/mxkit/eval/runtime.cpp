@@ -21,6 +21,9 @@ Runtime::Runtime(const Program& program) : program_(program), registers_(program
                         kBatchSize, v);
         }
     }
+    for (const Instruction& ins : program.instructions) shifts_ = shifts_ || ins.geometryVariant != 0;
+    if (shifts_)
+        for (auto& buffer : shifted_) buffer.assign(5 * kBatchSize, 0.0f);
     inPorts_.resize(program.instructions.size());
     outPorts_.resize(program.instructions.size());
     for (std::size_t i = 0; i < program.instructions.size(); ++i) {
@@ -43,7 +46,32 @@ Runtime::Runtime(const Program& program) : program_(program), registers_(program
     }
 }
 
+void Runtime::shiftGeometry(const GeometryBatch& geometry, int count) {
+    // Variant v moves the point one texel along u (v = 1) or v (v = 2): texcoord by the texel size, and
+    // position along the tangent or bitangent by the same amount (on the unit plane, exactly the point the
+    // neighbouring texel sees).
+    for (int v = 0; v < 2; ++v) {
+        float* tc = shifted_[v].data();
+        float* pos = tc + 2 * kBatchSize;
+        const float step = geometry.texelSize[v];
+        for (int c = 0; c < 2; ++c)
+            for (int i = 0; i < count; ++i)
+                tc[c * kBatchSize + i] = (geometry.texcoord ? geometry.texcoord[c * kBatchSize + i] : 0.0f) + (c == v ? step : 0.0f);
+        const float* dir = v == 0 ? geometry.tangent : geometry.bitangent;
+        for (int c = 0; c < 3; ++c)
+            for (int i = 0; i < count; ++i) {
+                float p = geometry.position ? geometry.position[c * kBatchSize + i] : 0.0f;
+                float d = dir ? dir[c * kBatchSize + i] : (c == v ? 1.0f : 0.0f);
+                pos[c * kBatchSize + i] = p + d * step;
+            }
+        shiftedBatch_[v] = geometry;
+        shiftedBatch_[v].texcoord = tc;
+        shiftedBatch_[v].position = pos;
+    }
+}
+
 void Runtime::run(const GeometryBatch& geometry, int count) {
+    if (shifts_) shiftGeometry(geometry, count);
     KernelCall call;
     call.count = count;
     call.geometry = &geometry;
@@ -54,6 +82,7 @@ void Runtime::run(const GeometryBatch& geometry, int count) {
         call.outputs = outPorts_[i].data();
         call.outputCount = static_cast<int>(outPorts_[i].size());
         call.state = ins.state.get();
+        call.geometry = ins.geometryVariant == 0 ? &geometry : &shiftedBatch_[ins.geometryVariant - 1];
         ins.kernel->run(call);
     }
 }

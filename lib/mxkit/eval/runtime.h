@@ -26,6 +26,11 @@ private:
     // Ports of every instruction, built once: running a batch is then kernel calls and nothing else.
     std::vector<std::vector<InPort>> inPorts_;
     std::vector<std::vector<OutPort>> outPorts_;
+    // Geometry shifted one texel in u and in v, for instructions upstream of a differentiating kernel.
+    bool shifts_ = false;
+    std::vector<float> shifted_[2];  // texcoord (2) and position (3) components, kBatchSize each
+    GeometryBatch shiftedBatch_[2];
+    void shiftGeometry(const GeometryBatch& geometry, int count);
 };
 
 }  // namespace mxkit::eval
