@@ -11,6 +11,8 @@ set(MXKIT_TEST_ENV "MXKIT_CORPUS_DIR=${MXKIT_CORPUS_DIR}" "MXKIT_TEST_DATA=${CMA
 file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
 target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest)
+# The texture kernel tests write their own small images.
+target_link_libraries(mxkit_unit_tests PRIVATE PkgConfig::OpenImageIO)
 target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}")
 

@@ -19,9 +19,7 @@ namespace {
 // Nodes whose CPU kernels are not written yet. Each must still fail here, so that this list cannot go
 // stale; the evaluator issue is not resolved while it is not empty.
 const std::set<std::string> kPending = {
-    "image", "latlongimage", "hextiledimage", "hextilednormalmap",  // and the graphs built on image:
-    "tiledimage", "triplanarprojection",                            // (tiledimage, triplanarprojection)
-    "blur", "heighttonormal", "bump",                               // convolution
+    "blur", "heighttonormal", "bump",  // convolution
 };
 
 }  // namespace

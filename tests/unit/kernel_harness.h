@@ -31,6 +31,7 @@ struct Input {
 
 struct Result {
     std::vector<std::vector<std::vector<float>>> outputs;  // outputs[output][lane][component]
+    mxkit::Diagnostics diagnostics;                          // what prepare() reported
     const std::vector<float>& lane(int l, int output = 0) const { return outputs[output][l]; }
 };
 
@@ -40,7 +41,7 @@ struct Result {
 inline Result run(const char* function, std::vector<Input> inputs, std::vector<int> outputComponents, int count = 1,
                   const mxkit::eval::GeometryBatch* geometry = nullptr,
                   std::vector<mxkit::eval::PrepareContext::Input> prepareInputs = {},
-                  std::vector<std::string> outputTypes = {}) {
+                  std::vector<std::string> outputTypes = {}, std::string workingColorspace = {}) {
     const mxkit::eval::KernelDefinition* k = mxkit::eval::findKernel(function);
     REQUIRE_MESSAGE(k, "no kernel registered as " << function);
     std::vector<std::vector<float>> storage(inputs.size());
@@ -79,6 +80,7 @@ inline Result run(const char* function, std::vector<Input> inputs, std::vector<i
         }
         ctx.inputs = prepareInputs;
         ctx.outputTypes = outputTypes;
+        ctx.workingColorspace = workingColorspace;
         ctx.diagnostics = &diagnostics;
         state = k->prepare(ctx);
     }
@@ -93,6 +95,7 @@ inline Result run(const char* function, std::vector<Input> inputs, std::vector<i
     call.geometry = geometry ? geometry : &defaultGeometry;
     k->run(call);
     Result r;
+    r.diagnostics = std::move(diagnostics);
     r.outputs.resize(outputComponents.size());
     for (size_t o = 0; o < outputComponents.size(); ++o) {
         for (int lane = 0; lane < count; ++lane) {
