@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <string_view>
 #include <cstdio>
 #include <system_error>
 
@@ -14,49 +15,97 @@ namespace {
 
 using namespace mxkit::image;
 
-ReadResult readWithOiio(const std::filesystem::path& path, const std::string& layer) {
-    ReadResult result;
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) {
-        std::string e = OIIO::geterror();
-        result.error = e.empty() ? "cannot open the image" : e;
-        return result;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
-        static_cast<long long>(spec.width) * spec.height > (1LL << 28)) {
-        result.error = "the image has an unusable size";
-        return result;
-    }
-    int first = 0, count = spec.nchannels;
-    if (!layer.empty()) {
-        first = -1;
-        count = 0;
-        for (int c = 0; c < spec.nchannels; ++c) {
-            const std::string& n = spec.channelnames[static_cast<std::size_t>(c)];
-            if (n.size() > layer.size() && n.compare(0, layer.size(), layer) == 0 && n[layer.size()] == '.') {
-                if (first < 0) first = c;
-                count = c - first + 1;
-            }
+// OIIO keeps a per-thread error string; taking it keeps it from growing (and from OIIO printing it at exit).
+std::string takeOiioError(const OIIO::ImageInput* in) {
+    std::string message = in ? in->geterror() : std::string();
+    std::string global = OIIO::geterror();
+    if (message.empty()) message = global;
+    if (message.empty()) message = "unknown error";
+    // OIIO messages may end in a newline.
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    return message;
+}
+
+// Where a channel's suffix (after "<layer>.") ranks: R/X first, then G/Y, B/Z, A/W; others keep file order.
+int channelRank(std::string_view suffix) {
+    if (suffix.size() == 1) {
+        switch (suffix[0]) {
+            case 'R': case 'r': case 'X': case 'x': return 0;
+            case 'G': case 'g': case 'Y': case 'y': return 1;
+            case 'B': case 'b': case 'Z': case 'z': return 2;
+            case 'A': case 'a': case 'W': case 'w': return 3;
+            default: break;
         }
-        if (first < 0) {
-            result.error = "the image has no layer '" + layer + "'";
+    }
+    return 4;
+}
+
+ReadResult readWithOiio(const std::filesystem::path& file, const std::string& layer) {
+    const std::string path = file.string();
+    ReadResult result;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        result.error = takeOiioError(nullptr);
+        return result;
+    }
+    int subimage = 0;
+    std::vector<int> channels;  // the file channels that become r, g, b, a (up to four)
+    if (!layer.empty()) {
+        bool found = false;
+        for (int s = 0; !found && in->seek_subimage(s, 0); ++s)
+            if (std::string_view(in->spec().get_string_attribute("oiio:subimagename")) == layer) {
+                subimage = s;
+                found = true;
+            }
+        if (found) {
+            for (int c = 0; c < std::min(in->spec().nchannels, 4); ++c) channels.push_back(c);
+        } else if (in->seek_subimage(0, 0)) {
+            const std::string prefix = std::string(layer) + ".";
+            std::vector<std::pair<int, int>> ranked;  // (rank, channel)
+            const auto& names = in->spec().channelnames;
+            for (int c = 0; c < static_cast<int>(names.size()); ++c)
+                if (names[c].size() > prefix.size() && names[c].compare(0, prefix.size(), prefix) == 0)
+                    ranked.emplace_back(channelRank(std::string_view(names[c]).substr(prefix.size())), c);
+            std::stable_sort(ranked.begin(), ranked.end(),
+                             [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (std::size_t i = 0; i < ranked.size() && i < 4; ++i) channels.push_back(ranked[i].second);
+        }
+        if (channels.empty()) {
+            result.error = "no layer '" + std::string(layer) + "'";
+            takeOiioError(in.get());
             return result;
         }
+    } else {
+        for (int c = 0; c < std::min(in->spec().nchannels, 4); ++c) channels.push_back(c);
     }
+    if (!in->seek_subimage(subimage, 0)) {
+        result.error = takeOiioError(in.get());
+        return result;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || channels.empty()) {
+        result.error = "the image has no pixels";
+        return result;
+    }
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(subimage, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
+        result.error = takeOiioError(in.get());
+        return result;
+    }
+    in->close();
+
+    // The chosen channels (at most four), in their rank order, interleaved.
     Image image;
     image.width = spec.width;
     image.height = spec.height;
-    image.channels = count;
+    image.channels = static_cast<int>(channels.size());
     image.colorspace = spec.get_string_attribute("oiio:ColorSpace");
     image.bitsPerChannel = static_cast<int>(spec.format.size() * 8);
-    image.pixels.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                        static_cast<std::size_t>(count));
-    if (!in->read_image(0, 0, first, first + count, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-        std::string e = in->geterror();
-        result.error = e.empty() ? "cannot read the image" : e;
-        return result;
-    }
+    const std::size_t texels = static_cast<std::size_t>(spec.width) * spec.height;
+    image.pixels.resize(texels * channels.size());
+    for (std::size_t t = 0; t < texels; ++t)
+        for (std::size_t i = 0; i < channels.size(); ++i)
+            image.pixels[t * channels.size() + i] = pixels[t * static_cast<std::size_t>(spec.nchannels) + static_cast<std::size_t>(channels[i])];
     result.image = std::move(image);
     return result;
 }
@@ -138,6 +187,7 @@ std::unique_ptr<ImageWriter> openWithOiio(const std::filesystem::path& finalPath
     }
     OIIO::ImageSpec s(spec.width, spec.height, spec.channels, typeOf(spec.depth));
     if (!spec.colorspace.empty()) s.attribute("oiio:ColorSpace", spec.colorspace);
+    if (static_cast<int>(spec.channelNames.size()) == spec.channels) s.channelnames = spec.channelNames;
     if (spec.tileSize > 0) {
         s.tile_width = spec.tileSize;
         s.tile_height = spec.tileSize;

@@ -35,7 +35,8 @@ struct ReadResult {
     std::string error;  // why not, when there is no image
 };
 
-// Reads the whole image (the named layer's channels when `layer` is not empty: channels "layer.R", ...).
+// Reads the whole image: its first four channels, or those of the named layer when `layer` is not empty
+// (a subimage of that name, else the channels "layer.R", "layer.G", ... in R, G, B, A order).
 ReadResult readImage(const std::filesystem::path& path, const std::string& layer = {});
 
 enum class PixelDepth { UInt8, UInt16, Half, Float };
@@ -47,6 +48,7 @@ struct WriteSpec {
     PixelDepth depth = PixelDepth::UInt8;
     std::string colorspace;  // tagged into the file's metadata when the format keeps it
     int tileSize = 0;        // > 0: a tiled file (EXR, TIFF) written tile by tile
+    std::vector<std::string> channelNames;  // optional ("R", "G", "B", or "diffuse.R", ...)
 };
 
 // Writes an image piece by piece: scanline bands, or tiles for a tiled spec. The file appears under its
