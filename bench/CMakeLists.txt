@@ -1,3 +1,8 @@
 # Benchmarks print figures; they are not tests. See bench/README.md.
 add_executable(mxkit_bench_read read_corpus.cpp)
 target_link_libraries(mxkit_bench_read PRIVATE mxkit::mxkit fmt::fmt)
+
+add_executable(mxkit_bench_eval eval_math_graph.cpp)
+target_link_libraries(mxkit_bench_eval PRIVATE mxkit::mxkit fmt::fmt)
+# The hand-written reference is compiled as a user would compile their own fast code.
+target_compile_options(mxkit_bench_eval PRIVATE -O3)
