@@ -65,6 +65,9 @@ inline mxkit::DefinitionSignature signatureOf(const mxkit::Element& nodedef,
     }
     if (withOutputs)
         for (const mxkit::Element* out : withOutputs->childElements("output")) s.outputTypes.emplace_back(out->type());
+    std::size_t sameNode = 0;
+    for (const auto& [name, other] : byName) sameNode += other->attribute("node") == nodedef.attribute("node");
+    s.onlyDefinition = sameNode == 1;
     return s;
 }
 

@@ -22,15 +22,37 @@ TEST_CASE("nodedef names: ND_node_outputtype, or ND_node_inputtype_outputtype") 
     CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_color3", add));
     CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_float_color3", add));
     CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_color3_color3", add));
-    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_color3FA", add));
     CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_vector3", add));
-    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add", add));
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add", add));  // add has many nodedefs
     CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "IM_add_color3", add));
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_adder_color3", add));
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add__color3", add));
     // The input type comes before the output type, never after.
     CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_color3_float", add));
-    // Types are spelled exactly.
-    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_mix_bsdf", sig("mix", {"BSDF"}, {"BSDF", "float"})));
-    CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_mix_BSDF", sig("mix", {"BSDF"}, {"BSDF", "float"})));
+}
+
+TEST_CASE("the latitude the official libraries establish") {
+    auto add = sig("add", {"color3"}, {"color3", "float"});
+    // Qualifier capitals after a type token tell variants apart.
+    CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_color3FA", add));
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_color3fa", add));
+    // A type that is no type of the definition is a slip, qualifier or not.
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_add_boolean4", add));
+    // Types match whatever their case.
+    CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_mix_bsdf", sig("mix", {"BSDF"}, {"BSDF", "float"})));
+    // An input type alone: dotproduct's output is a float.
+    CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_dotproduct_vector3", sig("dotproduct", {"float"}, {"vector3", "vector3"})));
+    // A node's only definition may leave its type out; a node with several may not.
+    auto material = sig("surfacematerial", {"material"}, {"surfaceshader"});
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_surfacematerial", material));
+    material.onlyDefinition = true;
+    CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_surfacematerial", material));
+    // The node part must be the node.
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_logical_and", sig("and", {"boolean"}, {"boolean", "boolean"})));
+    // Wrong or doubled prefixes.
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::Implementation, "IMP_add_color3", add));
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeGraph, "NG_NG_add_color3", add));
+    CHECK(conventionalName(DefinitionKind::NodeDef, add) == "ND_add_color3");
 }
 
 TEST_CASE("multi-output nodes are named by an input type, or by their common output type") {
@@ -42,6 +64,7 @@ TEST_CASE("multi-output nodes are named by an input type, or by their common out
     auto mixed = sig("split", {"float", "vector2"}, {"vector3"});
     CHECK(followsNamingConvention(DefinitionKind::NodeDef, "ND_split_vector3", mixed));
     CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeDef, "ND_split_float", mixed));
+    CHECK(conventionalName(DefinitionKind::NodeDef, mixed) == "ND_split_vector3");
 }
 
 TEST_CASE("target and version suffixes, in that order, only when the definition has them") {
@@ -50,10 +73,13 @@ TEST_CASE("target and version suffixes, in that order, only when the definition 
     CHECK(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_genglsl", s));
     CHECK(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_100", s));
     CHECK(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_genglsl_100", s));
+    CHECK(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_1_0_0", s));
+    CHECK(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_1_0", s));
     CHECK_FALSE(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_100_genglsl", s));
-    CHECK_FALSE(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_1_0_0", s));
+    CHECK_FALSE(followsNamingConvention(DefinitionKind::Implementation, "IM_standard_surface_surfaceshader_2_0", s));
     CHECK_FALSE(followsNamingConvention(DefinitionKind::NodeGraph, "NG_standard_surface_surfaceshader_genosl", s));
     CHECK(followsNamingConvention(DefinitionKind::NodeGraph, "NG_standard_surface_surfaceshader_100", s));
+    CHECK(conventionalName(DefinitionKind::Implementation, s) == "IM_standard_surface_surfaceshader_genglsl_100");
     auto plain = sig("image", {"color3"}, {"filename"});
     CHECK_FALSE(followsNamingConvention(DefinitionKind::Implementation, "IM_image_color3_cpu", plain));
     plain.target = "cpu";
