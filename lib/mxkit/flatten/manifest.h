@@ -1,0 +1,27 @@
+#pragma once
+// A package's manifest.json: the document it holds and every file in it, each with its size and SHA-256,
+// so that a receiver can check the package is complete and unchanged (schemas/manifest.schema.json).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mxkit {
+
+struct ManifestEntry {
+    std::string path;    // inside the package, '/'-separated, relative to its folder
+    std::uint64_t size = 0;
+    std::string sha256;  // lower-case hexadecimal
+    std::string source;  // the file it was copied from (for the document: the input document)
+};
+
+struct Manifest {
+    std::string document;  // the package's .mtlx, as a path inside the package
+    std::vector<ManifestEntry> files;
+};
+
+// The JSON text: keys sorted, files sorted by path, two-space indentation, a final newline; no timestamps,
+// so that the same package always has the same manifest.
+std::string manifestToJson(const Manifest& manifest);
+
+}  // namespace mxkit

@@ -1,0 +1,47 @@
+#pragma once
+// Packages: a folder holding a flattened document, a copy of every file it references and a manifest.
+//
+//   DIR/<name>.mtlx        the document, its filename values relative to it ("textures/grid.<UDIM>.png")
+//   DIR/textures/...       every referenced file: images with all their <UDIM>/<UVTILE> tiles, and the
+//                          source files of the native implementations the document keeps
+//   DIR/manifest.json      {"document", "files": [{"path", "size", "sha256", "source"}]}, the document included
+//
+// Safety: files are copied under names made from their base name alone (characters outside
+// [A-Za-z0-9._-] replaced, a leading '.' replaced), so no reference — "../../etc/passwd", an absolute path
+// — can make the package write outside DIR; a symlink is copied as the file it points to. Names that clash
+// get _2, _3 ... before the extension, in sorted order of the sources, so the layout is deterministic.
+// The package is assembled in a temporary folder beside DIR and renamed into place when complete.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "mxkit/flatten/manifest.h"
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/document.h"
+
+namespace mxkit {
+
+struct PackageOptions {
+    bool force = false;         // replace an existing non-empty DIR (it stays intact until the new one is ready)
+    bool allowMissing = false;  // a missing referenced file is a warning, and its reference is kept
+};
+
+struct PackageResult {
+    bool ok = false;
+    // True when the package was refused before any work (DIR exists and is not empty, DIR is a file): a
+    // usage problem rather than a problem of the document.
+    bool refused = false;
+    Diagnostics diagnostics;
+    Manifest manifest;
+};
+
+// `document` holds absolute filenames (flatten.h); `input` is the document it came from (its file name
+// names the package's document, and it is the manifest's source for it).
+PackageResult writePackage(Document document, const std::filesystem::path& input, const std::filesystem::path& dir,
+                           const PackageOptions& options = {});
+
+// The name a referenced file takes in a package: its base name with unsafe characters replaced.
+std::string safePackageName(const std::string& baseName);
+
+}  // namespace mxkit

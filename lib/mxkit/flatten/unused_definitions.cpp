@@ -1,0 +1,94 @@
+#include "mxkit/flatten/unused_definitions.h"
+
+#include <set>
+
+#include "mxkit/flatten/definitions.h"
+
+namespace mxkit {
+
+namespace {
+
+bool isDefinition(const Element& e) {
+    if (!e.isElement()) return false;
+    return e.category == "nodedef" || e.category == "implementation" || e.category == "typedef" ||
+           (e.category == "nodegraph" && e.hasAttribute("nodedef"));
+}
+
+class UsageScan {
+public:
+    UsageScan(const Document& doc, const LibrarySet& libraries) : defs_(doc, libraries) {}
+
+    // An element and everything below it: each node instance marks the nodedef it resolves to.
+    void visit(const Element& element) {
+        if (element.category != "input" && element.category != "output" && element.category != "token") {
+            std::string why;
+            FlattenDefinitions::Found found = defs_.nodedefFor(element, why);
+            if (found.nodedef && found.set == &defs_.own()) use(*found.nodedef);
+        }
+        scan(element);
+    }
+    void scan(const Element& element) {
+        for (const Element* c : element.childElements()) visit(*c);
+    }
+    void use(const NodeDef& nodedef) {
+        for (const NodeDef* nd : defs_.own().inheritChain(nodedef)) {
+            if (!usedNodeDefs.insert(nd->name).second) continue;
+            for (const ImplementationDef* impl : defs_.own().implementationsOf(nd->name)) {
+                usedImplementations.insert(impl->element);
+                if (impl->kind == ImplementationDef::Kind::NodeGraph) scan(*impl->element);
+            }
+        }
+    }
+
+    std::set<std::string> usedNodeDefs;
+    std::set<const Element*> usedImplementations;  // elements of the own set's copy
+
+private:
+    FlattenDefinitions defs_;
+};
+
+void collectTypes(const Element& e, std::set<std::string>& types) {
+    if (std::string_view t = e.type(); !t.empty()) types.insert(std::string(t));
+    for (const Element* c : e.childElements()) collectTypes(*c, types);
+}
+
+}  // namespace
+
+std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& libraries) {
+    UsageScan usage(document, libraries);
+    for (const Element* top : document.root.childElements())
+        if (!isDefinition(*top)) usage.visit(*top);
+    // Implementations are matched by name: the scan saw the own set's copies.
+    std::set<std::string> usedImplementationNames;
+    for (const Element* e : usage.usedImplementations) usedImplementationNames.insert(std::string(e->name()));
+
+    auto keep = [&](const Element& e) {
+        if (!isDefinition(e)) return true;
+        if (e.category == "nodedef") return usage.usedNodeDefs.count(std::string(e.name())) != 0;
+        if (e.category == "typedef") return true;  // decided below, once the other definitions are settled
+        return usedImplementationNames.count(std::string(e.name())) != 0;
+    };
+    std::size_t removed = 0;
+    auto sweep = [&](auto&& keepElement) {
+        std::vector<Element> kept;
+        for (Element& e : document.root.children) {
+            if (keepElement(e)) {
+                kept.push_back(std::move(e));
+                continue;
+            }
+            ++removed;
+            // Its description: a comment right before it, with at most whitespace between.
+            while (!kept.empty() && kept.back().kind == NodeKind::Text) kept.pop_back();
+            if (!kept.empty() && kept.back().isComment()) kept.pop_back();
+        }
+        document.root.children = std::move(kept);
+    };
+    sweep(keep);
+    std::set<std::string> types;
+    for (const Element* top : document.root.childElements())
+        if (top->category != "typedef") collectTypes(*top, types);
+    sweep([&](const Element& e) { return !e.isElement() || e.category != "typedef" || types.count(std::string(e.name())); });
+    return removed;
+}
+
+}  // namespace mxkit
