@@ -1,23 +1,104 @@
-// mxflatten: Write self-contained MaterialX documents and verifiable packages.
-//
-// Not yet in this version: inlining XIncludes, flattening node graphs and writing packages. The tool exists so that scripts and packaging can rely on its name,
-// --help and --version; run on any input, it says that it cannot do the work yet and exits 2.
+// mxflatten: write self-contained MaterialX documents and verifiable packages (docs/mxflatten.md).
 
+#include <filesystem>
 #include <fmt/core.h>
 
 #include "common/cli.h"
+#include "mxkit/flatten/flatten.h"
+#include "mxkit/flatten/package.h"
+
+namespace fs = std::filesystem;
+using namespace mxkit;
 
 int main(int argc, char** argv) {
-    CLI::App app{"Write self-contained MaterialX documents and verifiable packages.\n\n"
-                 "Not yet in this version: inlining XIncludes, flattening node graphs and writing packages. Running it on a document\n"
-                 "exits with status 2 and says so.",
+    CLI::App app{"Write a self-contained MaterialX document (-o) or a package folder with every file it references\n"
+                 "and a manifest of SHA-256 checksums (--package).\n\n"
+                 "XIncludes of non-core libraries are inlined (stdlib, pbrlib and bxdf stay implicit), unused\n"
+                 "definitions are dropped, fileprefix is folded into filenames and known tokens are resolved.\n"
+                 "Exit codes: 0 written, 1 could not flatten or package, 2 bad usage.",
                  "mxflatten"};
-    std::vector<std::string> args;
-    std::string output;
-    app.add_option("ARGS", args, "Arguments (not processed yet)");
-    app.add_option("-o,--output", output, "Output path (not processed yet)");
-    mxkit::cli::addVersionFlag(app, "mxflatten");
-    if (int rc = mxkit::cli::parse(app, argc, argv); rc >= 0) return rc;
-    fmt::print(stderr, "mxflatten: error: not available yet in this version of mxkit (inlining XIncludes, flattening node graphs and writing packages is still to come)\n");
-    return mxkit::cli::kExitUsage;
+    std::string input, output, packageDir, pathStyle = "relative";
+    std::vector<std::string> paths, libraries;
+    bool keepUnused = false, flattenGraphs = false, force = false, allowMissing = false, quiet = false, verbose = false,
+         noColor = false, noDefaultLibraries = false;
+    app.add_option("FILE", input, "The document to flatten")->required();
+    auto* out = app.add_option("-o,--output", output, "Write the flattened document here (may be FILE itself)")->type_name("OUT.mtlx");
+    auto* pkg = app.add_option("--package", packageDir, "Write a package folder: DIR/<name>.mtlx, DIR/textures/, DIR/manifest.json")->type_name("DIR");
+    out->excludes(pkg);
+    app.add_flag("--flatten-graphs", flattenGraphs, "Replace instances of custom nodegraph nodes by their graphs' nodes");
+    app.add_flag("--keep-unused", keepUnused, "Keep definitions the document does not use");
+    app.add_option("--paths", pathStyle, "Filename values in OUT: relative (to OUT) or absolute")
+        ->check(CLI::IsMember({"relative", "absolute"}))->excludes(pkg);
+    app.add_flag("--force", force, "With --package: replace a non-empty DIR (kept intact until the new one is ready)");
+    app.add_flag("--allow-missing", allowMissing, "With --package: a missing referenced file is a warning, its reference kept");
+    app.add_option("--path", paths, "Add a search-path directory (repeatable; searched first)")->type_name("DIR")->allow_extra_args(false);
+    app.add_option("--library", libraries, "Add a library root folder (repeatable)")->type_name("DIR")->allow_extra_args(false);
+    app.add_flag("--no-default-libraries", noDefaultLibraries, "Do not use mxkit's embedded libraries");
+    app.add_flag("-q,--quiet", quiet, "Print nothing but errors");
+    app.add_flag("-v,--verbose", verbose, "Also print notes, each file read and what was done");
+    app.add_flag("--no-color", noColor, "Never colour the output (NO_COLOR in the environment does the same)");
+    cli::addVersionFlag(app, "mxflatten");
+    if (int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
+
+    auto usage = [](const std::string& message) {
+        fmt::print(stderr, "mxflatten: error: {}\nRun 'mxflatten --help' for usage.\n", message);
+        return cli::kExitUsage;
+    };
+    if (output.empty() && packageDir.empty()) return usage("give -o OUT.mtlx or --package DIR");
+    if (packageDir.empty() && (force || allowMissing)) return usage("--force and --allow-missing go with --package");
+    std::error_code ec;
+    if (!fs::is_regular_file(input, ec)) return usage("'" + input + "' is not a readable file");
+
+    LibraryRootOptions roots;
+    roots.useDefaultLibraries = !noDefaultLibraries;
+    for (const std::string& l : libraries) roots.extraRoots.emplace_back(l);
+    LibrarySet librarySet = loadLibraries(roots);
+    SearchPath searchPath;
+    for (const std::string& p : paths) searchPath.addPath(p);
+    searchPath.addEnvironmentFromProcess();
+    for (const fs::path& root : librarySet.roots()) searchPath.addLibraryRoot(root);
+
+    bool color = cli::useColor(stderr, noColor);
+    auto print = [&](const Diagnostics& diagnostics) {
+        for (const Diagnostic& d : diagnostics) {
+            if (d.severity == Severity::Note && !verbose) continue;
+            if (d.severity == Severity::Warning && quiet) continue;
+            cli::printDiagnostic(stderr, d, color);
+        }
+    };
+    if (verbose) print(librarySet.diagnostics());
+
+    FlattenOptions options;
+    options.keepUnused = keepUnused;
+    options.flattenGraphs = flattenGraphs;
+    FlattenResult flattened = flattenDocument(input, searchPath, librarySet, options);
+    print(flattened.diagnostics);
+    if (verbose)
+        for (const fs::path& f : flattened.files) fmt::print(stderr, "mxflatten: read {}\n", f.string());
+    if (!flattened.document) {
+        fmt::print(stderr, "mxflatten: error: could not flatten '{}'\n", input);
+        return cli::kExitFindings;
+    }
+
+    if (!packageDir.empty()) {
+        PackageOptions packageOptions;
+        packageOptions.force = force;
+        packageOptions.allowMissing = allowMissing;
+        PackageResult packaged = writePackage(std::move(*flattened.document), input, packageDir, packageOptions);
+        print(packaged.diagnostics);
+        if (!packaged.ok) return packaged.refused ? cli::kExitUsage : cli::kExitFindings;
+        if (verbose)
+            fmt::print(stderr, "mxflatten: wrote package {} ({} files, {} graphs flattened, {} definitions dropped)\n",
+                       packageDir, packaged.manifest.files.size(), flattened.graphsFlattened, flattened.definitionsDropped);
+        return cli::kExitOk;
+    }
+    PathStyle style = pathStyle == "absolute" ? PathStyle::Absolute : PathStyle::Relative;
+    if (std::optional<Diagnostic> failed = writeFlattened(std::move(*flattened.document), output, style)) {
+        print({*failed});
+        return cli::kExitFindings;
+    }
+    if (verbose)
+        fmt::print(stderr, "mxflatten: wrote {} ({} graphs flattened, {} definitions dropped)\n", output,
+                   flattened.graphsFlattened, flattened.definitionsDropped);
+    return cli::kExitOk;
 }
