@@ -239,3 +239,33 @@ TEST_CASE("core libraries: stdlib, pbrlib and bxdf, by folder") {
     CHECK_FALSE(isCoreLibraryFile("stdlib_defs.mtlx"));
     CHECK_FALSE(isCoreLibraryFile("targets/genglsl.mtlx"));
 }
+
+TEST_CASE("flatten graphs: the instance's tokens name the graph's files, found beside the library") {
+    TempTree tree;
+    tree.write("lib/maps/oak.png", "oak");
+    tree.write("lib/maps/pine.png", "pine");
+    tree.write("lib/woodlib.mtlx", mtlx(
+        "  <nodedef name=\"ND_wood\" node=\"wood\">\n"
+        "    <token name=\"species\" type=\"string\" value=\"pine\" />\n"
+        "    <output name=\"out\" type=\"color3\" />\n"
+        "  </nodedef>\n"
+        "  <nodegraph name=\"NG_wood\" nodedef=\"ND_wood\">\n"
+        "    <image name=\"img\" type=\"color3\"><input name=\"file\" type=\"filename\" value=\"maps/[species].png\" /></image>\n"
+        "    <output name=\"out\" type=\"color3\" nodename=\"img\" />\n"
+        "  </nodegraph>\n"));
+    fs::path in = tree.write("doc/m.mtlx", mtlx(
+        "  <xi:include href=\"../lib/woodlib.mtlx\" />\n"
+        "  <wood name=\"w1\" type=\"color3\"><token name=\"species\" type=\"string\" value=\"oak\" /></wood>\n"
+        "  <wood name=\"w2\" type=\"color3\" />\n"));
+    FlattenOptions options;
+    options.flattenGraphs = true;
+    FlattenResult r = flatten(in, {}, options);
+    INFO(errorsOf(r.diagnostics));
+    REQUIRE(r.document);
+    CHECK_FALSE(hasErrors(r.diagnostics));
+    for (const Diagnostic& d : r.diagnostics) CHECK_MESSAGE(d.code != "flatten/missing-file", formatDiagnostic(d));
+    std::string text = flattenToFile(in, tree / "doc/flat.mtlx", {}, options);
+    CHECK(text.find("value=\"../lib/maps/oak.png\"") != std::string::npos);
+    CHECK(text.find("value=\"../lib/maps/pine.png\"") != std::string::npos);
+    CHECK(text.find("[species]") == std::string::npos);
+}

@@ -96,19 +96,48 @@ std::optional<fs::path> locateReference(std::string_view filename, const std::st
     return std::nullopt;
 }
 
+namespace {
+
+// A value whose [interface] or {host} tokens have no value yet names no file, but the folder before its
+// first token does: that folder is located as a file would be, and the rest is kept as written. When the
+// folder is found nowhere, the value stays as it is, for the application to search.
+std::string rebaseTokenised(const std::string& text, const std::string& documentFile, const SearchPath& searchPath) {
+    fs::path value{text};
+    fs::path folder, rest;
+    bool inRest = false;
+    for (const fs::path& part : value) {
+        std::string s = part.string();
+        inRest = inRest || s.find_first_of("[{") != std::string::npos;
+        (inRest ? rest : folder) /= part;
+    }
+    if (folder.empty() || rest.empty()) return text;
+    std::vector<fs::path> candidates;
+    if (folder.is_absolute()) candidates.push_back(folder);
+    else {
+        candidates.push_back(fs::path(documentFile).parent_path() / folder);
+        for (const SearchPathEntry& e : searchPath.entries()) candidates.push_back(e.directory / folder);
+    }
+    std::error_code ec;
+    for (const fs::path& c : candidates)
+        if (fs::is_directory(c, ec)) return (absoluteNormal(c) / rest).generic_string();
+    return text;
+}
+
+}  // namespace
+
 std::string rebaseFilename(const ElementPath& path, const std::map<std::string, std::string>& interfaceTokens,
                            const std::string& documentFile, const SearchPath& searchPath, Diagnostics& diagnostics) {
     const Element& holder = *path.back();
     SubstitutionResult resolved = resolveFilenameValue(path, interfaceTokens);
     if (resolved.text.empty() || isUriValue(resolved.text)) return resolved.text;
+    if (!resolved.unresolved.empty() || hasHostToken(resolved.text))
+        return rebaseTokenised(resolved.text, documentFile, searchPath);
     fs::path expected;
     if (auto found = locateReference(resolved.text, documentFile, searchPath, &expected)) return found->generic_string();
-    // A value with a token still in it names a file only once the token is known; it is rebased as written.
-    if (resolved.unresolved.empty() && !hasHostToken(resolved.text))
-        diagnostics.push_back(Diagnostic{Severity::Warning, "flatten/missing-file",
-                                         "file '" + resolved.text + "' is not found (looked beside '" +
-                                             fs::path(documentFile).parent_path().string() + "', then in the search path)",
-                                         holder.location, {}});
+    diagnostics.push_back(Diagnostic{Severity::Warning, "flatten/missing-file",
+                                     "file '" + resolved.text + "' is not found (looked beside '" +
+                                         fs::path(documentFile).parent_path().string() + "', then in the search path)",
+                                     holder.location, {}});
     return expected.generic_string();
 }
 

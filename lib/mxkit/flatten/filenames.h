@@ -35,7 +35,9 @@ std::vector<std::filesystem::path> filesOfReference(const std::filesystem::path&
 bool isUriValue(std::string_view value);
 
 // Rebases one value held by the last element of `path` (fileprefix, tokens, location); the caller stores
-// it. Unlocatable values become absolute beside their document and get a warning in `diagnostics`.
+// it. A value not found becomes absolute beside its document and gets a warning in `diagnostics`. A value
+// still holding [interface] or {host} tokens has its folder (the part before the first token) located
+// instead, and stays as written when that folder is found nowhere.
 std::string rebaseFilename(const ElementPath& path, const std::map<std::string, std::string>& interfaceTokens,
                            const std::string& documentFile, const SearchPath& searchPath, Diagnostics& diagnostics);
 
