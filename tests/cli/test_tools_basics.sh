@@ -13,8 +13,8 @@ for tool in mxlint mxflatten mxeval mxbake; do
   expect_err "--help"
 done
 
-# The tools not yet implemented say so and exit 2, rather than pretend.
-for tool in mxflatten mxeval mxbake; do
+# The tools not yet implemented say so and exit 2, rather than pretend (mxflatten: tests/cli/test_mxflatten.sh).
+for tool in mxeval mxbake; do
   run "$tool on a document" "$tool" "$SOURCE/tests/data/read/ok.mtlx"
   expect_rc 2
   expect_err "not available yet"

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "flatten_helpers.h"
 #include "mxkit/flatten/package.h"
@@ -35,9 +36,30 @@ std::vector<std::string> filesBelow(const fs::path& dir) {
     return out;
 }
 
+// The parts of schemas/manifest.schema.json a manifest can break: required keys, no others, the patterns.
+void checkAgainstSchema(const nlohmann::json& manifest) {
+    nlohmann::json schema = nlohmann::json::parse(readText(fs::path(MXKIT_TEST_DATA).parent_path().parent_path() /
+                                                           "schemas/manifest.schema.json"));
+    auto checkObject = [](const nlohmann::json& value, const nlohmann::json& objectSchema) {
+        REQUIRE(value.is_object());
+        for (const auto& key : objectSchema["required"]) CHECK_MESSAGE(value.contains(key.get<std::string>()), key);
+        for (const auto& [key, v] : value.items()) {
+            REQUIRE_MESSAGE(objectSchema["properties"].contains(key), "not in the schema: " << key);
+            const nlohmann::json& property = objectSchema["properties"][key];
+            if (property.contains("pattern"))
+                CHECK_MESSAGE(std::regex_search(v.get<std::string>(), std::regex(property["pattern"].get<std::string>())),
+                              key << " = " << v);
+            if (property["type"] == "integer") CHECK(v.is_number_unsigned());
+        }
+    };
+    checkObject(manifest, schema);
+    for (const auto& f : manifest["files"]) checkObject(f, schema["properties"]["files"]["items"]);
+}
+
 // The manifest lists exactly the package's files (but itself), each with its true size and SHA-256.
 void checkManifest(const fs::path& dir) {
     nlohmann::json manifest = nlohmann::json::parse(readText(dir / "manifest.json"));
+    checkAgainstSchema(manifest);
     std::vector<std::string> listed;
     for (const auto& f : manifest["files"]) {
         std::string path = f["path"];

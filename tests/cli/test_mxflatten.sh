@@ -1,0 +1,130 @@
+# mxflatten: exit codes, messages, bad usage, -o and --package as a user runs them.
+. "$(dirname "$0")/lib.sh"
+
+LIBS="$SOURCE/examples/libraries"
+mkdir -p "$WORK/src/tex"
+printf 'pixels' > "$WORK/src/tex/wood.png"
+cat > "$WORK/src/m.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39" xmlns:xi="http://www.w3.org/2001/XInclude">
+  <xi:include href="studiolib/studiolib_defs.mtlx" />
+  <nodegraph name="NG">
+    <image name="img" type="color3"><input name="file" type="filename" value="tex/wood.png" /></image>
+    <studio_tint name="warm" type="color3"><input name="in" type="color3" nodename="img" /></studio_tint>
+    <output name="out" type="color3" nodename="warm" />
+  </nodegraph>
+</materialx>
+XML
+
+# Bad usage: exit 2, with a hint.
+run "no arguments" mxflatten
+expect_rc 2
+run "no -o nor --package" mxflatten "$WORK/src/m.mtlx"
+expect_rc 2
+expect_err "give -o OUT.mtlx or --package DIR"
+expect_err "--help"
+run "-o and --package together" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --package "$WORK/p"
+expect_rc 2
+run "a bad --paths value" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --paths sideways
+expect_rc 2
+run "--force without --package" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --force
+expect_rc 2
+expect_err "go with --package"
+run "an input that does not exist" mxflatten "$WORK/nothing.mtlx" -o "$WORK/a.mtlx"
+expect_rc 2
+expect_err "nothing.mtlx"
+[ ! -e "$WORK/a.mtlx" ] && ok || fail "an output was written"
+
+# Could not flatten: exit 1 with file:line:col.
+run "a missing include" mxflatten "$SOURCE/tests/data/read/missing_include.mtlx" -o "$WORK/a.mtlx"
+expect_rc 1
+expect_err "missing_include.mtlx:[0-9]+:[0-9]+: error: .*\[xinclude/unresolved\]"
+[ ! -e "$WORK/a.mtlx" ] && ok || fail "an output was written"
+run "malformed XML" mxflatten "$SOURCE/tests/data/read/malformed.mtlx" -o "$WORK/a.mtlx"
+expect_rc 1
+expect_err "malformed.mtlx:[0-9]+:[0-9]+: error"
+run "studiolib not on the search path" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx"
+expect_rc 1
+expect_err "m.mtlx:3:3: error: cannot find included file 'studiolib/studiolib_defs.mtlx'"
+
+# -o: inlined, paths relative to OUT by default, absolute on request.
+mkdir -p "$WORK/out"
+run "-o" mxflatten "$WORK/src/m.mtlx" -o "$WORK/out/flat.mtlx" --path "$LIBS"
+expect_rc 0
+[ -z "$err" ] && ok || fail "expected no output on stderr"
+grep -q 'value="../src/tex/wood.png"' "$WORK/out/flat.mtlx" && ok || fail "relative path not rewritten"
+grep -q 'ND_studio_tint_color3' "$WORK/out/flat.mtlx" && ok || fail "studiolib not inlined"
+grep -q 'ND_studio_brick_color3' "$WORK/out/flat.mtlx" && fail "unused definition kept" || ok
+grep -q 'xi:include' "$WORK/out/flat.mtlx" && fail "an include is left" || ok
+run "--keep-unused" mxflatten "$WORK/src/m.mtlx" -o "$WORK/out/keep.mtlx" --path "$LIBS" --keep-unused
+expect_rc 0
+grep -q 'ND_studio_brick_color3' "$WORK/out/keep.mtlx" && ok || fail "--keep-unused dropped a definition"
+run "--paths absolute" mxflatten "$WORK/src/m.mtlx" -o "$WORK/out/abs.mtlx" --path "$LIBS" --paths absolute
+expect_rc 0
+grep -q "value=\"$WORK/src/tex/wood.png\"" "$WORK/out/abs.mtlx" && ok || fail "absolute path not written"
+run "--flatten-graphs -v" mxflatten "$WORK/src/m.mtlx" -o "$WORK/out/graphs.mtlx" --path "$LIBS" --flatten-graphs -v
+expect_rc 0
+expect_err "1 graphs flattened"
+grep -q 'studio_tint' "$WORK/out/graphs.mtlx" && fail "studio_tint is still there" || ok
+grep -q 'name="warm_faded"' "$WORK/out/graphs.mtlx" && ok || fail "the graph's nodes are not there"
+run "--library instead of an include" mxflatten "$SOURCE/examples/libraries/studiolib/studiolib_mtls.mtlx" -o "$WORK/out/mtls.mtlx" --flatten-graphs
+expect_rc 0
+
+# Determinism: the same input, the same bytes.
+mxflatten_twice() { "$BIN/mxflatten" "$WORK/src/m.mtlx" -o "$WORK/out/$1.mtlx" --path "$LIBS" --flatten-graphs; }
+mxflatten_twice one && mxflatten_twice two
+current="deterministic output"
+cmp -s "$WORK/out/one.mtlx" "$WORK/out/two.mtlx" && ok || fail "two runs differ"
+
+# -o onto the input itself.
+cp "$WORK/src/m.mtlx" "$WORK/src/self.mtlx"
+run "-o onto the input" mxflatten "$WORK/src/self.mtlx" -o "$WORK/src/self.mtlx" --path "$LIBS"
+expect_rc 0
+grep -q 'ND_studio_tint_color3' "$WORK/src/self.mtlx" && ok || fail "the input was not replaced by its flattened form"
+grep -q 'value="tex/wood.png"' "$WORK/src/self.mtlx" && ok || fail "the relative path changed"
+
+# --package.
+run "--package" mxflatten "$WORK/src/m.mtlx" --package "$WORK/pkg" --path "$LIBS"
+expect_rc 0
+[ -f "$WORK/pkg/m.mtlx" ] && [ -f "$WORK/pkg/manifest.json" ] && [ -f "$WORK/pkg/textures/wood.png" ] && ok || fail "package layout"
+grep -q 'value="textures/wood.png"' "$WORK/pkg/m.mtlx" && ok || fail "package filename not rewritten"
+sum=$(sha256sum "$WORK/pkg/textures/wood.png" | cut -d' ' -f1)
+grep -q "\"sha256\": \"$sum\"" "$WORK/pkg/manifest.json" && ok || fail "manifest sha256 differs from sha256sum"
+run "--package onto a non-empty folder" mxflatten "$WORK/src/m.mtlx" --package "$WORK/pkg" --path "$LIBS"
+expect_rc 2
+expect_err "is not empty; give --force"
+run "--package --force" mxflatten "$WORK/src/m.mtlx" --package "$WORK/pkg" --path "$LIBS" --force
+expect_rc 0
+run "--paths with --package" mxflatten "$WORK/src/m.mtlx" --package "$WORK/pkg2" --paths absolute
+expect_rc 2
+
+# A missing texture: an error for a package (no package left), a warning with --allow-missing.
+sed 's/tex\/wood.png/tex\/gone.png/' "$WORK/src/m.mtlx" > "$WORK/src/gone.mtlx"
+run "missing file" mxflatten "$WORK/src/gone.mtlx" --package "$WORK/pkg3" --path "$LIBS"
+expect_rc 1
+expect_err "gone.mtlx:5:[0-9]+: error: referenced file '.*gone.png' does not exist \[package/missing\]"
+[ ! -e "$WORK/pkg3" ] && ok || fail "a partial package was left"
+run "missing file, --allow-missing" mxflatten "$WORK/src/gone.mtlx" --package "$WORK/pkg3" --path "$LIBS" --allow-missing
+expect_rc 0
+expect_err "warning: referenced file .*gone.png' does not exist; the reference is kept"
+run "missing file, -q" mxflatten "$WORK/src/gone.mtlx" --package "$WORK/pkg4" --path "$LIBS" --allow-missing -q
+expect_rc 0
+[ -z "$err" ] && ok || fail "-q printed a warning"
+run "missing file with -o is a warning" mxflatten "$WORK/src/gone.mtlx" -o "$WORK/out/gone.mtlx" --path "$LIBS"
+expect_rc 0
+expect_err "warning: file 'tex/gone.png' is not found"
+
+# A filename escaping upwards stays inside the package.
+mkdir -p "$WORK/deep/a/b"
+printf 'secret' > "$WORK/secret.txt"
+cat > "$WORK/deep/a/b/esc.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <image name="img" type="color3"><input name="file" type="filename" value="../../../secret.txt" /></image>
+</materialx>
+XML
+run "path-escaping filename" mxflatten "$WORK/deep/a/b/esc.mtlx" --package "$WORK/deep/a/b/pkg"
+expect_rc 0
+[ -f "$WORK/deep/a/b/pkg/textures/secret.txt" ] && ok || fail "not copied into the package"
+grep -q '\.\./' "$WORK/deep/a/b/pkg/esc.mtlx" && fail "the package document still points outside" || ok
+finish
