@@ -290,3 +290,26 @@ TEST_CASE("package: with --flatten-graphs, a studiolib document needs nothing bu
     CHECK(filesBelow(tree / "pkg") == std::vector<std::string>{"manifest.json", "studiolib_mtls.mtlx"});
     checkManifest(tree / "pkg");
 }
+
+TEST_CASE("package: a tile of a pattern never clashes with another file of the same name") {
+    TempTree tree;
+    tree.write("src/a/grid.1001.png", "lone file");
+    tree.write("src/b/grid.1001.png", "tile 1001");
+    tree.write("src/b/grid.1002.png", "tile 1002");
+    tree.write("src/c/grid.1002.png", "another lone file");
+    fs::path in = tree.write("src/m.mtlx", mtlx(imageNode("lone", "a/grid.1001.png") + imageNode("tiles", "b/grid.&lt;UDIM&gt;.png") +
+                                                imageNode("other", "c/grid.1002.png")));
+    fs::path dir = tree / "pkg";
+    PackageResult p = package(in, dir);
+    INFO(errorsOf(p.diagnostics));
+    REQUIRE(p.ok);
+    // Sorted by source: a/grid.1001.png, b/grid.<UDIM>.png, c/grid.1002.png.
+    CHECK(readText(dir / "textures/grid.1001.png") == "lone file");
+    CHECK(readText(dir / "textures/grid.1001_2.png") == "tile 1001");
+    CHECK(readText(dir / "textures/grid.1002_2.png") == "tile 1002");
+    CHECK(readText(dir / "textures/grid.1002.png") == "another lone file");
+    ReadResult doc = readDocumentFromFile(dir / "m.mtlx");
+    REQUIRE(doc.document);
+    CHECK(doc.document->root.findChild("tiles")->findChild("file")->attribute("value") == "textures/grid.<UDIM>_2.png");
+    checkManifest(dir);
+}

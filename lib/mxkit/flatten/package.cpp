@@ -1,6 +1,8 @@
 #include "mxkit/flatten/package.h"
 
+#include <cstring>
 #include <map>
+#include <regex>
 #include <set>
 #include <system_error>
 #include <unistd.h>
@@ -49,7 +51,49 @@ struct Reference {
     fs::path source;           // absolute, as the document names it (a tile pattern stays a pattern)
     std::vector<fs::path> files;
     std::string packageName;   // under textures/
+    std::vector<std::string> targets;  // the name under textures/ of each of `files`
 };
+
+// The tokens of a tile pattern, in order: "<UDIM>" or "<UVTILE>".
+std::vector<std::string> tileTokens(const std::string& pattern) {
+    std::vector<std::string> tokens;
+    for (std::size_t i = 0; i < pattern.size(); ++i)
+        for (const char* t : {"<UDIM>", "<UVTILE>"})
+            if (pattern.compare(i, std::strlen(t), t) == 0) tokens.emplace_back(t);
+    return tokens;
+}
+
+// The package name of each tile: the package pattern with each token replaced by the tile's own number.
+std::vector<std::string> tileTargets(const std::string& sourcePattern, const std::string& packagePattern,
+                                     const std::vector<fs::path>& tiles) {
+    std::string re;
+    for (std::size_t i = 0; i < sourcePattern.size(); ++i) {
+        if (sourcePattern.compare(i, 6, "<UDIM>") == 0) { re += "([0-9]{4})"; i += 5; continue; }
+        if (sourcePattern.compare(i, 8, "<UVTILE>") == 0) { re += "(u[0-9]+_v[0-9]+)"; i += 7; continue; }
+        if (std::string_view("\\^$.|?*+()[]{}").find(sourcePattern[i]) != std::string_view::npos) re += '\\';
+        re += sourcePattern[i];
+    }
+    std::regex pattern(re);
+    std::vector<std::string> targets;
+    for (const fs::path& tile : tiles) {
+        std::smatch m;
+        std::string name = tile.filename().string();
+        std::regex_match(name, m, pattern);
+        std::string target;
+        std::size_t group = 1;
+        for (std::size_t i = 0; i < packagePattern.size(); ++i) {
+            std::size_t length = packagePattern.compare(i, 6, "<UDIM>") == 0 ? 6 : packagePattern.compare(i, 8, "<UVTILE>") == 0 ? 8 : 0;
+            if (length && group < m.size()) {
+                target += m[group++].str();
+                i += length - 1;
+            } else {
+                target += packagePattern[i];
+            }
+        }
+        targets.push_back(target);
+    }
+    return targets;
+}
 
 }  // namespace
 
@@ -119,13 +163,24 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
     // numbered in sorted order.
     std::set<std::string> taken;
     std::string documentName = safePackageName(input.filename().string());
+    // A pattern takes the names of all its tiles, so that a tile never clashes with another file.
     for (auto& [name, r] : references) {
         if (missing.count(name)) continue;
-        auto [stem, extension] = splitExtension(safePackageName(r.source.filename().string()));
+        std::string sourceName = r.source.filename().string();
+        auto [stem, extension] = splitExtension(safePackageName(sourceName));
+        auto targetsOf = [&](const std::string& candidate) {
+            return isTilePattern(sourceName) ? tileTargets(sourceName, candidate, r.files) : std::vector<std::string>{candidate};
+        };
+        auto free = [&](const std::vector<std::string>& targets) {
+            for (const std::string& t : targets)
+                if (taken.count(lower(t))) return false;
+            return true;
+        };
         std::string candidate = stem + extension;
-        for (int n = 2; taken.count(lower(candidate)); ++n) candidate = stem + "_" + std::to_string(n) + extension;
-        taken.insert(lower(candidate));
+        for (int n = 2; !free(targetsOf(candidate)); ++n) candidate = stem + "_" + std::to_string(n) + extension;
         r.packageName = candidate;
+        r.targets = targetsOf(candidate);
+        for (const std::string& t : r.targets) taken.insert(lower(t));
     }
 
     std::optional<fs::path> staging = makeStagingFolder(dir, ec);
@@ -152,20 +207,9 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
         return abandon(error("package/write", "cannot create '" + (*staging / kFolder).string() + "': " + ec.message()));
     for (auto& [name, r] : references) {
         if (missing.count(name)) continue;
-        for (const fs::path& file : r.files) {
-            // A tile keeps its tile number: the pattern's fixed parts are replaced, the number stays.
-            std::string target = r.packageName;
-            if (isTilePattern(r.packageName)) {  // one token per pattern, as the specification's examples
-                std::string sourcePattern = r.source.filename().string();
-                std::string tileName = file.filename().string();
-                std::size_t at = sourcePattern.find('<');
-                std::size_t close = sourcePattern.find('>', at);
-                std::size_t prefixLength = at, suffixLength = sourcePattern.size() - close - 1;
-                std::string number = tileName.substr(prefixLength, tileName.size() - prefixLength - suffixLength);
-                std::size_t packageAt = r.packageName.find('<');
-                std::size_t packageClose = r.packageName.find('>', packageAt);
-                target = r.packageName.substr(0, packageAt) + number + r.packageName.substr(packageClose + 1);
-            }
+        for (std::size_t i = 0; i < r.files.size(); ++i) {
+            const fs::path& file = r.files[i];
+            const std::string& target = r.targets[i];
             fs::path written = *staging / kFolder / target;
             // copy_file follows a symlink: the package gets the file's contents, never a link.
             if (!fs::copy_file(file, written, fs::copy_options::none, ec))
@@ -180,7 +224,8 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
         value.value = std::string(kFolder) + "/" + it->second.packageName;
     });
 
-    // Any other absolute value (a missing file kept with --allow-missing) is written relative to the package.
+    // Any other absolute value (a missing file kept with --allow-missing) stays absolute: it names where the
+    // file was expected, which no path inside the package would.
     writeFilenames(document, PathStyle::Absolute, dir);
     fs::path documentPath = *staging / documentName;
     if (std::optional<Diagnostic> failed = writeDocumentToFile(document, documentPath)) return abandon(*failed);
