@@ -48,6 +48,15 @@ int main(int argc, char** argv) {
     if (packageDir.empty() && (force || allowMissing)) return usage("--force and --allow-missing go with --package");
     std::error_code ec;
     if (!fs::is_regular_file(input, ec)) return usage("'" + input + "' is not a readable file");
+    for (const std::vector<std::string>* folders : {&paths, &libraries})
+        for (const std::string& folder : *folders)
+            if (!fs::is_directory(folder, ec)) return usage("'" + folder + "' is not a folder");
+    for (const std::string* target : {&output, &packageDir}) {
+        if (target->empty()) continue;
+        fs::path parent = fs::absolute(*target, ec).lexically_normal();
+        if (!parent.has_filename()) parent = parent.parent_path();
+        if (!fs::is_directory(parent.parent_path(), ec)) return usage("the folder of '" + *target + "' does not exist");
+    }
 
     LibraryRootOptions roots;
     roots.useDefaultLibraries = !noDefaultLibraries;

@@ -34,6 +34,19 @@ run "an input that does not exist" mxflatten "$WORK/nothing.mtlx" -o "$WORK/a.mt
 expect_rc 2
 expect_err "nothing.mtlx"
 [ ! -e "$WORK/a.mtlx" ] && ok || fail "an output was written"
+run "a --path that is not a folder" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --path "$WORK/nowhere"
+expect_rc 2
+expect_err "nowhere' is not a folder"
+run "a --library that is not a folder" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --library "$WORK/src/m.mtlx"
+expect_rc 2
+run "-o into a folder that does not exist" mxflatten "$WORK/src/m.mtlx" -o "$WORK/no/such/a.mtlx"
+expect_rc 2
+expect_err "does not exist"
+run "--package into a folder that does not exist" mxflatten "$WORK/src/m.mtlx" --package "$WORK/no/such/pkg"
+expect_rc 2
+[ ! -e "$WORK/no" ] && ok || fail "a folder was created"
+run "--allow-missing without --package" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --allow-missing
+expect_rc 2
 
 # Could not flatten: exit 1 with file:line:col.
 run "a missing include" mxflatten "$SOURCE/tests/data/read/missing_include.mtlx" -o "$WORK/a.mtlx"
