@@ -108,6 +108,10 @@ expect_rc 2
 expect_err "is not empty; give --force"
 run "--package --force" mxflatten "$WORK/src/m.mtlx" --package "$WORK/pkg" --path "$LIBS" --force
 expect_rc 0
+run "re-packaging a package from its own files" mxflatten "$WORK/pkg/m.mtlx" --package "$WORK/pkg" --force
+expect_rc 0
+[ "$(cat "$WORK/pkg/textures/wood.png")" = "pixels" ] && ok || fail "the texture was lost"
+grep -q "\"sha256\": \"$sum\"" "$WORK/pkg/manifest.json" && ok || fail "manifest of the re-package"
 run "--paths with --package" mxflatten "$WORK/src/m.mtlx" --package "$WORK/pkg2" --paths absolute
 expect_rc 2
 
