@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
     };
     if (output.empty() && packageDir.empty()) return usage("give -o OUT.mtlx or --package DIR");
     if (packageDir.empty() && (force || allowMissing)) return usage("--force and --allow-missing go with --package");
+    if (fs::path(packageDir).extension() == ".mtlz")
+        return usage("zipped packages (--package FILE.mtlz) are not available in this version; give a folder");
     std::error_code ec;
     if (!fs::is_regular_file(input, ec)) return usage("'" + input + "' is not a readable file");
     for (const std::vector<std::string>* folders : {&paths, &libraries})

@@ -45,6 +45,10 @@ expect_err "does not exist"
 run "--package into a folder that does not exist" mxflatten "$WORK/src/m.mtlx" --package "$WORK/no/such/pkg"
 expect_rc 2
 [ ! -e "$WORK/no" ] && ok || fail "a folder was created"
+run "--package FILE.mtlz is not there yet" mxflatten "$WORK/src/m.mtlx" --package "$WORK/p.mtlz"
+expect_rc 2
+expect_err "not available in this version"
+[ ! -e "$WORK/p.mtlz" ] && ok || fail "something was written"
 run "--allow-missing without --package" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --allow-missing
 expect_rc 2
 
