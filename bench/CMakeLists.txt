@@ -6,3 +6,6 @@ add_executable(mxkit_bench_eval eval_math_graph.cpp)
 target_link_libraries(mxkit_bench_eval PRIVATE mxkit::mxkit fmt::fmt)
 # The hand-written reference is compiled as a user would compile their own fast code.
 target_compile_options(mxkit_bench_eval PRIVATE -O3)
+
+add_executable(mxkit_bench_flatten flatten_corpus.cpp)
+target_link_libraries(mxkit_bench_flatten PRIVATE mxkit::mxkit fmt::fmt)

@@ -308,7 +308,14 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
                   port.location, "eval/connection");
             return std::nullopt;
         }
-        // A compound graph's input connects outward, or holds a value.
+        // A compound graph's input connects outward, or holds a value; a value is read in the graph's own
+        // scope, where the graph's fileprefix and tokens apply.
+        if (!graphInput->hasAttribute("nodename") && !graphInput->hasAttribute("nodegraph") &&
+            !graphInput->hasAttribute("interfacename") && graphInput->hasAttribute("value")) {
+            ElementPath path = scope.path;
+            path.push_back(graphInput);
+            return checkType(valueBinding(type.empty() ? std::string(graphInput->type()) : type, *graphInput, path, scope));
+        }
         bool inner = false;
         const Scope& outer = scope.parent ? *scope.parent : scope;
         std::optional<Binding> b = connection(*graphInput, outer, type, depth + 1, inner);
