@@ -3,7 +3,7 @@
 // imports libraries without replacing what the document defines), then the loaded libraries.
 
 #include "mxkit/eval/definitions.h"
-#include "mxkit/library/library.h"
+#include "mxkit/library/document_definitions.h"
 
 namespace mxkit::eval {
 
@@ -17,8 +17,7 @@ public:
     const Element* findGeomPropDef(std::string_view name) const override;
 
 private:
-    LibrarySet own_;
-    const LibrarySet& libraries_;
+    DocumentDefinitions definitions_;
 };
 
 }  // namespace mxkit::eval

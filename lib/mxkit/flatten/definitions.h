@@ -5,33 +5,20 @@
 
 #include <string>
 
-#include "mxkit/library/library.h"
+#include "mxkit/library/document_definitions.h"
 
 namespace mxkit {
 
-class FlattenDefinitions {
+// The shared lookup (library/document_definitions.h), plus what flattening asks of a definition.
+class FlattenDefinitions : public DocumentDefinitions {
 public:
-    FlattenDefinitions(const Document& document, const LibrarySet& libraries);
-
-    struct Found {
-        const NodeDef* nodedef = nullptr;
-        const LibrarySet* set = nullptr;  // the set that holds it: own() or the libraries
-    };
-    // The nodedef of a node instance (nodedef= attribute, else by signature); `why` says what failed.
-    Found nodedefFor(const Element& node, std::string& why) const;
-    Found nodeDef(std::string_view name) const;
+    using DocumentDefinitions::DocumentDefinitions;
     // Whether a definition is core: in a library set file under a stdlib, pbrlib or bxdf folder. The
     // document's own definitions never are.
     bool isCore(const Found& found) const;
     // The nodegraph implementing a nodedef for every target (no target= attribute), in the set holding the
     // nodedef, else in the other; null when there is none.
     const Element* graphImplementation(const Found& found) const;
-
-    const LibrarySet& own() const { return own_; }
-
-private:
-    LibrarySet own_;
-    const LibrarySet& libraries_;
 };
 
 }  // namespace mxkit
