@@ -1,23 +1,167 @@
-// mxbake: Bake MaterialX materials and node graphs to texture images on the CPU.
-//
-// Not yet in this version: baking (it needs the CPU evaluator). The tool exists so that scripts and packaging can rely on its name,
-// --help and --version; run on any input, it says that it cannot do the work yet and exits 2.
+// mxbake: bake MaterialX materials and node graphs to texture images on the CPU (docs/mxbake.md).
+// Parses flags and calls mxkit::bake; everything else is in lib/mxkit/bake.
 
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
 #include <fmt/core.h>
 
 #include "common/cli.h"
+#include "mxkit/bake/baker.h"
+#include "mxkit/bake/progress.h"
+#include "mxkit/bake/report.h"
+#include "mxkit/bake/udims.h"
+#include "mxkit/io/writer.h"
+#include "mxkit/library/default_libraries.h"
+#include "mxkit/resolve/loader.h"
+
+using namespace mxkit;
+
+namespace {
+
+bool parseInt(const std::string& text, int& out) {
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+int usageError(const std::string& message) {
+    fmt::print(stderr, "mxbake: error: {}\nRun 'mxbake --help' for usage.\n", message);
+    return cli::kExitUsage;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Bake MaterialX materials and node graphs to texture images on the CPU.\n\n"
-                 "Not yet in this version: baking (it needs the CPU evaluator). Running it on a document\n"
-                 "exits with status 2 and says so.",
+    CLI::App app{"Bake MaterialX materials, shader nodes, nodegraph outputs and nodes to texture images on the CPU.\n\n"
+                 "  mxbake FILE [ELEMENT] -o PATH [options]\n\n"
+                 "Without ELEMENT every material of FILE is baked into the folder -o, with a baked document\n"
+                 "(<file>_baked.mtlx) reading the images back. A single node or graph output ('graph/out')\n"
+                 "is baked to the image file -o (its format from the extension). See docs/mxbake.md.\n"
+                 "Exit codes: 0 baked, 1 something could not be baked, 2 bad usage.",
                  "mxbake"};
-    std::vector<std::string> args;
-    std::string output;
-    app.add_option("ARGS", args, "Arguments (not processed yet)");
-    app.add_option("-o,--output", output, "Output path (not processed yet)");
-    mxkit::cli::addVersionFlag(app, "mxbake");
-    if (int rc = mxkit::cli::parse(app, argc, argv); rc >= 0) return rc;
-    fmt::print(stderr, "mxbake: error: not available yet in this version of mxkit (baking (it needs the CPU evaluator) is still to come)\n");
-    return mxkit::cli::kExitUsage;
+    std::string file, element, output, resolution, size, format, depth, udims = "auto", samples = "1", threads = "0",
+                                                                       nameTemplate, report, progress = "auto", shard;
+    std::vector<std::string> paths;
+    bool noFold = false, quiet = false, verbose = false, noColor = false;
+    app.add_option("FILE", file, "The .mtlx document")->required();
+    app.add_option("ELEMENT", element, "A material, shader node, nodegraph output (graph/out) or node; default: every material");
+    app.add_option("-o,--output", output, "Image file (one node or output) or folder (materials)")->type_name("PATH");
+    app.add_option("--resolution", resolution, "Square image size in texels (default 1024)")->type_name("N");
+    app.add_option("--size", size, "Image size, WxH")->type_name("WxH");
+    app.add_option("--format", format, "png, exr, tif or jpg (default: -o's extension for one image, else png)")->type_name("FMT");
+    app.add_option("--depth", depth, "8, 16, half or float (default: 8, half for exr)")->type_name("D");
+    app.add_option("--udims", udims, "auto, or a list of tiles: 1001,1002,...")->type_name("LIST");
+    app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
+    app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
+    app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
+                                           "(default $MATERIAL_$INPUT.$EXT, with .$UDIM before .$EXT for UDIMs)")->type_name("TEMPLATE");
+    app.add_flag("--no-fold-constants", noFold, "Bake uniform inputs to images too, instead of constant values");
+    app.add_option("--report", report, "Write a JSON report (schemas/bake-report.schema.json)")->type_name("FILE");
+    app.add_option("--progress", progress, "auto (on a terminal), on or off")->type_name("WHEN");
+    app.add_option("--shard", shard, "Bake only every N-th image tile starting at I (0 <= I < N)")->type_name("I/N");
+    app.add_option("--path", paths, "Add a search-path directory (repeatable)")->type_name("DIR")->allow_extra_args(false);
+    app.add_flag("-q,--quiet", quiet, "Print nothing but errors");
+    app.add_flag("-v,--verbose", verbose, "Also print every image written");
+    app.add_flag("--no-color", noColor, "Never colour the output (NO_COLOR does the same)");
+    cli::addVersionFlag(app, "mxbake");
+    if (int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
+
+    bake::BakeOptions options;
+    options.element = element;
+    options.output = output;
+    options.foldConstants = !noFold;
+    options.nameTemplate = nameTemplate;
+    if (output.empty()) return usageError("no output: give -o PATH");
+    if (!resolution.empty() && !size.empty()) return usageError("give --resolution or --size, not both");
+    if (!resolution.empty()) {
+        int n = 0;
+        if (!parseInt(resolution, n) || n <= 0) return usageError("--resolution '" + resolution + "' is not a positive whole number");
+        options.width = options.height = n;
+    }
+    if (!size.empty()) {
+        std::size_t x = size.find_first_of("xX");
+        if (x == std::string::npos || !parseInt(size.substr(0, x), options.width) || !parseInt(size.substr(x + 1), options.height) ||
+            options.width <= 0 || options.height <= 0)
+            return usageError("--size '" + size + "' is not WxH with positive whole numbers");
+    }
+    if (auto problem = bake::checkImageSize(options.width, options.height)) return usageError(*problem);
+    if (!format.empty()) {
+        options.format = bake::parseImageFormat(format);
+        if (!options.format) return usageError("unknown --format '" + format + "' (png, exr, tif, jpg)");
+    }
+    if (!depth.empty()) {
+        options.depth = bake::parseBitDepth(depth);
+        if (!options.depth) return usageError("unknown --depth '" + depth + "' (8, 16, half, float)");
+    }
+    if (udims != "auto") {
+        std::string why;
+        auto tiles = bake::parseUdimList(udims, why);
+        if (!tiles) return usageError("--udims: " + why);
+        options.udims.emplace();
+        for (const bake::UdimTile& t : *tiles) options.udims->push_back(t.udim);
+    }
+    if (!parseInt(samples, options.samples) || options.samples < 1) return usageError("--samples '" + samples + "' is not a positive whole number");
+    if (!parseInt(threads, options.threads) || options.threads < 0) return usageError("--threads '" + threads + "' is not a whole number >= 0");
+    if (!shard.empty()) {
+        std::size_t slash = shard.find('/');
+        if (slash == std::string::npos || !parseInt(shard.substr(0, slash), options.shardIndex) ||
+            !parseInt(shard.substr(slash + 1), options.shardCount) || options.shardCount < 1 || options.shardIndex < 0 ||
+            options.shardIndex >= options.shardCount)
+            return usageError("--shard '" + shard + "' is not I/N with 0 <= I < N");
+    }
+    if (progress != "auto" && progress != "on" && progress != "off") return usageError("--progress must be auto, on or off");
+    if (auto problem = bake::checkBakeOptions(options)) return usageError(*problem);
+
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return usageError("'" + file + "' is not a readable file");
+
+    SearchPath searchPath;
+    for (const std::string& p : paths) searchPath.addPath(p);
+    searchPath.addEnvironmentFromProcess();
+    std::optional<std::filesystem::path> root = embeddedLibraryRoot();
+    if (!root) return usageError("the standard libraries were not found (set MXKIT_LIBRARIES_DIR)");
+    searchPath.addLibraryRoot(*root);
+    options.searchPath = &searchPath;
+
+    const bool color = cli::useColor(stderr, noColor);
+    LoadResult loaded = loadDocument(file, searchPath);
+    for (const Diagnostic& d : loaded.diagnostics)
+        if (d.severity == Severity::Error || verbose) cli::printDiagnostic(stderr, d, color);
+    if (!loaded.document || hasErrors(loaded.diagnostics)) return cli::kExitFindings;
+    LibrarySet libraries = loadLibraries(LibraryRootOptions{});
+
+    const bool showProgress = progress == "on" || (progress == "auto" && ::isatty(::fileno(stderr)) == 1 && !quiet);
+    bake::ProgressBar bar(stderr);
+    if (showProgress) options.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
+    auto start = std::chrono::steady_clock::now();
+    bake::BakeResult result = bake::bake(*loaded.document, libraries, options);
+    bar.finish();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    for (const Diagnostic& d : result.diagnostics)
+        if (d.severity != Severity::Note || verbose) cli::printDiagnostic(stderr, d, color);
+    if (!quiet && result.status == bake::BakeResult::Status::Ok) {
+        std::size_t images = 0, folded = 0;
+        for (const bake::BakedOutput& o : result.outputs) {
+            (o.folded ? folded : images)++;
+            if (verbose && !o.folded) fmt::print("{}\n", o.path.string());
+            if (verbose && o.folded) fmt::print("{}.{} = {}\n", o.material, o.input, o.value);
+        }
+        fmt::print("mxbake: {} image{} written, {} input{} folded to constants{} ({:.2f}s)\n", images, images == 1 ? "" : "s", folded,
+                   folded == 1 ? "" : "s", result.document ? ", document " + result.document->string() : std::string(), seconds);
+    }
+    if (!report.empty()) {
+        bake::ReportContext context{file, cli::versionText("mxbake"), seconds, options.threads};
+        if (auto problem = writeFileAtomically(report, bake::formatBakeReport(result, context))) {
+            cli::printDiagnostic(stderr, *problem, color);
+            return cli::kExitUsage;
+        }
+    }
+    switch (result.status) {
+    case bake::BakeResult::Status::Ok: return cli::kExitOk;
+    case bake::BakeResult::Status::Failed: return cli::kExitFindings;
+    case bake::BakeResult::Status::Usage: return cli::kExitUsage;
+    }
+    return cli::kExitUsage;
 }

@@ -1,0 +1,79 @@
+#include "mxkit/bake/baked_document.h"
+
+#include <set>
+
+namespace mxkit::bake {
+
+namespace {
+
+// A name not yet taken in the document being built.
+std::string uniqueName(const std::string& wanted, std::set<std::string>& taken) {
+    std::string name = wanted;
+    for (int i = 2; taken.count(name); ++i) name = wanted + "_" + std::to_string(i);
+    taken.insert(name);
+    return name;
+}
+
+// Attributes of a node or input that say where a value comes from; a baked input drops them.
+bool isConnectionAttribute(const std::string& name) {
+    return name == "nodename" || name == "nodegraph" || name == "output" || name == "interfacename" ||
+           name == "value" || name == "channels";
+}
+
+}  // namespace
+
+Document makeBakedDocument(const Document& source, const std::vector<const Element*>& materials,
+                           const std::vector<BakedShader>& shaders) {
+    Document doc;
+    doc.root = makeElement("materialx");
+    doc.root.setAttribute("version", source.version().empty() ? "1.39" : source.version());
+    // Folded colours stay in the document's working space, so the baked document keeps it.
+    if (std::string_view cs = source.root.attribute("colorspace"); !cs.empty()) doc.root.setAttribute("colorspace", cs);
+
+    std::set<std::string> taken;
+    for (const BakedShader& s : shaders) taken.insert(std::string(s.shader->name()));
+    for (const Element* m : materials) taken.insert(std::string(m->name()));
+
+    for (const BakedShader& s : shaders) {
+        Element shader = makeElement(s.shader->category);
+        for (const Attribute& a : s.shader->attributes) shader.setAttribute(a.name, a.value);
+        for (const Element* in : s.shader->childElements("input")) {
+            const BakedInput* baked = nullptr;
+            for (const BakedInput& b : s.inputs)
+                if (b.name == in->name()) baked = &b;
+            if (!baked) {
+                Element copy = *in;
+                shader.addChild(std::move(copy));
+                continue;
+            }
+            Element input = makeElement("input", baked->name);
+            for (const Attribute& a : in->attributes)
+                if (a.name != "name" && !isConnectionAttribute(a.name)) input.setAttribute(a.name, a.value);
+            input.setAttribute("type", baked->type);
+            if (baked->kind == BakedInput::Kind::Constant) {
+                input.setAttribute("value", baked->value);
+            } else {
+                Element image = makeElement("image", uniqueName(std::string(s.shader->name()) + "_" + baked->name, taken));
+                image.setAttribute("type", baked->type);
+                Element file = makeElement("input", "file");
+                file.setAttribute("type", "filename");
+                file.setAttribute("value", baked->file);
+                if (!baked->colorspace.empty()) file.setAttribute("colorspace", baked->colorspace);
+                image.addChild(std::move(file));
+                input.setAttribute("nodename", image.name());
+                doc.root.addChild(std::move(image));
+            }
+            shader.addChild(std::move(input));
+        }
+        doc.root.addChild(std::move(shader));
+    }
+    for (const Element* m : materials) {
+        Element material = makeElement(m->category);
+        for (const Attribute& a : m->attributes) material.setAttribute(a.name, a.value);
+        for (const Element* in : m->childElements("input")) material.addChild(*in);
+        doc.root.addChild(std::move(material));
+    }
+    return doc;
+}
+
+}  // namespace mxkit::bake

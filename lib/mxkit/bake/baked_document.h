@@ -1,0 +1,31 @@
+#pragma once
+// The document that goes with a material bake: the same materials and shader nodes, each baked input
+// reading its image through a standard <image> node (a relative file path, "<UDIM>" for tiled images, the
+// image's colorspace on colour images), folded inputs holding their constant, every other input as it was.
+// It uses nothing but the standard libraries: no nodegraphs, no custom nodes, no XIncludes.
+
+#include <string>
+#include <vector>
+
+#include "mxkit/model/document.h"
+
+namespace mxkit::bake {
+
+struct BakedInput {
+    std::string name, type;
+    enum class Kind { Image, Constant } kind = Kind::Image;
+    std::string file;        // Image: relative to the baked document, "<UDIM>" where tiled
+    std::string colorspace;  // Image: set on colour images only
+    std::string value;       // Constant
+};
+
+struct BakedShader {
+    const Element* shader = nullptr;  // the source shader node
+    std::vector<BakedInput> inputs;   // the inputs that were connected to graphs
+};
+
+// `materials` are the source materials to carry over (their inputs name shaders among `shaders`).
+Document makeBakedDocument(const Document& source, const std::vector<const Element*>& materials,
+                           const std::vector<BakedShader>& shaders);
+
+}  // namespace mxkit::bake

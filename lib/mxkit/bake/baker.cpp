@@ -1,0 +1,433 @@
+#include "mxkit/bake/baker.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "mxkit/bake/baked_document.h"
+#include "mxkit/bake/naming.h"
+#include "mxkit/bake/pending_files.h"
+#include "mxkit/bake/tile_renderer.h"
+#include "mxkit/bake/udims.h"
+#include "mxkit/eval/compiler.h"
+#include "mxkit/eval/library_lookup.h"
+#include "mxkit/io/writer.h"
+
+namespace mxkit::bake {
+
+namespace {
+
+std::string humanBytes(double bytes) {
+    const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB"};
+    int u = 0;
+    while (bytes >= 1024.0 && u < 5) {
+        bytes /= 1024.0;
+        ++u;
+    }
+    return u == 0 ? fmt::format("{:.0f} {}", bytes, units[u]) : fmt::format("{:.1f} {}", bytes, units[u]);
+}
+
+Diagnostic makeError(std::string code, std::string message, SourceLocation location) {
+    Diagnostic d;
+    d.severity = Severity::Error;
+    d.code = std::move(code);
+    d.message = std::move(message);
+    d.location = std::move(location);
+    return d;
+}
+
+bool isShaderType(std::string_view type) {
+    return type.size() > 6 && type.substr(type.size() - 6) == "shader";
+}
+bool isColorType(std::string_view type) { return type == "color3" || type == "color4"; }
+// Types an <image> node can return.
+bool isImageType(std::string_view type) {
+    return type == "float" || type == "color3" || type == "color4" || type == "vector2" || type == "vector3" ||
+           type == "vector4";
+}
+
+// A constant as a MaterialX value string of `type`.
+std::string formatConstant(const std::vector<float>& value, std::string_view type) {
+    if (type == "boolean") return value.at(0) != 0.0f ? "true" : "false";
+    if (type == "integer") return fmt::format("{}", static_cast<long>(value.at(0)));
+    std::string out;
+    for (std::size_t i = 0; i < value.size(); ++i) out += (i ? ", " : "") + fmt::format("{}", value[i]);
+    return out;
+}
+
+// One program to bake: a shader input connected to a graph, or the single element of a node bake.
+struct Item {
+    std::string material, input, type;
+    const Element* shader = nullptr;  // null for a single bake
+    SourceLocation location;
+    std::optional<eval::Program> program;
+    bool folded = false;
+    std::vector<float> constant;
+};
+
+struct Job {
+    std::size_t item;
+    UdimTile tile;
+    std::filesystem::path destination;
+    std::string documentFile;  // the file as the baked document names it ("<UDIM>" where tiled)
+};
+
+// What the connection of a shader input asks to compile: (element path, output); nothing when unconnected.
+std::optional<std::pair<std::string, std::string>> connectionOf(const Element& input) {
+    if (std::string_view graph = input.attribute("nodegraph"); !graph.empty()) {
+        std::string_view out = input.attribute("output");
+        if (out.empty()) return std::pair{std::string(graph), std::string()};
+        return std::pair{std::string(graph) + "/" + std::string(out), std::string()};
+    }
+    if (std::string_view node = input.attribute("nodename"); !node.empty())
+        return std::pair{std::string(node), std::string(input.attribute("output"))};
+    return std::nullopt;
+}
+
+// After a failure nothing was renamed into place: the report must not list images as written.
+void dropWrittenImages(BakeResult& result) {
+    std::vector<BakedOutput> kept;
+    for (BakedOutput& o : result.outputs)
+        if (o.folded) kept.push_back(std::move(o));
+    result.outputs = std::move(kept);
+}
+
+}  // namespace
+
+std::optional<std::string> checkImageSize(int width, int height) {
+    if (width <= 0 || height <= 0) return fmt::format("the image size {}x{} is not positive", width, height);
+    const double bytes = double(width) * double(height) * 4.0 * 4.0;
+    if (width > kMaxImageSide || height > kMaxImageSide || bytes > double(kMaxImageBytes))
+        return fmt::format("a {}x{} image is too large: its pixels would need {} in memory as float RGBA ({} at 8 bits); "
+                           "mxbake bakes up to {} texels a side and {} of pixel data",
+                           width, height, humanBytes(bytes), humanBytes(bytes / 16.0), kMaxImageSide,
+                           humanBytes(double(kMaxImageBytes)));
+    return std::nullopt;
+}
+
+std::optional<std::string> checkBakeOptions(const BakeOptions& o) {
+    if (auto size = checkImageSize(o.width, o.height)) return size;
+    if (o.samples < 1 || o.samples > 64) return fmt::format("--samples {} is outside 1..64", o.samples);
+    if (o.threads < 0) return fmt::format("--threads {} is negative", o.threads);
+    if (o.shardCount < 1 || o.shardIndex < 0 || o.shardIndex >= o.shardCount)
+        return fmt::format("--shard {}/{} is not I/N with 0 <= I < N", o.shardIndex, o.shardCount);
+    if (o.output.empty()) return std::string("no output: give -o PATH");
+    if (o.format && o.depth && !formatSupports(*o.format, *o.depth))
+        return fmt::format("{} images cannot hold --depth {}", extensionOf(*o.format), bitDepthName(*o.depth));
+    if (o.udims)
+        for (int n : *o.udims)
+            if (!udimTile(n)) return fmt::format("{} is not a UDIM tile number", n);
+    return std::nullopt;
+}
+
+BakeResult bake(const Document& document, const LibrarySet& libraries, const BakeOptions& options) {
+    BakeResult result;
+    auto usage = [&](std::string message) {
+        result.diagnostics.push_back(makeError("bake/usage", std::move(message), {}));
+        result.status = BakeResult::Status::Usage;
+        return result;
+    };
+    auto fail = [&](Diagnostic d) {
+        result.diagnostics.push_back(std::move(d));
+        result.status = BakeResult::Status::Failed;
+    };
+    if (auto problem = checkBakeOptions(options)) return usage(*problem);
+
+    SearchPath noPaths;
+    const SearchPath& searchPath = options.searchPath ? *options.searchPath : noPaths;
+    eval::LibraryLookup lookup(document, libraries);
+    eval::CompileOptions compileOptions;
+    compileOptions.searchPath = &searchPath;
+
+    // What to bake: materials (each with its shaders), one shader, or one node or graph output.
+    std::vector<const Element*> materials;
+    std::vector<std::pair<std::string, const Element*>> shaders;  // (name for $MATERIAL, shader node)
+    std::vector<Item> items;
+    bool single = false;
+    if (options.element.empty()) {
+        for (const Element* e : document.root.childElements())
+            if (e->type() == "material") materials.push_back(e);
+        if (materials.empty()) return usage(fmt::format("{}: the document has no material to bake; name an element", document.path()));
+    } else {
+        const Element* top = document.root.findChild(options.element.substr(0, options.element.find('/')));
+        if (!top) return usage(fmt::format("{}: no element '{}' in the document", document.path(), options.element));
+        if (options.element.find('/') == std::string::npos && top->type() == "material") {
+            materials.push_back(top);
+        } else if (options.element.find('/') == std::string::npos && isShaderType(top->type())) {
+            shaders.emplace_back(std::string(top->name()), top);
+        } else {
+            single = true;
+            Item item;
+            item.material = options.element;
+            item.location = top->location;
+            items.push_back(std::move(item));
+        }
+    }
+    for (const Element* m : materials)
+        for (const Element* in : m->childElements("input")) {
+            if (!isShaderType(in->type()) || in->attribute("nodename").empty()) continue;
+            const Element* shader = document.root.findChild(in->attribute("nodename"));
+            if (!shader) {
+                fail(makeError("bake/no-shader", fmt::format("material '{}' names shader '{}', which does not exist", m->name(),
+                                                             in->attribute("nodename")),
+                               in->location));
+                continue;
+            }
+            shaders.emplace_back(std::string(m->name()), shader);
+        }
+
+    // The baked document relies only on the standard libraries: a shader whose nodedef is the document's
+    // own (or unknown) cannot be carried over.
+    std::set<const Element*> rejected;
+    for (const auto& [name, shader] : shaders) {
+        std::string why;
+        const Element* nodedef = lookup.nodedefFor(*shader, why);
+        if (!nodedef) {
+            fail(makeError("bake/no-nodedef", fmt::format("shader '{}': {}", shader->name(), why), shader->location));
+            rejected.insert(shader);
+        } else if (!libraries.fileOf(nodedef)) {
+            fail(makeError("bake/custom-shader",
+                           fmt::format("shader '{}' uses nodedef '{}', which is not a standard library definition: the baked "
+                                       "document could not be read without this document's definitions",
+                                       shader->name(), nodedef->name()),
+                           shader->location));
+            rejected.insert(shader);
+        }
+    }
+    for (const auto& [name, shader] : shaders) {
+        if (rejected.count(shader)) continue;
+        for (const Element* in : shader->childElements("input")) {
+            if (!connectionOf(*in)) continue;
+            Item item;
+            item.material = name;
+            item.input = std::string(in->name());
+            item.type = std::string(in->type());
+            item.shader = shader;
+            item.location = in->location;
+            items.push_back(std::move(item));
+        }
+    }
+
+    // Compile everything before writing anything.
+    for (Item& item : items) {
+        std::string path, output;
+        if (item.shader) {
+            auto connection = connectionOf(*item.shader->findChild(item.input));
+            path = connection->first;
+            output = connection->second;
+        } else {
+            path = options.element;
+        }
+        eval::CompileResult compiled = eval::compile(document, path, output, lookup, compileOptions);
+        for (Diagnostic& d : compiled.diagnostics) {
+            if (d.severity == Severity::Error) result.status = BakeResult::Status::Failed;
+            result.diagnostics.push_back(std::move(d));
+        }
+        if (!compiled.program) continue;
+        if (compiled.program->outputs.size() != 1) {
+            fail(makeError("bake/outputs", fmt::format("'{}' has {} outputs; name one ('graph/out', or a node's output)", path,
+                                                       compiled.program->outputs.size()),
+                           item.location));
+            continue;
+        }
+        if (item.type.empty()) item.type = compiled.program->outputs[0].type;
+        item.constant = compiled.program->constantValue(0);
+        item.folded = options.foldConstants && !item.constant.empty();
+        if (!item.folded && !isImageType(item.type)) {
+            fail(makeError("bake/type", fmt::format("'{}' varies over the surface, but a {} cannot be stored in an image", path, item.type),
+                           item.location));
+            continue;
+        }
+        item.program = std::move(compiled.program);
+    }
+    if (result.status != BakeResult::Status::Ok) return result;
+
+    // Formats, names and UDIM tiles.
+    ImageFormat format = options.format.value_or(ImageFormat::Png);
+    if (single && !options.format) {
+        std::optional<ImageFormat> fromPath = imageFormatOfPath(options.output);
+        if (!fromPath) return usage(fmt::format("cannot tell the image format of '{}' from its extension; give --format", options.output.string()));
+        format = *fromPath;
+    }
+    BitDepth depth = options.depth.value_or(defaultBitDepth(format));
+    if (!formatSupports(format, depth))
+        return usage(fmt::format("{} images cannot hold --depth {}", extensionOf(format), bitDepthName(depth)));
+
+    UdimPlan plan;
+    if (options.udims) {
+        for (int n : *options.udims) plan.tiles.push_back(*udimTile(n));
+        plan.source = "--udims";
+    } else {
+        plan = autoUdims(document, searchPath);
+    }
+    result.udimSource = plan.source;
+    const bool tiled = plan.tiled();
+
+    std::string nameTemplate = options.nameTemplate.empty() ? defaultNameTemplate(tiled) : options.nameTemplate;
+    if (!single)
+        if (auto problem = checkNameTemplate(nameTemplate, tiled)) return usage(*problem);
+    const std::string outputName = options.output.filename().string();
+    if (single && tiled && outputName.find("<UDIM>") == std::string::npos)
+        return usage(fmt::format("the bake covers UDIM tiles ({}), so -o needs '<UDIM>' in its file name", plan.source));
+
+    std::string working(document.root.attribute("colorspace"));
+    if (working.empty()) working = "lin_rec709";
+    eval::ColorTransformResult toSrgb = eval::colorTransform(working, "srgb_texture");
+    if (!toSrgb) return usage(fmt::format("{}: the document's colorspace: {}", document.path(), toSrgb.error));
+
+    std::vector<Job> jobs;
+    std::map<std::filesystem::path, std::string> claimed;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (!items[i].program || items[i].folded) continue;
+        for (const UdimTile& tile : plan.tiles) {
+            Job job{i, tile, {}, {}};
+            const std::string udim = tiled ? std::to_string(tile.udim) : std::string();
+            if (single) {
+                std::string name = outputName;
+                if (tiled) name.replace(name.find("<UDIM>"), 6, udim);
+                job.destination = options.output.parent_path() / name;
+            } else {
+                NameFields fields{items[i].material, items[i].input, udim, std::string(extensionOf(format))};
+                job.destination = options.output / expandNameTemplate(nameTemplate, fields);
+                fields.udim = "<UDIM>";
+                job.documentFile = expandNameTemplate(nameTemplate, fields);
+            }
+            std::string who = items[i].material + (items[i].input.empty() ? "" : "." + items[i].input);
+            if (auto [it, fresh] = claimed.emplace(job.destination, who); !fresh)
+                return usage(fmt::format("'{}' and '{}' would both be written to '{}'; change --name", it->second, who,
+                                         job.destination.string()));
+            jobs.push_back(std::move(job));
+        }
+    }
+    // A shard takes every N-th image tile; folded constants and the baked document cost nothing and are
+    // produced by every shard.
+    std::vector<Job> mine;
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+        if (static_cast<int>(j % static_cast<std::size_t>(options.shardCount)) == options.shardIndex) mine.push_back(jobs[j]);
+
+    std::error_code ec;
+    std::filesystem::path folder = single ? options.output.parent_path() : options.output;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) {
+        std::filesystem::create_directories(folder, ec);
+        if (ec) return usage(fmt::format("cannot create the output folder '{}': {}", folder.string(), ec.message()));
+    }
+
+    const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+    TileGrid grid{options.width, options.height, kDefaultTileSize};
+    const std::size_t tilesTotal = mine.size() * static_cast<std::size_t>(grid.count());
+    std::size_t tilesDone = 0;
+    PendingFiles pending;
+
+    for (const Job& job : mine) {
+        const Item& item = items[job.item];
+        auto start = std::chrono::steady_clock::now();
+        const bool color = isColorType(item.type);
+        ImageSpecification spec;
+        spec.width = options.width;
+        spec.height = options.height;
+        spec.channels = eval::registerComponents(item.type);
+        spec.format = format;
+        spec.depth = depth;
+        if (color && isIntegerDepth(depth)) {
+            spec.encode = *toSrgb.transform;
+            spec.colorspace = "srgb_texture";
+        } else if (color) {
+            spec.colorspace = working;
+        }
+        ImageWriter writer;
+        std::string error;
+        std::filesystem::path temporary = pending.reserve(job.destination);
+        SourceLocation where = item.location;
+        if (!writer.open(temporary, spec, error)) {
+            fail(makeError("bake/write", fmt::format("{}: {}", job.destination.string(), error), where));
+            break;
+        }
+        RenderRequest request;
+        request.program = &*item.program;
+        request.grid = grid;
+        request.udimU = job.tile.u;
+        request.udimV = job.tile.v;
+        request.samples = options.samples;
+        request.threads = threads;
+        bool ok = renderTiles(request, [&](const Tile& tile) {
+            if (!writer.write(tile, error)) return false;
+            ++tilesDone;
+            if (options.progress) options.progress(tilesDone, tilesTotal);
+            return true;
+        });
+        if (!writer.close(error) || !ok) {
+            fail(makeError("bake/write", fmt::format("{}: {}", job.destination.string(), error), where));
+            break;
+        }
+        BakedOutput out;
+        out.material = item.material;
+        out.input = item.input;
+        out.type = item.type;
+        out.path = job.destination;
+        out.width = options.width;
+        out.height = options.height;
+        out.udim = tiled ? job.tile.udim : 0;
+        out.colorspace = spec.colorspace;
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.outputs.push_back(std::move(out));
+    }
+    for (const Item& item : items) {
+        if (!item.folded) continue;
+        BakedOutput out;
+        out.material = item.material;
+        out.input = item.input;
+        out.type = item.type;
+        out.folded = true;
+        out.value = formatConstant(item.constant, item.type);
+        result.outputs.push_back(std::move(out));
+    }
+
+    if (result.status == BakeResult::Status::Ok && !single) {
+        std::vector<BakedShader> baked;
+        std::set<const Element*> seen;
+        for (const auto& [name, shader] : shaders) {
+            if (!seen.insert(shader).second) continue;
+            BakedShader s{shader, {}};
+            for (const Item& item : items) {
+                if (item.shader != shader) continue;
+                BakedInput in;
+                in.name = item.input;
+                in.type = item.type;
+                if (item.folded) {
+                    in.kind = BakedInput::Kind::Constant;
+                    in.value = formatConstant(item.constant, item.type);
+                } else {
+                    for (const Job& job : jobs)
+                        if (&items[job.item] == &item) in.file = job.documentFile;
+                    if (isColorType(item.type)) in.colorspace = isIntegerDepth(depth) ? "srgb_texture" : working;
+                }
+                s.inputs.push_back(std::move(in));
+            }
+            baked.push_back(std::move(s));
+        }
+        Document bakedDocument = makeBakedDocument(document, materials, baked);
+        std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
+        if (!options.element.empty()) stem += "_" + options.element;
+        std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
+        if (auto problem = pending.writeText(docPath, writeDocumentToString(bakedDocument))) fail(*problem);
+        else result.document = docPath;
+    }
+
+    if (result.status != BakeResult::Status::Ok) {
+        pending.discard();
+        result.document.reset();
+        dropWrittenImages(result);
+        return result;
+    }
+    if (auto problem = pending.commit()) {
+        fail(*problem);
+        result.document.reset();
+        dropWrittenImages(result);
+    }
+    return result;
+}
+
+}  // namespace mxkit::bake

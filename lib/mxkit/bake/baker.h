@@ -1,0 +1,77 @@
+#pragma once
+// Baking: materials, shader nodes, nodegraph outputs and nodes of a document rendered to texture images on
+// the CPU, with a baked document that reads them back (docs/mxbake.md).
+//
+// A bake is planned before anything is written: every program is compiled first, names are checked for
+// clashes, then the images are rendered tile by tile (tile_renderer.h), streamed to temporary files
+// (image_writer.h) and renamed over their destinations together only when all of them succeeded
+// (pending_files.h). A failed bake therefore leaves existing files untouched and no partial file behind.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mxkit/bake/image_writer.h"
+#include "mxkit/library/library.h"
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/document.h"
+#include "mxkit/resolve/search_path.h"
+
+namespace mxkit::bake {
+
+struct BakeOptions {
+    std::string element;             // material, shader node, "graph/out", node; empty: every material
+    std::filesystem::path output;    // the image file (one node or output) or the folder (materials)
+    int width = 1024, height = 1024;
+    std::optional<ImageFormat> format;  // none: from -o's extension for one image, else png
+    std::optional<BitDepth> depth;      // none: the format's default
+    std::optional<std::vector<int>> udims;  // none: auto (udims.h)
+    int samples = 1;                 // N x N stratified samples per texel
+    int threads = 0;                 // 0: every core
+    std::string nameTemplate;        // empty: defaultNameTemplate (naming.h)
+    bool foldConstants = true;
+    int shardIndex = 0, shardCount = 1;  // bake only the images/tiles i with i % count == index
+    const SearchPath* searchPath = nullptr;
+    // Called on the baking thread after every tile written.
+    std::function<void(std::size_t tilesDone, std::size_t tilesTotal)> progress;
+};
+
+// One output of a bake: an image written, or an input folded to a constant.
+struct BakedOutput {
+    std::string material;  // the material (or shader, or the node for a single bake)
+    std::string input;     // the shader input; empty for a single bake
+    std::string type;
+    bool folded = false;
+    std::string value;                 // folded: the constant, as a MaterialX value string
+    std::filesystem::path path;        // written image
+    int width = 0, height = 0;
+    int udim = 0;                      // 0 when not a UDIM bake
+    std::string colorspace;            // tag of the image: srgb_texture, a linear space, or "" for data
+    double seconds = 0.0;
+};
+
+struct BakeResult {
+    enum class Status { Ok, Failed, Usage };
+    Status status = Status::Ok;
+    Diagnostics diagnostics;
+    std::vector<BakedOutput> outputs;
+    std::optional<std::filesystem::path> document;  // the baked document, for material bakes
+    std::string udimSource;                         // where the UDIM list came from
+};
+
+// Largest image mxbake accepts: 65536 texels a side and 16 GiB of float pixel data (4 channels).
+inline constexpr int kMaxImageSide = 65536;
+inline constexpr std::uint64_t kMaxImageBytes = std::uint64_t(16) << 30;
+// Nothing when width x height is acceptable; else the message, with the memory the image would need.
+std::optional<std::string> checkImageSize(int width, int height);
+
+// Checks the options that do not need the document (sizes, samples, shard, format/depth, template).
+std::optional<std::string> checkBakeOptions(const BakeOptions& options);
+
+// Bakes; `libraries` are the standard libraries the baked document may rely on.
+BakeResult bake(const Document& document, const LibrarySet& libraries, const BakeOptions& options);
+
+}  // namespace mxkit::bake

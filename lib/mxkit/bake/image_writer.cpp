@@ -1,0 +1,194 @@
+#include "mxkit/bake/image_writer.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+
+namespace mxkit::bake {
+
+namespace {
+std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+}  // namespace
+
+std::optional<ImageFormat> parseImageFormat(std::string_view name) {
+    std::string n = lower(name);
+    if (n == "png") return ImageFormat::Png;
+    if (n == "exr") return ImageFormat::Exr;
+    if (n == "tif" || n == "tiff") return ImageFormat::Tiff;
+    if (n == "jpg" || n == "jpeg") return ImageFormat::Jpeg;
+    return std::nullopt;
+}
+
+std::optional<ImageFormat> imageFormatOfPath(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    if (ext.empty()) return std::nullopt;
+    return parseImageFormat(std::string_view(ext).substr(1));
+}
+
+std::string_view extensionOf(ImageFormat format) {
+    switch (format) {
+    case ImageFormat::Png: return "png";
+    case ImageFormat::Exr: return "exr";
+    case ImageFormat::Tiff: return "tif";
+    case ImageFormat::Jpeg: return "jpg";
+    }
+    return "png";
+}
+
+std::optional<BitDepth> parseBitDepth(std::string_view name) {
+    std::string n = lower(name);
+    if (n == "8") return BitDepth::Uint8;
+    if (n == "16") return BitDepth::Uint16;
+    if (n == "half") return BitDepth::Half;
+    if (n == "float" || n == "32") return BitDepth::Float;
+    return std::nullopt;
+}
+
+std::string_view bitDepthName(BitDepth depth) {
+    switch (depth) {
+    case BitDepth::Uint8: return "8";
+    case BitDepth::Uint16: return "16";
+    case BitDepth::Half: return "half";
+    case BitDepth::Float: return "float";
+    }
+    return "8";
+}
+
+BitDepth defaultBitDepth(ImageFormat format) { return format == ImageFormat::Exr ? BitDepth::Half : BitDepth::Uint8; }
+
+bool formatSupports(ImageFormat format, BitDepth depth) {
+    switch (format) {
+    case ImageFormat::Png: return depth == BitDepth::Uint8 || depth == BitDepth::Uint16;
+    case ImageFormat::Jpeg: return depth == BitDepth::Uint8;
+    case ImageFormat::Exr: return depth == BitDepth::Half || depth == BitDepth::Float;
+    case ImageFormat::Tiff: return true;
+    }
+    return false;
+}
+
+int bytesPerChannel(BitDepth depth) {
+    switch (depth) {
+    case BitDepth::Uint8: return 1;
+    case BitDepth::Uint16: return 2;
+    case BitDepth::Half: return 2;
+    case BitDepth::Float: return 4;
+    }
+    return 4;
+}
+
+namespace {
+const char* oiioFormatName(ImageFormat format) {
+    switch (format) {
+    case ImageFormat::Png: return "png";
+    case ImageFormat::Exr: return "openexr";
+    case ImageFormat::Tiff: return "tiff";
+    case ImageFormat::Jpeg: return "jpeg";
+    }
+    return "png";
+}
+OIIO::TypeDesc oiioType(BitDepth depth) {
+    switch (depth) {
+    case BitDepth::Uint8: return OIIO::TypeDesc::UINT8;
+    case BitDepth::Uint16: return OIIO::TypeDesc::UINT16;
+    case BitDepth::Half: return OIIO::TypeDesc::HALF;
+    case BitDepth::Float: return OIIO::TypeDesc::FLOAT;
+    }
+    return OIIO::TypeDesc::FLOAT;
+}
+}  // namespace
+
+struct ImageWriter::State {
+    std::unique_ptr<OIIO::ImageOutput> output;
+    ImageSpecification spec;
+    bool tiled = false;
+    bool open = false;
+    std::vector<float> strip;  // scanline formats: one row of tiles
+    int stripRow = -1;
+};
+
+ImageWriter::ImageWriter() : state_(std::make_unique<State>()) {}
+ImageWriter::~ImageWriter() {
+    if (state_->open && state_->output) state_->output->close();
+}
+
+bool ImageWriter::open(const std::filesystem::path& file, const ImageSpecification& spec, std::string& error) {
+    State& s = *state_;
+    s.spec = spec;
+    s.output = OIIO::ImageOutput::create(oiioFormatName(spec.format));
+    if (!s.output) {
+        error = "OpenImageIO cannot write " + std::string(extensionOf(spec.format)) + " files: " + OIIO::geterror();
+        return false;
+    }
+    OIIO::ImageSpec out(spec.width, spec.height, spec.channels, oiioType(spec.depth));
+    s.tiled = s.output->supports("tiles");
+    if (s.tiled) {
+        out.tile_width = spec.tileSize;
+        out.tile_height = spec.tileSize;
+    }
+    if (!spec.colorspace.empty())
+        out.attribute("oiio:ColorSpace", spec.colorspace == "srgb_texture" ? "sRGB" : spec.colorspace);
+    out.attribute("Software", "mxbake");
+    if (spec.format == ImageFormat::Jpeg) out.attribute("Compression", "jpeg:95");
+    if (!s.output->open(file.string(), out)) {
+        error = "cannot open '" + file.string() + "' for writing: " + s.output->geterror();
+        return false;
+    }
+    s.open = true;
+    if (!s.tiled) s.strip.assign(static_cast<std::size_t>(spec.width) * spec.tileSize * spec.channels, 0.0f);
+    return true;
+}
+
+bool ImageWriter::write(const Tile& tile, std::string& error) {
+    State& s = *state_;
+    const int ts = s.spec.tileSize, ch = s.spec.channels;
+    std::vector<float> texels = tile.texels;
+    if (s.spec.encode && ch >= 3) {
+        // The transform works on component-major arrays: de-interleave the tile's colour channels.
+        const std::size_t n = static_cast<std::size_t>(ts) * ts;
+        std::vector<float> planar(3 * n);
+        for (std::size_t t = 0; t < n; ++t)
+            for (int c = 0; c < 3; ++c) planar[c * n + t] = texels[t * ch + c];
+        eval::applyColorTransform(*s.spec.encode, planar.data(), planar.data(), 3, static_cast<int>(n), static_cast<int>(n));
+        for (std::size_t t = 0; t < n; ++t)
+            for (int c = 0; c < 3; ++c) texels[t * ch + c] = planar[c * n + t];
+    }
+    if (s.tiled) {
+        if (!s.output->write_tile(tile.x, tile.y, 0, OIIO::TypeDesc::FLOAT, texels.data())) {
+            error = "cannot write a tile: " + s.output->geterror();
+            return false;
+        }
+        return true;
+    }
+    const int row = tile.y / ts;
+    if (row != s.stripRow) {
+        std::fill(s.strip.begin(), s.strip.end(), 0.0f);
+        s.stripRow = row;
+    }
+    for (int y = 0; y < tile.height; ++y)
+        std::copy_n(&texels[static_cast<std::size_t>(y) * ts * ch], static_cast<std::size_t>(tile.width) * ch,
+                    &s.strip[(static_cast<std::size_t>(y) * s.spec.width + tile.x) * ch]);
+    if (tile.x + tile.width >= s.spec.width) {
+        if (!s.output->write_scanlines(tile.y, tile.y + tile.height, 0, OIIO::TypeDesc::FLOAT, s.strip.data())) {
+            error = "cannot write scanlines: " + s.output->geterror();
+            return false;
+        }
+    }
+    return true;
+}
+
+bool ImageWriter::close(std::string& error) {
+    State& s = *state_;
+    s.open = false;
+    if (!s.output->close()) {
+        error = "cannot finish the image: " + s.output->geterror();
+        return false;
+    }
+    return true;
+}
+
+}  // namespace mxkit::bake

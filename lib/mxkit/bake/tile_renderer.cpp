@@ -1,0 +1,158 @@
+#include "mxkit/bake/tile_renderer.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "mxkit/eval/runtime.h"
+
+namespace mxkit::bake {
+
+void samplePoint(const RenderRequest& request, int x, int y, int sx, int sy, float& u, float& v) {
+    const double n = request.samples;
+    const double fx = (x + (sx + 0.5) / n) / request.grid.width;
+    const double fy = (y + (sy + 0.5) / n) / request.grid.height;
+    u = static_cast<float>(request.udimU + fx);
+    v = static_cast<float>(request.udimV + 1.0 - fy);
+}
+
+namespace {
+
+// Geometry of one batch on the unit plane: position (u, v, 0), normal +Z, tangent +X, bitangent +Y.
+struct BatchGeometry {
+    std::vector<float> texcoord = std::vector<float>(2 * eval::kBatchSize, 0.0f);
+    std::vector<float> position = std::vector<float>(3 * eval::kBatchSize, 0.0f);
+    std::vector<float> normal = std::vector<float>(3 * eval::kBatchSize, 0.0f);
+    std::vector<float> tangent = std::vector<float>(3 * eval::kBatchSize, 0.0f);
+    std::vector<float> bitangent = std::vector<float>(3 * eval::kBatchSize, 0.0f);
+    std::vector<float> geomcolor = std::vector<float>(4 * eval::kBatchSize, 1.0f);
+
+    BatchGeometry() {
+        constexpr int B = eval::kBatchSize;
+        std::fill_n(normal.begin() + 2 * B, B, 1.0f);
+        std::fill_n(tangent.begin(), B, 1.0f);
+        std::fill_n(bitangent.begin() + B, B, 1.0f);
+    }
+    void set(int lane, float u, float v) {
+        constexpr int B = eval::kBatchSize;
+        texcoord[lane] = u;
+        texcoord[B + lane] = v;
+        position[lane] = u;
+        position[B + lane] = v;
+    }
+    eval::GeometryBatch batch(const TileGrid& grid) const {
+        eval::GeometryBatch g;
+        g.texcoord = texcoord.data();
+        g.position = position.data();
+        g.normal = normal.data();
+        g.tangent = tangent.data();
+        g.bitangent = bitangent.data();
+        g.geomcolor = geomcolor.data();
+        g.texelSize[0] = 1.0f / static_cast<float>(grid.width);
+        g.texelSize[1] = 1.0f / static_cast<float>(grid.height);
+        return g;
+    }
+};
+
+void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeometry& geometry, Tile& tile) {
+    const TileGrid& grid = request.grid;
+    const int components = runtime.outputComponents(request.output);
+    const int perTexel = request.samples * request.samples;
+    tile.components = components;
+    tile.x = (tile.index % grid.columns()) * grid.tileSize;
+    tile.y = (tile.index / grid.columns()) * grid.tileSize;
+    tile.width = std::min(grid.tileSize, grid.width - tile.x);
+    tile.height = std::min(grid.tileSize, grid.height - tile.y);
+    tile.texels.assign(static_cast<std::size_t>(grid.tileSize) * grid.tileSize * components, 0.0f);
+
+    const eval::GeometryBatch batch = geometry.batch(grid);
+    const long total = static_cast<long>(tile.width) * tile.height * perTexel;
+    // Sample points in a fixed order (texel row-major, then samples row-major), in batches of kBatchSize.
+    for (long first = 0; first < total; first += eval::kBatchSize) {
+        const int count = static_cast<int>(std::min<long>(eval::kBatchSize, total - first));
+        for (int lane = 0; lane < count; ++lane) {
+            const long p = first + lane;
+            const long texel = p / perTexel;
+            const int s = static_cast<int>(p % perTexel);
+            const int tx = static_cast<int>(texel % tile.width), ty = static_cast<int>(texel / tile.width);
+            float u, v;
+            samplePoint(request, tile.x + tx, tile.y + ty, s % request.samples, s / request.samples, u, v);
+            geometry.set(lane, u, v);
+        }
+        runtime.run(batch, count);
+        const float* out = runtime.output(request.output);
+        for (int lane = 0; lane < count; ++lane) {
+            const long texel = (first + lane) / perTexel;
+            const int tx = static_cast<int>(texel % tile.width), ty = static_cast<int>(texel / tile.width);
+            float* dst = &tile.texels[(static_cast<std::size_t>(ty) * grid.tileSize + tx) * components];
+            for (int c = 0; c < components; ++c) dst[c] += out[c * eval::kBatchSize + lane];
+        }
+    }
+    if (perTexel > 1) {
+        const float scale = 1.0f / static_cast<float>(perTexel);
+        for (float& t : tile.texels) t *= scale;
+    }
+}
+
+}  // namespace
+
+bool renderTiles(const RenderRequest& request, const TileSink& sink) {
+    const int total = request.grid.count();
+    const int threads = std::max(1, std::min(request.threads, total));
+    const int window = request.window > 0 ? request.window : 4 * threads;
+
+    std::mutex mutex;
+    std::condition_variable changed;
+    int nextTask = 0;      // the next tile a worker takes
+    int nextConsumed = 0;  // the next tile the sink wants
+    bool stop = false;
+    std::map<int, Tile> done;
+
+    auto worker = [&]() {
+        eval::Runtime runtime(*request.program);
+        BatchGeometry geometry;
+        for (;;) {
+            Tile tile;
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [&] { return stop || nextTask >= total || nextTask < nextConsumed + window; });
+                if (stop || nextTask >= total) return;
+                tile.index = nextTask++;
+            }
+            renderTile(request, runtime, geometry, tile);
+            {
+                std::lock_guard<std::mutex> lock(mutex);
+                done.emplace(tile.index, std::move(tile));
+            }
+            changed.notify_all();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+
+    bool ok = true;
+    while (nextConsumed < total) {
+        Tile tile;
+        {
+            std::unique_lock<std::mutex> lock(mutex);
+            changed.wait(lock, [&] { return done.count(nextConsumed) != 0; });
+            auto it = done.find(nextConsumed);
+            tile = std::move(it->second);
+            done.erase(it);
+        }
+        ok = sink(tile);
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            ++nextConsumed;
+            if (!ok) stop = true;
+        }
+        changed.notify_all();
+        if (!ok) break;
+    }
+    for (std::thread& t : pool) t.join();
+    return ok;
+}
+
+}  // namespace mxkit::bake

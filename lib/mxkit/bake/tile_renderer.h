@@ -1,0 +1,62 @@
+#pragma once
+// Rendering one program output over a texture image, tile by tile, on several threads.
+//
+// The image is cut into square tiles (64x64 by default) handed out in row-major order from a shared work
+// queue; each thread owns its own eval::Runtime. Finished tiles are given to a sink in tile order, on the
+// calling thread, so a writer can stream them to a file. At most `window` tiles are in flight (computed but
+// not yet consumed), which bounds the memory whatever the image size.
+//
+// Determinism: every texel is computed from its own sample points, and the points of a tile are grouped
+// into batches in a fixed order, so the values do not depend on which thread computed a tile or when.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mxkit/eval/program.h"
+
+namespace mxkit::bake {
+
+inline constexpr int kDefaultTileSize = 64;
+
+struct TileGrid {
+    int width = 0, height = 0;
+    int tileSize = kDefaultTileSize;
+
+    int columns() const { return (width + tileSize - 1) / tileSize; }
+    int rows() const { return (height + tileSize - 1) / tileSize; }
+    int count() const { return columns() * rows(); }
+};
+
+// One rendered tile: tileSize x tileSize texels, `components` interleaved floats each (texels beyond the
+// image's right or bottom edge hold zeros), so tiled writers get the full tile they expect.
+struct Tile {
+    int index = 0;
+    int x = 0, y = 0;          // top-left texel in the image; y = 0 is the top scanline
+    int width = 0, height = 0;  // the part inside the image
+    int components = 0;
+    std::vector<float> texels;
+};
+
+struct RenderRequest {
+    const eval::Program* program = nullptr;
+    std::size_t output = 0;      // which program output
+    TileGrid grid;
+    int udimU = 0, udimV = 0;    // the UDIM tile's integer uv offset (tile 1001: 0, 0)
+    int samples = 1;             // samples x samples stratified sample points per texel, averaged
+    int threads = 1;
+    int window = 0;              // tiles in flight; 0: 4 per thread
+};
+
+// Receives tiles in index order; returns false to stop the render (a write failed).
+using TileSink = std::function<bool(const Tile& tile)>;
+
+// The uv of sample (sx, sy) of texel (x, y) for a `samples`-per-side stratification. With one sample this
+// is the texel centre: u = (x + 0.5) / W, v = 1 - (y + 0.5) / H, plus the UDIM tile's offset.
+void samplePoint(const RenderRequest& request, int x, int y, int sx, int sy, float& u, float& v);
+
+// Renders every tile; false when the sink stopped it.
+bool renderTiles(const RenderRequest& request, const TileSink& sink);
+
+}  // namespace mxkit::bake
