@@ -11,7 +11,7 @@
 namespace mxkit::bake {
 
 std::optional<UdimTile> udimTile(int udim) {
-    if (udim < 1001 || udim > 9999 || udim % 10 == 0) return std::nullopt;
+    if (udim < 1001 || udim > 9999) return std::nullopt;
     UdimTile t;
     t.udim = udim;
     t.u = (udim - 1001) % 10;
@@ -77,7 +77,7 @@ std::optional<std::vector<UdimTile>> parseUdimList(std::string_view text, std::s
         int n = 0;
         auto [end, ec] = std::from_chars(entry.data(), entry.data() + entry.size(), n);
         if (entry.empty() || ec != std::errc() || end != entry.data() + entry.size() || !udimTile(n)) {
-            error = "'" + entry + "' is not a UDIM tile number (1001..9999, last digit 1..9)";
+            error = "'" + entry + "' is not a UDIM tile number (1001..9999)";
             return std::nullopt;
         }
         numbers.insert(n);

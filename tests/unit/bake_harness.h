@@ -1,0 +1,103 @@
+#pragma once
+// Helpers for the baker's tests: a scratch folder, documents from text, the standard libraries loaded
+// once, and images read back through OpenImageIO.
+
+#include <doctest/doctest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "mxkit/bake/baker.h"
+#include "mxkit/io/reader.h"
+#include "mxkit/library/library.h"
+
+namespace bakeharness {
+
+namespace fs = std::filesystem;
+
+struct Scratch {
+    fs::path root;
+    Scratch() {
+        static std::atomic<int> counter{0};
+        root = fs::temp_directory_path() / ("mxkit_baketest_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+        fs::remove_all(root);
+        fs::create_directories(root);
+    }
+    ~Scratch() {
+        std::error_code ec;
+        fs::remove_all(root, ec);
+    }
+    // Every file name in the folder, sorted (hidden temporaries included).
+    std::vector<std::string> files(const fs::path& folder) const {
+        std::vector<std::string> out;
+        for (const auto& e : fs::directory_iterator(folder)) out.push_back(e.path().filename().string());
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+};
+
+inline const mxkit::LibrarySet& standardLibraries() {
+    static const mxkit::LibrarySet set = mxkit::loadLibraries(mxkit::LibraryRootOptions{});
+    return set;
+}
+
+// A document from the body of a <materialx> element, named as if it were `path`.
+inline mxkit::Document document(const std::string& body, const std::string& path = "test.mtlx") {
+    mxkit::ReadResult r = mxkit::readDocumentFromString(
+        "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n" + body + "</materialx>\n", path);
+    REQUIRE(r.document);
+    return std::move(*r.document);
+}
+
+struct Image {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> pixels;
+    std::string colorspace;
+    float at(int x, int y, int c) const { return pixels[(static_cast<std::size_t>(y) * width + x) * channels + c]; }
+};
+
+inline Image readImage(const fs::path& path) {
+    Image image;
+    auto in = OIIO::ImageInput::open(path.string());
+    REQUIRE_MESSAGE(in, "cannot open " << path);
+    const OIIO::ImageSpec& spec = in->spec();
+    image.width = spec.width;
+    image.height = spec.height;
+    image.channels = spec.nchannels;
+    image.colorspace = spec.get_string_attribute("oiio:ColorSpace");
+    image.pixels.resize(static_cast<std::size_t>(image.width) * image.height * image.channels);
+    REQUIRE(in->read_image(0, 0, 0, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data()));
+    in->close();
+    return image;
+}
+
+inline std::string fileBytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline std::string messages(const mxkit::bake::BakeResult& result) {
+    std::string out;
+    for (const mxkit::Diagnostic& d : result.diagnostics) out += mxkit::formatDiagnostic(d) + "\n";
+    return out;
+}
+
+// A nodegraph "g" whose output "out" is the texture coordinate.
+inline const char* kTexcoordGraph = R"(
+  <nodegraph name="g">
+    <texcoord name="uv" type="vector2" />
+    <output name="out" type="vector2" nodename="uv" />
+  </nodegraph>
+)";
+
+}  // namespace bakeharness

@@ -1,0 +1,180 @@
+// Material bakes: which inputs become images and which fold to constants, colour conventions, and the
+// baked document (reads back, standard nodes only, image nodes with relative paths and colorspace).
+#include "bake_harness.h"
+
+#include <cmath>
+
+#include "mxkit/eval/colorspace.h"
+
+using namespace mxkit;
+using namespace mxkit::bake;
+using namespace bakeharness;
+
+namespace {
+
+const char* kMaterial = R"(
+  <nodegraph name="NG">
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <combine3 name="col" type="color3"><input name="in1" type="float" nodename="u" /><input name="in2" type="float" nodename="u" /><input name="in3" type="float" nodename="u" /></combine3>
+    <combine3 name="vec" type="vector3"><input name="in1" type="float" nodename="u" /><input name="in2" type="float" value="0" /><input name="in3" type="float" value="1" /></combine3>
+    <constant name="grey" type="color3"><input name="value" type="color3" value="0.5, 0.25, 0.125" /></constant>
+    <output name="base_color" type="color3" nodename="col" />
+    <output name="specular_color" type="color3" nodename="grey" />
+    <output name="normal" type="vector3" nodename="vec" />
+  </nodegraph>
+  <constant name="rough" type="float"><input name="value" type="float" value="0.4" /></constant>
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" nodegraph="NG" output="base_color" />
+    <input name="specular_color" type="color3" nodegraph="NG" output="specular_color" />
+    <input name="normal" type="vector3" nodegraph="NG" output="normal" />
+    <input name="specular_roughness" type="float" nodename="rough" />
+    <input name="coat" type="float" value="0.3" />
+  </standard_surface>
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>
+)";
+
+BakeResult bakeMaterial(const Document& doc, const fs::path& folder, BakeOptions options = {}) {
+    options.output = folder;
+    options.width = 8;
+    options.height = 4;
+    options.threads = 1;
+    return bake::bake(doc, standardLibraries(), options);
+}
+
+const Element* inputOf(const Element& node, std::string_view name) {
+    for (const Element* in : node.childElements("input"))
+        if (in->name() == name) return in;
+    return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("bake document: graph inputs become images, uniform ones constants, the rest stay") {
+    Scratch scratch;
+    Document doc = document(kMaterial, (scratch.root / "mat.mtlx").string());
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.document);
+    CHECK(scratch.files(scratch.root / "out") ==
+          std::vector<std::string>{"M_base_color.png", "M_normal.png", "mat_baked.mtlx"});
+
+    int folded = 0;
+    for (const BakedOutput& o : r.outputs) {
+        if (o.input == "specular_color") {
+            CHECK(o.folded);
+            CHECK(o.value == "0.5, 0.25, 0.125");
+            ++folded;
+        }
+        if (o.input == "specular_roughness") {
+            CHECK(o.folded);
+            CHECK(o.value == "0.4");
+            ++folded;
+        }
+        if (o.input == "base_color") CHECK(o.colorspace == "srgb_texture");
+        if (o.input == "normal") CHECK(o.colorspace.empty());
+    }
+    CHECK(folded == 2);
+
+    // Read the baked document back from disk, as a renderer would.
+    ReadResult back = readDocumentFromFile(*r.document);
+    REQUIRE(back.document);
+    CHECK_FALSE(hasErrors(back.diagnostics));
+    const Element& root = back.document->root;
+    int images = 0;
+    for (const Element* e : root.childElements()) {
+        CHECK(e->category != "nodegraph");
+        CHECK(e->category.find("include") == std::string::npos);
+        // Every node resolves to a standard library nodedef.
+        NodeDefResolution resolution = standardLibraries().resolveNodeDef(*e);
+        CHECK_MESSAGE(resolution.nodedef, e->category << " " << e->name() << ": " << resolution.message);
+        if (e->category != "image") continue;
+        ++images;
+        const Element* file = inputOf(*e, "file");
+        REQUIRE(file);
+        std::string value(file->attribute("value"));
+        CHECK(fs::path(value).is_relative());
+        CHECK(fs::exists(r.document->parent_path() / value));
+        if (e->type() == "color3") CHECK(file->attribute("colorspace") == "srgb_texture");
+        if (e->type() == "vector3") CHECK_FALSE(file->hasAttribute("colorspace"));
+    }
+    CHECK(images == 2);
+    const Element* shader = root.findChild("SR");
+    REQUIRE(shader);
+    CHECK(inputOf(*shader, "specular_color")->attribute("value") == "0.5, 0.25, 0.125");
+    CHECK_FALSE(inputOf(*shader, "specular_color")->hasAttribute("nodegraph"));
+    CHECK(inputOf(*shader, "specular_roughness")->attribute("value") == "0.4");
+    CHECK(inputOf(*shader, "coat")->attribute("value") == "0.3");
+    const Element* base = inputOf(*shader, "base_color");
+    REQUIRE(base);
+    const Element* image = root.findChild(base->attribute("nodename"));
+    REQUIRE(image);
+    CHECK(image->category == "image");
+    const Element* material = root.findChild("M");
+    REQUIRE(material);
+    CHECK(inputOf(*material, "surfaceshader")->attribute("nodename") == "SR");
+}
+
+TEST_CASE("bake document: 8-bit colour is sRGB-encoded, float colour and data stay linear") {
+    Scratch scratch;
+    Document doc = document(kMaterial, (scratch.root / "mat.mtlx").string());
+    REQUIRE(bakeMaterial(doc, scratch.root / "png").status == BakeResult::Status::Ok);
+    Image colour = readImage(scratch.root / "png" / "M_base_color.png");
+    Image data = readImage(scratch.root / "png" / "M_normal.png");
+    for (int x = 0; x < 8; ++x) {
+        const float u = (x + 0.5f) / 8.0f;
+        const float encoded = eval::encodeTransfer(eval::TransferFunction{eval::TransferFunction::Kind::Srgb}, u);
+        CHECK(std::abs(colour.at(x, 1, 0) - encoded) <= 0.6f / 255.0f);
+        CHECK(std::abs(data.at(x, 1, 0) - u) <= 0.6f / 255.0f);
+    }
+
+    BakeOptions options;
+    options.format = ImageFormat::Exr;
+    options.depth = BitDepth::Float;
+    BakeResult r = bakeMaterial(doc, scratch.root / "exr", options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    Image linear = readImage(scratch.root / "exr" / "M_base_color.exr");
+    CHECK(linear.at(3, 0, 0) == doctest::Approx(3.5 / 8.0));
+    ReadResult back = readDocumentFromFile(*r.document);
+    REQUIRE(back.document);
+    const Element* image = back.document->root.findChild("SR_base_color");
+    REQUIRE(image);
+    CHECK(inputOf(*image, "file")->attribute("colorspace") == "lin_rec709");
+}
+
+TEST_CASE("bake document: --no-fold-constants bakes uniform inputs to images") {
+    Scratch scratch;
+    Document doc = document(kMaterial, (scratch.root / "mat.mtlx").string());
+    BakeOptions options;
+    options.foldConstants = false;
+    BakeResult r = bakeMaterial(doc, scratch.root / "out", options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    for (const BakedOutput& o : r.outputs) CHECK_FALSE(o.folded);
+    Image grey = readImage(scratch.root / "out" / "M_specular_color.png");
+    const float g = eval::encodeTransfer(eval::TransferFunction{eval::TransferFunction::Kind::Srgb}, 0.25f);
+    CHECK(std::abs(grey.at(5, 2, 1) - g) <= 0.6f / 255.0f);
+    Image rough = readImage(scratch.root / "out" / "M_specular_roughness.png");
+    CHECK(std::abs(rough.at(0, 0, 0) - 0.4f) <= 0.6f / 255.0f);
+}
+
+TEST_CASE("bake document: a shader with a custom nodedef is an error, and nothing is written") {
+    Scratch scratch;
+    Document doc = document(std::string(R"(
+  <nodedef name="ND_my_surface" node="my_surface">
+    <input name="tint" type="color3" value="1, 1, 1" />
+    <output name="out" type="surfaceshader" />
+  </nodedef>
+  <my_surface name="SR_custom" type="surfaceshader">
+    <input name="tint" type="color3" nodegraph="NG" output="base_color" />
+  </my_surface>
+  <surfacematerial name="M_custom" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR_custom" />
+  </surfacematerial>)") + kMaterial, (scratch.root / "mat.mtlx").string());
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(messages(r).find("not a standard library definition") != std::string::npos);
+    CHECK(messages(r).find("mat.mtlx:8:3: error: shader 'SR_custom'") != std::string::npos);  // the shader node's line
+    CHECK((!fs::exists(scratch.root / "out") || scratch.files(scratch.root / "out").empty()));
+}

@@ -1,0 +1,108 @@
+// A bake that cannot be done says why and leaves the disk as it was: absurd sizes refused up front,
+// existing files untouched, no temporary files left behind.
+#include "bake_harness.h"
+
+using namespace mxkit;
+using namespace mxkit::bake;
+using namespace bakeharness;
+
+TEST_CASE("bake failures: an absurd size is refused up front with the memory it would need") {
+    auto problem = checkImageSize(1000000, 1000000);
+    REQUIRE(problem);
+    CHECK(problem->find("1000000x1000000") != std::string::npos);
+    CHECK(problem->find("TiB") != std::string::npos);
+    CHECK(checkImageSize(40000, 40000));  // under the side limit, over the memory limit
+    CHECK_FALSE(checkImageSize(8192, 8192));
+    CHECK(checkImageSize(0, 16));
+    CHECK(checkImageSize(16, -1));
+
+    Scratch scratch;
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = scratch.root / "huge.png";
+    options.width = options.height = 1000000;
+    BakeResult r = bake::bake(document(kTexcoordGraph), standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Usage);
+    CHECK(scratch.files(scratch.root).empty());
+}
+
+TEST_CASE("bake failures: a graph that fails to compile leaves an existing image intact") {
+    Scratch scratch;
+    const fs::path target = scratch.root / "out.png";
+    std::ofstream(target, std::ios::binary) << "the previous bake";
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <no_such_node name="n" type="color3" />
+    <output name="out" type="color3" nodename="n" />
+  </nodegraph>)", (scratch.root / "broken.mtlx").string());
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = target;
+    options.width = options.height = 16;
+    BakeResult r = bake::bake(doc, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(messages(r).find("broken.mtlx:5:5: error:") != std::string::npos);  // the unknown node's line
+    CHECK(fileBytes(target) == "the previous bake");
+    CHECK(scratch.files(scratch.root) == std::vector<std::string>{"out.png"});
+}
+
+TEST_CASE("bake failures: one failing input of a material writes none of its images") {
+    Scratch scratch;
+    fs::create_directories(scratch.root / "out");
+    std::ofstream(scratch.root / "out" / "M_base_color.png", std::ios::binary) << "old";
+    Document doc = document(R"(
+  <nodegraph name="NG">
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <combine3 name="col" type="color3"><input name="in1" type="float" nodename="u" /><input name="in2" type="float" nodename="u" /><input name="in3" type="float" nodename="u" /></combine3>
+    <no_such_node name="bad" type="float" />
+    <output name="base_color" type="color3" nodename="col" />
+    <output name="broken" type="float" nodename="bad" />
+  </nodegraph>
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" nodegraph="NG" output="base_color" />
+    <input name="specular_roughness" type="float" nodegraph="NG" output="broken" />
+  </standard_surface>
+  <surfacematerial name="M" type="material"><input name="surfaceshader" type="surfaceshader" nodename="SR" /></surfacematerial>)",
+                            (scratch.root / "m.mtlx").string());
+    BakeOptions options;
+    options.output = scratch.root / "out";
+    options.width = options.height = 16;
+    BakeResult r = bake::bake(doc, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(fileBytes(scratch.root / "out" / "M_base_color.png") == "old");
+    CHECK(scratch.files(scratch.root / "out") == std::vector<std::string>{"M_base_color.png"});
+}
+
+TEST_CASE("bake failures: an unwritable destination fails cleanly") {
+    Scratch scratch;
+    fs::create_directories(scratch.root / "taken.png");  // a folder where the image should go
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = scratch.root / "taken.png";
+    options.width = options.height = 8;
+    BakeResult r = bake::bake(document(kTexcoordGraph), standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(fs::is_directory(scratch.root / "taken.png"));
+    CHECK(scratch.files(scratch.root) == std::vector<std::string>{"taken.png"});
+}
+
+TEST_CASE("bake failures: bad options are usage errors") {
+    Scratch scratch;
+    Document doc = document(kTexcoordGraph);
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = scratch.root / "a.png";
+    options.samples = 0;
+    CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
+    options.samples = 1;
+    options.depth = BitDepth::Half;  // PNG holds 8 or 16 bits
+    CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
+    options.depth.reset();
+    options.output = scratch.root / "a.bmpx";
+    CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
+    options.output = scratch.root / "a.png";
+    options.element = "nothing/here";
+    CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
+    CHECK(scratch.files(scratch.root).empty());
+}

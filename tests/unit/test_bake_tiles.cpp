@@ -1,0 +1,118 @@
+// The baker's sampling: texel centres, stratified samples, UDIM offsets, and pixels that do not depend on
+// the number of threads.
+#include "bake_harness.h"
+
+#include "mxkit/bake/tile_renderer.h"
+
+using namespace mxkit;
+using namespace mxkit::bake;
+using namespace bakeharness;
+
+namespace {
+BakeResult bakeGraph(const Document& doc, const fs::path& out, int w, int h, BakeOptions options = {}) {
+    options.element = "g/out";
+    options.output = out;
+    options.width = w;
+    options.height = h;
+    if (options.threads == 0) options.threads = 1;
+    return bake::bake(doc, standardLibraries(), options);
+}
+}  // namespace
+
+TEST_CASE("bake: each texel holds the value at its centre, the top row near v = 1") {
+    Scratch scratch;
+    Document doc = document(kTexcoordGraph);
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    BakeResult r = bakeGraph(doc, scratch.root / "uv.exr", 4, 2, options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    Image image = readImage(scratch.root / "uv.exr");
+    REQUIRE(image.width == 4);
+    REQUIRE(image.height == 2);
+    REQUIRE(image.channels == 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) {
+            CHECK(image.at(x, y, 0) == doctest::Approx((x + 0.5) / 4.0));
+            CHECK(image.at(x, y, 1) == doctest::Approx(1.0 - (y + 0.5) / 2.0));
+        }
+    CHECK(image.at(0, 0, 1) == doctest::Approx(0.75));  // the top scanline is the high-v one
+    CHECK(image.at(0, 1, 1) == doctest::Approx(0.25));
+}
+
+TEST_CASE("bake: samplePoint stratifies a texel evenly and adds the UDIM tile's offset") {
+    RenderRequest request;
+    request.grid = TileGrid{4, 2};
+    request.samples = 2;
+    float u = 0, v = 0;
+    samplePoint(request, 0, 0, 0, 0, u, v);
+    CHECK(u == doctest::Approx(0.0625));
+    CHECK(v == doctest::Approx(1.0 - 0.125));
+    samplePoint(request, 0, 0, 1, 1, u, v);
+    CHECK(u == doctest::Approx(0.1875));
+    CHECK(v == doctest::Approx(1.0 - 0.375));
+    request.udimU = 2;
+    request.udimV = 1;
+    request.samples = 1;
+    samplePoint(request, 3, 1, 0, 0, u, v);
+    CHECK(u == doctest::Approx(2.875));
+    CHECK(v == doctest::Approx(1.25));
+}
+
+TEST_CASE("bake: --samples N averages N x N stratified samples per texel") {
+    // u * u over one texel: the centre gives 0.25; the mean of 2x2 samples (u = 0.25, 0.75) gives 0.3125.
+    Scratch scratch;
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <texcoord name="uv" type="vector2" />
+    <multiply name="sq" type="vector2"><input name="in1" type="vector2" nodename="uv" /><input name="in2" type="vector2" nodename="uv" /></multiply>
+    <output name="out" type="vector2" nodename="sq" />
+  </nodegraph>)");
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    BakeResult one = bakeGraph(doc, scratch.root / "one.exr", 1, 1, options);
+    REQUIRE_MESSAGE(one.status == BakeResult::Status::Ok, messages(one));
+    options.samples = 2;
+    BakeResult four = bakeGraph(doc, scratch.root / "four.exr", 1, 1, options);
+    REQUIRE_MESSAGE(four.status == BakeResult::Status::Ok, messages(four));
+    CHECK(readImage(scratch.root / "one.exr").at(0, 0, 0) == doctest::Approx(0.25));
+    CHECK(readImage(scratch.root / "four.exr").at(0, 0, 0) == doctest::Approx(0.3125));
+    CHECK(readImage(scratch.root / "four.exr").at(0, 0, 1) == doctest::Approx(0.3125));
+}
+
+TEST_CASE("bake: the same pixels, byte for byte, with 1 and 2 threads") {
+    Scratch scratch;
+    ReadResult marble = readDocumentFromFile(fs::path(MXKIT_TEST_DATA) / ".." / ".." / "examples" / "materials" / "marble.mtlx");
+    REQUIRE(marble.document);
+    for (const char* ext : {"png", "exr", "tif"}) {
+        std::vector<std::string> bytes;
+        for (int threads : {1, 2}) {
+            BakeOptions options;
+            options.element = "NG_marble/base_color";
+            options.output = scratch.root / (std::to_string(threads) + "." + ext);
+            options.width = 150;  // not a multiple of the tile size: edge tiles too
+            options.height = 70;
+            options.threads = threads;
+            BakeResult r = bake::bake(*marble.document, standardLibraries(), options);
+            REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+            bytes.push_back(fileBytes(options.output));
+        }
+        CHECK_MESSAGE(bytes[0] == bytes[1], ext);
+        CHECK(bytes[0].size() > 100);
+    }
+}
+
+TEST_CASE("bake: on 2 threads every tile of a many-tile image lands in its place") {
+    Document doc = document(kTexcoordGraph);
+    Scratch scratch;
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    options.threads = 2;
+    BakeResult r = bakeGraph(doc, scratch.root / "big.exr", 300, 200, options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    Image image = readImage(scratch.root / "big.exr");
+    for (int y : {0, 63, 64, 199})
+        for (int x : {0, 64, 255, 299}) {
+            CHECK(image.at(x, y, 0) == doctest::Approx((x + 0.5) / 300.0));
+            CHECK(image.at(x, y, 1) == doctest::Approx(1.0 - (y + 0.5) / 200.0));
+        }
+}
