@@ -14,11 +14,15 @@ for tool in mxlint mxflatten mxeval mxbake; do
 done
 
 # The tools not yet implemented say so and exit 2, rather than pretend.
-for tool in mxflatten mxeval mxbake; do
+for tool in mxflatten mxeval; do
   run "$tool on a document" "$tool" "$SOURCE/tests/data/read/ok.mtlx"
   expect_rc 2
   expect_err "not available yet"
   run "$tool --help says what is missing" "$tool" --help
   expect_out "Not yet in this version"
 done
+# mxbake is implemented: it bakes rather than saying it is not available.
+run "mxbake on a document without a material" mxbake "$SOURCE/tests/data/read/ok.mtlx" -o "$WORK/bake"
+expect_no_out "not available"
+[ "$rc" -ne 0 ] && ok || fail "baking a document without materials succeeded"
 finish

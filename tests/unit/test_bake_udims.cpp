@@ -8,7 +8,7 @@ using namespace mxkit;
 using namespace mxkit::bake;
 using namespace bakeharness;
 
-TEST_CASE("udims: tile 1001 + i + 10 j covers u in [i, i+1), v in [j, j+1)") {
+TEST_CASE("udims: tile 1001 + i + 10 j starts at u = i, v = j") {
     CHECK(udimTile(1001)->u == 0);
     CHECK(udimTile(1001)->v == 0);
     CHECK(udimTile(1002)->u == 1);
