@@ -197,8 +197,10 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             rejected.insert(shader);
         }
     }
+    std::set<const Element*> collected;
     for (const auto& [name, shader] : shaders) {
-        if (rejected.count(shader)) continue;
+        // A shader shared by several materials is baked once, named after the first of them.
+        if (rejected.count(shader) || !collected.insert(shader).second) continue;
         for (const Element* in : shader->childElements("input")) {
             if (!connectionOf(*in)) continue;
             Item item;
