@@ -21,6 +21,9 @@ run "baked document names its images relatively" mxbake "$MAT/marble.mtlx" -o "$
 expect_rc 0
 grep -q 'value="M_marble_base_color.png"' "$WORK/rel/marble_baked.mtlx" && ok || fail "image path not relative"
 grep -q 'colorspace="srgb_texture"' "$WORK/rel/marble_baked.mtlx" && ok || fail "no srgb_texture tag"
+grep -q 'nodegraph\|xi:include' "$WORK/rel/marble_baked.mtlx" && fail "the baked document still has graphs or includes" || ok
+run "the baked document reads cleanly" mxlint "$WORK/rel/marble_baked.mtlx"
+expect_rc 0
 
 # One graph output to one image file, format from the extension.
 run "bake a graph output to an exr" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/one.exr" --size 40x20 --depth float
