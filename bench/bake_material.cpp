@@ -1,10 +1,14 @@
 // Bakes a procedural material at several sizes and thread counts and prints the time per megapixel:
 // once rendering only (tiles computed and dropped), once the whole bake to PNG (render, sRGB encoding,
 // streaming write, rename). Usage: mxkit_bench_bake [FILE.mtlx] [GRAPH/OUTPUT]
-// (default: examples/materials/marble.mtlx, NG_marble/base_color).
+// (default: examples/materials/marble.mtlx, NG_marble/base_color). MXKIT_BENCH_THREADS=N measures N threads
+// only (to compare CPU use under `time`).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <vector>
 #include <filesystem>
 
 #include <unistd.h>
@@ -38,7 +42,9 @@ int main(int argc, char** argv) {
     fmt::print("{} {} ({} instructions)\n", file.filename().string(), element, compiled.program->instructions.size());
     fmt::print("{:>6} {:>8} {:>12} {:>12} {:>14} {:>14}\n", "size", "threads", "render s", "render s/Mpx", "bake png s", "bake s/Mpx");
     for (int size : {1024, 2048}) {
-        for (int threads : {1, 2}) {
+        std::vector<int> threadCounts{1, 2};
+        if (const char* only = std::getenv("MXKIT_BENCH_THREADS")) threadCounts = {std::max(1, std::atoi(only))};
+        for (int threads : threadCounts) {
             const double megapixels = double(size) * size / 1e6;
             bake::RenderRequest request;
             request.program = &*compiled.program;
