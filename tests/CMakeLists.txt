@@ -11,7 +11,7 @@ set(MXKIT_TEST_ENV "MXKIT_CORPUS_DIR=${MXKIT_CORPUS_DIR}" "MXKIT_TEST_DATA=${CMA
 file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
 # The baker's tests read their images back through OpenImageIO.
-target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest PkgConfig::OpenImageIO)
+target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)
 target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}")
 

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
+#include "mxkit/bake/report.h"
 #include "mxkit/eval/colorspace.h"
 
 using namespace mxkit;
@@ -177,4 +180,35 @@ TEST_CASE("bake document: a shader with a custom nodedef is an error, and nothin
     CHECK(messages(r).find("not a standard library definition") != std::string::npos);
     CHECK(messages(r).find("mat.mtlx:8:3: error: shader 'SR_custom'") != std::string::npos);  // the shader node's line
     CHECK((!fs::exists(scratch.root / "out") || scratch.files(scratch.root / "out").empty()));
+}
+
+TEST_CASE("bake document: the JSON report lists images with path, size and time, and folded inputs with their value") {
+    Scratch scratch;
+    Document doc = document(kMaterial, (scratch.root / "mat.mtlx").string());
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    ReportContext context{"mat.mtlx", "mxbake test", 1.5, 1};
+    nlohmann::json report = nlohmann::json::parse(formatBakeReport(r, context));
+    CHECK(report["status"] == "ok");
+    CHECK(report["udims"] == "default");
+    CHECK(report["baked_document"] == r.document->string());
+    REQUIRE(report["images"].size() == 4);
+    int images = 0, folded = 0;
+    for (const auto& entry : report["images"]) {
+        CHECK(entry["material"] == "M");
+        if (entry["folded"] == true) {
+            ++folded;
+            CHECK(entry.contains("value"));
+            CHECK_FALSE(entry.contains("path"));
+        } else {
+            ++images;
+            CHECK(fs::exists(entry["path"].get<std::string>()));
+            CHECK(entry["width"] == 8);
+            CHECK(entry["height"] == 4);
+            CHECK(entry["udim"].is_null());
+            CHECK(entry["seconds"].get<double>() >= 0.0);
+        }
+    }
+    CHECK(images == 2);
+    CHECK(folded == 2);
 }
