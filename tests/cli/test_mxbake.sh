@@ -94,6 +94,9 @@ run "no output" mxbake "$MAT/marble.mtlx"
 expect_rc 2
 run "missing file" mxbake "$WORK/nothing.mtlx" -o "$WORK/bad"
 expect_rc 2
+run "a material bake into an image name" mxbake "$MAT/marble.mtlx" -o "$WORK/bad.png"
+expect_rc 2
+expect_err "folder"
 run "unknown element" mxbake "$MAT/marble.mtlx" NoSuch -o "$WORK/bad.png"
 expect_rc 2
 [ ! -e "$WORK/bad" ] && ok || fail "a usage error wrote output"

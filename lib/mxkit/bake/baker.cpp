@@ -271,6 +271,11 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     std::string nameTemplate = options.nameTemplate.empty() ? defaultNameTemplate(tiled) : options.nameTemplate;
     if (!single)
         if (auto problem = checkNameTemplate(nameTemplate, tiled)) return usage(*problem);
+    std::error_code statError;
+    if (!single && imageFormatOfPath(options.output) && !std::filesystem::is_directory(options.output, statError))
+        return usage(fmt::format("-o '{}' names an image file, but baking materials writes a folder of images; give a folder "
+                                 "(or an ELEMENT such as graph/out for one image)",
+                                 options.output.string()));
     const std::string outputName = options.output.filename().string();
     if (single && tiled && outputName.find("<UDIM>") == std::string::npos)
         return usage(fmt::format("the bake covers UDIM tiles ({}), so -o needs '<UDIM>' in its file name", plan.source));
