@@ -9,3 +9,7 @@ target_compile_options(mxkit_bench_eval PRIVATE -O3)
 
 add_executable(mxkit_bench_flatten flatten_corpus.cpp)
 target_link_libraries(mxkit_bench_flatten PRIVATE mxkit::mxkit fmt::fmt)
+
+add_executable(mxkit_bench_bake bake_material.cpp)
+target_link_libraries(mxkit_bench_bake PRIVATE mxkit::mxkit fmt::fmt)
+target_compile_definitions(mxkit_bench_bake PRIVATE MXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -180,14 +180,16 @@ private:
 
 std::unique_ptr<ImageWriter> openWithOiio(const std::filesystem::path& finalPath, const std::filesystem::path& temporary,
                                           const WriteSpec& spec, std::string& error) {
-    auto out = OIIO::ImageOutput::create(finalPath.string());
+    auto out = OIIO::ImageOutput::create(spec.format.empty() ? finalPath.string() : spec.format);
     if (!out) {
-        error = "no image format for '" + finalPath.extension().string() + "'";
+        OIIO::geterror();  // taken, so that OIIO does not print it at exit
+        error = "no image format for '" + (spec.format.empty() ? finalPath.extension().string() : spec.format) + "'";
         return nullptr;
     }
     OIIO::ImageSpec s(spec.width, spec.height, spec.channels, typeOf(spec.depth));
     if (!spec.colorspace.empty()) s.attribute("oiio:ColorSpace", spec.colorspace);
     if (static_cast<int>(spec.channelNames.size()) == spec.channels) s.channelnames = spec.channelNames;
+    for (const auto& [name, value] : spec.attributes) s.attribute(name, value);
     if (spec.tileSize > 0) {
         s.tile_width = spec.tileSize;
         s.tile_height = spec.tileSize;
@@ -202,10 +204,13 @@ std::unique_ptr<ImageWriter> openWithOiio(const std::filesystem::path& finalPath
     return std::make_unique<OiioWriter>(std::move(out), finalPath, temporary, spec);
 }
 
-bool tilesSupported(const std::string& extension) {
-    std::string e = extension;
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return e == ".exr" || e == ".tif" || e == ".tiff";
+bool tilesSupported(const std::string& formatOrFile) {
+    auto out = OIIO::ImageOutput::create(formatOrFile);
+    if (!out) {
+        OIIO::geterror();
+        return false;
+    }
+    return out->supports("tiles") != 0;
 }
 
 const Backend kBackend{&readWithOiio, &openWithOiio, &tilesSupported};

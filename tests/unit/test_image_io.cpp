@@ -69,8 +69,9 @@ TEST_CASE("image plugin: tiles, and what cannot be read or written") {
     TempDir dir;
     SUBCASE("a tiled EXR written tile by tile") {
         fs::path file = dir.path / "tiled.exr";
-        CHECK(supportsTiles(file));
-        CHECK_FALSE(supportsTiles(dir.path / "x.png"));
+        CHECK(supportsTiles(file.string()));
+        CHECK_FALSE(supportsTiles((dir.path / "x.png").string()));
+        CHECK(supportsTiles("openexr"));
         WriteSpec spec{4, 4, 1, PixelDepth::Float, "", 2};
         std::string error;
         auto writer = openImageWriter(file, spec, error);

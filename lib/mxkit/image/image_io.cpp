@@ -74,9 +74,9 @@ std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, 
     return l.backend->openWriter(path, temporary, spec, error);
 }
 
-bool supportsTiles(const std::filesystem::path& path) {
+bool supportsTiles(const std::string& formatOrFile) {
     const Loaded& l = loaded();
-    return l.backend && l.backend->supportsTiles(path.extension().string());
+    return l.backend && l.backend->supportsTiles(formatOrFile);
 }
 
 }  // namespace mxkit::image

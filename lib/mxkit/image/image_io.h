@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct WriteSpec {
     std::string colorspace;  // tagged into the file's metadata when the format keeps it
     int tileSize = 0;        // > 0: a tiled file (EXR, TIFF) written tile by tile
     std::vector<std::string> channelNames;  // optional ("R", "G", "B", or "diffuse.R", ...)
+    std::string format;  // "png", "openexr", "tiff", "jpeg", ...; empty: from the path's extension
+    std::vector<std::pair<std::string, std::string>> attributes;  // metadata ("Software", "Compression")
 };
 
 // Writes an image piece by piece: scanline bands, or tiles for a tiled spec. The file appears under its
@@ -68,8 +71,8 @@ public:
 // Opens a writer for `path` (format from its extension). Null, with `error` set, when it cannot.
 std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, const WriteSpec& spec, std::string& error);
 
-// Whether the format (by extension: ".png") can be written tile by tile.
-bool supportsTiles(const std::filesystem::path& path);
+// Whether a format ("openexr") or the format of a file name ("x.exr") can be written tile by tile.
+bool supportsTiles(const std::string& formatOrFile);
 
 // Whether the image plugin can be loaded here; `why` says what went wrong when not.
 bool available(std::string* why = nullptr);
@@ -81,7 +84,7 @@ struct Backend {
     std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
                                                const std::filesystem::path& temporaryPath, const WriteSpec& spec,
                                                std::string& error);
-    bool (*supportsTiles)(const std::string& extension);
+    bool (*supportsTiles)(const std::string& formatOrFile);
 };
 
 }  // namespace mxkit::image
