@@ -1,57 +1,183 @@
-// mxlint: validate and lint MaterialX documents and node libraries.
-//
-// This version checks that each document can be read: XML syntax, encoding, XInclude problems (missing,
-// cyclic) and unreadable files. The lint rules (spec/, naming/, layout/ ...) arrive with the mxlint issue.
+// mxlint: validate and lint MaterialX documents and node libraries (docs/lint.md).
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include "common/cli.h"
+#include "mxkit/io/writer.h"
 #include "mxkit/library/default_libraries.h"
-#include "mxkit/resolve/loader.h"
+#include "mxkit/lint/baseline.h"
+#include "mxkit/lint/linter.h"
+#include "mxkit/lint/report.h"
 
 namespace fs = std::filesystem;
 using namespace mxkit;
+using namespace mxkit::lint;
+
+namespace {
+
+int usageError(const std::string& message) {
+    fmt::print(stderr, "mxlint: error: {}\nRun 'mxlint --help' for usage.\n", message);
+    return cli::kExitUsage;
+}
+
+int couldNotRun(const Diagnostic& d) {
+    std::string where = d.location.str();
+    fmt::print(stderr, "{}{}error: {}\n", where, where.empty() ? "" : ": ", d.message);
+    return cli::kExitUsage;
+}
+
+std::vector<std::string> splitRules(const std::vector<std::string>& lists) {
+    std::vector<std::string> rules;
+    for (const std::string& list : lists) {
+        std::size_t start = 0;
+        while (start <= list.size()) {
+            std::size_t comma = list.find(',', start);
+            std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            item.erase(0, item.find_first_not_of(" \t"));
+            item.erase(item.find_last_not_of(" \t") + 1);
+            if (!item.empty()) rules.push_back(item);
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+    }
+    return rules;
+}
+
+// Writes to -o FILE atomically, or to stdout.
+bool emit(const std::string& outputFile, const std::string& text) {
+    if (outputFile.empty()) {
+        fmt::print("{}", text);
+        std::fflush(stdout);
+        return true;
+    }
+    if (auto error = writeFileAtomically(outputFile, text)) {
+        fmt::print(stderr, "mxlint: error: {}\n", error->message);
+        return false;
+    }
+    return true;
+}
+
+std::string listRules(const std::string& format, const std::optional<std::vector<std::string>>& select) {
+    auto selected = [&](const Rule* r) {
+        return !select || std::any_of(select->begin(), select->end(), [&](const std::string& p) { return ruleMatches(p, r->id); });
+    };
+    std::string out;
+    if (format == "markdown") {
+        if (!select) return rulesIndexMarkdown();
+        for (const std::string& family : ruleFamilies())
+            if (std::any_of(allRules().begin(), allRules().end(), [&](const Rule* r) { return r->family() == family && selected(r); }))
+                out += rulesMarkdown(family);
+        return out;
+    }
+    for (const Rule* r : allRules())
+        if (selected(r)) out += fmt::format("{:<36} {:<8} {}\n", r->id, severityWord(r->severity), r->summary);
+    return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Validate MaterialX documents: reads each file with its XIncludes and reports every problem\n"
-                 "with file:line:col.\n\n"
-                 "Not yet in this version: the lint rules (naming, layout, spec checks), --format json/sarif,\n"
-                 "--config, --fix and baselines. Today mxlint reports read errors only: XML syntax, encoding,\n"
-                 "XInclude problems and unreadable files.",
+    CLI::App app{"Lint MaterialX documents and node libraries: XML and XInclude problems, what MaterialX's\n"
+                 "validator checks (spec/ rules) and more, each finding with file:line:col and a rule id.\n"
+                 "A file inside a library folder (one holding a *_defs.mtlx) is checked with its library's\n"
+                 "definitions. Configuration: .mxlint.json, found by walking up from each path (docs/lint.md).\n\n"
+                 "Exit codes: 0 no error-level findings, 1 error-level findings, 2 could not run.",
                  "mxlint"};
-    std::vector<std::string> inputs, paths, libraries;
+    std::vector<std::string> inputs, paths, libraries, selectLists, ignoreLists, targets;
+    std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile;
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
-    app.add_option("PATH", inputs, "Files and folders to check (folders are searched for *.mtlx)");
+    bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false;
+    app.add_option("PATH", inputs, "Files and folders to lint (folders are searched recursively for *.mtlx)");
+    app.add_option("--format", format, "Report format: text, json, sarif, github (markdown: with --list-rules)")
+        ->check(CLI::IsMember({"text", "json", "sarif", "github", "markdown"}));
+    app.add_option("-o,--output", outputFile, "Write the report to FILE (atomically) instead of stdout")->type_name("FILE");
+    app.add_flag("--statistics", statistics, "Print the number of findings per rule instead of the findings (text)");
+    app.add_option("--select", selectLists, "Only these rules: comma-separated ids or families (e.g. spec,xml/syntax)")
+        ->type_name("RULES")->allow_extra_args(false);
+    app.add_option("--ignore", ignoreLists, "Skip these rules: comma-separated ids or families")->type_name("RULES")->allow_extra_args(false);
+    app.add_option("--config", configFile, "Use this configuration file for every path (no .mxlint.json search)")->type_name("FILE");
+    app.add_flag("--no-config", noConfig, "Use no configuration file");
+    app.add_option("--target", targets, "A shading target the library is meant for (repeatable)")->type_name("T")->allow_extra_args(false);
     app.add_option("--path", paths, "Add a search-path directory (repeatable; searched first)")->type_name("DIR")->allow_extra_args(false);
     app.add_option("--library", libraries, "Add a library root folder (repeatable)")->type_name("DIR")->allow_extra_args(false);
     app.add_flag("--no-default-libraries", noDefaultLibraries, "Do not use mxkit's embedded libraries");
     app.add_flag("--print-search-path", printSearchPath, "Print the effective search path, in order, and exit");
-    app.add_flag("-q,--quiet", quiet, "Print nothing but errors");
-    app.add_flag("-v,--verbose", verbose, "Also print notes (constructs accepted leniently) and each file read");
+    app.add_flag("--list-rules", listRulesFlag, "List the rules (with --select: those rules) and exit");
+    app.add_option("--explain", explain, "Explain a rule: what, why, example, fix")->type_name("RULE");
+    app.add_option("--baseline", baselineFile, "Hide the findings recorded in FILE (see --write-baseline)")->type_name("FILE");
+    app.add_option("--write-baseline", writeBaselineFile, "Record the current findings in FILE and exit 0")->type_name("FILE");
+    app.add_flag("--warnings-as-errors", warningsAsErrors, "Treat warning-level findings as errors");
+    app.add_flag("-q,--quiet", quiet, "Print nothing but error-level findings");
+    app.add_flag("-v,--verbose", verbose, "Also print each file read");
     app.add_flag("--no-color", noColor, "Never colour the output (NO_COLOR in the environment does the same)");
     cli::addVersionFlag(app, "mxlint");
     if (int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
 
-    SearchPath searchPath;
-    for (const std::string& p : paths) searchPath.addPath(p);
-    searchPath.addEnvironmentFromProcess();
-    for (const std::string& l : libraries) searchPath.addLibraryRoot(l);
-    if (!noDefaultLibraries)
-        if (auto root = embeddedLibraryRoot()) searchPath.addLibraryRoot(*root);
+    std::vector<std::string> selected = splitRules(selectLists), ignored = splitRules(ignoreLists);
+    for (const std::string& rule : selected)
+        if (!patternKnown(rule)) return usageError(fmt::format("--select: '{}' names no rule or family (see --list-rules)", rule));
+    for (const std::string& rule : ignored)
+        if (!patternKnown(rule)) return usageError(fmt::format("--ignore: '{}' names no rule or family (see --list-rules)", rule));
+    if (format == "markdown" && !listRulesFlag) return usageError("--format markdown is only for --list-rules");
+    if (noConfig && !configFile.empty()) return usageError("--config and --no-config contradict each other");
+    std::optional<std::vector<std::string>> select;
+    if (!selectLists.empty()) select = selected;
+
+    if (!explain.empty()) {
+        const Rule* rule = findRule(explain);
+        if (!rule) return usageError(fmt::format("--explain: no rule '{}' (see --list-rules)", explain));
+        return emit(outputFile, explainRule(*rule)) ? cli::kExitOk : cli::kExitUsage;
+    }
+    if (listRulesFlag) {
+        if (format != "text" && format != "markdown") return usageError("--list-rules prints text or markdown");
+        return emit(outputFile, listRules(format, select)) ? cli::kExitOk : cli::kExitUsage;
+    }
+
+    LintOptions options;
+    for (const std::string& p : paths) options.paths.emplace_back(p);
+    for (const std::string& l : libraries) {
+        std::error_code ec;
+        if (!fs::is_directory(l, ec)) return usageError(fmt::format("--library: '{}' is not a folder", l));
+        options.libraries.emplace_back(l);
+    }
+    options.useDefaultLibraries = !noDefaultLibraries;
+    options.select = select;
+    options.ignore = ignored;
+    options.targets = targets;
+    options.useConfig = !noConfig;
+    options.warningsAsErrors = warningsAsErrors;
+    if (!configFile.empty()) {
+        ConfigResult config = readConfig(configFile);
+        if (config.error) return couldNotRun(*config.error);
+        options.configFile = fs::absolute(configFile);
+    }
 
     if (printSearchPath) {
+        SearchPath searchPath;
+        for (const std::string& p : paths) searchPath.addPath(p);
+        searchPath.addEnvironmentFromProcess();
+        for (const std::string& l : libraries) searchPath.addLibraryRoot(l);
+        if (!noDefaultLibraries)
+            if (auto root = embeddedLibraryRoot()) searchPath.addLibraryRoot(*root);
         fmt::print("(the directory of the referencing document)\n");
         for (const SearchPathEntry& e : searchPath.entries()) fmt::print("{}\t{}\n", e.directory.string(), e.origin);
         return cli::kExitOk;
     }
-    if (inputs.empty()) {
-        fmt::print(stderr, "mxlint: error: no PATH given\nRun 'mxlint --help' for usage.\n");
-        return cli::kExitUsage;
+    if (inputs.empty()) return usageError("no PATH given");
+
+    std::optional<Baseline> baseline;
+    if (!baselineFile.empty()) {
+        BaselineResult read = readBaseline(baselineFile);
+        if (read.error) return couldNotRun(*read.error);
+        baseline = std::move(read.baseline);
     }
 
-    // Gather the files first: a path that does not exist is a usage error, reported before any output.
+    // Gather the files first: a path that does not exist or cannot be read is a usage error, reported
+    // before any output.
     std::vector<fs::path> files;
     for (const std::string& input : inputs) {
         std::error_code ec;
@@ -67,6 +193,10 @@ int main(int argc, char** argv) {
             std::sort(found.begin(), found.end());
             files.insert(files.end(), found.begin(), found.end());
         } else if (fs::exists(input, ec)) {
+            if (!std::ifstream(input, std::ios::binary)) {
+                fmt::print(stderr, "mxlint: error: cannot read '{}'\n", input);
+                return cli::kExitUsage;
+            }
             files.emplace_back(input);
         } else {
             fmt::print(stderr, "mxlint: error: '{}' does not exist\n", input);
@@ -74,23 +204,61 @@ int main(int argc, char** argv) {
         }
     }
 
-    bool color = cli::useColor(stdout, noColor);
-    std::size_t errors = 0, warnings = 0;
-    for (const fs::path& file : files) {
-        LoadResult loaded = loadDocument(file, searchPath);
-        if (verbose) fmt::print(stderr, "mxlint: read {} ({} file(s) with XIncludes)\n", file.string(), loaded.files.size());
-        Diagnostics shown = loaded.diagnostics;
-        if (verbose && loaded.document)
-            shown.insert(shown.end(), loaded.document->leniencies.begin(), loaded.document->leniencies.end());
-        for (const Diagnostic& d : shown) {
-            if (d.severity == Severity::Error) ++errors;
-            if (d.severity == Severity::Warning) ++warnings;
-            if (quiet && d.severity != Severity::Error) continue;
-            if (!verbose && d.severity == Severity::Note) continue;
-            cli::printDiagnostic(stdout, d, color);
+    Linter linter(options);
+    LintReport report;
+    bool progress = !quiet && files.size() > 1 && ::isatty(::fileno(stderr)) == 1;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const fs::path& file = files[i];
+        if (progress) fmt::print(stderr, "\r\x1b[K[{}/{}] {}", i + 1, files.size(), file.string());
+        FileLint result = linter.lintFile(file);
+        if (result.fatal) {
+            if (progress) fmt::print(stderr, "\r\x1b[K");
+            return couldNotRun(*result.fatal);
         }
+        if (verbose) fmt::print(stderr, "{}mxlint: linted {} ({} finding(s))\n", progress ? "\r\x1b[K" : "", file.string(), result.findings.size());
+        report.files.push_back(displayPath(file.string()));
+        for (Finding& f : result.findings) report.findings.push_back(std::move(f));
     }
-    if (!quiet)
-        fmt::print(stderr, "mxlint: {} file(s) checked, {} error(s), {} warning(s)\n", files.size(), errors, warnings);
-    return errors > 0 ? cli::kExitFindings : cli::kExitOk;
+    if (progress) fmt::print(stderr, "\r\x1b[K");
+
+    if (!writeBaselineFile.empty()) {
+        if (auto error = writeFileAtomically(writeBaselineFile, formatBaseline(report.findings))) {
+            fmt::print(stderr, "mxlint: error: {}\n", error->message);
+            return cli::kExitUsage;
+        }
+        if (!quiet) fmt::print(stderr, "mxlint: recorded {} finding(s) in {}\n", report.findings.size(), writeBaselineFile);
+        return cli::kExitOk;
+    }
+    std::size_t hidden = 0;
+    if (baseline) {
+        std::size_t before = report.findings.size();
+        report.findings = applyBaseline(*baseline, std::move(report.findings));
+        hidden = before - report.findings.size();
+    }
+    Counts counts = countFindings(report.findings);
+
+    std::string text;
+    if (format == "text") {
+        if (statistics) {
+            text = formatStatistics(report.findings);
+        } else {
+            LintReport shown = report;
+            if (quiet)
+                shown.findings.erase(std::remove_if(shown.findings.begin(), shown.findings.end(),
+                                                    [](const Finding& f) { return f.diagnostic.severity != Severity::Error; }),
+                                     shown.findings.end());
+            text = formatReport(shown, ReportFormat::Text, outputFile.empty() && cli::useColor(stdout, noColor));
+        }
+    } else {
+        ReportFormat f = format == "json" ? ReportFormat::Json : format == "sarif" ? ReportFormat::Sarif : ReportFormat::Github;
+        text = formatReport(report, f);
+        if (statistics) fmt::print(stderr, "{}", formatStatistics(report.findings));
+    }
+    if (!emit(outputFile, text)) return cli::kExitUsage;
+    if (!quiet) {
+        std::string baselineNote = baseline ? fmt::format(", {} hidden by the baseline", hidden) : std::string();
+        fmt::print(stderr, "mxlint: {} file(s) checked, {} error(s), {} warning(s), {} info(s){}\n", files.size(),
+                   counts.errors, counts.warnings, counts.infos, baselineNote);
+    }
+    return counts.errors > 0 ? cli::kExitFindings : cli::kExitOk;
 }

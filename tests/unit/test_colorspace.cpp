@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mxkit/eval/colorspace.h"
+#include "mxkit/model/colorspaces.h"
 
 using namespace mxkit::eval;
 
@@ -51,6 +52,8 @@ TEST_CASE("colorspace: names") {
                              "rec709_display"})
         CHECK_MESSAGE(findColorSpace(name), name);
     CHECK(colorSpaceNames().size() == 14);
+    // The model layer's list (used by lint) and the evaluator's transforms name the same spaces.
+    for (std::string_view name : kStandardColorSpaces) CHECK_MESSAGE(findColorSpace(name), name);
     CHECK_FALSE(findColorSpace("acescc"));
     ColorTransformResult bad = colorTransform("lin_rec709", "acescc");
     CHECK_FALSE(bad);

@@ -1,4 +1,5 @@
 #include "mxkit/eval/colorspace.h"
+#include "mxkit/model/colorspaces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +51,7 @@ const ColorSpace kColorSpaces[] = {
     {"lin_displayp3", kLinear, kDisplayP3},
 };
 
-bool isUnmanaged(std::string_view name) { return name.empty() || name == "none"; }
+bool isUnmanaged(std::string_view name) { return isUnmanagedColorSpace(name); }
 
 Matrix3 multiply(const Matrix3& a, const Matrix3& b) {
     Matrix3 r{};
@@ -151,9 +152,9 @@ const ColorSpace* findColorSpace(std::string_view name) {
 }
 
 std::vector<std::string_view> colorSpaceNames() {
-    std::vector<std::string_view> names;
-    for (const ColorSpace& space : kColorSpaces) names.push_back(space.name);
-    return names;
+    // The model layer's list is the one every layer agrees on; each of its names has a transform here
+    // (tests/unit/test_colorspace.cpp checks it).
+    return {std::begin(kStandardColorSpaces), std::end(kStandardColorSpaces)};
 }
 
 ColorTransformResult colorTransform(std::string_view source, std::string_view target) {

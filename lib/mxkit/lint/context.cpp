@@ -1,0 +1,126 @@
+#include "mxkit/lint/context.h"
+
+#include <algorithm>
+
+namespace mxkit::lint {
+
+std::string elementPath(const std::vector<const Element*>& ancestry) {
+    std::string path;
+    for (const Element* e : ancestry) {
+        if (!path.empty()) path += '/';
+        path += e->name().empty() ? std::string_view(e->category) : e->name();
+    }
+    return path;
+}
+
+void Findings::add(const Element& element, std::string message, const SourceLocation* where,
+                   std::vector<Diagnostic::Related> related) {
+    Finding f;
+    f.diagnostic.code = std::string(rule_->id);
+    f.diagnostic.severity = rule_->severity;
+    f.diagnostic.message = std::move(message);
+    f.diagnostic.location = where ? *where : element.location;
+    f.diagnostic.related = std::move(related);
+    if (paths_) {
+        auto found = paths_->find(&element);
+        if (found != paths_->end()) f.element = found->second;
+    }
+    // Definitions indexed from a copy of the document (Definitions::own()) are top-level: their name is
+    // their path.
+    if (f.element.empty()) f.element = std::string(element.name());
+    items_.push_back(std::move(f));
+}
+
+void Findings::addAt(SourceLocation where, std::string message, std::string elementPath,
+                     std::vector<Diagnostic::Related> related) {
+    Finding f;
+    f.diagnostic.code = std::string(rule_->id);
+    f.diagnostic.severity = rule_->severity;
+    f.diagnostic.message = std::move(message);
+    f.diagnostic.location = std::move(where);
+    f.diagnostic.related = std::move(related);
+    f.element = std::move(elementPath);
+    items_.push_back(std::move(f));
+}
+
+Definitions::Definitions(const LibrarySet& libraries, const Document* document) : libraries_(&libraries) {
+    if (document) own_.addDocument(*document);
+    for (const TypeDef& t : libraries.typeDefs()) types_.add(t);
+    for (const TypeDef& t : own_.typeDefs()) types_.add(t);
+}
+
+bool Definitions::knownType(std::string_view type) const {
+    if (builtinType(type)) return true;
+    if (type == "multioutput" || type == "none") return true;
+    return types_.find(type) != nullptr;
+}
+
+std::vector<const NodeDef*> Definitions::nodeDefsFor(std::string_view category) const {
+    std::vector<const NodeDef*> all = own_.nodeDefsFor(category);
+    for (const NodeDef* n : libraries_->nodeDefsFor(category))
+        if (!own_.nodeDef(n->name)) all.push_back(n);
+    return all;
+}
+
+const NodeDef* Definitions::nodeDef(std::string_view name) const {
+    if (const NodeDef* n = own_.nodeDef(name)) return n;
+    return libraries_->nodeDef(name);
+}
+
+NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
+    // An explicit nodedef= may name a library nodedef from a document that defines others.
+    if (node.hasAttribute("nodedef")) {
+        NodeDefResolution r;
+        if (const NodeDef* n = nodeDef(node.attribute("nodedef"))) {
+            r.nodedef = n;
+            r.via = NodeDefResolution::Via::Explicit;
+            return r;
+        }
+        return libraries_->resolveNodeDef(node);
+    }
+    NodeDefResolution own = own_.resolveNodeDef(node);
+    if (own.nodedef) return own;
+    return libraries_->resolveNodeDef(node);
+}
+
+std::vector<PortDef> Definitions::allInputs(const NodeDef& nodedef) const {
+    if (own_.nodeDef(nodedef.name) == &nodedef) {
+        std::vector<PortDef> inputs = own_.allInputs(nodedef);
+        // A document's nodedef may inherit from a library's.
+        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+        const NodeDef* last = chain.empty() ? &nodedef : chain.back();
+        if (!last->inherit.empty())
+            if (const NodeDef* base = libraries_->nodeDef(last->inherit))
+                for (const PortDef& p : libraries_->allInputs(*base))
+                    if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
+                        inputs.push_back(p);
+        return inputs;
+    }
+    return libraries_->allInputs(nodedef);
+}
+
+std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const {
+    if (own_.nodeDef(nodedef.name) == &nodedef) {
+        std::vector<PortDef> outputs = own_.allOutputs(nodedef);
+        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+        const NodeDef* last = chain.empty() ? &nodedef : chain.back();
+        if (outputs.empty() && !last->inherit.empty())
+            if (const NodeDef* base = libraries_->nodeDef(last->inherit)) return libraries_->allOutputs(*base);
+        return outputs;
+    }
+    return libraries_->allOutputs(nodedef);
+}
+
+const Element* Definitions::element(std::string_view name) const {
+    if (const Element* e = own_.element(name)) return e;
+    return libraries_->element(name);
+}
+
+std::vector<const Element*> Definitions::elements(std::string_view category) const {
+    std::vector<const Element*> all = own_.elements(category);
+    for (const Element* e : libraries_->elements(category))
+        if (!own_.element(e->name())) all.push_back(e);
+    return all;
+}
+
+}  // namespace mxkit::lint

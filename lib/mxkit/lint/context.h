@@ -1,0 +1,117 @@
+#pragma once
+// What a rule's check function sees: one linted file, read raw and loaded with its XIncludes, the
+// definitions it is checked against, and where its findings go.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mxkit/library/library.h"
+#include "mxkit/lint/rule.h"
+#include "mxkit/model/types.h"
+#include "mxkit/resolve/loader.h"
+#include "mxkit/resolve/search_path.h"
+
+namespace mxkit::lint {
+
+struct LintConfig;
+
+// The library a file belongs to: the nearest folder at or above it that holds a *_defs.mtlx file.
+struct LibraryContext {
+    std::filesystem::path folder;  // empty when the file is in no library
+    std::string name;              // the folder's name ("stdlib", "studiolib")
+};
+LibraryContext findLibraryContext(const std::filesystem::path& file);
+
+// A finding: a diagnostic whose code is the rule id, and the name path of the element it is about.
+struct Finding {
+    Diagnostic diagnostic;
+    std::string element;  // "ND_foo", "NG_bar/node1"; empty when about the file as a whole
+};
+
+// The name path of an element of `root`'s tree ("NG_bar/node1"); unnamed elements appear as their category.
+std::string elementPath(const std::vector<const Element*>& ancestry);
+
+class Findings {
+public:
+    explicit Findings(const Rule& rule) : rule_(&rule) {}
+    // A finding about an element; its location is the element's unless `where` is given.
+    void add(const Element& element, std::string message, const SourceLocation* where = nullptr,
+             std::vector<Diagnostic::Related> related = {});
+    // A finding about no particular element (or one in another file).
+    void addAt(SourceLocation where, std::string message, std::string elementPath = {},
+               std::vector<Diagnostic::Related> related = {});
+    // Element paths are known for every element of the linted documents (LintContext fills them in).
+    void setPaths(const std::map<const Element*, std::string>* paths) { paths_ = paths; }
+    std::vector<Finding>& items() { return items_; }
+
+private:
+    const Rule* rule_;
+    const std::map<const Element*, std::string>* paths_ = nullptr;
+    std::vector<Finding> items_;
+};
+
+// A document's own definitions in front of the libraries': how names resolve for the linted file.
+class Definitions {
+public:
+    Definitions(const LibrarySet& libraries, const Document* document);
+    const LibrarySet& libraries() const { return *libraries_; }
+    const LibrarySet& own() const { return own_; }
+    const TypeTable& types() const { return types_; }
+    bool knownType(std::string_view type) const;
+    // Nodedefs for a node category, the document's first.
+    std::vector<const NodeDef*> nodeDefsFor(std::string_view category) const;
+    const NodeDef* nodeDef(std::string_view name) const;
+    NodeDefResolution resolveNodeDef(const Element& node) const;
+    std::vector<PortDef> allInputs(const NodeDef& nodedef) const;
+    std::vector<PortDef> allOutputs(const NodeDef& nodedef) const;
+    // Any top-level element of that name, the document's first.
+    const Element* element(std::string_view name) const;
+    std::vector<const Element*> elements(std::string_view category) const;
+
+private:
+    const LibrarySet* libraries_;
+    LibrarySet own_;
+    TypeTable types_;
+};
+
+struct LintContext {
+    std::filesystem::path file;         // as given (or found below a given folder)
+    const LoadResult* loaded = nullptr;   // XIncludes expanded; loaded->document may be absent
+    const Document* document = nullptr;   // loaded->document, or null when the file could not be read
+    const Document* raw = nullptr;        // the file alone, XIncludes not expanded; null when unreadable
+    const LibrarySet* libraries = nullptr;
+    const Definitions* definitions = nullptr;  // null when document is
+    LibraryContext library;
+    const SearchPath* searchPath = nullptr;
+    const LintConfig* config = nullptr;
+    std::vector<std::string> targets;   // --target and the configuration's targets
+    // Every element of `document` and `raw` with its name path.
+    const std::map<const Element*, std::string>* paths = nullptr;
+};
+
+// Calls `visit(element, ancestry)` for every element below `root` (comments and text skipped), depth first;
+// ancestry holds the element's ancestors below the root, nearest last, without the element itself.
+template <typename Visit>
+void forEachElement(const Element& root, Visit&& visit) {
+    std::vector<const Element*> ancestry;
+    struct Walker {
+        Visit& visit;
+        std::vector<const Element*>& ancestry;
+        void walk(const Element& parent) {
+            for (const Element& child : parent.children) {
+                if (!child.isElement()) continue;
+                visit(child, ancestry);
+                ancestry.push_back(&child);
+                walk(child);
+                ancestry.pop_back();
+            }
+        }
+    };
+    Walker{visit, ancestry}.walk(root);
+}
+
+}  // namespace mxkit::lint

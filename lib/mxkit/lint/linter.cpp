@@ -1,0 +1,398 @@
+#include "mxkit/lint/linter.h"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/core.h>
+
+#include "mxkit/io/reader.h"
+#include "mxkit/library/default_libraries.h"
+
+namespace fs = std::filesystem;
+
+namespace mxkit::lint {
+namespace {
+
+// ---- Suppression comments ------------------------------------------------------------------------------
+
+// <!-- mxlint: disable=RULE[,RULE] --> covers the next element and its children: the text from that
+// element's '<' up to the next node after it. disable-file covers the whole file.
+struct Suppression {
+    std::string pattern;
+    SourceLocation comment;
+    bool wholeFile = false;
+    std::uint32_t fromLine = 0, fromColumn = 0;  // the covered range [from, to); to 0 = end of file
+    std::uint32_t toLine = 0, toColumn = 0;
+    bool used = false;
+};
+
+bool before(std::uint32_t line, std::uint32_t column, std::uint32_t otherLine, std::uint32_t otherColumn) {
+    return line < otherLine || (line == otherLine && column < otherColumn);
+}
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    return s;
+}
+
+std::vector<std::string> splitList(std::string_view text) {
+    std::vector<std::string> items;
+    while (!text.empty()) {
+        std::size_t comma = text.find(',');
+        std::string_view item = trim(text.substr(0, comma));
+        if (!item.empty()) items.emplace_back(item);
+        if (comma == std::string_view::npos) break;
+        text.remove_prefix(comma + 1);
+    }
+    return items;
+}
+
+void collectSuppressions(const Element& parent, const SourceLocation* parentEnd, std::vector<Suppression>& out) {
+    const auto& kids = parent.children;
+    for (std::size_t i = 0; i < kids.size(); ++i) {
+        const Element& child = kids[i];
+        // Where the text after this child starts: the next located sibling, or what follows the parent.
+        const SourceLocation* next = parentEnd;
+        for (std::size_t j = i + 1; j < kids.size(); ++j)
+            if (!kids[j].isElement() || kids[j].location.known()) {
+                if (kids[j].location.known()) {
+                    next = &kids[j].location;
+                    break;
+                }
+            }
+        if (child.isElement()) {
+            collectSuppressions(child, next, out);
+            continue;
+        }
+        if (!child.isComment()) continue;
+        std::string_view text = trim(child.text);
+        if (text.substr(0, 7) != "mxlint:") continue;
+        text = trim(text.substr(7));
+        bool wholeFile = false;
+        if (text.substr(0, 13) == "disable-file=") {
+            wholeFile = true;
+            text.remove_prefix(13);
+        } else if (text.substr(0, 8) == "disable=") {
+            text.remove_prefix(8);
+        } else {
+            continue;
+        }
+        const Element* target = nullptr;
+        const SourceLocation* targetEnd = parentEnd;
+        if (!wholeFile) {
+            for (std::size_t j = i + 1; j < kids.size(); ++j)
+                if (kids[j].isElement()) {
+                    target = &kids[j];
+                    targetEnd = parentEnd;
+                    for (std::size_t k = j + 1; k < kids.size(); ++k)
+                        if (kids[k].location.known()) {
+                            targetEnd = &kids[k].location;
+                            break;
+                        }
+                    break;
+                }
+        }
+        for (std::string& pattern : splitList(text)) {
+            Suppression s;
+            s.pattern = std::move(pattern);
+            s.comment = child.location;
+            s.wholeFile = wholeFile;
+            if (target) {
+                s.fromLine = target->location.line;
+                s.fromColumn = target->location.column;
+                if (targetEnd) {
+                    s.toLine = targetEnd->line;
+                    s.toColumn = targetEnd->column;
+                }
+            } else if (!wholeFile) {
+                // Nothing follows: the comment covers nothing and is reported as unused.
+                s.fromLine = s.toLine = s.fromColumn = s.toColumn = 1;
+            }
+            out.push_back(std::move(s));
+        }
+    }
+}
+
+bool covers(const Suppression& s, const Finding& finding, const std::string& file) {
+    if (!ruleMatches(s.pattern, finding.diagnostic.code)) return false;
+    const SourceLocation& at = finding.diagnostic.location;
+    if (at.file && at.path() != file) return false;
+    if (s.wholeFile) return true;
+    if (!at.known()) return false;
+    if (before(at.line, at.column, s.fromLine, s.fromColumn)) return false;
+    return s.toLine == 0 || before(at.line, at.column, s.toLine, s.toColumn);
+}
+
+// ---- Element paths -------------------------------------------------------------------------------------
+
+void addPaths(const Element& root, std::map<const Element*, std::string>& paths) {
+    forEachElement(root, [&](const Element& element, const std::vector<const Element*>& ancestry) {
+        std::string segment(element.name().empty() ? std::string_view(element.category) : element.name());
+        if (ancestry.empty()) {
+            paths.emplace(&element, segment);
+        } else {
+            auto parent = paths.find(ancestry.back());
+            paths.emplace(&element, (parent != paths.end() ? parent->second + "/" : std::string()) + segment);
+        }
+    });
+}
+
+const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression"); }
+
+}  // namespace
+
+// ---- Library context -----------------------------------------------------------------------------------
+
+LibraryContext findLibraryContext(const fs::path& file) {
+    std::error_code ec;
+    fs::path dir = fs::absolute(file, ec).lexically_normal().parent_path();
+    for (; !dir.empty(); dir = dir.parent_path()) {
+        for (auto it = fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
+             !ec && it != fs::directory_iterator(); it.increment(ec)) {
+            std::string name = it->path().filename().string();
+            if (name.size() > 10 && name.compare(name.size() - 10, 10, "_defs.mtlx") == 0)
+                return {dir, dir.filename().string()};
+        }
+        ec.clear();
+        if (dir == dir.parent_path()) break;
+    }
+    return {};
+}
+
+std::string displayPath(const std::string& path) {
+    fs::path p(path);
+    if (!p.is_absolute()) return path;
+    std::error_code ec;
+    fs::path cwd = fs::current_path(ec);
+    if (ec) return path;
+    fs::path relative = p.lexically_normal().lexically_relative(cwd);
+    if (relative.empty() || *relative.begin() == "..") return path;
+    return relative.string();
+}
+
+// ---- Severity and selection ----------------------------------------------------------------------------
+
+std::optional<Severity> effectiveSeverity(const Rule& rule, const LintOptions& options, const LintConfig* config,
+                                          const fs::path& file) {
+    auto anyMatches = [&](const std::vector<std::string>& patterns) {
+        return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& p) { return ruleMatches(p, rule.id); });
+    };
+    const std::optional<std::vector<std::string>>& select = options.select ? options.select : config ? config->select : options.select;
+    if (select && !anyMatches(*select)) return std::nullopt;
+    if (anyMatches(options.ignore)) return std::nullopt;
+    std::optional<Severity> severity = rule.severity;
+    if (config) {
+        if (anyMatches(config->ignore)) return std::nullopt;
+        fs::path base = config->file.parent_path();
+        std::error_code ec;
+        std::string relative = fs::absolute(file, ec).lexically_normal().lexically_relative(fs::absolute(base, ec).lexically_normal()).generic_string();
+        std::string name = file.filename().string();
+        for (const auto& [glob, rules] : config->perFileIgnores) {
+            bool hit = glob.find('/') == std::string::npos ? globMatches(glob, name) : globMatches(glob, relative);
+            if (hit && anyMatches(rules)) return std::nullopt;
+        }
+        // The most specific override wins: an id over its family; later entries over earlier ones.
+        std::size_t best = 0;
+        for (const auto& [pattern, level] : config->severity)
+            if (ruleMatches(pattern, rule.id) && pattern.size() >= best) {
+                best = pattern.size();
+                severity = level;
+            }
+    }
+    if (severity && options.warningsAsErrors && *severity == Severity::Warning) severity = Severity::Error;
+    return severity;
+}
+
+// ---- Linter --------------------------------------------------------------------------------------------
+
+Linter::Linter(LintOptions options) : options_(std::move(options)) {}
+Linter::~Linter() = default;
+
+ConfigResult Linter::configFor(const fs::path& path) {
+    if (!options_.useConfig) return {};
+    std::optional<fs::path> file = options_.configFile ? options_.configFile : findConfig(path);
+    if (!file) return {};
+    auto found = configs_.find(*file);
+    if (found == configs_.end()) found = configs_.emplace(*file, readConfig(*file)).first;
+    return found->second;
+}
+
+SearchPath Linter::searchPathFor(const LintConfig* config) const {
+    SearchPath searchPath;
+    for (const fs::path& p : options_.paths) searchPath.addPath(p);
+    if (config)
+        for (const fs::path& p : config->paths) searchPath.addPath(p);
+    if (options_.environmentSearchPath) searchPath.addEnvironmentFromProcess();
+    for (const fs::path& l : options_.libraries) searchPath.addLibraryRoot(l);
+    if (config)
+        for (const fs::path& l : config->libraries) searchPath.addLibraryRoot(l);
+    if (options_.useDefaultLibraries)
+        if (auto root = embeddedLibraryRoot()) searchPath.addLibraryRoot(*root);
+    return searchPath;
+}
+
+const LibrarySet& Linter::librariesFor(const LibraryContext& library, const LintConfig* config) {
+    LibraryKey key{library.folder, options_.libraries};
+    if (config) key.extra.insert(key.extra.end(), config->libraries.begin(), config->libraries.end());
+    auto found = librarySets_.find(key);
+    if (found != librarySets_.end()) return *found->second;
+
+    LibraryOptions libraryOptions;
+    libraryOptions.searchPath = searchPathFor(config);
+    libraryOptions.limits = options_.load.limits;
+    auto set = std::make_unique<LibrarySet>(std::move(libraryOptions));
+    // The file's own library first, so that its definitions are the ones its documents are checked
+    // against; then --library folders; then the embedded libraries, except one the linted library
+    // replaces (linting a copy of stdlib checks it against itself, not against mxkit's stdlib).
+    if (!library.folder.empty()) set->addRoot(library.folder);
+    for (const fs::path& extra : key.extra) set->addRoot(extra);
+    if (options_.useDefaultLibraries) {
+        if (auto root = embeddedLibraryRoot()) {
+            std::vector<fs::path> entries;
+            std::error_code ec;
+            for (auto it = fs::directory_iterator(*root, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+                entries.push_back(it->path());
+            std::sort(entries.begin(), entries.end());
+            for (const fs::path& entry : entries) {
+                if (fs::is_directory(entry, ec)) {
+                    if (!library.name.empty() && entry.filename() == library.name) continue;
+                    set->addRoot(entry);
+                } else if (entry.extension() == ".mtlx") {
+                    set->addFile(entry);
+                }
+            }
+        }
+    }
+    return *librarySets_.emplace(key, std::move(set)).first->second;
+}
+
+FileLint Linter::lintFile(const fs::path& file) {
+    FileLint result;
+    ConfigResult configResult = configFor(file);
+    if (configResult.error) {
+        result.fatal = configResult.error;
+        return result;
+    }
+    const LintConfig* config = configResult.config ? &*configResult.config : nullptr;
+    if (config)
+        for (const fs::path& l : config->libraries) {
+            std::error_code ec;
+            if (!fs::is_directory(l, ec)) {
+                Diagnostic d;
+                d.code = "config/invalid";
+                d.message = fmt::format("library folder '{}' (from {}) does not exist", l.string(), config->file.string());
+                result.fatal = std::move(d);
+                return result;
+            }
+        }
+
+    SearchPath searchPath = searchPathFor(config);
+    ReadResult read = readDocumentFromFile(file, options_.load.limits);
+    LoadResult loaded;
+    std::optional<Document> raw;
+    if (read.document) {
+        raw = *read.document;
+        loaded = expandIncludes(std::move(*read.document), searchPath, options_.load);
+        loaded.diagnostics.insert(loaded.diagnostics.begin(), read.diagnostics.begin(), read.diagnostics.end());
+    } else {
+        loaded.diagnostics = read.diagnostics;
+        loaded.files.push_back(file);
+    }
+
+    LintContext context;
+    context.file = file;
+    context.loaded = &loaded;
+    context.document = loaded.document ? &*loaded.document : nullptr;
+    context.raw = raw ? &*raw : nullptr;
+    context.library = findLibraryContext(file);
+    context.libraries = &librariesFor(context.library, config);
+    context.searchPath = &searchPath;
+    context.config = config;
+    context.targets = options_.targets;
+    if (config) context.targets.insert(context.targets.end(), config->targets.begin(), config->targets.end());
+    std::map<const Element*, std::string> paths;
+    if (context.document) addPaths(context.document->root, paths);
+    if (context.raw) addPaths(context.raw->root, paths);
+    context.paths = &paths;
+    std::optional<Definitions> definitions;
+    if (context.document) {
+        definitions.emplace(*context.libraries, context.document);
+        context.definitions = &*definitions;
+    }
+
+    std::vector<Finding> findings;
+    std::vector<std::string_view> enabled;
+    for (const Rule* rule : allRules()) {
+        if (effectiveSeverity(*rule, options_, config, file)) enabled.push_back(rule->id);
+        if (!rule->check) continue;
+        // Only the rules about reading run on a file that could not be read.
+        if (!context.document && rule->family() != "xml" && rule->family() != "xinclude") continue;
+        std::optional<Severity> severity = effectiveSeverity(*rule, options_, config, file);
+        if (!severity) continue;
+        Findings found(*rule);
+        found.setPaths(&paths);
+        rule->check(context, found);
+        bool aboutReading = rule->family() == "xml" || rule->family() == "xinclude";
+        for (Finding& f : found.items()) {
+            // Rules walk the document with its XIncludes expanded, so that names resolve into included
+            // files; what they find in an included file is that file's business (it is linted on its own),
+            // except problems reading it, which are this file's too.
+            if (!aboutReading && f.diagnostic.location.file && context.raw &&
+                f.diagnostic.location.path() != context.raw->path())
+                continue;
+            f.diagnostic.severity = *severity;
+            f.diagnostic.code = std::string(rule->id);
+            findings.push_back(std::move(f));
+        }
+    }
+
+    // Suppressions in the file itself.
+    std::vector<Suppression> suppressions;
+    if (context.raw) collectSuppressions(context.raw->root, nullptr, suppressions);
+    std::string ownPath = context.raw ? context.raw->path() : file.string();
+    std::vector<Finding> kept;
+    for (Finding& f : findings) {
+        bool hidden = false;
+        for (Suppression& s : suppressions)
+            if (covers(s, f, ownPath)) {
+                s.used = true;
+                hidden = true;
+            }
+        if (!hidden) kept.push_back(std::move(f));
+    }
+    if (const Rule* unused = unusedSuppressionRule()) {
+        std::optional<Severity> severity = effectiveSeverity(*unused, options_, config, file);
+        for (const Suppression& s : suppressions) {
+            if (!severity || s.used) continue;
+            // A suppression of rules that are off for this file anyway is not worth a finding.
+            if (patternKnown(s.pattern) && std::none_of(enabled.begin(), enabled.end(), [&](std::string_view id) {
+                    return ruleMatches(s.pattern, id);
+                }))
+                continue;
+            Finding f;
+            f.diagnostic.severity = *severity;
+            f.diagnostic.code = std::string(unused->id);
+            f.diagnostic.location = s.comment;
+            f.diagnostic.message = patternKnown(s.pattern)
+                ? fmt::format("the suppression of '{}' silences nothing", s.pattern)
+                : fmt::format("the suppression names '{}', which is no rule or family", s.pattern);
+            // An unused suppression can itself be silenced by a file-wide one.
+            bool hidden = false;
+            for (const Suppression& other : suppressions)
+                if (&other != &s && other.wholeFile && ruleMatches(other.pattern, f.diagnostic.code)) hidden = true;
+            if (!hidden) kept.push_back(std::move(f));
+        }
+    }
+
+    std::stable_sort(kept.begin(), kept.end(), [](const Finding& a, const Finding& b) {
+        const SourceLocation& x = a.diagnostic.location;
+        const SourceLocation& y = b.diagnostic.location;
+        return std::make_tuple(x.path(), x.line, x.column, a.diagnostic.code) <
+               std::make_tuple(y.path(), y.line, y.column, b.diagnostic.code);
+    });
+    result.findings = std::move(kept);
+    return result;
+}
+
+}  // namespace mxkit::lint

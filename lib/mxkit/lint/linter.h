@@ -1,0 +1,72 @@
+#pragma once
+// Linting files: loading each with its library context and configuration, running the selected rules,
+// applying severities, suppressions and per-file ignores. docs/lint.md.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mxkit/library/library.h"
+#include "mxkit/lint/config.h"
+#include "mxkit/lint/context.h"
+#include "mxkit/resolve/search_path.h"
+
+namespace mxkit::lint {
+
+struct LintOptions {
+    std::vector<std::filesystem::path> paths;      // --path, searched first
+    std::vector<std::filesystem::path> libraries;  // --library roots
+    bool useDefaultLibraries = true;
+    bool environmentSearchPath = true;  // MATERIALX_SEARCH_PATH
+    std::optional<std::vector<std::string>> select;  // --select; overrides the configuration's
+    std::vector<std::string> ignore;                 // --ignore; added to the configuration's
+    std::vector<std::string> targets;                // --target
+    bool useConfig = true;                           // false: --no-config
+    std::optional<std::filesystem::path> configFile;  // --config: used for every file instead of a search
+    bool warningsAsErrors = false;
+    LoadOptions load;
+};
+
+struct FileLint {
+    std::vector<Finding> findings;      // sorted by file, line, column, rule
+    std::optional<Diagnostic> fatal;    // could not lint at all (bad configuration): exit 2
+};
+
+class Linter {
+public:
+    explicit Linter(LintOptions options);
+    ~Linter();
+    Linter(const Linter&) = delete;
+    Linter& operator=(const Linter&) = delete;
+
+    FileLint lintFile(const std::filesystem::path& file);
+    // The configuration for a path (null with --no-config or none found), or the error reading it.
+    ConfigResult configFor(const std::filesystem::path& path);
+
+private:
+    struct LibraryKey {
+        std::filesystem::path folder;
+        std::vector<std::filesystem::path> extra;
+        bool operator<(const LibraryKey& other) const {
+            return std::tie(folder, extra) < std::tie(other.folder, other.extra);
+        }
+    };
+    const LibrarySet& librariesFor(const LibraryContext& library, const LintConfig* config);
+    SearchPath searchPathFor(const LintConfig* config) const;
+
+    LintOptions options_;
+    std::map<std::filesystem::path, ConfigResult> configs_;
+    std::map<LibraryKey, std::unique_ptr<LibrarySet>> librarySets_;
+};
+
+// Whether a rule runs for a file, and at which severity: nothing when it is off.
+std::optional<Severity> effectiveSeverity(const Rule& rule, const LintOptions& options, const LintConfig* config,
+                                          const std::filesystem::path& file);
+
+// The path as the user should see it: relative to the working folder when below it, else as given.
+std::string displayPath(const std::string& path);
+
+}  // namespace mxkit::lint

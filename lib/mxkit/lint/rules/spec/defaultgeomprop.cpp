@@ -1,0 +1,60 @@
+// spec/defaultgeomprop: a defaultgeomprop that MaterialX cannot apply.
+#include "mxkit/lint/context.h"
+
+namespace mxkit::lint {
+namespace {
+
+const Element* findGeomPropDef(const LintContext& context, std::string_view name) {
+    for (const Element& e : context.document->root.children)
+        if (e.isElement() && e.category == "geompropdef" && e.name() == name) return &e;
+    const Element* e = context.definitions->element(name);
+    return e && e->category == "geompropdef" ? e : nullptr;
+}
+
+void check(const LintContext& context, Findings& findings) {
+    forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
+        const Attribute* geomprop = e.findAttribute("defaultgeomprop");
+        if (!geomprop || ancestry.empty()) return;
+        const Element& parent = *ancestry.back();
+        std::string name(e.name());
+        if (e.category != "input" || (parent.category != "nodedef" && parent.category != "nodegraph")) {
+            findings.add(e, "defaultgeomprop on '" + name + "', which is not an input of a nodedef or nodegraph: it has no effect",
+                         &geomprop->location);
+            return;
+        }
+        const Element* def = findGeomPropDef(context, geomprop->value);
+        std::string_view type = e.type();
+        if (!def) {
+            findings.add(e, "defaultgeomprop '" + geomprop->value + "' names no geompropdef", &geomprop->location);
+        } else if (type != "vector2" && type != "vector3" && type != "vector4" && type != "float" && type != "color3" &&
+                   type != "color4" && type != "integer") {
+            findings.add(e, "defaultgeomprop on '" + name + "', a " + std::string(type) + ": geometric properties are numeric",
+                         &geomprop->location);
+        } else if (def->type() != type) {
+            findings.add(e, "defaultgeomprop '" + geomprop->value + "' is a " + std::string(def->type()) + " but input '" + name +
+                                "' is a " + std::string(type), &geomprop->location);
+        }
+        if (e.hasAttribute("value"))
+            findings.add(e, "input '" + name + "' has both a value and a defaultgeomprop: the value is never used",
+                         &e.findAttribute("value")->location);
+    });
+}
+
+const RuleRegistration registration{{
+    "spec/defaultgeomprop", Severity::Error,
+    "A defaultgeomprop cannot be applied",
+    "Reports a defaultgeomprop attribute on anything but an input of a nodedef or nodegraph, one that names no "
+    "geompropdef of the document or libraries, one on an input whose type is not numeric or differs from the "
+    "geompropdef's, and an input with both a defaultgeomprop and a value.",
+    "defaultgeomprop says which geometric stream (UV0, Nworld, Pobject, ...) feeds an unconnected input. "
+    "MaterialX rejects it elsewhere and for unknown names (\"Invalid defaultgeomprop ...\"); a type "
+    "mismatch reads the wrong data; a value beside it is dead.",
+    R"xml(<nodedef name="ND_tex" node="tex">
+  <input name="texcoord" type="vector2" defaultgeomprop="UV9"/>
+  <output name="out" type="color3"/>
+</nodedef>)xml",
+    "Name a geompropdef of the right type (UV0 for vector2 texture coordinates), and drop the value.",
+    check}};
+
+}  // namespace
+}  // namespace mxkit::lint

@@ -1,0 +1,59 @@
+// spec/node-signature: a node that no nodedef of its category matches.
+#include <algorithm>
+
+#include "mxkit/lint/rules/spec/spec_nodes.h"
+
+namespace mxkit::lint {
+namespace {
+
+using namespace spec;
+
+void check(const LintContext& context, Findings& findings) {
+    const Definitions& definitions = *context.definitions;
+    forEachNode(*context.document, [&](const Element& node, const Element&) {
+        std::vector<const NodeDef*> candidates = definitions.nodeDefsFor(node.category);
+        if (candidates.empty()) return;  // spec/unknown-node
+        NodeDefResolution resolved = definitions.resolveNodeDef(node);
+        if (resolved.nodedef) {
+            // Type of the node against its nodedef's outputs.
+            std::vector<PortDef> outputs = definitions.allOutputs(*resolved.nodedef);
+            std::string expected = outputs.size() == 1 ? outputs[0].type : std::string("multioutput");
+            if (!outputs.empty() && node.type() != expected)
+                findings.add(node, "node '" + std::string(node.name()) + "' is typed " + std::string(node.type()) + " but its nodedef " +
+                                       resolved.nodedef->name + " outputs " + expected);
+            return;
+        }
+        if (node.hasAttribute("nodedef")) {
+            findings.add(node, "nodedef '" + std::string(node.attribute("nodedef")) + "' does not exist",
+                         &node.findAttribute("nodedef")->location);
+            return;
+        }
+        // An input no nodedef of the category declares is spec/unknown-input's finding.
+        for (const Element* input : node.childElements("input")) {
+            bool declared = std::any_of(candidates.begin(), candidates.end(), [&](const NodeDef* n) {
+                std::vector<PortDef> inputs = definitions.allInputs(*n);
+                return std::any_of(inputs.begin(), inputs.end(), [&](const PortDef& p) { return p.name == input->name(); });
+            });
+            if (!declared) return;
+        }
+        findings.add(node, "no nodedef of '" + node.category + "' matches node '" + std::string(node.name()) + "' (type " +
+                               std::string(node.type().empty() ? "missing" : node.type()) + "): " + resolved.message);
+    });
+}
+
+const RuleRegistration registration{{
+    "spec/node-signature", Severity::Error,
+    "No nodedef of the node's category matches its type and inputs",
+    "Reports a node instance for whose category nodedefs exist but none matches: none has the node's output "
+    "type (\"multioutput\" for several outputs), none declares its inputs with the types it gives them, or "
+    "the nodedef named by its nodedef attribute does not exist or outputs another type.",
+    "The node resolves to no definition, so no renderer can evaluate it. MaterialX rejects it (\"Node "
+    "interface doesn't support this output type\", \"Node type does not match output port type\").",
+    R"xml(<multiply name="m" type="string">
+  <input name="in1" type="float" value="2"/>
+</multiply>)xml",
+    "Give the node the type of one of its nodedefs, and its inputs the types that nodedef declares.",
+    check}};
+
+}  // namespace
+}  // namespace mxkit::lint

@@ -1,0 +1,117 @@
+#pragma once
+// What the spec/ rules share: which elements are nodes, the graph a port belongs to, and how connection
+// attributes (nodename, nodegraph, output, interfacename) resolve, following MaterialX's rules.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mxkit/lint/context.h"
+
+namespace mxkit::lint::spec {
+
+// Categories that are never node instances, at a document's top level or inside a nodegraph.
+inline bool isNonNodeCategory(std::string_view c) {
+    static constexpr std::string_view kNonNodes[] = {
+        "input", "output", "token", "parameter", "nodedef", "nodegraph", "implementation", "typedef", "member",
+        "unittypedef", "unitdef", "unit", "geompropdef", "targetdef", "attributedef", "look", "lookgroup",
+        "materialassign", "visibility", "propertyset", "propertysetassign", "propertyassign", "property",
+        "variantset", "variant", "variantassign", "collection", "geominfo", "geomprop", "backdrop", "comment",
+        "generic", "newline", "material", "shaderref", "bindinput", "bindparam", "bindtoken", "override",
+        "materialinherit"};
+    for (std::string_view n : kNonNodes)
+        if (c == n) return true;
+    return c.find(':') != std::string_view::npos && c.substr(c.find(':')) == ":include";
+}
+
+inline bool isNode(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
+inline bool isGraph(const Element& e) { return e.category == "nodegraph" || e.category == "materialx"; }
+
+// The node of that name among a graph's children.
+inline const Element* findNode(const Element& graph, std::string_view name) {
+    for (const Element& c : graph.children)
+        if (isNode(c) && c.name() == name) return &c;
+    return nullptr;
+}
+
+inline const Element* findChildOf(const Element& parent, std::string_view category, std::string_view name) {
+    for (const Element& c : parent.children)
+        if (c.isElement() && c.category == category && c.name() == name) return &c;
+    return nullptr;
+}
+
+// A port (input or output) with what it connects to. `graph` is where nodename and output resolve: for a
+// node's input, the graph holding the node; for a graph's output, the graph itself.
+struct Port {
+    const Element* element = nullptr;
+    const Element* owner = nullptr;  // the node (or graph, nodedef) the port belongs to
+    const Element* graph = nullptr;
+};
+
+// Every input and output of a node or graph of the document, with its graph; ports of nodedefs are skipped.
+template <typename Visit>
+void forEachPort(const Document& document, Visit&& visit) {
+    forEachElement(document.root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
+        if (e.category != "input" && e.category != "output") return;
+        const Element* owner = ancestry.empty() ? &document.root : ancestry.back();
+        if (owner->category == "nodedef" || owner->category == "implementation") return;
+        const Element* graph = nullptr;
+        if (isGraph(*owner) && e.category == "input") {
+            // A nodegraph's own input connects to the scope around the graph.
+            if (owner == &document.root) return;
+            graph = ancestry.size() >= 2 ? ancestry[ancestry.size() - 2] : &document.root;
+        } else if (isGraph(*owner)) {
+            graph = owner;
+        } else if (isNode(*owner)) {
+            graph = ancestry.size() >= 2 ? ancestry[ancestry.size() - 2] : &document.root;
+            if (!isGraph(*graph)) return;
+        } else {
+            return;
+        }
+        visit(Port{&e, owner, graph});
+    });
+}
+
+// The document's top-level nodegraph of that name, else a library's.
+inline const Element* findNodeGraph(const LintContext& context, std::string_view name) {
+    if (const Element* g = findChildOf(context.document->root, "nodegraph", name)) return g;
+    const Element* e = context.definitions->element(name);
+    return e && e->category == "nodegraph" ? e : nullptr;
+}
+
+// The declaration whose inputs an interfacename inside `graph` names: the nodedef of a functional nodegraph,
+// else the nodegraph itself. Null for the document root.
+struct Interface {
+    const Element* graph = nullptr;
+    const NodeDef* nodedef = nullptr;
+};
+inline Interface interfaceOf(const LintContext& context, const Element& graph) {
+    Interface i;
+    if (graph.category != "nodegraph") return i;
+    i.graph = &graph;
+    if (graph.hasAttribute("nodedef")) i.nodedef = context.definitions->nodeDef(graph.attribute("nodedef"));
+    return i;
+}
+
+// The type of the interface input named `name`, or empty when there is none.
+inline std::string interfaceInputType(const LintContext& context, const Interface& i, std::string_view name) {
+    if (i.nodedef) {
+        for (const PortDef& p : context.definitions->allInputs(*i.nodedef))
+            if (p.name == name) return p.type.empty() ? std::string("?") : p.type;
+        return {};
+    }
+    if (i.graph)
+        for (const Element& c : i.graph->children)
+            if (c.isElement() && (c.category == "input" || c.category == "token") && c.name() == name)
+                return std::string(c.type().empty() ? "?" : c.type());
+    return {};
+}
+
+// The outputs of a node: its nodedef's when it resolves, else nothing.
+inline std::vector<PortDef> nodeOutputs(const LintContext& context, const Element& node) {
+    NodeDefResolution r = context.definitions->resolveNodeDef(node);
+    if (!r.nodedef) return {};
+    return context.definitions->allOutputs(*r.nodedef);
+}
+
+}  // namespace mxkit::lint::spec
