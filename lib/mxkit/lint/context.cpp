@@ -59,7 +59,21 @@ std::vector<const NodeDef*> Definitions::nodeDefsFor(std::string_view category) 
     std::vector<const NodeDef*> all = own_.nodeDefsFor(category);
     for (const NodeDef* n : libraries_->nodeDefsFor(category))
         if (!own_.nodeDef(n->name)) all.push_back(n);
+    // "ns:node" is also defined by a nodedef with namespace="ns" of its own (not from its file's root).
+    if (std::size_t colon = category.find(':'); all.empty() && colon != std::string_view::npos) {
+        std::string_view ns = category.substr(0, colon), bare = category.substr(colon + 1);
+        for (const NodeDef* n : nodeDefsFor(bare))
+            if (n->element && n->element->attribute("namespace") == ns) all.push_back(n);
+    }
     return all;
+}
+
+const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
+    if (graph.hasAttribute("nodedef")) return nodeDef(graph.attribute("nodedef"));
+    for (const Element* impl : elements("implementation"))
+        if (impl->attribute("nodegraph") == graph.name())
+            if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
+    return nullptr;
 }
 
 const NodeDef* Definitions::nodeDef(std::string_view name) const {
@@ -80,7 +94,19 @@ NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
     }
     NodeDefResolution own = own_.resolveNodeDef(node);
     if (own.nodedef) return own;
-    return libraries_->resolveNodeDef(node);
+    NodeDefResolution library = libraries_->resolveNodeDef(node);
+    if (library.nodedef || node.category.find(':') == std::string::npos) return library;
+    // A namespaced category whose nodedef carries the namespace itself: match on the output type.
+    for (const NodeDef* n : nodeDefsFor(node.category)) {
+        std::vector<PortDef> outputs = allOutputs(*n);
+        std::string type = outputs.size() == 1 ? outputs[0].type : "multioutput";
+        if (type == node.type()) {
+            library.nodedef = n;
+            library.via = NodeDefResolution::Via::Signature;
+            return library;
+        }
+    }
+    return library;
 }
 
 std::vector<PortDef> Definitions::allInputs(const NodeDef& nodedef) const {

@@ -19,7 +19,8 @@ namespace mxkit::lint {
 
 struct LintConfig;
 
-// The library a file belongs to: the nearest folder at or above it that holds a *_defs.mtlx file.
+// The library a file belongs to: the nearest folder at or above it that holds a *_defs.mtlx file, or that
+// is one of MaterialX's library folders (libraries/stdlib, libraries/bxdf, ...).
 struct LibraryContext {
     std::filesystem::path folder;  // empty when the file is in no library
     std::string name;              // the folder's name ("stdlib", "studiolib")
@@ -66,6 +67,8 @@ public:
     std::vector<const NodeDef*> nodeDefsFor(std::string_view category) const;
     const NodeDef* nodeDef(std::string_view name) const;
     NodeDefResolution resolveNodeDef(const Element& node) const;
+    // The nodedef a nodegraph implements: its nodedef attribute, else an <implementation nodegraph=...>.
+    const NodeDef* nodeDefOfGraph(const Element& graph) const;
     std::vector<PortDef> allInputs(const NodeDef& nodedef) const;
     std::vector<PortDef> allOutputs(const NodeDef& nodedef) const;
     // Any top-level element of that name, the document's first.
@@ -89,6 +92,9 @@ struct LintContext {
     const SearchPath* searchPath = nullptr;
     const LintConfig* config = nullptr;
     std::vector<std::string> targets;   // --target and the configuration's targets
+    // The document is older than MaterialX 1.39: MaterialX upgrades it on reading (renamed nodes, inputs,
+    // colour spaces), so the rules that check it against the 1.39 definitions skip it (spec/legacy-version).
+    bool legacy = false;
     // Every element of `document` and `raw` with its name path.
     const std::map<const Element*, std::string>* paths = nullptr;
 };

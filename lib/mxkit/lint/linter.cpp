@@ -1,6 +1,7 @@
 #include "mxkit/lint/linter.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 
 #include <fmt/core.h>
@@ -154,6 +155,10 @@ LibraryContext findLibraryContext(const fs::path& file) {
             if (name.size() > 10 && name.compare(name.size() - 10, 10, "_defs.mtlx") == 0)
                 return {dir, dir.filename().string()};
         }
+        // The folders of MaterialX's own libraries count too, although some (bxdf) hold no *_defs.mtlx.
+        static constexpr std::string_view kCoreFolders[] = {"stdlib", "pbrlib", "bxdf", "cmlib", "nprlib", "lights", "targets"};
+        for (std::string_view core : kCoreFolders)
+            if (dir.filename() == core && dir.parent_path().filename() == "libraries") return {dir, std::string(core)};
         ec.clear();
         if (dir == dir.parent_path()) break;
     }
@@ -315,6 +320,12 @@ FileLint Linter::lintFile(const fs::path& file) {
     if (context.document) addPaths(context.document->root, paths);
     if (context.raw) addPaths(context.raw->root, paths);
     context.paths = &paths;
+    if (context.document) {
+        std::string_view version = context.document->version();
+        int major = 0, minor = 0;
+        if (std::sscanf(std::string(version).c_str(), "%d.%d", &major, &minor) == 2)
+            context.legacy = major < 1 || (major == 1 && minor < 39);
+    }
     std::optional<Definitions> definitions;
     if (context.document) {
         definitions.emplace(*context.libraries, context.document);

@@ -12,6 +12,7 @@ const Element* findGeomPropDef(const LintContext& context, std::string_view name
 }
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
         const Attribute* geomprop = e.findAttribute("defaultgeomprop");
         if (!geomprop || ancestry.empty()) return;
@@ -34,9 +35,6 @@ void check(const LintContext& context, Findings& findings) {
             findings.add(e, "defaultgeomprop '" + geomprop->value + "' is a " + std::string(def->type()) + " but input '" + name +
                                 "' is a " + std::string(type), &geomprop->location);
         }
-        if (e.hasAttribute("value"))
-            findings.add(e, "input '" + name + "' has both a value and a defaultgeomprop: the value is never used",
-                         &e.findAttribute("value")->location);
     });
 }
 
@@ -45,15 +43,15 @@ const RuleRegistration registration{{
     "A defaultgeomprop cannot be applied",
     "Reports a defaultgeomprop attribute on anything but an input of a nodedef or nodegraph, one that names no "
     "geompropdef of the document or libraries, one on an input whose type is not numeric or differs from the "
-    "geompropdef's, and an input with both a defaultgeomprop and a value.",
+    "geompropdef's. (An input with both a value and a defaultgeomprop is spec/defaultgeomprop-value's.)",
     "defaultgeomprop says which geometric stream (UV0, Nworld, Pobject, ...) feeds an unconnected input. "
     "MaterialX rejects it elsewhere and for unknown names (\"Invalid defaultgeomprop ...\"); a type "
-    "mismatch reads the wrong data; a value beside it is dead.",
+    "mismatch reads the wrong data.",
     R"xml(<nodedef name="ND_tex" node="tex">
   <input name="texcoord" type="vector2" defaultgeomprop="UV9"/>
   <output name="out" type="color3"/>
 </nodedef>)xml",
-    "Name a geompropdef of the right type (UV0 for vector2 texture coordinates), and drop the value.",
+    "Name a geompropdef of the right type (UV0 for vector2 texture coordinates).",
     check}};
 
 }  // namespace

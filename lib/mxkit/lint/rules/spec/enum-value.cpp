@@ -19,6 +19,7 @@ void checkValue(const Element& input, std::string_view enumText, std::string_vie
 }
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     const Definitions& definitions = *context.definitions;
     // A nodedef's own defaults.
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>& ancestry) {

@@ -7,6 +7,7 @@ namespace {
 using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     forEachNode(*context.document, [&](const Element& node, const Element&) {
         for (const Element* input : node.childElements("input")) {
             int bindings = 0;

@@ -7,6 +7,7 @@ namespace {
 using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
         std::string_view nodename = e.attribute("nodename"), nodegraph = e.attribute("nodegraph");
@@ -46,11 +47,11 @@ void check(const LintContext& context, Findings& findings) {
         }
         if (!interfacename.empty() && port.owner != port.graph) {
             Interface i = interfaceOf(context, *port.graph);
-            if (!i.graph) {
-                findings.add(e, "interfacename '" + std::string(interfacename) + "' outside a nodegraph", at("interfacename"));
-            } else if (interfaceInputType(context, i, interfacename).empty()) {
+            if (interfaceInputType(context, i, interfacename).empty()) {
                 findings.add(e, "interfacename '" + std::string(interfacename) + "' names no input of " +
-                                    (i.nodedef ? "nodedef '" + i.nodedef->name + "'" : "nodegraph '" + std::string(i.graph->name()) + "'"),
+                                    (i.nodedef ? "nodedef '" + i.nodedef->name + "'"
+                                              : i.graph->category == "materialx" ? std::string("the document")
+                                                                                 : "nodegraph '" + std::string(i.graph->name()) + "'"),
                              at("interfacename"));
             }
         }

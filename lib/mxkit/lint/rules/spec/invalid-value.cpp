@@ -5,6 +5,23 @@
 namespace mxkit::lint {
 namespace {
 
+// The value with runs of whitespace between components turned into commas, as MaterialX's reader splits
+// vector values on both.
+std::string commaSeparated(std::string_view text) {
+    std::string out;
+    bool pendingSpace = false;
+    for (char c : text) {
+        if (c == ' ' || c == '\t') {
+            pendingSpace = !out.empty();
+            continue;
+        }
+        if (pendingSpace && c != ',' && out.back() != ',') out += ',';
+        pendingSpace = false;
+        out += c;
+    }
+    return out;
+}
+
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
@@ -16,6 +33,9 @@ void check(const LintContext& context, Findings& findings) {
         if (type == "multioutput" || type == "none" || (custom && custom->members.empty() && !builtinType(type))) return;
         ValueResult parsed = parseValue(type, value->value, &definitions.types());
         if (parsed) return;
+        // Components separated by spaces instead of commas are spec/value-separator's.
+        if (std::string commas = commaSeparated(value->value); commas != value->value && parseValue(type, commas, &definitions.types()))
+            return;
         findings.add(e, "the value '" + value->value + "' is not a valid " + std::string(type) +
                             (parsed.error ? ": " + parsed.error->message : std::string()),
                      &value->location);

@@ -8,6 +8,7 @@ namespace {
 using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
         std::string_view nodename = e.attribute("nodename");

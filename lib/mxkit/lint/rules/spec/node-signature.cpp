@@ -9,6 +9,7 @@ namespace {
 using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     const Definitions& definitions = *context.definitions;
     forEachNode(*context.document, [&](const Element& node, const Element&) {
         std::vector<const NodeDef*> candidates = definitions.nodeDefsFor(node.category);

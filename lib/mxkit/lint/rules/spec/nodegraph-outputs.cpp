@@ -7,10 +7,12 @@ namespace {
 using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     for (const Element& graph : context.document->root.children) {
-        if (!graph.isElement() || graph.category != "nodegraph" || !graph.hasAttribute("nodedef")) continue;
+        if (!graph.isElement() || graph.category != "nodegraph") continue;
         std::string_view name = graph.attribute("nodedef");
-        const NodeDef* nodedef = context.definitions->nodeDef(name);
+        const NodeDef* nodedef = context.definitions->nodeDefOfGraph(graph);
+        if (!nodedef && name.empty()) continue;  // not a functional graph
         if (!nodedef) {
             findings.add(graph, "nodegraph '" + std::string(graph.name()) + "' implements nodedef '" + std::string(name) +
                                     "', which does not exist", &graph.findAttribute("nodedef")->location);

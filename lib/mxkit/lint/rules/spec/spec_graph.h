@@ -87,9 +87,10 @@ struct Interface {
 };
 inline Interface interfaceOf(const LintContext& context, const Element& graph) {
     Interface i;
-    if (graph.category != "nodegraph") return i;
+    // At the top level, interfacename names an <input> of the document itself.
     i.graph = &graph;
-    if (graph.hasAttribute("nodedef")) i.nodedef = context.definitions->nodeDef(graph.attribute("nodedef"));
+    if (graph.category != "nodegraph") return i;
+    i.nodedef = context.definitions->nodeDefOfGraph(graph);
     return i;
 }
 

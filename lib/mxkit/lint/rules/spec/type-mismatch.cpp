@@ -53,6 +53,7 @@ std::string connectedType(const LintContext& context, const Port& port, std::str
 }
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     forEachPort(*context.document, [&](const Port& port) {
         std::string_view type = port.element->type();
         if (type.empty()) return;

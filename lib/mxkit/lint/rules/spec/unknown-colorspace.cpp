@@ -6,6 +6,7 @@ namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     const Element& root = context.document->root;
     // With an OCIO configuration any of its spaces may be named; mxlint cannot know them.
     if (root.hasAttribute("cmsconfig")) return;

@@ -14,13 +14,15 @@ bool declares(const Definitions& definitions, const NodeDef& nodedef, std::strin
 }
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     const Definitions& definitions = *context.definitions;
     forEachNode(*context.document, [&](const Element& node, const Element&) {
         std::vector<const NodeDef*> candidates = definitions.nodeDefsFor(node.category);
         if (candidates.empty()) return;  // spec/unknown-node
         NodeDefResolution resolved = definitions.resolveNodeDef(node);
         for (const Element& input : node.children) {
-            if (!input.isElement() || (input.category != "input" && input.category != "token")) continue;
+            // Tokens of a node instance are its own, for filename substitution: they need no declaration.
+            if (!input.isElement() || input.category != "input") continue;
             std::string_view name = input.name();
             if (resolved.nodedef) {
                 if (!declares(definitions, *resolved.nodedef, name))
@@ -36,7 +38,7 @@ void check(const LintContext& context, Findings& findings) {
 const RuleRegistration registration{{
     "spec/unknown-input", Severity::Error,
     "A node sets an input its nodedef does not declare",
-    "Reports an input (or token) of a node instance that its nodedef does not declare, inherited inputs "
+    "Reports an input of a node instance that its nodedef does not declare, inherited inputs "
     "included. When no nodedef matches the node, an input that no nodedef of the category declares.",
     "The value or connection has no effect in any renderer, and MaterialX rejects the node (\"Node "
     "interface error\"); it is usually a misspelt input name or one renamed between MaterialX versions.",

@@ -7,6 +7,7 @@ namespace {
 using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     forEachNode(*context.document, [&](const Element& node, const Element&) {
         if (!context.definitions->nodeDefsFor(node.category).empty()) return;
         findings.add(node, "no nodedef defines a node '" + node.category + "' (in the document or its libraries)");

@@ -5,6 +5,7 @@ namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     const Definitions& definitions = *context.definitions;
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
         const Attribute* type = e.findAttribute("type");

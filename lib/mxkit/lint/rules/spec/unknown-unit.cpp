@@ -8,6 +8,7 @@ namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
+    if (context.legacy) return;  // spec/legacy-version
     const Definitions& definitions = *context.definitions;
     std::set<std::string, std::less<>> unitTypes;
     for (const Element* t : definitions.elements("unittypedef")) unitTypes.emplace(t->name());
