@@ -53,7 +53,7 @@ TEST_CASE("colorspace: names") {
         CHECK_MESSAGE(findColorSpace(name), name);
     CHECK(colorSpaceNames().size() == 14);
     // The model layer's list (used by lint) and the evaluator's transforms name the same spaces.
-    for (std::string_view name : kStandardColorSpaces) CHECK_MESSAGE(findColorSpace(name), name);
+    for (std::string_view name : mxkit::kStandardColorSpaces) CHECK_MESSAGE(findColorSpace(name), name);
     CHECK_FALSE(findColorSpace("acescc"));
     ColorTransformResult bad = colorTransform("lin_rec709", "acescc");
     CHECK_FALSE(bad);

@@ -82,6 +82,17 @@ const NodeDef* Definitions::nodeDef(std::string_view name) const {
 }
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
+    // A node instance's tokens are its own (for filename substitution), not part of its signature, as
+    // MaterialX matches nodedefs on inputs only.
+    bool hasTokens = false;
+    for (const Element& c : node.children) hasTokens = hasTokens || (c.isElement() && c.category == "token");
+    if (hasTokens) {
+        Element withoutTokens = node;
+        withoutTokens.children.erase(std::remove_if(withoutTokens.children.begin(), withoutTokens.children.end(),
+                                                    [](const Element& c) { return c.isElement() && c.category == "token"; }),
+                                     withoutTokens.children.end());
+        return resolveNodeDef(withoutTokens);
+    }
     // An explicit nodedef= may name a library nodedef from a document that defines others.
     if (node.hasAttribute("nodedef")) {
         NodeDefResolution r;
