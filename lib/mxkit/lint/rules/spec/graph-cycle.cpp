@@ -12,6 +12,7 @@ using namespace spec;
 // that feeds nothing is found too. Each cycle is reported once, at the node where the search closed it.
 struct CycleFinder {
     const Element& graph;
+    NodeIndex& nodes;
     Findings& findings;
     std::map<const Element*, int> state;  // 0 new, 1 on the stack, 2 done
     std::vector<const Element*> stack;
@@ -22,7 +23,7 @@ struct CycleFinder {
         for (const Element* input : node.childElements("input")) {
             std::string_view upstream = input->attribute("nodename");
             if (upstream.empty()) continue;
-            const Element* next = findNode(graph, upstream);
+            const Element* next = nodes.find(graph, upstream);
             if (!next) continue;
             int s = state[next];
             if (s == 0) {
@@ -46,7 +47,8 @@ struct CycleFinder {
 };
 
 void checkGraph(const Element& graph, Findings& findings) {
-    CycleFinder finder{graph, findings, {}, {}};
+    NodeIndex nodes;
+    CycleFinder finder{graph, nodes, findings, {}, {}};
     for (const Element& child : graph.children)
         if (isNode(child) && finder.state[&child] == 0) finder.visit(child);
 }

@@ -8,13 +8,14 @@ using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
+    NodeIndex nodes;
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
         std::string_view nodename = e.attribute("nodename"), nodegraph = e.attribute("nodegraph");
         std::string_view output = e.attribute("output"), interfacename = e.attribute("interfacename");
         auto at = [&](const char* attribute) { return &e.findAttribute(attribute)->location; };
         if (!nodename.empty()) {
-            const Element* node = findNode(*port.graph, nodename);
+            const Element* node = nodes.find(*port.graph, nodename);
             if (!node && !findNodeGraph(context, nodename)) {
                 findings.add(e, "nodename '" + std::string(nodename) + "' names no node in " +
                                     (port.graph->category == "materialx" ? std::string("the document")

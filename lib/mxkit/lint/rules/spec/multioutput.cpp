@@ -9,11 +9,12 @@ using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
+    NodeIndex nodes;
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
         std::string_view nodename = e.attribute("nodename");
         if (nodename.empty()) return;
-        const Element* node = findNode(*port.graph, nodename);
+        const Element* node = nodes.find(*port.graph, nodename);
         if (!node) return;
         bool multi = node->type() == "multioutput";
         if (multi && !e.hasAttribute("output")) {

@@ -2,6 +2,7 @@
 // What the spec/ rules share: which elements are nodes, the graph a port belongs to, and how connection
 // attributes (nodename, nodegraph, output, interfacename) resolve, following MaterialX's rules.
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,12 +28,22 @@ inline bool isNonNodeCategory(std::string_view c) {
 inline bool isNode(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
 inline bool isGraph(const Element& e) { return e.category == "nodegraph" || e.category == "materialx"; }
 
-// The node of that name among a graph's children.
-inline const Element* findNode(const Element& graph, std::string_view name) {
-    for (const Element& c : graph.children)
-        if (isNode(c) && c.name() == name) return &c;
-    return nullptr;
-}
+// The nodes of each graph by name, built on first use: rules look nodes up once per connection, and a
+// linear search per connection would make large graphs quadratic.
+class NodeIndex {
+public:
+    const Element* find(const Element& graph, std::string_view name) {
+        auto [it, inserted] = graphs_.try_emplace(&graph);
+        if (inserted)
+            for (const Element& c : graph.children)
+                if (isNode(c)) it->second.emplace(c.name(), &c);
+        auto found = it->second.find(name);
+        return found == it->second.end() ? nullptr : found->second;
+    }
+
+private:
+    std::map<const Element*, std::map<std::string_view, const Element*>> graphs_;
+};
 
 inline const Element* findChildOf(const Element& parent, std::string_view category, std::string_view name) {
     for (const Element& c : parent.children)

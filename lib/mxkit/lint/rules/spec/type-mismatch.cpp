@@ -8,12 +8,12 @@ using namespace spec;
 
 // The type the connection delivers, or empty when it cannot be told (unresolved names are
 // spec/invalid-connection's, multi-output nodes without output= are spec/multioutput's).
-std::string connectedType(const LintContext& context, const Port& port, std::string& what) {
+std::string connectedType(const LintContext& context, NodeIndex& nodes, const Port& port, std::string& what) {
     const Element& e = *port.element;
     std::string_view nodename = e.attribute("nodename"), nodegraph = e.attribute("nodegraph");
     std::string_view output = e.attribute("output"), interfacename = e.attribute("interfacename");
     if (!nodename.empty()) {
-        const Element* node = findNode(*port.graph, nodename);
+        const Element* node = nodes.find(*port.graph, nodename);
         if (!node) return {};
         if (output.empty()) {
             what = "node '" + std::string(nodename) + "'";
@@ -54,11 +54,12 @@ std::string connectedType(const LintContext& context, const Port& port, std::str
 
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
+    NodeIndex nodes;
     forEachPort(*context.document, [&](const Port& port) {
         std::string_view type = port.element->type();
         if (type.empty()) return;
         std::string what;
-        std::string connected = connectedType(context, port, what);
+        std::string connected = connectedType(context, nodes, port, what);
         if (connected.empty() || connected == type) return;
         findings.add(*port.element, std::string(port.element->category) + " '" + std::string(port.element->name()) +
                                         "' is a " + std::string(type) + " but is connected to " + what + ", a " + connected);

@@ -1,0 +1,84 @@
+// mxlint over the official libraries and test suite: no crash, and no spec/ error where MaterialX's own
+// validator accepts the document, except the findings listed here (each one is MaterialX's validator
+// rejecting the document too, or one of mxlint's extra checks; docs/lint.md and the lint report say why).
+
+#include <doctest/doctest.h>
+
+#include <set>
+#include <string>
+
+#include "corpus.h"
+#include "mxkit/lint/linter.h"
+
+namespace fs = std::filesystem;
+using namespace mxkit;
+using namespace mxkit::lint;
+
+namespace {
+
+// file (below materialx/), line, rule
+using Key = std::tuple<std::string, unsigned, std::string>;
+
+const std::set<Key>& expectedErrors() {
+    static const std::set<Key> errors{
+        // Extra check: the node is defined in a sibling file (light_compound_test.mtlx) the document does
+        // not include; MaterialX accepts a node it has no nodedef for.
+        {"resources/Materials/TestSuite/lights/light_rig_test_1.mtlx", 50, "spec/unknown-node"},
+        // MaterialX rejects it too: defaultgeomprop on a node instance's input.
+        {"resources/Materials/TestSuite/stdlib/animated/clock.mtlx", 12, "spec/defaultgeomprop"},
+        // Extra check: the document's nodedef says nodename="pattern_shader" where node= is meant, so no
+        // nodedef defines the pattern_shader node it instantiates.
+        {"resources/Materials/TestSuite/stdlib/definition/definition_reduced_interface.mtlx", 46, "spec/unknown-node"},
+        // Stricter than MaterialX: '0.5.0' is no number; MaterialX's stream parsing reads 0.5 and drops the rest.
+        {"resources/Materials/TestSuite/stdlib/math/vector_math.mtlx", 103, "spec/invalid-value"},
+    };
+    return errors;
+}
+
+std::set<Key> lintCorpus(LintOptions options, std::size_t& files) {
+    fs::path materialx = corpusRoot() / "materialx";
+    options.useConfig = false;
+    options.environmentSearchPath = false;
+    Linter linter(options);
+    std::set<Key> errors;
+    files = 0;
+    for (const fs::path& file : corpusDocuments("materialx")) {
+        FileLint result = linter.lintFile(file);
+        REQUIRE_FALSE(result.fatal);
+        ++files;
+        for (const Finding& f : result.findings)
+            if (f.diagnostic.severity == Severity::Error)
+                errors.emplace(fs::path(f.diagnostic.location.path()).lexically_relative(materialx).generic_string(),
+                               f.diagnostic.location.line, f.diagnostic.code);
+    }
+    return errors;
+}
+
+std::string describe(const std::set<Key>& keys) {
+    std::string out;
+    for (const auto& [file, line, rule] : keys) out += "  " + file + ":" + std::to_string(line) + " " + rule + "\n";
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("lint corpus: with the official libraries, errors only where expected") {
+    LintOptions options;
+    options.useDefaultLibraries = false;
+    options.libraries = {corpusRoot() / "materialx" / "libraries"};
+    std::size_t files = 0;
+    std::set<Key> errors = lintCorpus(options, files);
+    CHECK(files > 150);
+    CHECK_MESSAGE(errors == expectedErrors(), "errors:\n" << describe(errors));
+}
+
+TEST_CASE("lint corpus: with mxkit's embedded libraries, no crash and the official libraries' own files are clean") {
+    LintOptions options;
+    std::size_t files = 0;
+    std::set<Key> errors = lintCorpus(options, files);
+    CHECK(files > 150);
+    // The official library folders are linted in their own context (each replaces the embedded library of
+    // its name), so they must be clean however mxkit's libraries differ.
+    for (const auto& [file, line, rule] : errors)
+        CHECK_MESSAGE(file.rfind("libraries/", 0) != 0, file << ":" << line << " " << rule);
+}
