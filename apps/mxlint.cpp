@@ -204,7 +204,9 @@ int main(int argc, char** argv) {
         }
     }
 
-    Linter linter(options);
+    // Deliberately never destroyed: the library sets it caches are read once per process, and freeing
+    // their thousands of elements at exit would only cost time.
+    Linter& linter = *new Linter(options);
     LintReport report;
     bool progress = !quiet && files.size() > 1 && ::isatty(::fileno(stderr)) == 1;
     for (std::size_t i = 0; i < files.size(); ++i) {

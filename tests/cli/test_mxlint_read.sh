@@ -52,7 +52,7 @@ run "no path" mxlint
 expect_rc 2
 expect_err "no PATH given"
 
-run "leniency is a note, shown with --verbose" mxlint -v "$DATA/raw_lt.mtlx"
+run "leniency is an info-level finding (a note), exit 0" mxlint "$DATA/raw_lt.mtlx"
 expect_rc 0
 expect_out "raw_lt.mtlx:4:[0-9]+: note: .*raw '<'.*\[xml/raw-lt-in-attribute\]"
 

@@ -117,6 +117,13 @@ private:
 };
 
 void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Document& doc) {
+    // Sized once: growing the vectors attribute by attribute was a large part of loading the libraries.
+    std::size_t count = 0;
+    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) ++count;
+    element.attributes.reserve(count);
+    std::size_t children = 0;
+    for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) ++children;
+    element.children.reserve(children);
     for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
         Attribute attr{a.name(), a.value(), atPointer(a.name())};
         // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
@@ -145,6 +152,9 @@ bool Reader::convertTree(const pugi::xml_node& rootNode, Document& doc) {
         Element* element;
     };
     std::vector<Frame> stack;
+    std::size_t topLevel = 0;
+    for (pugi::xml_node c = rootNode.first_child(); c; c = c.next_sibling()) ++topLevel;
+    doc.root.children.reserve(doc.root.children.size() + topLevel);
     stack.push_back({rootNode.first_child(), &doc.root});
     while (!stack.empty()) {
         pugi::xml_node node = stack.back().next;

@@ -237,9 +237,30 @@ SearchPath Linter::searchPathFor(const LintConfig* config) const {
     return searchPath;
 }
 
-const LibrarySet& Linter::librariesFor(const LibraryContext& library, const LintConfig* config) {
-    LibraryKey key{library.folder, options_.libraries};
-    if (config) key.extra.insert(key.extra.end(), config->libraries.begin(), config->libraries.end());
+namespace {
+
+bool isBelow(const fs::path& inner, const fs::path& outer) {
+    std::error_code ec;
+    fs::path a = fs::weakly_canonical(inner, ec), b = fs::weakly_canonical(outer, ec);
+    auto [stop, ignored] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
+    return stop == b.end();
+}
+
+}  // namespace
+
+const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const LintConfig* config) {
+    LibraryContext library = requested;
+    std::vector<fs::path> extra = options_.libraries;
+    if (config) extra.insert(extra.end(), config->libraries.begin(), config->libraries.end());
+    // A library inside a root that is loaded anyway (a --library root, the embedded libraries) is already
+    // in the set of files outside any library: share that set rather than loading everything again.
+    if (!library.folder.empty()) {
+        bool inLoadedRoot = std::any_of(extra.begin(), extra.end(), [&](const fs::path& r) { return isBelow(library.folder, r); });
+        if (!inLoadedRoot && options_.useDefaultLibraries)
+            if (auto root = embeddedLibraryRoot()) inLoadedRoot = isBelow(library.folder, *root);
+        if (inLoadedRoot) library = {};
+    }
+    LibraryKey key{library.folder, extra};
     auto found = librarySets_.find(key);
     if (found != librarySets_.end()) return *found->second;
 
