@@ -178,6 +178,8 @@ expect_rc 1
 expect_out "doc.mtlx:5:3: error: no nodedef defines a node 'unknownthing'"
 expect_no_out "multiplyy"
 expect_err "1 hidden by the baseline"
+run "--write-baseline into a missing folder: exit 2" mxlint --no-config --write-baseline "$WORK/nowhere/known.json" "$WORK/base/doc.mtlx"
+expect_rc 2
 printf 'not json' > "$WORK/base/bad.json"
 run "--baseline: not a baseline" mxlint --no-config --baseline "$WORK/base/bad.json" "$WORK/base/doc.mtlx"
 expect_rc 2
