@@ -1,26 +1,13 @@
 // spec/invalid-value: a value that does not parse as its element's type.
 #include "mxkit/lint/context.h"
+#include "mxkit/lint/rules/spec/spec_values.h"
 #include "mxkit/model/value.h"
 
 namespace mxkit::lint {
 namespace {
 
-// The value with runs of whitespace between components turned into commas, as MaterialX's reader splits
-// vector values on both.
-std::string commaSeparated(std::string_view text) {
-    std::string out;
-    bool pendingSpace = false;
-    for (char c : text) {
-        if (c == ' ' || c == '\t') {
-            pendingSpace = !out.empty();
-            continue;
-        }
-        if (pendingSpace && c != ',' && out.back() != ',') out += ',';
-        pendingSpace = false;
-        out += c;
-    }
-    return out;
-}
+using spec::commaSeparated;
+
 
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;

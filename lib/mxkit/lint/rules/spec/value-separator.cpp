@@ -1,24 +1,13 @@
 // spec/value-separator: vector components separated by spaces instead of commas.
 #include "mxkit/lint/context.h"
+#include "mxkit/lint/rules/spec/spec_values.h"
 #include "mxkit/model/value.h"
 
 namespace mxkit::lint {
 namespace {
 
-std::string commaSeparated(std::string_view text) {
-    std::string out;
-    bool pendingSpace = false;
-    for (char c : text) {
-        if (c == ' ' || c == '\t') {
-            pendingSpace = !out.empty();
-            continue;
-        }
-        if (pendingSpace && c != ',' && out.back() != ',') out += ',';
-        pendingSpace = false;
-        out += c;
-    }
-    return out;
-}
+using spec::commaSeparated;
+
 
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
