@@ -8,7 +8,6 @@ namespace {
 
 using spec::commaSeparated;
 
-
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
