@@ -1,0 +1,163 @@
+#include "mxkit/lint/context.h"
+
+#include <algorithm>
+
+namespace mxkit::lint {
+
+std::string elementPath(const std::vector<const Element*>& ancestry) {
+    std::string path;
+    for (const Element* e : ancestry) {
+        if (!path.empty()) path += '/';
+        path += e->name().empty() ? std::string_view(e->category) : e->name();
+    }
+    return path;
+}
+
+void Findings::add(const Element& element, std::string message, const SourceLocation* where,
+                   std::vector<Diagnostic::Related> related) {
+    Finding f;
+    f.diagnostic.code = std::string(rule_->id);
+    f.diagnostic.severity = rule_->severity;
+    f.diagnostic.message = std::move(message);
+    f.diagnostic.location = where ? *where : element.location;
+    f.diagnostic.related = std::move(related);
+    if (paths_) {
+        auto found = paths_->find(&element);
+        if (found != paths_->end()) f.element = found->second;
+    }
+    // Definitions indexed from a copy of the document (Definitions::own()) are top-level: their name is
+    // their path.
+    if (f.element.empty()) f.element = std::string(element.name());
+    items_.push_back(std::move(f));
+}
+
+void Findings::addAt(SourceLocation where, std::string message, std::string elementPath,
+                     std::vector<Diagnostic::Related> related) {
+    Finding f;
+    f.diagnostic.code = std::string(rule_->id);
+    f.diagnostic.severity = rule_->severity;
+    f.diagnostic.message = std::move(message);
+    f.diagnostic.location = std::move(where);
+    f.diagnostic.related = std::move(related);
+    f.element = std::move(elementPath);
+    items_.push_back(std::move(f));
+}
+
+Definitions::Definitions(const LibrarySet& libraries, const Document* document) : libraries_(&libraries) {
+    if (document) own_.addDocument(*document);
+    for (const TypeDef& t : libraries.typeDefs()) types_.add(t);
+    for (const TypeDef& t : own_.typeDefs()) types_.add(t);
+}
+
+bool Definitions::knownType(std::string_view type) const {
+    if (builtinType(type)) return true;
+    if (type == "multioutput" || type == "none") return true;
+    return types_.find(type) != nullptr;
+}
+
+std::vector<const NodeDef*> Definitions::nodeDefsFor(std::string_view category) const {
+    std::vector<const NodeDef*> all = own_.nodeDefsFor(category);
+    for (const NodeDef* n : libraries_->nodeDefsFor(category))
+        if (!own_.nodeDef(n->name)) all.push_back(n);
+    // "ns:node" is also defined by a nodedef with namespace="ns" of its own (not from its file's root).
+    if (std::size_t colon = category.find(':'); all.empty() && colon != std::string_view::npos) {
+        std::string_view ns = category.substr(0, colon), bare = category.substr(colon + 1);
+        for (const NodeDef* n : nodeDefsFor(bare))
+            if (n->element && n->element->attribute("namespace") == ns) all.push_back(n);
+    }
+    return all;
+}
+
+const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
+    if (graph.hasAttribute("nodedef")) return nodeDef(graph.attribute("nodedef"));
+    for (const Element* impl : elements("implementation"))
+        if (impl->attribute("nodegraph") == graph.name())
+            if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
+    return nullptr;
+}
+
+const NodeDef* Definitions::nodeDef(std::string_view name) const {
+    if (const NodeDef* n = own_.nodeDef(name)) return n;
+    return libraries_->nodeDef(name);
+}
+
+NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
+    // A node instance's tokens are its own (for filename substitution), not part of its signature, as
+    // MaterialX matches nodedefs on inputs only.
+    bool hasTokens = false;
+    for (const Element& c : node.children) hasTokens = hasTokens || (c.isElement() && c.category == "token");
+    if (hasTokens) {
+        Element withoutTokens = node;
+        withoutTokens.children.erase(std::remove_if(withoutTokens.children.begin(), withoutTokens.children.end(),
+                                                    [](const Element& c) { return c.isElement() && c.category == "token"; }),
+                                     withoutTokens.children.end());
+        return resolveNodeDef(withoutTokens);
+    }
+    // An explicit nodedef= may name a library nodedef from a document that defines others.
+    if (node.hasAttribute("nodedef")) {
+        NodeDefResolution r;
+        if (const NodeDef* n = nodeDef(node.attribute("nodedef"))) {
+            r.nodedef = n;
+            r.via = NodeDefResolution::Via::Explicit;
+            return r;
+        }
+        return libraries_->resolveNodeDef(node);
+    }
+    NodeDefResolution own = own_.resolveNodeDef(node);
+    if (own.nodedef) return own;
+    NodeDefResolution library = libraries_->resolveNodeDef(node);
+    if (library.nodedef || node.category.find(':') == std::string::npos) return library;
+    // A namespaced category whose nodedef carries the namespace itself: match on the output type.
+    for (const NodeDef* n : nodeDefsFor(node.category)) {
+        std::vector<PortDef> outputs = allOutputs(*n);
+        std::string type = outputs.size() == 1 ? outputs[0].type : "multioutput";
+        if (type == node.type()) {
+            library.nodedef = n;
+            library.via = NodeDefResolution::Via::Signature;
+            return library;
+        }
+    }
+    return library;
+}
+
+std::vector<PortDef> Definitions::allInputs(const NodeDef& nodedef) const {
+    if (own_.nodeDef(nodedef.name) == &nodedef) {
+        std::vector<PortDef> inputs = own_.allInputs(nodedef);
+        // A document's nodedef may inherit from a library's.
+        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+        const NodeDef* last = chain.empty() ? &nodedef : chain.back();
+        if (!last->inherit.empty())
+            if (const NodeDef* base = libraries_->nodeDef(last->inherit))
+                for (const PortDef& p : libraries_->allInputs(*base))
+                    if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
+                        inputs.push_back(p);
+        return inputs;
+    }
+    return libraries_->allInputs(nodedef);
+}
+
+std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const {
+    if (own_.nodeDef(nodedef.name) == &nodedef) {
+        std::vector<PortDef> outputs = own_.allOutputs(nodedef);
+        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+        const NodeDef* last = chain.empty() ? &nodedef : chain.back();
+        if (outputs.empty() && !last->inherit.empty())
+            if (const NodeDef* base = libraries_->nodeDef(last->inherit)) return libraries_->allOutputs(*base);
+        return outputs;
+    }
+    return libraries_->allOutputs(nodedef);
+}
+
+const Element* Definitions::element(std::string_view name) const {
+    if (const Element* e = own_.element(name)) return e;
+    return libraries_->element(name);
+}
+
+std::vector<const Element*> Definitions::elements(std::string_view category) const {
+    std::vector<const Element*> all = own_.elements(category);
+    for (const Element* e : libraries_->elements(category))
+        if (!own_.element(e->name())) all.push_back(e);
+    return all;
+}
+
+}  // namespace mxkit::lint
