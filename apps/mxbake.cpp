@@ -61,6 +61,12 @@ int main(int argc, char** argv) {
     app.add_option("--progress", progress, "auto (on a terminal), on or off")->type_name("WHEN");
     app.add_option("--shard", shard, "Bake only every N-th image tile starting at I (0 <= I < N)")->type_name("I/N");
     app.add_option("--path", paths, "Add a search-path directory (repeatable)")->type_name("DIR")->allow_extra_args(false);
+    std::vector<std::string> libraryFolders;
+    bool noDefaultLibraries = false;
+    app.add_option("--library", libraryFolders, "Add a library root folder, before the embedded ones (repeatable)")
+        ->type_name("DIR")
+        ->allow_extra_args(false);
+    app.add_flag("--no-default-libraries", noDefaultLibraries, "Do not load mxkit's embedded libraries");
     app.add_flag("-q,--quiet", quiet, "Print nothing but errors");
     app.add_flag("-v,--verbose", verbose, "Also print every image written");
     app.add_flag("--no-color", noColor, "Never colour the output (NO_COLOR does the same)");
@@ -119,9 +125,15 @@ int main(int argc, char** argv) {
     SearchPath searchPath;
     for (const std::string& p : paths) searchPath.addPath(p);
     searchPath.addEnvironmentFromProcess();
-    std::optional<std::filesystem::path> root = embeddedLibraryRoot();
-    if (!root) return usageError("the standard libraries were not found (set MXKIT_LIBRARIES_DIR)");
-    searchPath.addLibraryRoot(*root);
+    LibraryRootOptions rootOptions;
+    rootOptions.useDefaultLibraries = !noDefaultLibraries;
+    for (const std::string& l : libraryFolders) {
+        if (!std::filesystem::is_directory(l, ec)) return usageError("--library '" + l + "' is not a folder");
+        rootOptions.extraRoots.emplace_back(l);
+    }
+    if (!noDefaultLibraries && !embeddedLibraryRoot())
+        return usageError("the standard libraries were not found (set MXKIT_LIBRARIES_DIR)");
+    for (const auto& root : libraryRoots(rootOptions)) searchPath.addLibraryRoot(root);
     options.searchPath = &searchPath;
 
     const bool color = cli::useColor(stderr, noColor);
@@ -129,7 +141,9 @@ int main(int argc, char** argv) {
     for (const Diagnostic& d : loaded.diagnostics)
         if (d.severity == Severity::Error || verbose) cli::printDiagnostic(stderr, d, color);
     if (!loaded.document || hasErrors(loaded.diagnostics)) return cli::kExitFindings;
-    LibrarySet libraries = loadLibraries(LibraryRootOptions{});
+    LibraryOptions libraryOptions;
+    libraryOptions.searchPath = searchPath;
+    LibrarySet libraries = loadLibraries(rootOptions, libraryOptions);
 
     const bool showProgress = progress == "on" || (progress == "auto" && ::isatty(::fileno(stderr)) == 1 && !quiet);
     bake::ProgressBar bar(stderr);

@@ -108,4 +108,16 @@ expect_err "tiles"
 run "progress auto, not a terminal" mxbake "$MAT/marble.mtlx" -o "$WORK/prog" --resolution 128
 expect_rc 0
 [ -z "$err" ] && ok || fail "progress printed without a terminal"
+# A studio library through --library: its custom nodes bake; a custom shader cannot be carried over.
+STUDIO="$SOURCE/examples/libraries/studiolib/studiolib_mtls.mtlx"
+run "a studio material with --library" mxbake "$STUDIO" M_studio_brickwall --library "$SOURCE/examples/libraries" -o "$WORK/studio" --resolution 32 -q
+expect_rc 0
+[ -f "$WORK/studio/M_studio_brickwall_base_color.png" ] && ok || fail "the brick wall image is missing"
+run "the materials file includes its definitions, so it bakes on its own too" mxbake "$STUDIO" M_studio_brickwall -o "$WORK/studio2" --resolution 32 -q
+expect_rc 0
+run "a custom shader node is refused with its location" mxbake "$STUDIO" M_studio_red_plastic --library "$SOURCE/examples/libraries" -o "$WORK/studio3" --resolution 32
+expect_rc 1
+expect_err "studiolib_mtls.mtlx:[0-9]+:[0-9]+: error: shader 'SR_red_plastic' uses nodedef 'ND_studio_plastic_surfaceshader', which is not a standard library definition"
+run "--library that is not a folder" mxbake "$STUDIO" --library "$WORK/nowhere" -o "$WORK/studio4"
+expect_rc 2
 finish

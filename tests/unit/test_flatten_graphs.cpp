@@ -8,7 +8,7 @@
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
-#include "mxkit/flatten/core_library.h"
+#include "mxkit/library/core_libraries.h"
 #include "mxkit/flatten/definitions.h"
 #include <functional>
 #include <set>

@@ -1,5 +1,7 @@
 #include "mxkit/bake/baker.h"
 
+#include "mxkit/library/core_libraries.h"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -180,7 +182,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
 
     // The baked document relies only on the standard libraries: a shader whose nodedef is the document's
-    // own (or unknown) cannot be carried over.
+    // own, a studio library's (--library) or unknown cannot be carried over.
     std::set<const Element*> rejected;
     for (const auto& [name, shader] : shaders) {
         std::string why;
@@ -188,7 +190,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         if (!nodedef) {
             fail(makeError("bake/no-nodedef", fmt::format("shader '{}': {}", shader->name(), why), shader->location));
             rejected.insert(shader);
-        } else if (!libraries.fileOf(nodedef)) {
+        } else if (!isInCoreLibrary(libraries, nodedef)) {
             fail(makeError("bake/custom-shader",
                            fmt::format("shader '{}' uses nodedef '{}', which is not a standard library definition: the baked "
                                        "document could not be read without this document's definitions",

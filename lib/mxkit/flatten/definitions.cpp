@@ -1,18 +1,11 @@
 #include "mxkit/flatten/definitions.h"
 
-#include "mxkit/flatten/core_library.h"
+#include "mxkit/library/core_libraries.h"
 
 namespace mxkit {
 
 bool FlattenDefinitions::isCore(const Found& found) const {
-    if (!found.nodedef || found.set == &own()) return false;
-    const LibraryFile* file = libraries().fileOf(found.nodedef->element);
-    if (!file) return false;
-    if (file->root.empty()) return isCoreLibraryFile(file->path);
-    // Only the folders from the root down count: a checkout under ~/stdlib/ does not make a library core.
-    std::filesystem::path root = file->root.lexically_normal();
-    if (!root.has_filename()) root = root.parent_path();
-    return isCoreLibraryFile(root.filename() / file->path.lexically_normal().lexically_relative(root));
+    return found.nodedef && found.set != &own() && isInCoreLibrary(libraries(), found.nodedef->element);
 }
 
 const Element* FlattenDefinitions::graphImplementation(const Found& found) const {

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "mxkit/flatten/core_library.h"
+#include "mxkit/library/core_libraries.h"
 #include "mxkit/resolve/loader.h"
 
 namespace mxkit {

@@ -1,6 +1,6 @@
 #pragma once
 // Inlining XIncludes: each <xi:include> of a non-core file is replaced by the elements of that file (its
-// own includes treated the same way, recursively); an include of a core library file (core_library.h) is
+// own includes treated the same way, recursively); an include of a core library file (library/core_libraries.h) is
 // dropped, since every MaterialX application loads those libraries anyway.
 
 #include <filesystem>

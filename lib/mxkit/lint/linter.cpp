@@ -1,5 +1,7 @@
 #include "mxkit/lint/linter.h"
 
+#include "mxkit/library/core_libraries.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
@@ -156,9 +158,8 @@ LibraryContext findLibraryContext(const fs::path& file) {
                 return {dir, dir.filename().string()};
         }
         // The folders of MaterialX's own libraries count too, although some (bxdf) hold no *_defs.mtlx.
-        static constexpr std::string_view kCoreFolders[] = {"stdlib", "pbrlib", "bxdf", "cmlib", "nprlib", "lights", "targets"};
-        for (std::string_view core : kCoreFolders)
-            if (dir.filename() == core && dir.parent_path().filename() == "libraries") return {dir, std::string(core)};
+        if (isOfficialLibraryName(dir.filename().string()) && dir.parent_path().filename() == "libraries")
+            return {dir, dir.filename().string()};
         ec.clear();
         if (dir == dir.parent_path()) break;
     }

@@ -1,18 +1,15 @@
 // xinclude/core-library: a custom library XIncludes one of the core libraries.
 #include <string>
 
+#include "mxkit/library/core_libraries.h"
 #include "mxkit/lint/context.h"
 
 namespace mxkit::lint {
 namespace {
 
-constexpr std::string_view kCoreLibraries[] = {"stdlib", "pbrlib", "bxdf", "cmlib", "nprlib", "lights"};
-
-bool isCore(std::string_view name) {
-    for (std::string_view core : kCoreLibraries)
-        if (name == core) return true;
-    return false;
-}
+// The libraries of MaterialX's own distribution (library/core_libraries.h): a custom library should rely
+// on applications loading them rather than include them.
+bool isCore(std::string_view name) { return isOfficialLibraryName(name) && name != "targets"; }
 
 // The core library an href points into: a path component named after one ("libraries/stdlib/x.mtlx"),
 // or a file named after one ("stdlib_defs.mtlx").
@@ -21,8 +18,8 @@ std::string_view coreLibraryOf(std::string_view href) {
         std::size_t slash = href.find_first_of("/\\");
         std::string_view part = href.substr(0, slash);
         std::string_view stem = part.substr(0, part.find('_'));
-        for (std::string_view core : kCoreLibraries)
-            if (part == core || (slash == std::string_view::npos && stem == core)) return core;
+        if (isCore(part)) return part;
+        if (slash == std::string_view::npos && isCore(stem)) return stem;
         if (slash == std::string_view::npos) break;
         href.remove_prefix(slash + 1);
     }
