@@ -110,6 +110,13 @@ private:
         program_.constants.resize(r.constantOffset + static_cast<std::size_t>(r.components), 0.0f);
         return reg;
     }
+    // The binding of a register, typed as the register is.
+    Binding registerBinding(int reg) const {
+        Binding b;
+        b.reg = reg;
+        b.type = program_.registers[static_cast<std::size_t>(reg)].type;
+        return b;
+    }
     bool isConstant(int reg) const { return reg < 0 || program_.registers[static_cast<std::size_t>(reg)].constant; }
 
     std::optional<Binding> valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
@@ -219,7 +226,7 @@ std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Elemen
                                             const std::string& prefix) {
     std::string_view wanted = port.attribute("output");
     if (wanted.empty()) {
-        if (node.regs.size() == 1) return Binding{node.regs[0], {}, program_.registers[static_cast<std::size_t>(node.regs[0])].type};
+        if (node.regs.size() == 1) return registerBinding(node.regs[0]);
         error("'" + std::string(port.name()) + "' connects to multi-output node '" + prefix + std::string(nodeElement.name()) +
                   "' without saying which output",
               port.location);
@@ -227,7 +234,7 @@ std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Elemen
     }
     for (std::size_t i = 0; i < node.names.size(); ++i)
         if (node.names[i] == wanted)
-            return Binding{node.regs[i], {}, program_.registers[static_cast<std::size_t>(node.regs[i])].type};
+            return registerBinding(node.regs[i]);
     error("node '" + prefix + std::string(nodeElement.name()) + "' has no output '" + std::string(wanted) + "'", port.location);
     return std::nullopt;
 }
@@ -378,7 +385,7 @@ std::optional<Binding> Compiler::geometricDefault(const std::string& geomprop, c
     }
     std::optional<NodeResult> r = compileNode(*node, *shifted(&scopes_.front(), scope.geometryVariant), depth + 1);
     if (!r || r->regs.size() != 1) return std::nullopt;
-    return Binding{r->regs[0], {}, program_.registers[static_cast<std::size_t>(r->regs[0])].type};
+    return registerBinding(r->regs[0]);
 }
 
 std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element* instance, const Scope& scope,
@@ -396,12 +403,16 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
     if (std::string_view geomprop = ndInput.attribute("defaultgeomprop"); !geomprop.empty())
         return geometricDefault(std::string(geomprop), type, node.location, scope, depth);
     int comps = registerComponents(type);
-    if (comps == 0) return Binding{-1, {}, type};
+    if (comps == 0) {
+        Binding text;
+        text.type = type;
+        return text;
+    }
     if (comps < 0) {
         error("input '" + std::string(ndInput.name()) + "' has type '" + type + "', which cannot be evaluated", node.location);
         return std::nullopt;
     }
-    return Binding{constantRegister(type, {}), {}, type};
+    return registerBinding(constantRegister(type, {}));
 }
 
 bool Compiler::emit(Instruction ins, const std::vector<std::string>& outputTypes, std::vector<int>& outRegs) {
@@ -702,7 +713,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         if (r) {
             for (std::size_t i = 0; i < r->names.size(); ++i) {
                 if (!output.empty() && r->names[i] != output) continue;
-                addOutput(r->names[i], Binding{r->regs[i], {}, program_.registers[static_cast<std::size_t>(r->regs[i])].type});
+                addOutput(r->names[i], registerBinding(r->regs[i]));
             }
         }
     }
