@@ -12,6 +12,8 @@ endif()
 
 option(MXKIT_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(MXKIT_BUILD_BENCH "Build the benchmarks" ON)
+option(MXKIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (halt on UB)" OFF)
+option(MXKIT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang, e.g. -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
 
 include(GNUInstallDirs)
 
@@ -26,6 +28,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(MXKIT_SANITIZE OR MXKIT_FUZZ)
+  # Every target, the library, the plugin, the tools and the tests, so that a bad access anywhere is caught.
+  # UB halts (-fno-sanitize-recover) so that a test cannot pass over it.
+  set(MXKIT_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${MXKIT_SANITIZER_FLAGS})
+  add_link_options(${MXKIT_SANITIZER_FLAGS})
+endif()
+if(MXKIT_FUZZ)
+  # Coverage instrumentation for libFuzzer in every object; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(plugins)
@@ -38,6 +51,9 @@ endif()
 add_subdirectory(tools)
 if(MXKIT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MXKIT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 install(DIRECTORY libraries/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mxkit/libraries)

@@ -87,6 +87,11 @@ ReadResult readWithOiio(const std::filesystem::path& file, const std::string& la
         result.error = "the image has no pixels";
         return result;
     }
+    // A header can claim any size: check it before taking the memory.
+    if (std::string tooLarge = mxkit::image::checkImageSize(spec.width, spec.height, spec.nchannels); !tooLarge.empty()) {
+        result.error = tooLarge;
+        return result;
+    }
     std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
     if (!in->read_image(subimage, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
         result.error = takeOiioError(in.get());

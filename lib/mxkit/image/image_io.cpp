@@ -59,7 +59,26 @@ ReadResult readImage(const std::filesystem::path& path, const std::string& layer
     return l.backend->read(path, layer);
 }
 
+std::string checkImageSize(std::int64_t width, std::int64_t height, std::int64_t channels) {
+    std::string size = std::to_string(width) + " x " + std::to_string(height);
+    if (width <= 0 || height <= 0 || channels <= 0)
+        return "the image size " + size + " (" + std::to_string(channels) + " channels) has no pixels";
+    if (width > kMaxImageSide || height > kMaxImageSide)
+        return "the image is " + size + ", over mxkit's limit of " + std::to_string(kMaxImageSide) + " texels a side";
+    if (width * height > kMaxImageTexels)
+        return "the image is " + size + " (" + std::to_string(width * height) + " texels), over mxkit's limit of " +
+               std::to_string(kMaxImageTexels) + " texels";
+    if (width * height * channels > kMaxImageValues)
+        return "the image is " + size + " with " + std::to_string(channels) + " channels, over mxkit's limit of " +
+               std::to_string(kMaxImageValues) + " values";
+    return {};
+}
+
 std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, const WriteSpec& spec, std::string& error) {
+    if (std::string tooLarge = checkImageSize(spec.width, spec.height, spec.channels); !tooLarge.empty()) {
+        error = tooLarge;
+        return nullptr;
+    }
     const Loaded& l = loaded();
     if (!l.backend) {
         error = l.error;

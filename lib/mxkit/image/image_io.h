@@ -15,6 +15,14 @@
 
 namespace mxkit::image {
 
+// The largest image mxkit reads or writes, checked before any pixel memory is taken (a file's header can
+// claim any size): 16384 x 16384 texels, no side over 65536, and at most 4 Gi floats of pixel data.
+inline constexpr std::int64_t kMaxImageTexels = std::int64_t(16384) * 16384;
+inline constexpr std::int64_t kMaxImageSide = 65536;
+inline constexpr std::int64_t kMaxImageValues = std::int64_t(1) << 30;
+// Empty when an image of that size is within the limits, else the message saying which one it breaks.
+std::string checkImageSize(std::int64_t width, std::int64_t height, std::int64_t channels);
+
 // Pixels as floats, row-major, the top scanline first, channels interleaved.
 struct Image {
     int width = 0;
