@@ -6,6 +6,12 @@ include(${doctest_DIR}/doctest.cmake)
 set(MXKIT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "The shared MaterialX test corpus")
 get_filename_component(MXKIT_CORPUS_DIR "${MXKIT_CORPUS_DIR}" ABSOLUTE)
 set(MXKIT_TEST_ENV "MXKIT_CORPUS_DIR=${MXKIT_CORPUS_DIR}" "MXKIT_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(MXKIT_SANITIZE)
+  # OpenImageIO (dlopen'd by the image plugin) and the libraries it pulls in are not sanitized; their
+  # leaks at exit are suppressed by name (lsan.supp lists third-party libraries only, never mxkit's own).
+  list(APPEND MXKIT_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
+       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1" "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+endif()
 
 # Unit tests: small, self-contained, no corpus.
 file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
