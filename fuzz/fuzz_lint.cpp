@@ -27,6 +27,8 @@ const fs::path& file() {
     static fs::path path = [] {
         std::string pattern = (fs::temp_directory_path() / "mxkit-fuzz-lint.XXXXXX").string();
         if (!mkdtemp(pattern.data())) std::abort();
+        static fs::path made = pattern;
+        std::atexit([] { std::error_code ec; fs::remove_all(made, ec); });
         return fs::path(pattern) / "input.mtlx";
     }();
     return path;

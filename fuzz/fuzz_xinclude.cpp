@@ -23,6 +23,8 @@ const fs::path& folder() {
         if (!mkdtemp(pattern.data())) std::abort();
         fs::create_directories(fs::path(pattern) / "sub");
         fs::create_directories(fs::path(pattern) / "lib");
+        static fs::path made = pattern;
+        std::atexit([] { std::error_code ec; fs::remove_all(made, ec); });
         return fs::path(pattern);
     }();
     return dir;
