@@ -2,9 +2,10 @@
 # Runs each fuzz target for a fixed number of executions and prints, per target, the executions done, the
 # time taken and the findings (crash, leak, timeout and out-of-memory inputs saved in the findings folder).
 #   fuzz/run.sh [RUNS] [TARGET...]      RUNS default 100000; TARGETs: reader value xinclude compile lint
-# FUZZ_BUILD names the build folder (default build-fuzz, configured with -DMXKIT_FUZZ=ON). The seed corpus
-# FUZZ_SECONDS > 0 also stops each target after that many seconds. The seed corpus
-# is rebuilt there at each run (fuzz/make_corpus.sh); inputs the fuzzer finds go to FUZZ_BUILD/fuzz-work.
+# FUZZ_BUILD names the build folder (default build-fuzz, configured with -DMXKIT_FUZZ=ON). FUZZ_SECONDS > 0
+# also stops each target after that many seconds. The seed corpus is rebuilt there for each run
+# (fuzz/make_corpus.sh, in fuzz-corpus-PID, removed at the end); inputs the fuzzer finds go to
+# FUZZ_BUILD/fuzz-work/TARGET and are kept between runs.
 set -uo pipefail
 SOURCE=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$(realpath -m "${FUZZ_BUILD:-$SOURCE/build-fuzz}")
@@ -12,7 +13,10 @@ RUNS=${1:-100000}
 shift || true
 TARGETS=("$@")
 [ ${#TARGETS[@]} -gt 0 ] || TARGETS=(reader value xinclude compile lint)
-"$SOURCE/fuzz/make_corpus.sh" "$BUILD/fuzz-corpus" >/dev/null
+# Seeds in a folder of this run's own, so that two runs side by side do not rebuild each other's.
+SEEDS="$BUILD/fuzz-corpus-$$"
+trap 'rm -rf "$SEEDS"' EXIT
+"$SOURCE/fuzz/make_corpus.sh" "$SEEDS" >/dev/null
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SOURCE/tests/lsan.supp}
@@ -26,7 +30,7 @@ for t in "${TARGETS[@]}"; do
   log="$BUILD/fuzz-findings/$t.log"
   # The xinclude and lint targets touch files: those run from a scratch folder of their own.
   (cd "$findings" && "$exe" -runs="$RUNS" -max_total_time="${FUZZ_SECONDS:-0}" -max_len=32768 -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 \
-      -artifact_prefix="$findings/" "$work" "$BUILD/fuzz-corpus/$t") >"$log" 2>&1
+      -artifact_prefix="$findings/" "$work" "$SEEDS/$t") >"$log" 2>&1
   rc=$?
   execs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' | tail -1)
   secs=$(grep -Eo 'Done [0-9]+ runs in [0-9]+ second' "$log" | grep -Eo 'in [0-9]+' | grep -Eo '[0-9]+' | tail -1)
