@@ -72,7 +72,12 @@ TEST_CASE("image plugin: tiles, and what cannot be read or written") {
         CHECK(supportsTiles(file.string()));
         CHECK_FALSE(supportsTiles((dir.path / "x.png").string()));
         CHECK(supportsTiles("openexr"));
-        WriteSpec spec{4, 4, 1, PixelDepth::Float, "", 2};
+        WriteSpec spec;
+        spec.width = 4;
+        spec.height = 4;
+        spec.channels = 1;
+        spec.depth = PixelDepth::Float;
+        spec.tileSize = 2;
         std::string error;
         auto writer = openImageWriter(file, spec, error);
         REQUIRE_MESSAGE(writer, error);
@@ -100,14 +105,20 @@ TEST_CASE("image plugin: tiles, and what cannot be read or written") {
     }
     SUBCASE("an unknown format") {
         std::string error;
-        WriteSpec spec{2, 2, 3, PixelDepth::UInt8, "", 0};
+        WriteSpec spec;
+        spec.width = 2;
+        spec.height = 2;
+        spec.channels = 3;
         CHECK_FALSE(openImageWriter(dir.path / "x.notaformat", spec, error));
         CHECK(error.find("no image format") != std::string::npos);
         CHECK(dir.entries() == 0);
     }
     SUBCASE("a writer abandoned before close leaves nothing") {
         std::string error;
-        WriteSpec spec{2, 2, 3, PixelDepth::UInt8, "", 0};
+        WriteSpec spec;
+        spec.width = 2;
+        spec.height = 2;
+        spec.channels = 3;
         {
             auto writer = openImageWriter(dir.path / "abandoned.png", spec, error);
             REQUIRE(writer);
