@@ -11,6 +11,7 @@
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/lint/baseline.h"
 #include "mxkit/lint/linter.h"
+#include "mxkit/lint/package.h"
 #include "mxkit/lint/report.h"
 
 namespace fs = std::filesystem;
@@ -178,14 +179,26 @@ int main(int argc, char** argv) {
 
     // Gather the files first: a path that does not exist or cannot be read is a usage error, reported
     // before any output.
-    std::vector<fs::path> files;
+    // Package folders (holding manifest.json) are recognised on the way: a folder given or found below one,
+    // a manifest.json given, or the folder directly holding a file given. Each gets one package pass.
+    std::vector<fs::path> files, packages;
+    auto addPackage = [&](const fs::path& folder) {
+        std::error_code ec;
+        fs::path key = fs::weakly_canonical(folder, ec);
+        for (const fs::path& known : packages)
+            if (fs::weakly_canonical(known, ec) == key) return;
+        packages.push_back(folder);
+    };
     for (const std::string& input : inputs) {
         std::error_code ec;
+        if (auto package = packageFolderOf(input)) addPackage(*package);
         if (fs::is_directory(input, ec)) {
             std::vector<fs::path> found;
             for (auto it = fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied, ec);
-                 !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+                 !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+                if (it->path().filename() == kManifestName && !it->is_directory(ec)) addPackage(it->path().parent_path());
                 if (it->path().extension() == ".mtlx" && !it->is_directory(ec)) found.push_back(it->path());
+            }
             if (ec) {
                 fmt::print(stderr, "mxlint: error: cannot read folder '{}': {}\n", input, ec.message());
                 return cli::kExitUsage;
@@ -197,7 +210,17 @@ int main(int argc, char** argv) {
                 fmt::print(stderr, "mxlint: error: cannot read '{}'\n", input);
                 return cli::kExitUsage;
             }
-            files.emplace_back(input);
+            // A manifest.json stands for its package: its document is linted as a file too.
+            if (fs::path(input).filename() == kManifestName) {
+                std::vector<fs::path> found;
+                for (auto it = fs::directory_iterator(fs::path(input).parent_path().empty() ? fs::path(".") : fs::path(input).parent_path(), ec);
+                     !ec && it != fs::directory_iterator(); it.increment(ec))
+                    if (it->path().extension() == ".mtlx" && !it->is_directory(ec)) found.push_back(it->path());
+                std::sort(found.begin(), found.end());
+                files.insert(files.end(), found.begin(), found.end());
+            } else {
+                files.emplace_back(input);
+            }
         } else {
             fmt::print(stderr, "mxlint: error: '{}' does not exist\n", input);
             return cli::kExitUsage;
@@ -222,6 +245,13 @@ int main(int argc, char** argv) {
         for (Finding& f : result.findings) report.findings.push_back(std::move(f));
     }
     if (progress) fmt::print(stderr, "\r\x1b[K");
+    for (const fs::path& folder : packages) {
+        FileLint result = linter.lintPackage(folder);
+        if (result.fatal) return couldNotRun(*result.fatal);
+        if (verbose) fmt::print(stderr, "mxlint: checked package {} ({} finding(s))\n", folder.string(), result.findings.size());
+        report.files.push_back(displayPath((folder / kManifestName).string()));
+        for (Finding& f : result.findings) report.findings.push_back(std::move(f));
+    }
 
     if (!writeBaselineFile.empty()) {
         if (auto error = writeFileAtomically(writeBaselineFile, formatBaseline(report.findings))) {
@@ -259,7 +289,7 @@ int main(int argc, char** argv) {
     if (!emit(outputFile, text)) return cli::kExitUsage;
     if (!quiet) {
         std::string baselineNote = baseline ? fmt::format(", {} hidden by the baseline", hidden) : std::string();
-        fmt::print(stderr, "mxlint: {} file(s) checked, {} error(s), {} warning(s), {} info(s){}\n", files.size(),
+        fmt::print(stderr, "mxlint: {} file(s) checked, {} error(s), {} warning(s), {} info(s){}\n", report.files.size(),
                    counts.errors, counts.warnings, counts.infos, baselineNote);
     }
     return counts.errors > 0 ? cli::kExitFindings : cli::kExitOk;

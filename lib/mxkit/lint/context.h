@@ -18,6 +18,7 @@
 namespace mxkit::lint {
 
 struct LintConfig;
+struct PackageContext;
 
 // The library a file belongs to: the nearest folder at or above it that holds a *_defs.mtlx file, or that
 // is one of MaterialX's library folders (libraries/stdlib, libraries/bxdf, ...).
@@ -97,6 +98,9 @@ struct LintContext {
     bool legacy = false;
     // Every element of `document` and `raw` with its name path.
     const std::map<const Element*, std::string>* paths = nullptr;
+    // Set only in the package pass (Linter::lintPackage), which runs the package/ rules once per package
+    // folder; null while linting a file, so those rules do nothing there. mxkit/lint/package.h.
+    const PackageContext* package = nullptr;
 };
 
 // Calls `visit(element, ancestry)` for every element below `root` (comments and text skipped), depth first;

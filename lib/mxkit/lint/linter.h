@@ -43,6 +43,9 @@ public:
     Linter& operator=(const Linter&) = delete;
 
     FileLint lintFile(const std::filesystem::path& file);
+    // The package/ rules on a package folder (one holding manifest.json; mxkit/lint/package.h). Its
+    // documents are linted as files besides; this checks the package as a whole. In package_linter.cpp.
+    FileLint lintPackage(const std::filesystem::path& folder);
     // The configuration for a path (null with --no-config or none found), or the error reading it.
     ConfigResult configFor(const std::filesystem::path& path);
 

@@ -1,0 +1,68 @@
+#pragma once
+// Packages as mxlint sees them: a folder holding manifest.json (written by mxflatten --package,
+// docs/mxflatten.md). The linter runs the package/ rules once per package folder, on what this reads:
+// the manifest, parsed and checked for form, and the document it names, read as it is (no XInclude
+// expanded, no search path: a package must stand alone). docs/lint.md, "Packages".
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mxkit/model/diagnostic.h"
+#include "mxkit/model/document.h"
+
+namespace mxkit::lint {
+
+inline constexpr const char* kManifestName = "manifest.json";
+
+// One entry of the manifest's "files", with where it is written (the line of its "path").
+struct PackageEntry {
+    std::string path;
+    std::optional<std::uint64_t> size;   // absent when missing or not a non-negative integer
+    std::optional<std::string> sha256;   // absent when missing or not a string
+    SourceLocation location;
+};
+
+// A filename value of the packaged document (or the file= of an implementation), fileprefix folded.
+struct PackageReference {
+    const Element* element = nullptr;
+    std::string attribute;  // "value" or "file"
+    std::string value;      // as resolved: fileprefix prepended, [interfacetoken]s substituted
+};
+
+struct PackageContext {
+    std::filesystem::path folder;
+    std::filesystem::path manifestFile;
+    SourceLocation manifestLocation;    // the manifest as a whole (no line)
+    // Problems of the manifest's form: malformed JSON (with line:col), a missing or mistyped field, a
+    // document that does not exist. Reported by package/manifest.
+    std::vector<Diagnostic> manifestProblems;
+    std::string document;               // the manifest's "document"; empty when absent
+    SourceLocation documentLocation;    // where the manifest names it
+    std::vector<PackageEntry> entries;  // the manifest's "files" that have a string "path"
+    std::optional<Document> raw;        // the packaged document, as written; absent when unreadable
+    std::filesystem::path documentFile;
+    std::vector<PackageReference> references;
+};
+
+// A folder that holds a manifest.json.
+bool isPackageFolder(const std::filesystem::path& folder);
+// The package a lint input belongs to: the folder itself, a manifest.json's folder, or the folder
+// directly holding a file when that folder is a package. Nothing otherwise.
+std::optional<std::filesystem::path> packageFolderOf(const std::filesystem::path& input);
+
+PackageContext readPackage(const std::filesystem::path& folder);
+
+// A path inside a package (manifest path or filename value), '/'-separated: true when it is absolute
+// ("/x", "C:/x", "\\\\server\\x") or, taken relative to `base` (a folder inside the package, '/'-separated,
+// "" for its root), leaves the package through "..".
+bool escapesPackage(const std::string& path, const std::string& base = "");
+// The path of `relative`, taken against `base`, as a '/'-separated path inside the package.
+std::string packagePath(const std::string& relative, const std::string& base = "");
+// True when a filename holds <UDIM> or <UVTILE>; matching a tile name against such a pattern.
+bool isTiledName(const std::string& name);
+bool matchesTiledName(const std::string& pattern, const std::string& name);
+
+}  // namespace mxkit::lint

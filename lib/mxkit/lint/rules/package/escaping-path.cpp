@@ -1,0 +1,42 @@
+// package/escaping-path: A package path or filename value is absolute or leaves the package
+#include <fmt/core.h>
+
+#include "mxkit/lint/context.h"
+#include "mxkit/lint/package.h"
+
+namespace fs = std::filesystem;
+
+namespace mxkit::lint {
+namespace {
+
+void check(const LintContext& context, Findings& findings) {
+    if (!context.package) return;
+    const PackageContext& package = *context.package;
+    if (escapesPackage(package.document))
+        findings.addAt(package.documentLocation, fmt::format("the manifest's document '{}' is outside the package", package.document));
+    for (const PackageEntry& entry : package.entries)
+        if (escapesPackage(entry.path))
+            findings.addAt(entry.location, fmt::format("the manifest lists '{}', which is outside the package", entry.path));
+    std::string base = fs::path(package.document).parent_path().generic_string();
+    for (const PackageReference& r : package.references) {
+        if (!escapesPackage(r.value, base)) continue;
+        const Attribute* attribute = r.element->findAttribute(r.attribute);
+        findings.add(*r.element, fmt::format("'{}' is {}: a package must hold every file it references", r.value,
+                                             escapesPackage(r.value) ? "an absolute path" : "outside the package"),
+                     attribute ? &attribute->location : nullptr);
+    }
+}
+
+const RuleRegistration registration{{
+    "package/escaping-path", Severity::Error,
+    "A filename value or manifest path of a package is absolute or leaves the package",
+    "Reports, in a package folder, a filename value of the packaged document (or an implementation's file=) that is absolute or, taken relative to the document, climbs out of the package with '..', and a manifest path (the document or a file) that does.",
+    "A package must stand alone: moved to another machine, a reference outside it points at nothing, or at something else; a manifest path outside it would make a checker read, or an unpacker write, files that are not the package's.",
+    R"xml(<image name="albedo" type="color3">
+  <input name="file" type="filename" value="../textures/wood.png"/>
+</image>)xml",
+    "Package the document with mxflatten --package, which copies every referenced file into the package and rewrites the references relative to the document.",
+    check}};
+
+}  // namespace
+}  // namespace mxkit::lint

@@ -1,0 +1,51 @@
+// package/unlisted-file: A file in a package folder is not listed in its manifest
+#include <algorithm>
+#include <fmt/core.h>
+#include <memory>
+#include <set>
+
+#include "mxkit/lint/context.h"
+#include "mxkit/lint/package.h"
+
+namespace fs = std::filesystem;
+
+namespace mxkit::lint {
+namespace {
+
+void check(const LintContext& context, Findings& findings) {
+    if (!context.package) return;
+    const PackageContext& package = *context.package;
+    std::set<std::string> listed;
+    for (const PackageEntry& entry : package.entries) listed.insert(packagePath(entry.path));
+    std::vector<std::string> stray;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(package.folder, fs::directory_options::skip_permission_denied, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        if (it->is_directory(ec)) continue;
+        std::string relative = it->path().lexically_relative(package.folder).generic_string();
+        if (relative == kManifestName || listed.count(relative)) continue;
+        stray.push_back(relative);
+    }
+    std::sort(stray.begin(), stray.end());
+    for (const std::string& relative : stray) {
+        SourceLocation where;
+        where.file = std::make_shared<const std::string>((package.folder / relative).string());
+        findings.addAt(where, fmt::format("'{}' is in the package but not in its manifest", relative), {},
+                       {{"the manifest", package.manifestLocation}});
+    }
+}
+
+const RuleRegistration registration{{
+    "package/unlisted-file", Severity::Warning,
+    "A file in a package folder is not listed in its manifest",
+    "Lists every file below a package folder (manifest.json itself excepted) that the manifest does not list.",
+    "A receiver cannot tell an unlisted file from one slipped in after packaging, and nothing checks its contents; it is usually a leftover (an editor's backup, a file copied in by hand) that makes the package bigger than it should be.",
+    R"text(wood_pkg/manifest.json
+wood_pkg/wood.mtlx
+wood_pkg/textures/wood.png
+wood_pkg/textures/wood_old.png   <- not in manifest.json)text",
+    "Remove the file, or re-create the package with mxflatten --package --force if the document should use it.",
+    check}};
+
+}  // namespace
+}  // namespace mxkit::lint
