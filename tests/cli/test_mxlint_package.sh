@@ -7,6 +7,7 @@ unset MATERIALX_SEARCH_PATH
 SRC="$SOURCE/examples/packages/sources/tiled_checker.mtlx"
 EXAMPLE="$SOURCE/examples/packages/tiled_checker"
 
+mkdir -p "$WORK/made"
 run "package the example" mxflatten "$SRC" --package "$WORK/made/pkg"
 expect_rc 0
 mkdir -p "$WORK/moved" && mv "$WORK/made/pkg" "$WORK/moved/pkg" && rm -rf "$WORK/made"

@@ -9,6 +9,11 @@ namespace fs = std::filesystem;
 namespace mxkit::lint {
 namespace {
 
+bool absolute(const std::string& path) {
+    return !path.empty() && (path[0] == '/' || path[0] == '\\' ||
+                             (path.size() >= 2 && std::isalpha(static_cast<unsigned char>(path[0])) && path[1] == ':'));
+}
+
 void check(const LintContext& context, Findings& findings) {
     if (!context.package) return;
     const PackageContext& package = *context.package;
@@ -22,7 +27,7 @@ void check(const LintContext& context, Findings& findings) {
         if (!escapesPackage(r.value, base)) continue;
         const Attribute* attribute = r.element->findAttribute(r.attribute);
         findings.add(*r.element, fmt::format("'{}' is {}: a package must hold every file it references", r.value,
-                                             escapesPackage(r.value) ? "an absolute path" : "outside the package"),
+                                             absolute(r.value) ? "an absolute path" : "outside the package"),
                      attribute ? &attribute->location : nullptr);
     }
 }
