@@ -217,10 +217,8 @@ TEST_CASE("package lint: a corrupt manifest is package/manifest with line:col") 
     SUBCASE("not an object") {
         f.tree.write("pkg/manifest.json", "[]\n");
         std::vector<Finding> findings = f.lint();
-        INFO(describe(findings));
-        // Nothing is listed, so every file is unlisted as well.
-        CHECK(std::count_if(findings.begin(), findings.end(), [](const Finding& x) { return x.diagnostic.code == "package/manifest"; }) == 1);
-        CHECK(std::count_if(findings.begin(), findings.end(), [](const Finding& x) { return x.diagnostic.code == "package/unlisted-file"; }) == 4);
+        // What the package should hold is unknown: no file is called unlisted.
+        only(findings, "package/manifest");
     }
 }
 

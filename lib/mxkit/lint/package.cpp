@@ -196,6 +196,7 @@ PackageContext readPackage(const fs::path& folder) {
     } else if (!json["files"].is_array()) {
         package.manifestProblems.push_back(problem(start, "manifest.json's \"files\" is not an array"));
     } else {
+        package.filesRead = true;
         std::size_t index = 0;
         std::vector<std::string> seen;
         for (const nlohmann::json& item : json["files"]) {

@@ -42,6 +42,9 @@ struct PackageContext {
     std::string document;               // the manifest's "document"; empty when absent
     SourceLocation documentLocation;    // where the manifest names it
     std::vector<PackageEntry> entries;  // the manifest's "files" that have a string "path"
+    // The manifest parsed and had a "files" array: what it lists is known (package/unlisted-file says
+    // nothing about a package whose manifest lists nothing readable).
+    bool filesRead = false;
     std::optional<Document> raw;        // the packaged document, as written; absent when unreadable
     std::filesystem::path documentFile;
     std::vector<PackageReference> references;

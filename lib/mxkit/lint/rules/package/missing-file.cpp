@@ -43,10 +43,11 @@ void check(const LintContext& context, Findings& findings) {
             continue;
         }
         // A tiled name: every tile the manifest lists must be there, and at least one tile must be.
-        bool anyTile = false;
+        bool anyTile = false, anyListed = false;
         for (const PackageEntry& entry : package.entries) {
             std::string tile = packagePath(entry.path);
             if (!matchesTiledName(path, tile)) continue;
+            anyListed = true;
             if (present(package, tile)) {
                 anyTile = true;
             } else if (reported.insert(tile).second) {
@@ -58,7 +59,7 @@ void check(const LintContext& context, Findings& findings) {
         fs::path folder = package.folder / fs::path(path).parent_path();
         for (auto it = fs::directory_iterator(folder, ec); !anyTile && !ec && it != fs::directory_iterator(); it.increment(ec))
             if (matchesTiledName(fs::path(path).filename().string(), it->path().filename().string())) anyTile = true;
-        if (!anyTile && reported.insert(path).second)
+        if (!anyTile && !anyListed && reported.insert(path).second)
             findings.add(*r.element, fmt::format("no tile of '{}' is in the package", r.value), where);
     }
     for (const PackageEntry& entry : package.entries) {
@@ -72,7 +73,7 @@ void check(const LintContext& context, Findings& findings) {
 const RuleRegistration registration{{
     "package/missing-file", Severity::Error,
     "A file the package's document or manifest references is not in the package",
-    "Resolves every filename value of a package's document (and implementation file=) relative to the document alone, with no search path, and reports one that names no file in the package; for a <UDIM> or <UVTILE> name, every tile the manifest lists must be there, and at least one. A file the manifest lists that is not in the package is reported too. URIs and names with host tokens ({frame}) or unresolved [interfacetoken]s are not checked.",
+    "Resolves every filename value of a package's document (and implementation file=) relative to the document alone, with no search path, and reports one that names no file in the package; for a <UDIM> or <UVTILE> name, every tile the manifest lists must be there, and, when it lists none, at least one must be. A file the manifest lists that is not in the package is reported too. URIs and names with host tokens ({frame}) or unresolved [interfacetoken]s are not checked.",
     "A package is meant to be complete: a missing texture or tile renders as a fallback colour or fails the render on the machine the package was sent to.",
     R"xml(<image name="albedo" type="color3">
   <input name="file" type="filename" value="textures/wood.<UDIM>.png"/>

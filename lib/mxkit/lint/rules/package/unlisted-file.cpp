@@ -13,7 +13,7 @@ namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
-    if (!context.package) return;
+    if (!context.package || !context.package->filesRead) return;
     const PackageContext& package = *context.package;
     std::set<std::string> listed;
     for (const PackageEntry& entry : package.entries) listed.insert(packagePath(entry.path));
@@ -38,7 +38,7 @@ void check(const LintContext& context, Findings& findings) {
 const RuleRegistration registration{{
     "package/unlisted-file", Severity::Warning,
     "A file in a package folder is not listed in its manifest",
-    "Lists every file below a package folder (manifest.json itself excepted) that the manifest does not list.",
+    "Lists every file below a package folder (manifest.json itself excepted) that the manifest does not list. Nothing is reported while the manifest cannot be read or has no \"files\" array (package/manifest reports that).",
     "A receiver cannot tell an unlisted file from one slipped in after packaging, and nothing checks its contents; it is usually a leftover (an editor's backup, a file copied in by hand) that makes the package bigger than it should be.",
     R"text(wood_pkg/manifest.json
 wood_pkg/wood.mtlx
