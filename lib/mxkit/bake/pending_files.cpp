@@ -1,6 +1,8 @@
 #include "mxkit/bake/pending_files.h"
 
 #include <atomic>
+#include <cctype>
+#include <string>
 #include <fstream>
 #include <unistd.h>
 
@@ -8,6 +10,19 @@ namespace mxkit::bake {
 
 namespace {
 std::atomic<unsigned> counter{0};
+
+// Shards of one bake may run on several machines into one shared folder, often in containers where every
+// process has the same small PID: the host name keeps their temporaries apart.
+const std::string& hostName() {
+    static const std::string name = [] {
+        char buffer[256] = {};
+        if (::gethostname(buffer, sizeof(buffer) - 1) != 0 || !buffer[0]) return std::string("host");
+        std::string out;
+        for (const char* c = buffer; *c; ++c) out += (std::isalnum(static_cast<unsigned char>(*c)) || *c == '-') ? *c : '_';
+        return out;
+    }();
+    return name;
+}
 
 Diagnostic fileError(const std::filesystem::path& path, const std::string& message) {
     Diagnostic d;
@@ -23,7 +38,7 @@ PendingFiles::~PendingFiles() { discard(); }
 
 std::filesystem::path PendingFiles::reserve(const std::filesystem::path& destination) {
     std::filesystem::path temporary = destination.parent_path() /
-        ("." + destination.filename().string() + ".mxbake-" + std::to_string(::getpid()) + "-" +
+        ("." + destination.filename().string() + ".mxbake-" + hostName() + "-" + std::to_string(::getpid()) + "-" +
          std::to_string(counter.fetch_add(1)) + ".tmp");
     files_.push_back({temporary, destination});
     return temporary;
