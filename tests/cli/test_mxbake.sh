@@ -25,6 +25,29 @@ grep -q 'nodegraph\|xi:include' "$WORK/rel/marble_baked.mtlx" && fail "the baked
 run "the baked document reads cleanly" mxlint "$WORK/rel/marble_baked.mtlx"
 expect_rc 0
 
+# The baked document re-evaluates to the original: mxeval on its image node at texel centres
+# u = (x + 0.5) / W, v = 1 - (y + 0.5) / H against mxeval on the source graph. Float EXR holds the values
+# (linear filtering at a texel centre returns the texel); 8-bit sRGB PNG is within half a code value times
+# the slope of sRGB decoding (at most 2.27): 1.14/255.
+# close A B TOL: every component of "a, b, c" A within TOL of B's.
+close() { awk -v a="$1" -v b="$2" -v tol="$3" 'BEGIN { n = split(a, x, ", "); m = split(b, y, ", "); if (n != m) exit 1;
+  for (i = 1; i <= n; i++) { d = x[i] - y[i]; if (d < 0) d = -d; if (d > tol) exit 1 } }'; }
+for depth in float 8; do
+  if [ "$depth" = float ]; then fmt=exr tol=0.00001; else fmt=png tol=0.0045; fi
+  run "bake marble to $fmt $depth for re-evaluation" mxbake "$MAT/marble.mtlx" -o "$WORK/rt_$fmt" --size 16x8 --format $fmt --depth $depth
+  expect_rc 0
+  for xy in "0 0" "5 3" "15 7" "9 6"; do
+    set -- $xy
+    uv=$(awk -v x="$1" -v y="$2" 'BEGIN { printf "%.6f,%.6f", (x + 0.5) / 16, 1 - (y + 0.5) / 8 }')
+    run "original at $uv" mxeval "$MAT/marble.mtlx" NG_marble/base_color --uv "$uv"
+    expect_rc 0
+    want=$out
+    run "baked $fmt at $uv" mxeval "$WORK/rt_$fmt/marble_baked.mtlx" SR_marble_base_color --uv "$uv"
+    expect_rc 0
+    close "$out" "$want" "$tol" && ok || fail "baked $out, original $want (tolerance $tol)"
+  done
+done
+
 # One graph output to one image file, format from the extension.
 run "bake a graph output to an exr" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/one.exr" --size 40x20 --depth float
 expect_rc 0
@@ -38,6 +61,37 @@ grep -q 'M_marble_base_color.&lt;UDIM&gt;.png\|M_marble_base_color.<UDIM>.png' "
 run "bake a shard" mxbake "$MAT/marble.mtlx" -o "$WORK/shard" --resolution 16 --udims 1001,1002,1003 --shard 1/2
 expect_rc 0
 [ -f "$WORK/shard/M_marble_base_color.1002.png" ] && [ ! -f "$WORK/shard/M_marble_base_color.1001.png" ] && ok || fail "shard 1/2 baked the wrong tiles"
+
+# Shards together give exactly the files of one unsharded bake, baked document included, whether they
+# run one after the other or at the same time into one folder.
+shardargs=("$MAT/brick_tiles.mtlx" --resolution 24 --udims 1001,1002,1011)
+run "unsharded reference" mxbake "${shardargs[@]}" -o "$WORK/whole"
+expect_rc 0
+run "shard 0/2" mxbake "${shardargs[@]}" -o "$WORK/sharded" --shard 0/2
+expect_rc 0
+run "shard 1/2" mxbake "${shardargs[@]}" -o "$WORK/sharded" --shard 1/2
+expect_rc 0
+[ "$(ls -A "$WORK/whole" | wc -l)" -gt 3 ] && ok || fail "the reference bake wrote too few files to mean anything"
+diff -r "$WORK/whole" "$WORK/sharded" >/dev/null && ok || fail "two shards differ from one unsharded bake: $(diff -rq "$WORK/whole" "$WORK/sharded")"
+for i in 0 1 2; do "$BIN/mxbake" "${shardargs[@]}" -o "$WORK/together" --shard "$i/3" -q </dev/null & done
+wait
+current="three shards at once into one folder"
+diff -r "$WORK/whole" "$WORK/together" >/dev/null && ok || fail "$(diff -rq "$WORK/whole" "$WORK/together")"
+ls -A "$WORK/together" | grep -q '\.tmp$' && fail "temporaries left behind" || ok
+run "a shard has its own images only" mxbake "${shardargs[@]}" -o "$WORK/one_shard" --shard 1/2
+expect_rc 0
+[ "$(ls "$WORK/one_shard" | wc -l)" -lt "$(ls "$WORK/whole" | wc -l)" ] && ok || fail "shard 1/2 wrote every image"
+cmp -s "$WORK/one_shard/brick_tiles_baked.mtlx" "$WORK/whole/brick_tiles_baked.mtlx" && ok || fail "a shard's baked document differs"
+
+# Baked documents pass mxlint (with its real rules): every example material, then the whole folder.
+for file in "$MAT"/*.mtlx; do
+  run "bake $(basename "$file") for mxlint" mxbake "$file" -o "$WORK/linted" --resolution 16 -q
+  expect_rc 0
+done
+run "mxlint on the folder of baked documents" mxlint "$WORK/linted"
+expect_rc 0
+expect_no_out "error"
+[ "$(ls "$WORK/linted"/*_baked.mtlx | wc -l)" -eq "$(ls "$MAT"/*.mtlx | wc -l)" ] && ok || fail "a baked document is missing"
 
 # Same bytes with 1 and 2 threads.
 mxbake_det() { "$BIN/mxbake" "$MAT/marble.mtlx" NG_marble/base_color -o "$1" --resolution 100 --threads "$2" </dev/null; }
