@@ -23,12 +23,12 @@ bool isConnectionAttribute(const std::string& name) {
 }  // namespace
 
 Document makeBakedDocument(const Document& source, const std::vector<const Element*>& materials,
-                           const std::vector<BakedShader>& shaders) {
+                           const std::vector<BakedShader>& shaders, const std::string& workingColorspace) {
     Document doc;
     doc.root = makeElement("materialx");
     doc.root.setAttribute("version", source.version().empty() ? "1.39" : source.version());
-    // Folded colours stay in the document's working space, so the baked document keeps it.
-    if (std::string_view cs = source.root.attribute("colorspace"); !cs.empty()) doc.root.setAttribute("colorspace", cs);
+    // Folded colours and float images hold working-space values, and srgb_texture images decode into it.
+    if (!workingColorspace.empty()) doc.root.setAttribute("colorspace", workingColorspace);
 
     std::set<std::string> taken;
     for (const BakedShader& s : shaders) taken.insert(std::string(s.shader->name()));

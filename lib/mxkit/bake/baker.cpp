@@ -417,7 +417,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             }
             baked.push_back(std::move(s));
         }
-        Document bakedDocument = makeBakedDocument(document, materials, baked);
+        Document bakedDocument = makeBakedDocument(document, materials, baked, working);
         std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
         if (!options.element.empty()) stem += "_" + options.element;
         std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
