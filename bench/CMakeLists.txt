@@ -13,3 +13,10 @@ target_link_libraries(mxkit_bench_flatten PRIVATE mxkit::mxkit fmt::fmt)
 add_executable(mxkit_bench_bake bake_material.cpp)
 target_link_libraries(mxkit_bench_bake PRIVATE mxkit::mxkit fmt::fmt)
 target_compile_definitions(mxkit_bench_bake PRIVATE MXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# mxbake against a hand-written program that writes the same EXR; the benchmark links OpenImageIO itself
+# for that twin (the tools reach it only through the image plugin).
+add_executable(mxkit_bench_bake_graph bake_math_graph.cpp)
+target_link_libraries(mxkit_bench_bake_graph PRIVATE mxkit::mxkit fmt::fmt PkgConfig::OpenImageIO)
+target_compile_options(mxkit_bench_bake_graph PRIVATE -O3)
+target_compile_definitions(mxkit_bench_bake_graph PRIVATE MXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
