@@ -31,6 +31,9 @@ LibraryContext findLibraryContext(const std::filesystem::path& file);
 struct Finding {
     Diagnostic diagnostic;
     std::string element;  // "ND_foo", "NG_bar/node1"; empty when about the file as a whole
+    // A safe fix, when the rule knows one: the top-level element is to be renamed to this (the naming
+    // rules; mxlint --fix applies it and updates the references, lint/fix.h).
+    std::string renameTo;
 };
 
 // The name path of an element of `root`'s tree ("NG_bar/node1"); unnamed elements appear as their category.
