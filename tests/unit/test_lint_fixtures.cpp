@@ -1,6 +1,9 @@
 // Every fixture under tests/data/lint/<family>/ is linted; its findings must be exactly the ones written in
 // its `<!-- expect: RULE[, RULE] -->` comments, each on the line above the line it is about. Files under a
-// support/ folder are helpers that fixtures include; they are not fixtures themselves.
+// support/ folder are helpers that fixtures include; they are not fixtures themselves. A fixture that needs
+// --target (the coverage rules) names the targets in a `<!-- fixture-targets: T[, T] -->` comment.
+// Folder fixtures (a library tree, for the layout rules) are fixtures file by file: each file of the tree
+// holds the expectations about itself.
 
 #include <doctest/doctest.h>
 
@@ -62,6 +65,25 @@ Expectations expectationsOf(const fs::path& file) {
     return expected;
 }
 
+// The targets a `<!-- fixture-targets: ... -->` comment asks for; empty without one.
+std::vector<std::string> targetsOf(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string line;
+    std::vector<std::string> targets;
+    while (std::getline(in, line)) {
+        std::size_t at = line.find("<!-- fixture-targets:");
+        if (at == std::string::npos) continue;
+        std::stringstream items(line.substr(at + 21, line.find("-->", at) - at - 21));
+        std::string item;
+        while (std::getline(items, item, ',')) {
+            item.erase(0, item.find_first_not_of(" \t"));
+            item.erase(item.find_last_not_of(" \t") + 1);
+            if (!item.empty()) targets.push_back(item);
+        }
+    }
+    return targets;
+}
+
 std::string describe(const Expectations& e) {
     std::string out;
     for (const auto& [line, rule] : e) out += "  line " + std::to_string(line) + ": " + rule + "\n";
@@ -79,7 +101,14 @@ TEST_CASE("lint fixtures: findings are exactly the expectations") {
     Linter linter(options);
     for (const fs::path& file : files) {
         CAPTURE(file.string());
-        FileLint result = linter.lintFile(file);
+        std::vector<std::string> targets = targetsOf(file);
+        std::optional<Linter> withTargets;
+        if (!targets.empty()) {
+            LintOptions targeted = options;
+            targeted.targets = targets;
+            withTargets.emplace(targeted);
+        }
+        FileLint result = (withTargets ? *withTargets : linter).lintFile(file);
         REQUIRE_FALSE(result.fatal);
         Expectations found;
         std::error_code ec;

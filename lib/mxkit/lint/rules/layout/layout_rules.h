@@ -1,0 +1,83 @@
+#pragma once
+// What the layout/ rules share: where the linted file sits in its library folder (LintContext::library)
+// and the seed's layout, libname/libname_defs.mtlx, libname/libname_*.mtlx, libname/<target>/
+// libname_<target>[_*]_impl.mtlx.
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mxkit/io/reader.h"
+#include "mxkit/lint/context.h"
+#include "mxkit/resolve/loader.h"
+
+namespace mxkit::lint::layout {
+
+namespace fs = std::filesystem;
+
+inline fs::path canonicalPath(const fs::path& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    return ec ? fs::absolute(p).lexically_normal() : c;
+}
+
+// The linted file relative to its library folder ("genglsl/foo_genglsl_impl.mtlx"); empty outside one.
+inline fs::path relativeToLibrary(const LintContext& context) {
+    if (context.library.folder.empty()) return {};
+    return canonicalPath(context.file).lexically_relative(canonicalPath(context.library.folder));
+}
+
+inline fs::path definitionsFile(const LintContext& context) {
+    return context.library.folder / (context.library.name + "_defs.mtlx");
+}
+
+// Every file `file` XIncludes, directly or through the files it includes (hrefs taken relative to the
+// including file, then through the search path), canonical; unreadable files are skipped.
+inline std::set<fs::path> includeClosure(const fs::path& file, const SearchPath& searchPath) {
+    std::set<fs::path> seen;
+    std::vector<fs::path> pending{canonicalPath(file)};
+    while (!pending.empty()) {
+        fs::path current = pending.back();
+        pending.pop_back();
+        ReadResult read = readDocumentFromFile(current);
+        if (!read.document) continue;
+        std::string prefix = read.document->xincludePrefix;
+        forEachElement(read.document->root, [&](const Element& e, const std::vector<const Element*>&) {
+            if (!isIncludeElement(e, prefix)) return;
+            std::string href(e.attribute("href"));
+            if (href.empty()) return;
+            fs::path folder = current.parent_path();
+            auto found = searchPath.find(href, &folder);
+            if (!found) return;
+            fs::path c = canonicalPath(*found);
+            if (seen.insert(c).second) pending.push_back(c);
+        });
+    }
+    return seen;
+}
+
+inline bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+inline bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The targets of an implementation element: its target attribute, comma-separated.
+inline std::vector<std::string> targetsOf(const Element& implementation) {
+    std::vector<std::string> out;
+    std::string list(implementation.attribute("target"));
+    std::size_t start = 0;
+    while (start < list.size()) {
+        std::size_t comma = list.find(',', start);
+        std::string t = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        t.erase(0, t.find_first_not_of(' '));
+        t.erase(t.find_last_not_of(' ') + 1);
+        if (!t.empty()) out.push_back(t);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+}  // namespace mxkit::lint::layout
