@@ -10,6 +10,7 @@
 #include "mxkit/io/writer.h"
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/lint/baseline.h"
+#include "mxkit/lint/fix.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/report.h"
 
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs, paths, libraries, selectLists, ignoreLists, targets;
     std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile;
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
-    bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false;
+    bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false, fix = false;
     app.add_option("PATH", inputs, "Files and folders to lint (folders are searched recursively for *.mtlx)");
     app.add_option("--format", format, "Report format: text, json, sarif, github (markdown: with --list-rules)")
         ->check(CLI::IsMember({"text", "json", "sarif", "github", "markdown"}));
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
     app.add_option("--explain", explain, "Explain a rule: what, why, example, fix")->type_name("RULE");
     app.add_option("--baseline", baselineFile, "Hide the findings recorded in FILE (see --write-baseline)")->type_name("FILE");
     app.add_option("--write-baseline", writeBaselineFile, "Record the current findings in FILE and exit 0")->type_name("FILE");
+    app.add_flag("--fix", fix, "Apply the safe fixes in place (renames of misnamed definitions, with their references), then report what remains");
     app.add_flag("--warnings-as-errors", warningsAsErrors, "Treat warning-level findings as errors");
     app.add_flag("-q,--quiet", quiet, "Print nothing but error-level findings");
     app.add_flag("-v,--verbose", verbose, "Also print each file read");
@@ -124,6 +126,7 @@ int main(int argc, char** argv) {
         if (!patternKnown(rule)) return usageError(fmt::format("--ignore: '{}' names no rule or family (see --list-rules)", rule));
     if (format == "markdown" && !listRulesFlag) return usageError("--format markdown is only for --list-rules");
     if (noConfig && !configFile.empty()) return usageError("--config and --no-config contradict each other");
+    if (fix && !writeBaselineFile.empty()) return usageError("--fix and --write-baseline contradict each other");
     std::optional<std::vector<std::string>> select;
     if (!selectLists.empty()) select = selected;
 
@@ -206,22 +209,48 @@ int main(int argc, char** argv) {
 
     // Deliberately never destroyed: the library sets it caches are read once per process, and freeing
     // their thousands of elements at exit would only cost time.
-    Linter& linter = *new Linter(options);
     LintReport report;
     bool progress = !quiet && files.size() > 1 && ::isatty(::fileno(stderr)) == 1;
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        const fs::path& file = files[i];
-        if (progress) fmt::print(stderr, "\r\x1b[K[{}/{}] {}", i + 1, files.size(), file.string());
-        FileLint result = linter.lintFile(file);
-        if (result.fatal) {
-            if (progress) fmt::print(stderr, "\r\x1b[K");
-            return couldNotRun(*result.fatal);
+    std::optional<Diagnostic> fatal;
+    auto lintAll = [&]() {
+        Linter& linter = *new Linter(options);
+        report = {};
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            const fs::path& file = files[i];
+            if (progress) fmt::print(stderr, "\r\x1b[K[{}/{}] {}", i + 1, files.size(), file.string());
+            FileLint result = linter.lintFile(file);
+            if (result.fatal) {
+                if (progress) fmt::print(stderr, "\r\x1b[K");
+                fatal = result.fatal;
+                return;
+            }
+            if (verbose) fmt::print(stderr, "{}mxlint: linted {} ({} finding(s))\n", progress ? "\r\x1b[K" : "", file.string(), result.findings.size());
+            report.files.push_back(displayPath(file.string()));
+            for (Finding& f : result.findings) report.findings.push_back(std::move(f));
         }
-        if (verbose) fmt::print(stderr, "{}mxlint: linted {} ({} finding(s))\n", progress ? "\r\x1b[K" : "", file.string(), result.findings.size());
-        report.files.push_back(displayPath(file.string()));
-        for (Finding& f : result.findings) report.findings.push_back(std::move(f));
+        if (progress) fmt::print(stderr, "\r\x1b[K");
+    };
+    lintAll();
+    if (fatal) return couldNotRun(*fatal);
+    if (fix) {
+        // Only what would be reported is fixed: baselined findings stay as they are.
+        std::vector<Finding> fixable = report.findings;
+        if (!baselineFile.empty()) {
+            BaselineResult read = readBaseline(baselineFile);
+            if (read.baseline) fixable = applyBaseline(*read.baseline, std::move(fixable));
+        }
+        FixResult fixed = applyFixes(fixable);
+        for (const std::string& line : fixed.renamed) fmt::print(stderr, "mxlint: {}\n", line);
+        for (const std::string& line : fixed.skipped) fmt::print(stderr, "mxlint: {}\n", line);
+        for (const std::string& line : fixed.written) fmt::print(stderr, "mxlint: {}\n", line);
+        for (const Diagnostic& d : fixed.errors) fmt::print(stderr, "mxlint: error: {}\n", d.message);
+        if (!fixed.errors.empty()) return cli::kExitUsage;
+        // Report what remains: the files as they are now, read afresh.
+        if (!fixed.written.empty()) {
+            lintAll();
+            if (fatal) return couldNotRun(*fatal);
+        }
     }
-    if (progress) fmt::print(stderr, "\r\x1b[K");
 
     if (!writeBaselineFile.empty()) {
         if (auto error = writeFileAtomically(writeBaselineFile, formatBaseline(report.findings))) {
