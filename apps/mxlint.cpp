@@ -240,9 +240,12 @@ int main(int argc, char** argv) {
             if (read.baseline) fixable = applyBaseline(*read.baseline, std::move(fixable));
         }
         FixResult fixed = applyFixes(fixable);
-        for (const std::string& line : fixed.renamed) fmt::print(stderr, "mxlint: {}\n", line);
+        // What changed is printed unless -q; what could not be done always is.
+        if (!quiet) {
+            for (const std::string& line : fixed.renamed) fmt::print(stderr, "mxlint: {}\n", line);
+            for (const std::string& line : fixed.written) fmt::print(stderr, "mxlint: {}\n", line);
+        }
         for (const std::string& line : fixed.skipped) fmt::print(stderr, "mxlint: {}\n", line);
-        for (const std::string& line : fixed.written) fmt::print(stderr, "mxlint: {}\n", line);
         for (const Diagnostic& d : fixed.errors) fmt::print(stderr, "mxlint: error: {}\n", d.message);
         if (!fixed.errors.empty()) return cli::kExitUsage;
         // Report what remains: the files as they are now, read afresh.

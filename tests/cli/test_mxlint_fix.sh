@@ -55,6 +55,12 @@ run "--fix leaves suppressed findings alone" mxlint --no-config --fix --select n
 grep -q 'name="ND_fixme_boolean4"' "$WORK/quiet/fixlib_defs.mtlx" && ok || fail "suppressed: not renamed"
 expect_err "renamed nodegraph NG_NG_fixme_color3 to NG_fixme_color3"
 
+cp -r "$FIXLIB" "$WORK/q"
+run "--fix -q: fixes, prints nothing" mxlint --no-config --fix -q "$WORK/q"
+expect_rc 0
+[ -z "$err$out" ] && ok || fail "nothing printed with -q"
+grep -q 'name="ND_fixme_float"' "$WORK/q/fixlib_defs.mtlx" && ok || fail "-q still fixes"
+
 # Bad usage and files that cannot be written.
 run "--fix with --write-baseline: exit 2" mxlint --no-config --fix --write-baseline "$WORK/b.json" "$WORK/fixlib"
 expect_rc 2
