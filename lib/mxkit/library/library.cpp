@@ -2,7 +2,9 @@
 #include "mxkit/library/library.h"
 
 #include <algorithm>
+#include <mutex>
 #include <system_error>
+#include <tuple>
 
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/resolve/loader.h"
@@ -22,6 +24,53 @@ std::string qualify(const std::string& prefix, std::string_view name) {
 }
 
 bool isTrue(std::string_view value) { return value == "true"; }
+
+// Library files read in this process, by the path as given. A linter run builds one LibrarySet per library
+// folder it meets, each holding the embedded libraries again: reading them once and copying the model is
+// several times cheaper than parsing them for every set. An entry is taken only while the file keeps its
+// size and modification time and the limits are the same, so an edited file is read afresh.
+struct CachedRead {
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type modified;
+    std::uint64_t maxFileBytes = 0;
+    std::size_t maxElementDepth = 0;
+    Diagnostics diagnostics;
+    std::shared_ptr<const Document> document;  // null when the file could not be read
+};
+
+ReadResult readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
+    static std::mutex mutex;
+    static std::map<std::string, CachedRead> cache;
+    std::error_code sizeEc, timeEc;
+    std::uintmax_t size = std::filesystem::file_size(file, sizeEc);
+    std::filesystem::file_time_type modified = std::filesystem::last_write_time(file, timeEc);
+    bool cacheable = !sizeEc && !timeEc;
+    std::string key = file.string();
+    if (cacheable) {
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = cache.find(key);
+        if (it != cache.end() && it->second.size == size && it->second.modified == modified &&
+            it->second.maxFileBytes == limits.maxFileBytes && it->second.maxElementDepth == limits.maxElementDepth) {
+            ReadResult copy;
+            copy.diagnostics = it->second.diagnostics;
+            if (it->second.document) copy.document = *it->second.document;
+            return copy;
+        }
+    }
+    ReadResult read = readDocumentFromFile(file, limits);
+    if (cacheable) {
+        CachedRead entry;
+        entry.size = size;
+        entry.modified = modified;
+        entry.maxFileBytes = limits.maxFileBytes;
+        entry.maxElementDepth = limits.maxElementDepth;
+        entry.diagnostics = read.diagnostics;
+        if (read.document) entry.document = std::make_shared<const Document>(*read.document);
+        std::lock_guard<std::mutex> lock(mutex);
+        cache[key] = std::move(entry);
+    }
+    return read;
+}
 
 }  // namespace
 
@@ -89,7 +138,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     std::filesystem::path canonical = canonicalOf(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
-    ReadResult read = readDocumentFromFile(file, options_.limits);
+    ReadResult read = readLibraryFile(file, options_.limits);
     for (Diagnostic& d : read.diagnostics) {
         if (includedAt.known()) d.related.push_back({"included from here", includedAt});
         diagnostics_.push_back(std::move(d));

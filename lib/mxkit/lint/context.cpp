@@ -70,8 +70,14 @@ std::vector<const NodeDef*> Definitions::nodeDefsFor(std::string_view category) 
 
 const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
     if (graph.hasAttribute("nodedef")) return nodeDef(graph.attribute("nodedef"));
-    for (const Element* impl : elements("implementation"))
-        if (impl->attribute("nodegraph") == graph.name())
+    // The order of elements("implementation"): the document's, then the libraries' it does not shadow. The
+    // cheap nodegraph= test comes first: building that list for every graph dominated linting libraries.
+    std::string_view name = graph.name();
+    for (const Element* impl : own_.elements("implementation"))
+        if (impl->attribute("nodegraph") == name)
+            if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
+    for (const Element* impl : libraries_->elements("implementation"))
+        if (impl->attribute("nodegraph") == name && !own_.element(impl->name()))
             if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
     return nullptr;
 }
