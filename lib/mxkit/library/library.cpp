@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <set>
 #include <system_error>
 #include <tuple>
 
@@ -58,6 +59,13 @@ ReadResult readLibraryFile(const std::filesystem::path& file, const ReadLimits& 
         }
     }
     ReadResult read = readDocumentFromFile(file, limits);
+    // A process that reads the file once (one tool run, one library set) should not pay for the copy the
+    // cache keeps: the first read only marks the path, the second one fills the entry.
+    static std::set<std::string> seenOnce;
+    if (cacheable) {
+        std::lock_guard<std::mutex> lock(mutex);
+        cacheable = !seenOnce.insert(key).second;
+    }
     if (cacheable) {
         CachedRead entry;
         entry.size = size;
