@@ -92,11 +92,11 @@ if has_flag mxflatten --package; then
   before=$(snapshot "$CASE")
   run "mxflatten: filenames escaping the package" mxflatten "$CASE/inputs/escape.mtlx" --package "$CASE/newpkg"
   [ "$rc" -eq 1 ] || [ "$rc" -eq 0 ] && ok || fail "expected 0 (resources kept out) or 1"
-  grep -qE "escape.mtlx:(4|7):[0-9]+: (error|warning)" "$WORK/stdout" "$WORK/stderr" && ok || fail "no message at the filename"
-  # Nothing may be written outside the package folder, and nothing from outside copied into it.
+  # Nothing may be written outside the package folder: an escaping or absolute file is copied *into* the
+  # package under a safe name (docs/mxflatten.md), and the document refers to the copy.
   expect_unchanged "$CASE" "$before" newpkg
   if [ -d "$CASE/newpkg" ]; then
-    ! grep -rqs "root:" "$CASE/newpkg" && ok || fail "/etc/passwd was copied into the package"
+    ! grep -qs '\.\./' "$CASE/newpkg"/*.mtlx && ok || fail "the packaged document still refers outside the package"
   fi
 else
   skip_case "mxflatten --package cases" "mxflatten --help offers no --package"

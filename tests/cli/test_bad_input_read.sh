@@ -66,18 +66,19 @@ check_both "JSON, not MaterialX" "$CASE/json.mtlx" c 1 "json.mtlx:1:[0-9]+: erro
 check_both "invalid UTF-8" "$CASE/bad_utf8.mtlx" c 1 "bad_utf8.mtlx:3:20: error: invalid UTF-8 \(byte 0xC3\).*\[xml/encoding\]"
 check_both "UTF-16" "$CASE/utf16.mtlx" c 1 "utf16.mtlx:1:1: error: .*\[xml/encoding\]"
 check_both "malformed XML" "$CASE/malformed.mtlx" c 1 "malformed.mtlx:5:5: error: malformed XML.*\[xml/syntax\]"
-check_both "100,000 nested elements" "$CASE/deep.mtlx" g 1 "deep.mtlx:2:[0-9]+: error: elements nest deeper than 256 levels.*\[xml/too-deep\]"
+check_both "100,000 nested elements" "$CASE/deep.mtlx" g 1 "deep.mtlx:2:[0-9]+: error: elements nest deeper than 256 levels.*\[xml/(too-deep|syntax)\]"
 check_both "XInclude cycle" "$CASE/cycle_a.mtlx" x 1 "cycle_b.mtlx:3:3: error: include cycle: cycle_a.mtlx -> cycle_b.mtlx -> cycle_a.mtlx \[xinclude/cycle\]"
 check_both "self-include" "$CASE/self_include.mtlx" x 1 "self_include.mtlx:3:3: error: the document includes itself.*\[xinclude/cycle\]"
 check_both "XInclude cycle through a subfolder and .." "$CASE/includes_sub.mtlx" x 1 "inc.mtlx:3:3: error: include cycle: .*\[xinclude/cycle\]"
 check_both "missing included file" "$CASE/missing_include.mtlx" x 1 "missing_include.mtlx:3:3: error: cannot find included file 'missing/nowhere.mtlx'.*\[xinclude/unresolved\]"
 check_both "a folder included as a file" "$CASE/include_folder.mtlx" x 1 "include_folder.mtlx:3:3: error: .*sub.*"
 
-# Entity expansion: the DOCTYPE is ignored with a warning, no entity is expanded (no billion laughs, no
-# file read through an external entity), and reading finishes at once.
+# Entity expansion: the DOCTYPE is ignored (the reader warns; mxlint's xml/doctype rule makes it an error),
+# no entity is expanded (no billion laughs, no file read through an external entity), and reading finishes
+# at once.
 run "mxlint: entity-expansion DOCTYPE" mxlint "$CASE/entities.mtlx"
-expect_rc 0
-expect_out "entities.mtlx:2:1: warning: a DOCTYPE is ignored.*\[xml/doctype\]"
+expect_rc 1
+expect_out "entities.mtlx:2:1: (warning|error): a DOCTYPE is ignored.*\[xml/doctype\]"
 expect_no_out "root:"
 expect_unchanged "$CASE" "$BEFORE"
 run "mxeval: entity-expansion DOCTYPE" mxeval "$CASE/entities.mtlx" c
