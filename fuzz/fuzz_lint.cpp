@@ -1,28 +1,23 @@
-// Fuzz target: mxlint's reading path as it stands (loadDocument with the embedded libraries on the search
-// path, then nodedef resolution of every node instance against the loaded libraries and the document's
-// own definitions). TO EXTEND when mxlint's rules land: run the whole rule set over the loaded document
-// here (the lint entry point the tool calls), so that every rule is fuzzed too.
+// Fuzz target: the lint pipeline exactly as mxlint runs it on one file — loading with the embedded
+// libraries, every rule of every family (coverage checked for target cpu), suppression comments, and
+// the report writers for each output format. The input is written to a scratch folder of its own (not a
+// library folder, no .mxlint.json), so the library set is built once and every run lints the input alone.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
-#include <string_view>
 #include <unistd.h>
 
-#include "mxkit/library/default_libraries.h"
-#include "mxkit/library/library.h"
-#include "mxkit/resolve/loader.h"
+#include "mxkit/lint/linter.h"
+#include "mxkit/lint/report.h"
 
 namespace fs = std::filesystem;
 using namespace mxkit;
 
 namespace {
-const LibrarySet& libraries() {
-    static LibrarySet set = loadLibraries(LibraryRootOptions{});
-    return set;
-}
 const fs::path& file() {
     static fs::path path = [] {
         std::string pattern = (fs::temp_directory_path() / "mxkit-fuzz-lint.XXXXXX").string();
@@ -33,25 +28,21 @@ const fs::path& file() {
     }();
     return path;
 }
-void resolveNodes(const Element& parent, const LibrarySet& own, int depth) {
-    if (depth > 4) return;
-    for (const Element* child : parent.childElements()) {
-        if (child->category == "nodegraph") {
-            resolveNodes(*child, own, depth + 1);
-            continue;
-        }
-        if (child->category == "input" || child->category == "output" || child->category == "nodedef")
-            continue;
-        NodeDefResolution r = own.resolveNodeDef(*child);
-        (void)r;
-        NodeDefResolution l = libraries().resolveNodeDef(*child, "cpu");
-        (void)l;
-    }
+
+lint::Linter& linter() {
+    static std::unique_ptr<lint::Linter> made = [] {
+        lint::LintOptions options;
+        options.environmentSearchPath = false;
+        options.useConfig = false;
+        options.targets = {"cpu"};
+        return std::make_unique<lint::Linter>(options);
+    }();
+    return *made;
 }
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    if (libraries().nodeDefs().empty()) std::abort();
+    (void)linter();
     return 0;
 }
 
@@ -60,12 +51,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::ofstream out(file(), std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
     }
-    SearchPath searchPath;
-    if (auto root = embeddedLibraryRoot()) searchPath.addLibraryRoot(*root);
-    LoadResult loaded = loadDocument(file(), searchPath);
-    if (!loaded.document) return 0;
-    LibrarySet own;
-    own.addDocument(*loaded.document);
-    resolveNodes(loaded.document->root, own, 0);
+    lint::FileLint result = linter().lintFile(file());
+    if (result.fatal) std::abort();  // a lone file with no configuration can always be linted
+    lint::LintReport report{{file().string()}, result.findings};
+    for (lint::ReportFormat format : {lint::ReportFormat::Text, lint::ReportFormat::Json,
+                                      lint::ReportFormat::Sarif, lint::ReportFormat::Github}) {
+        std::string text = lint::formatReport(report, format, true);
+        if (text.empty() && (format == lint::ReportFormat::Json || format == lint::ReportFormat::Sarif)) std::abort();
+    }
+    (void)lint::formatStatistics(result.findings);
     return 0;
 }

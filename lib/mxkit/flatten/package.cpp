@@ -164,8 +164,9 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
     std::set<std::string> taken;
     std::string documentName = safePackageName(input.filename().string());
     // A pattern takes the names of all its tiles, so that a tile never clashes with another file.
-    for (auto& [name, r] : references) {
-        if (missing.count(name)) continue;
+    for (auto& entry : references) {
+        if (missing.count(entry.first)) continue;
+        auto& r = entry.second;  // a plain reference, not a structured binding: lambdas capture it below
         std::string sourceName = r.source.filename().string();
         auto [stem, extension] = splitExtension(safePackageName(sourceName));
         auto targetsOf = [&](const std::string& candidate) {
