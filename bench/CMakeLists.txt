@@ -20,3 +20,6 @@ add_executable(mxkit_bench_bake_graph bake_math_graph.cpp)
 target_link_libraries(mxkit_bench_bake_graph PRIVATE mxkit::mxkit fmt::fmt PkgConfig::OpenImageIO)
 target_compile_options(mxkit_bench_bake_graph PRIVATE -O3)
 target_compile_definitions(mxkit_bench_bake_graph PRIVATE MXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Times commands as new processes without a shell in the loop (cold_start.sh, lint.sh).
+add_executable(mxkit_bench_timeit timeit.cpp)

@@ -8,23 +8,14 @@ build=${1:-$here/../build}
 runs=${RUNS:-20}
 doc="$here/../tests/data/eval/graph.mtlx"
 
+timeit="$build/bench/mxkit_bench_timeit"
+[ -x "$timeit" ] || { echo "build $timeit first (ninja -C $build mxkit_bench_timeit)" >&2; exit 2; }
+# Each sample is a new process timed by mxkit_bench_timeit: a shell loop around `date` would add two
+# forks and a shell start (~10 ms here) to every run.
 measure() {
   local label=$1
   shift
-  local times=()
-  for ((i = 0; i < runs; i++)); do
-    local start end
-    start=$(date +%s%N)
-    "$@" >/dev/null 2>&1 || true
-    end=$(date +%s%N)
-    times+=($(( (end - start) / 1000 )))
-  done
-  local sorted
-  sorted=$(printf '%s\n' "${times[@]}" | sort -n)
-  local best median
-  best=$(echo "$sorted" | head -n 1)
-  median=$(echo "$sorted" | sed -n "$((runs / 2 + 1))p")
-  printf '%-28s best %6.1f ms   median %6.1f ms   (%d runs)\n' "$label" "$(echo "$best / 1000" | bc -l)" "$(echo "$median / 1000" | bc -l)" "$runs"
+  printf '%-28s %s\n' "$label" "$("$timeit" "$runs" "$@")"
 }
 
 measure "mxeval (small document)" "$build/apps/mxeval" "$doc" g/out

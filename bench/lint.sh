@@ -13,18 +13,12 @@ mxlint="$build/apps/mxlint"
 work=$(mktemp -d "${TMPDIR:-/tmp}/mxlint-bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-# median_ms CMD...: runs CMD REPEAT times, prints the median wall time in ms with two decimals.
+# median_ms CMD...: runs CMD REPEAT times as new processes (mxkit_bench_timeit, no shell in the loop),
+# prints the median wall time in ms.
+timeit="$build/bench/mxkit_bench_timeit"
+[ -x "$timeit" ] || { echo "build $timeit first (ninja -C $build mxkit_bench_timeit)" >&2; exit 2; }
 median_ms() {
-  local times=() start end
-  for ((i = 0; i < repeat; i++)); do
-    start=$(date +%s%N)
-    "$@" >/dev/null 2>&1 || true
-    end=$(date +%s%N)
-    times+=($(( (end - start) / 1000 )))
-  done
-  local m
-  m=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$((repeat / 2 + 1))p")
-  printf '%d.%02d' $((m / 1000)) $(((m % 1000) / 10))
+  "$timeit" "$repeat" "$@" | awk '{ print $5 }'
 }
 
 if [ -d "$corpus" ]; then
