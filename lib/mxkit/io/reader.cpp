@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <pugixml.hpp>
@@ -12,7 +13,23 @@ namespace mxkit {
 // ---------------------------------------------------------------------------------------------------------
 // LineTable
 
-LineTable::LineTable(std::string_view text) : text_(text) {
+namespace {
+// Whether any byte of [p, p + n) is 0x80 or above, eight bytes at a time.
+bool hasHighByte(const char* p, std::size_t n) {
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, p + i, 8);
+        if (word & 0x8080808080808080ull) return true;
+    }
+    for (; i < n; ++i)
+        if (static_cast<unsigned char>(p[i]) & 0x80) return true;
+    return false;
+}
+}  // namespace
+
+LineTable::LineTable(std::string_view text) : text_(text), ascii_(!hasHighByte(text.data(), text.size())) {
+    lineStarts_.reserve(text.size() / 32 + 1);
     lineStarts_.push_back(0);
     const char* begin = text.data();
     const char* end = begin + text.size();
@@ -26,8 +43,21 @@ LineTable::LineTable(std::string_view text) : text_(text) {
 
 LineTable::Position LineTable::locate(std::size_t offset) const {
     offset = std::min(offset, text_.size());
-    auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
-    std::size_t lineIndex = static_cast<std::size_t>(it - lineStarts_.begin()) - 1;
+    std::size_t lineIndex = lastLineIndex_;
+    if (offset >= lastOffset_) {
+        // Usually the same line or one of the next few.
+        for (int steps = 0; lineIndex + 1 < lineStarts_.size() && lineStarts_[lineIndex + 1] <= offset; ++steps) {
+            if (steps == 8) {
+                lineIndex = static_cast<std::size_t>(
+                    std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset) - lineStarts_.begin()) - 1;
+                break;
+            }
+            ++lineIndex;
+        }
+    } else {
+        lineIndex = static_cast<std::size_t>(
+            std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset) - lineStarts_.begin()) - 1;
+    }
     std::size_t lineStart = lineStarts_[lineIndex];
     std::uint32_t line = static_cast<std::uint32_t>(lineIndex + 1);
 
@@ -37,9 +67,14 @@ LineTable::Position LineTable::locate(std::size_t offset) const {
         from = lastOffset_;
         column = lastPosition_.column;
     }
-    for (std::size_t i = from; i < offset; ++i)
-        if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // count code points
+    if (ascii_) {
+        column += static_cast<std::uint32_t>(offset - from);
+    } else {
+        for (std::size_t i = from; i < offset; ++i)
+            if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // count code points
+    }
     lastOffset_ = offset;
+    lastLineIndex_ = lineIndex;
     lastPosition_ = {line, column};
     return lastPosition_;
 }
@@ -53,6 +88,11 @@ std::size_t findInvalidUtf8(std::string_view text) {
     const auto* s = reinterpret_cast<const unsigned char*>(text.data());
     std::size_t n = text.size(), i = 0;
     while (i < n) {
+        // Runs of ASCII, the bulk of any MaterialX file, are skipped eight bytes at a time.
+        if (i + 8 <= n && !hasHighByte(text.data() + i, 8)) {
+            i += 8;
+            continue;
+        }
         unsigned char c = s[i];
         if (c < 0x80) {
             ++i;
@@ -134,8 +174,8 @@ void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Doc
             char quote = original_[start - 1];
             if (quote == '"' || quote == '\'') {
                 std::size_t end = original_.find(quote, start);
-                std::size_t lt = original_.find('<', start);
-                if (lt != std::string_view::npos && (end == std::string_view::npos || lt < end)) {
+                std::size_t lt = original_.substr(0, end).find('<', start);
+                if (lt != std::string_view::npos) {
                     note(doc, "xml/raw-lt-in-attribute",
                          "attribute '" + attr.name + "' holds a raw '<', which strict XML forbids (write &lt;)",
                          at(lt));

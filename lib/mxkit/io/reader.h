@@ -42,8 +42,11 @@ public:
 private:
     std::string_view text_;
     std::vector<std::size_t> lineStarts_;
-    // Locations are asked for in document order; remembering the last answer keeps long lines linear.
+    bool ascii_ = false;  // every byte below 0x80: a column is then an offset within the line
+    // Locations are asked for in document order; remembering the last answer keeps long lines linear
+    // and makes the next line a step forward rather than a search.
     mutable std::size_t lastOffset_ = 0;
+    mutable std::size_t lastLineIndex_ = 0;
     mutable Position lastPosition_{1, 1};
 };
 

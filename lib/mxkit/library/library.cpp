@@ -171,12 +171,13 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
         if (!child.isElement()) continue;
         if (!isIncludeElement(child, doc.xincludePrefix)) {
             indexElement(child, ns, libraryFile);
-            for (const Element* nested : child.childElements())
-                if (isIncludeElement(*nested, doc.xincludePrefix))
+            // (Over the children directly: a list of them per element was a noticeable part of a cold start.)
+            for (const Element& nested : child.children)
+                if (nested.isElement() && isIncludeElement(nested, doc.xincludePrefix))
                     report(Severity::Warning, "library/nested-include",
                            "an XInclude inside <" + child.category +
                                "> is not followed in a library; only top-level includes add definitions",
-                           nested->location);
+                           nested.location);
             continue;
         }
         std::string href(child.attribute("href"));
@@ -228,9 +229,10 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
         def.name = name;
         def.semantic = element.hasAttribute("semantic") ? std::string(element.attribute("semantic")) : "default";
         def.inherit = std::string(element.attribute("inherit"));
-        for (const Element* member : element.childElements("member"))
-            def.members.push_back({std::string(member->name()), std::string(member->type()),
-                                   std::string(member->attribute("value"))});
+        for (const Element& member : element.children)
+            if (member.isElement() && member.category == "member")
+                def.members.push_back({std::string(member.name()), std::string(member.type()),
+                                       std::string(member.attribute("value"))});
         def.location = element.location;
         typeDefs_.push_back(std::move(def));
     } else if (category == "nodedef") {
@@ -242,10 +244,13 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
         nd->isDefaultVersion = isTrue(element.attribute("isdefaultversion"));
         nd->inherit = qualify(ns, element.attribute("inherit"));
         nd->target = std::string(element.attribute("target"));
-        for (const Element* child : element.childElements()) {
-            PortDef port{std::string(child->name()), std::string(child->type()), child};
-            if (child->category == "input" || child->category == "token") nd->inputs.push_back(std::move(port));
-            else if (child->category == "output") nd->outputs.push_back(std::move(port));
+        nd->inputs.reserve(element.children.size());
+        for (const Element& child : element.children) {
+            if (!child.isElement()) continue;
+            bool input = child.category == "input" || child.category == "token";
+            if (!input && child.category != "output") continue;
+            PortDef port{std::string(child.name()), std::string(child.type()), &child};
+            (input ? nd->inputs : nd->outputs).push_back(std::move(port));
         }
         // Before 1.38 a single-output nodedef could give its type on itself instead of an <output>.
         if (nd->outputs.empty() && !element.type().empty() && element.type() != "multioutput")
