@@ -1,5 +1,5 @@
 # The command-line tools: each parses flags, calls the mxkit library and prints.
-add_library(mxkit_cli STATIC common/cli.cpp)
+add_library(mxkit_cli STATIC common/cli.cpp common/heap.cpp)
 target_include_directories(mxkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mxkit_cli PUBLIC mxkit::mxkit fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 

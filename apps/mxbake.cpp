@@ -33,6 +33,7 @@ int usageError(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    mxkit::cli::prepareHeap();
     CLI::App app{"Bake MaterialX materials, shader nodes, nodegraph outputs and nodes to texture images on the CPU.\n\n"
                  "  mxbake FILE [ELEMENT] -o PATH [options]\n\n"
                  "Without ELEMENT every material of FILE is baked into the folder -o, with a baked document\n"

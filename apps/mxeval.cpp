@@ -51,6 +51,7 @@ nlohmann::json jsonValue(const std::string& type, const std::vector<float>& comp
 }  // namespace
 
 int main(int argc, char** argv) {
+    mxkit::cli::prepareHeap();
     CLI::App app{"Evaluate a node's value at a point on the CPU, or run node-library unit tests.\n\n"
                  "  mxeval FILE ELEMENT [options]     ELEMENT: n1, graph1/n1, graph1/out, or a top-level output\n"
                  "  mxeval --test TESTFILE...         JSON test files (schemas/mxeval-tests.schema.json)",

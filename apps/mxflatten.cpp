@@ -11,6 +11,7 @@ namespace fs = std::filesystem;
 using namespace mxkit;
 
 int main(int argc, char** argv) {
+    mxkit::cli::prepareHeap();
     CLI::App app{"Write a self-contained MaterialX document (-o) or a package folder with every file it references\n"
                  "and a manifest of SHA-256 checksums (--package).\n\n"
                  "XIncludes of non-core libraries are inlined (stdlib, pbrlib and bxdf stay implicit), unused\n"

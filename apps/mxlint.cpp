@@ -83,6 +83,7 @@ std::string listRules(const std::string& format, const std::optional<std::vector
 }  // namespace
 
 int main(int argc, char** argv) {
+    mxkit::cli::prepareHeap();
     CLI::App app{"Lint MaterialX documents and node libraries: XML and XInclude problems, what MaterialX's\n"
                  "validator checks (spec/ rules) and more, each finding with file:line:col and a rule id.\n"
                  "A file inside a library folder (one holding a *_defs.mtlx) is checked with its library's\n"

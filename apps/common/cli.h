@@ -17,6 +17,10 @@ enum ExitCode : int {
 };
 
 // "mxlint 0.1.0 (mxkit, MaterialX 1.39)"
+// Called first in every tool's main: asks for large pages for the heap the run builds its models in
+// (heap.cpp says why). Harmless where the system does not offer them.
+void prepareHeap();
+
 std::string versionText(const std::string& tool);
 
 // Colour on a terminal unless NO_COLOR is set (https://no-color.org) or --no-color was given.
