@@ -26,13 +26,3 @@ expect_unchanged() {
   if [ -z "$d" ]; then ok; else fail "files outside the intended outputs were created or changed: $d"; fi
 }
 
-# has_flag TOOL FLAG: the tool is implemented (its --help does not say "Not yet") and offers the flag.
-has_flag() {
-  local help
-  help=$("$BIN/$1" --help 2>&1) || return 1
-  printf '%s' "$help" | grep -q "Not yet in this version" && return 1
-  [ -z "${2:-}" ] || printf '%s' "$help" | grep -qE -- "(^|[ ,])$2([ ,=]|$)"
-}
-
-# skip_case NAME WHY: a case that cannot run against this build yet, said out loud.
-skip_case() { echo "skipped: $1: $2"; skipped=$((${skipped:-0} + 1)); }

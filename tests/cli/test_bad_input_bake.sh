@@ -1,13 +1,7 @@
 # Bad input to mxbake, as a user gives it: the exit code, a message naming the file or the flag, and no file
 # created or changed outside the intended output. A failed bake over an existing image leaves it intact.
-# mxbake is being written on another branch: until its --help stops saying "Not yet", the script reports
-# itself skipped, and each case that needs a flag checks that --help offers it.
 . "$(dirname "$0")/lib.sh"
 . "$(dirname "$0")/snapshot.sh"
-if ! has_flag mxbake; then
-  echo "skipped: mxbake is not implemented in this build (its --help says 'Not yet')"
-  exit 77
-fi
 DATA="$SOURCE/tests/data/read"
 CASE="$WORK/case"
 mkdir -p "$CASE"
@@ -45,28 +39,20 @@ bake_bad() {  # NAME CODE PATTERN ARGS...: mxbake ARGS exits CODE with PATTERN, 
   expect_unchanged "$CASE" "$before"
 }
 
-if has_flag mxbake -o; then
-  bake_bad "empty file" 1 "empty.mtlx: error" "$CASE/empty.mtlx" -o "$CASE/out.png"
-  bake_bad "binary file" 1 "binary.mtlx:1:[0-9]+: error" "$CASE/binary.mtlx" -o "$CASE/out.png"
-  bake_bad "XInclude cycle" 1 "cycle_b.mtlx:3:3: error: include cycle" "$CASE/cycle_a.mtlx" -o "$CASE/out.png"
-  bake_bad "self-include" 1 "self_include.mtlx:3:3: error" "$CASE/self_include.mtlx" -o "$CASE/out.png"
-  bake_bad "missing file" 2 "none.mtlx" "$CASE/none.mtlx" -o "$CASE/out.png"
-  bake_bad "a graph cycle" 1 "cycle.mtlx:[36]:3: error: .*cycle" "$CASE/cycle.mtlx" a -o "$CASE/out.png"
-  # A failed bake over an existing image: the image survives byte for byte.
-  bake_bad "a failed bake over an existing image" 1 "cycle.mtlx:[36]:3: error" "$CASE/cycle.mtlx" a -o "$CASE/existing.png"
-  [ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
-else
-  skip_case "mxbake -o cases" "mxbake --help offers no -o"
-fi
+bake_bad "empty file" 1 "empty.mtlx: error" "$CASE/empty.mtlx" -o "$CASE/out.png"
+bake_bad "binary file" 1 "binary.mtlx:1:[0-9]+: error" "$CASE/binary.mtlx" -o "$CASE/out.png"
+bake_bad "XInclude cycle" 1 "cycle_b.mtlx:3:3: error: include cycle" "$CASE/cycle_a.mtlx" -o "$CASE/out.png"
+bake_bad "self-include" 1 "self_include.mtlx:3:3: error" "$CASE/self_include.mtlx" -o "$CASE/out.png"
+bake_bad "missing file" 2 "none.mtlx" "$CASE/none.mtlx" -o "$CASE/out.png"
+bake_bad "a graph cycle" 1 "cycle.mtlx:[36]:3: error: .*cycle" "$CASE/cycle.mtlx" a -o "$CASE/out.png"
+# A failed bake over an existing image: the image survives byte for byte.
+bake_bad "a failed bake over an existing image" 1 "cycle.mtlx:[36]:3: error" "$CASE/cycle.mtlx" a -o "$CASE/existing.png"
+[ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
 
-if has_flag mxbake --resolution; then
-  for res in 0 -1 -512 abc 1e9 99999999999 2147483648 65537; do
-    bake_bad "resolution $res" 2 "resolution|too large" "$CASE/good.mtlx" c --resolution "$res" -o "$CASE/out.png"
-  done
-  bake_bad "absurd resolution over an existing image" 2 "resolution|too large" "$CASE/good.mtlx" c --resolution 1000000 -o "$CASE/existing.png"
-  [ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
-else
-  skip_case "mxbake --resolution cases" "mxbake --help offers no --resolution"
-fi
+for res in 0 -1 -512 abc 1e9 99999999999 2147483648 65537; do
+  bake_bad "resolution $res" 2 "resolution|too large" "$CASE/good.mtlx" c --resolution "$res" -o "$CASE/out.png"
+done
+bake_bad "absurd resolution over an existing image" 2 "resolution|too large" "$CASE/good.mtlx" c --resolution 1000000 -o "$CASE/existing.png"
+[ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
 
 finish

@@ -115,14 +115,10 @@ eval_case "a non-numeric --frame" 2 "frame" "$CASE/values.mtlx" fine --frame soo
 eval_case "one argument" 2 "give FILE and ELEMENT" "$CASE/values.mtlx"
 eval_case "--test on a missing test file" 2 "error" --test "$CASE/none.json"
 
-# Lint's graph checks: a cycle is a finding (1) at the node, once mxlint has its rules.
-if has_flag mxlint; then
-  run "mxlint: a cycle of two nodes" mxlint "$CASE/cycles.mtlx"
-  expect_rc 1
-  expect_out "cycles.mtlx:[0-9]+:[0-9]+: (error|warning): .*cycle"
-  expect_unchanged "$CASE" "$BEFORE"
-else
-  skip_case "mxlint: graph cycles" "mxlint's --help still says 'Not yet' (no lint rules in this build)"
-fi
+# Lint's graph checks: a cycle is an error-level finding at the node.
+run "mxlint: a cycle of two nodes" mxlint "$CASE/cycles.mtlx"
+expect_rc 1
+expect_out "cycles.mtlx:[0-9]+:[0-9]+: error: .*cycle"
+expect_unchanged "$CASE" "$BEFORE"
 
 finish
