@@ -82,19 +82,15 @@ expect_out "error: the document 'tiled_checker.mtlx' the manifest names is not i
 run "ignored by --ignore" mxlint --no-config --ignore package "$WORK/b"
 expect_rc 0
 
-# The committed example is what mxflatten makes of its source, byte for byte (the manifest's absolute
-# "source" paths aside), and lints clean.
+# The committed example is what mxflatten makes of its source, byte for byte (manifest included: its
+# "source" paths are relative to the source document), and lints clean.
 run "re-generate the example package" mxflatten "$SRC" --package "$WORK/regen"
 expect_rc 0
 (cd "$EXAMPLE" && find . -type f | sort) > "$WORK/committed.list"
 (cd "$WORK/regen" && find . -type f | sort) > "$WORK/regen.list"
 cmp -s "$WORK/committed.list" "$WORK/regen.list" && ok || fail "the example package has other files: $(diff "$WORK/committed.list" "$WORK/regen.list")"
 while read -r f; do
-  if [ "$f" = "./manifest.json" ]; then
-    diff <(grep -v '"source":' "$EXAMPLE/$f") <(grep -v '"source":' "$WORK/regen/$f") >/dev/null && ok || fail "$f differs"
-  else
-    cmp -s "$EXAMPLE/$f" "$WORK/regen/$f" && ok || fail "$f differs"
-  fi
+  cmp -s "$EXAMPLE/$f" "$WORK/regen/$f" && ok || fail "$f differs"
 done < "$WORK/committed.list"
 
 run "the example package lints clean" mxlint --no-config "$EXAMPLE"

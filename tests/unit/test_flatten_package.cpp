@@ -98,7 +98,9 @@ TEST_CASE("package: layout, rewritten filenames and a manifest that checks out")
     checkManifest(dir);
     nlohmann::json manifest = nlohmann::json::parse(readText(dir / "manifest.json"));
     CHECK(manifest["document"] == "m.mtlx");
-    CHECK(manifest["files"][2]["source"] == fs::absolute(tree / "src/tex/wood.png").lexically_normal().generic_string());
+    // Relative to the input document's folder, whatever the machine's layout.
+    CHECK(manifest["files"][0]["source"] == "m.mtlx");
+    CHECK(manifest["files"][2]["source"] == "tex/wood.png");
     // No staging folder is left beside the package.
     std::vector<std::string> beside;
     for (const auto& e : fs::directory_iterator(tree.root())) beside.push_back(e.path().filename().string());

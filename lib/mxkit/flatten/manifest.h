@@ -12,7 +12,7 @@ struct ManifestEntry {
     std::string path;    // inside the package, '/'-separated, relative to its folder
     std::uint64_t size = 0;
     std::string sha256;  // lower-case hexadecimal
-    std::string source;  // the file it was copied from (for the document: the input document)
+    std::string source;  // the file it was copied from, relative to the input document's folder
 };
 
 struct Manifest {

@@ -195,12 +195,17 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
         fs::remove_all(*staging, ignored);
         return result;
     };
+    // Sources are recorded relative to the input document's folder: the manifest then says where each file
+    // came from without the packaging machine's layout, and the same sources give the same package anywhere.
+    std::error_code inputError;
+    const fs::path inputFolder = fs::absolute(input, inputError).lexically_normal().parent_path();
     auto addEntry = [&](const std::string& packagePath, const fs::path& written, const fs::path& source) -> bool {
         std::optional<std::string> digest = sha256HexOfFile(written);
         std::error_code sizeError;
         std::uintmax_t size = fs::file_size(written, sizeError);
         if (!digest || sizeError) return false;
-        result.manifest.files.push_back(ManifestEntry{packagePath, size, *digest, source.generic_string()});
+        fs::path relative = source.lexically_normal().lexically_proximate(inputFolder);
+        result.manifest.files.push_back(ManifestEntry{packagePath, size, *digest, relative.generic_string()});
         return true;
     };
 
