@@ -8,17 +8,28 @@
 namespace mxkit::lint {
 namespace {
 
-std::string canonical(const std::string& path) {
-    std::error_code ec;
-    std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
-    return ec ? path : p.string();
-}
+// Canonical file names, each worked out once per check: the library set's duplicates name the same few
+// files hundreds of times, and resolving a name costs a system call per path component (linting the
+// corpus made ~60,000 of them before this was remembered).
+class CanonicalNames {
+public:
+    const std::string& operator()(const std::string& path) {
+        auto it = known_.find(path);
+        if (it != known_.end()) return it->second;
+        std::error_code ec;
+        std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+        return known_.emplace(path, ec ? path : p.string()).first->second;
+    }
 
-bool sameElement(const SourceLocation& a, const SourceLocation& b) {
-    return a.line == b.line && a.column == b.column && canonical(a.path()) == canonical(b.path());
-}
+private:
+    std::map<std::string, std::string> known_;
+};
 
 void check(const LintContext& context, Findings& findings) {
+    CanonicalNames canonical;
+    auto sameElement = [&](const SourceLocation& a, const SourceLocation& b) {
+        return a.line == b.line && a.column == b.column && canonical(a.path()) == canonical(b.path());
+    };
     const Element& root = context.document->root;
     const std::string own = canonical(context.raw ? context.raw->path() : context.file.string());
     std::map<std::string_view, const Element*> first;
