@@ -3,7 +3,10 @@
 # time taken and the findings (crash, leak, timeout and out-of-memory inputs saved in the findings folder).
 #   fuzz/run.sh [RUNS] [TARGET...]      RUNS default 100000; TARGETs: reader value xinclude compile lint
 # FUZZ_BUILD names the build folder (default build-fuzz, configured with -DMXKIT_FUZZ=ON). FUZZ_SECONDS > 0
-# also stops each target after that many seconds. The seed corpus is rebuilt there for each run
+# also stops each target after that many seconds. FUZZ_TIMEOUT (default 25) is the wall time in seconds after
+# which one input counts as a hang: raise it when the fuzzers share a loaded machine at a low priority, where
+# a starved process can take tens of seconds over an input that needs milliseconds (or over the first image
+# read, which loads the OpenImageIO plugin: about 2 s under AddressSanitizer). The seed corpus is rebuilt there for each run
 # (fuzz/make_corpus.sh, in fuzz-corpus-PID, removed at the end); inputs the fuzzer finds go to
 # FUZZ_BUILD/fuzz-work/TARGET and are kept between runs.
 set -uo pipefail
@@ -29,7 +32,7 @@ for t in "${TARGETS[@]}"; do
   mkdir -p "$work" "$findings"
   log="$BUILD/fuzz-findings/$t.log"
   # The xinclude and lint targets touch files: those run from a scratch folder of their own.
-  (cd "$findings" && "$exe" -runs="$RUNS" -max_total_time="${FUZZ_SECONDS:-0}" -max_len=32768 -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 \
+  (cd "$findings" && "$exe" -runs="$RUNS" -max_total_time="${FUZZ_SECONDS:-0}" -max_len=32768 -timeout="${FUZZ_TIMEOUT:-25}" -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$findings/" "$work" "$SEEDS/$t") >"$log" 2>&1
   rc=$?
   execs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' | tail -1)
