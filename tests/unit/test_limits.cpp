@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <pthread.h>
 #include <random>
 #include <string>
 
@@ -140,6 +141,56 @@ TEST_CASE("limits: graph depth (2000 nodes) gives eval/too-deep; shorter chains 
     CHECK(d->message == "the graph is deeper than 2000 nodes (mxkit's limit)");
     CHECK(*d->location.file == "chain.mtlx");
     CHECK(d->location.line > 2);
+}
+
+TEST_CASE("limits: the graph depth limit holds whatever the caller's stack") {
+    // compile() runs on a stack of its own: a caller on a 256 KiB thread (smaller than the 2,000 levels
+    // need) compiles the same graphs and meets the same limit.
+    struct Job {
+        std::string text;
+        std::string element;
+        bool compiled = false;
+        std::string message;
+        static void* run(void* self) {
+            Job& job = *static_cast<Job*>(self);
+            ReadResult read = readDocumentFromString(job.text, "chain.mtlx");
+            if (!read.document) return nullptr;
+            eval::LibraryLookup lookup(*read.document, embeddedLibraries());
+            eval::CompileResult r = eval::compile(*read.document, job.element, "", lookup);
+            job.compiled = r.program.has_value();
+            if (const Diagnostic* d = findCode(r.diagnostics, "eval/too-deep")) job.message = d->message;
+            return nullptr;
+        }
+    };
+    embeddedLibraries();  // loaded here, on the big stack
+    for (std::size_t length : {1500, 2100}) {
+        Job job{addChain(length), "a" + std::to_string(length)};
+        pthread_attr_t attributes;
+        REQUIRE(pthread_attr_init(&attributes) == 0);
+        REQUIRE(pthread_attr_setstacksize(&attributes, 256 * 1024) == 0);
+        pthread_t thread;
+        REQUIRE(pthread_create(&thread, &attributes, &Job::run, &job) == 0);
+        pthread_join(thread, nullptr);
+        pthread_attr_destroy(&attributes);
+        INFO("chain of ", length);
+        CHECK(job.compiled == (length == 1500));
+        if (length == 2100) CHECK(job.message == "the graph is deeper than 2000 nodes (mxkit's limit)");
+    }
+}
+
+TEST_CASE("limits: a graph deeper than the compiler's stack is an error, not a crash") {
+    // With the node limit lifted, the stack check is what stops a 60,000-node chain.
+    ReadResult read = readDocumentFromString(addChain(60000), "chain.mtlx");
+    REQUIRE(read.document);
+    eval::LibraryLookup lookup(*read.document, embeddedLibraries());
+    eval::CompileOptions options;
+    options.maxGraphDepth = 1000000;
+    eval::CompileResult r = eval::compile(*read.document, "a60000", "", lookup, options);
+    CHECK_FALSE(r.program);
+    const Diagnostic* d = findCode(r.diagnostics, "eval/too-deep");
+    REQUIRE(d);
+    CHECK(d->message.find("the graph is too deep to compile: ") == 0);
+    CHECK(d->message.find("fill the compiler's stack") != std::string::npos);
 }
 
 TEST_CASE("limits: instruction count (1,000,000 kernel calls) gives eval/too-large") {

@@ -1,8 +1,12 @@
 #include "mxkit/eval/compiler.h"
 
+#include <cstdint>
 #include <deque>
+#include <exception>
 #include <map>
+#include <pthread.h>
 #include <set>
+#include <unordered_map>
 
 #include "mxkit/model/value.h"
 #include "mxkit/resolve/filename.h"
@@ -21,6 +25,56 @@ int registerComponents(std::string_view type) {
 }
 
 namespace {
+
+// The compiler recurses once per node upstream (compileNode -> bindInput -> connection -> compileNode),
+// a few KiB of stack per level, and far more under AddressSanitizer, whose redzones make these frames
+// ~100 KiB. So that the same graphs compile (and maxGraphDepth is the limit a user meets) whatever
+// thread calls compile(), the compiler runs on a thread of its own with a stack sized for the limit; the
+// memory is reserved, not touched, until a deep graph needs it. A check of the stack in use backs it up
+// (kStackReserve short of the end), so that even a graph that outgrows it is an error, not a crash.
+#if defined(__SANITIZE_ADDRESS__)
+#define MXKIT_BIG_FRAMES 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MXKIT_BIG_FRAMES 1
+#endif
+#endif
+#ifdef MXKIT_BIG_FRAMES
+constexpr std::size_t kCompilerStack = std::size_t{1} << 30;
+constexpr std::size_t kStackReserve = std::size_t{32} << 20;
+#else
+constexpr std::size_t kCompilerStack = std::size_t{64} << 20;
+constexpr std::size_t kStackReserve = std::size_t{2} << 20;
+#endif
+
+// Runs `work` on a new thread with a stack of `stackBytes`, and waits for it; an exception it throws is
+// thrown here. False (and `work` not run) when no such thread can be made.
+template <class Work>
+bool runOnOwnStack(std::size_t stackBytes, Work& work) {
+    struct Call {
+        Work* work;
+        std::exception_ptr failure;
+        static void* run(void* self) {
+            Call* call = static_cast<Call*>(self);
+            try {
+                (*call->work)();
+            } catch (...) {
+                call->failure = std::current_exception();
+            }
+            return nullptr;
+        }
+    } call{&work, nullptr};
+    pthread_attr_t attributes;
+    if (pthread_attr_init(&attributes) != 0) return false;
+    pthread_t thread;
+    bool started = pthread_attr_setstacksize(&attributes, stackBytes) == 0 &&
+                   pthread_create(&thread, &attributes, &Call::run, &call) == 0;
+    pthread_attr_destroy(&attributes);
+    if (!started) return false;
+    pthread_join(thread, nullptr);
+    if (call.failure) std::rethrow_exception(call.failure);
+    return true;
+}
 
 // What an input is bound to: a register, or text for string and filename inputs.
 struct Binding {
@@ -61,6 +115,20 @@ class Compiler {
 public:
     Compiler(const Document& doc, const DefinitionLookup& defs, const CompileOptions& options)
         : doc_(doc), defs_(defs), options_(options) {}
+    // The first child of `container` with this name, as Element::findChild finds it; a container with many
+    // children is indexed on first use, so that a connection costs the same in a 20,000-node graph as in
+    // a small one (a scan per connection made large flat graphs quadratic).
+    const Element* childNamed(const Element& container, std::string_view name) {
+        if (container.children.size() < 32) return container.findChild(name);
+        auto [it, made] = childIndex_.try_emplace(&container);
+        if (made)
+            for (const Element& child : container.children)
+                if (child.isElement()) it->second.emplace(child.name(), &child);
+        auto found = it->second.find(name);
+        return found == it->second.end() ? nullptr : found->second;
+    }
+    // The lowest stack address compileNode may reach (0: not known, no check).
+    void limitStack(std::uintptr_t lowest) { stackLimit_ = lowest; }
 
     CompileResult run(std::string_view elementPath, std::string_view output);
 
@@ -148,6 +216,8 @@ private:
     std::map<std::pair<int, const Element*>, NodeResult> memo_;
     std::set<std::pair<int, const Element*>> inProgress_;
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
+    std::uintptr_t stackLimit_ = 0;
+    std::map<const Element*, std::unordered_map<std::string_view, const Element*>> childIndex_;
 };
 
 std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types) {
@@ -251,7 +321,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         return b;
     };
     if (std::string_view nodename = port.attribute("nodename"); !nodename.empty()) {
-        const Element* node = scope.container->findChild(nodename);
+        const Element* node = childNamed(*scope.container, nodename);
         if (!node) {
             error("'" + std::string(port.name()) + "' connects to '" + std::string(nodename) + "', which is not a node in " +
                       (scope.prefix.empty() ? std::string("the document") : "'" + scope.prefix.substr(0, scope.prefix.size() - 1) + "'"),
@@ -263,7 +333,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         return checkType(pickOutput(*r, *node, port, scope.prefix));
     }
     if (std::string_view graphName = port.attribute("nodegraph"); !graphName.empty()) {
-        const Element* graph = doc_.root.findChild(graphName);
+        const Element* graph = childNamed(doc_.root, graphName);
         if (!graph || graph->category != "nodegraph") {
             error("'" + std::string(port.name()) + "' connects to nodegraph '" + std::string(graphName) + "', which does not exist",
                   port.location, "eval/connection");
@@ -308,7 +378,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
             scope.interface[key] = *b;
             return checkType(b);
         }
-        const Element* graphInput = scope.container->findChild(iface);
+        const Element* graphInput = childNamed(*scope.container, iface);
         if (!graphInput || (graphInput->category != "input" && graphInput->category != "token")) {
             error("interfacename '" + std::string(iface) + "' names no input of '" +
                       (scope.prefix.empty() ? std::string("the document") : scope.prefix.substr(0, scope.prefix.size() - 1)) + "'",
@@ -480,6 +550,12 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
     if (depth > options_.maxGraphDepth) {
         error("the graph is deeper than " + std::to_string(options_.maxGraphDepth) + " nodes (mxkit's limit)", node.location,
               "eval/too-deep");
+        return std::nullopt;
+    }
+    char marker = 0;
+    if (stackLimit_ != 0 && reinterpret_cast<std::uintptr_t>(&marker) < stackLimit_) {
+        error("the graph is too deep to compile: " + std::to_string(depth) +
+                  " nodes upstream of one another fill the compiler's stack", node.location, "eval/too-deep");
         return std::nullopt;
     }
     inProgress_.insert(key);
@@ -732,7 +808,18 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
 
 CompileResult compile(const Document& document, std::string_view elementPath, std::string_view output,
                       const DefinitionLookup& definitions, const CompileOptions& options) {
-    return Compiler(document, definitions, options).run(elementPath, output);
+    CompileResult result;
+    auto work = [&] {
+        Compiler compiler(document, definitions, options);
+        char top = 0;  // near the top of the new stack: what lies below it is the room left
+        compiler.limitStack(reinterpret_cast<std::uintptr_t>(&top) - (kCompilerStack - kStackReserve));
+        result = compiler.run(elementPath, output);
+    };
+    if (!runOnOwnStack(kCompilerStack, work)) {
+        // No thread to be had: compile on the caller's stack, without the stack check (its size is unknown).
+        result = Compiler(document, definitions, options).run(elementPath, output);
+    }
+    return result;
 }
 
 }  // namespace mxkit::eval
