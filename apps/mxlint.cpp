@@ -231,13 +231,16 @@ int main(int argc, char** argv) {
         }
     }
 
-    // Deliberately never destroyed: the library sets it caches are read once per process, and freeing
-    // their thousands of elements at exit would only cost time.
+    // The linter is deliberately never destroyed: the library sets it caches are read once per process,
+    // and freeing their thousands of elements at exit would only cost time. It is held from a static, so
+    // that it stays reachable (a leak checker sees it kept, not lost).
+    static std::vector<Linter*> keptLinters;
     LintReport report;
     bool progress = !quiet && files.size() > 1 && ::isatty(::fileno(stderr)) == 1;
     std::optional<Diagnostic> fatal;
     auto lintAll = [&]() {
-        Linter& linter = *new Linter(options);
+        keptLinters.push_back(new Linter(options));
+        Linter& linter = *keptLinters.back();
         report = {};
         for (std::size_t i = 0; i < files.size(); ++i) {
             const fs::path& file = files[i];

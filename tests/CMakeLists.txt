@@ -10,7 +10,9 @@ if(MXKIT_SANITIZE)
   # OpenImageIO (dlopen'd by the image plugin) and the libraries it pulls in are not sanitized; their
   # leaks at exit are suppressed by name (lsan.supp lists third-party libraries only, never mxkit's own).
   list(APPEND MXKIT_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
-       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1" "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1" "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0"
+       # The install test's consumer project links the sanitized libmxkit, so it is built sanitized too.
+       "MXKIT_CONSUMER_FLAGS=-fsanitize=address,undefined")
 endif()
 
 # Unit tests: small, self-contained, no corpus.

@@ -22,7 +22,10 @@ expect_out "^$prefix/share/mxkit/libraries	library$"
 expect_rc 0
 
 current="find_package(mxkit)"
-cmake -S "$SOURCE/tests/install/consumer" -B "$WORK/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >"$WORK/stdout" 2>"$WORK/stderr" \
+# MXKIT_CONSUMER_FLAGS: compiler and linker flags the consumer needs to link this build (set for
+# sanitized builds by tests/CMakeLists.txt).
+cmake -S "$SOURCE/tests/install/consumer" -B "$WORK/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_CXX_FLAGS="${MXKIT_CONSUMER_FLAGS:-}" -DCMAKE_EXE_LINKER_FLAGS="${MXKIT_CONSUMER_FLAGS:-}" >"$WORK/stdout" 2>"$WORK/stderr" \
   && cmake --build "$WORK/consumer" >>"$WORK/stdout" 2>>"$WORK/stderr"; rc=$?
 expect_rc 0
 current="consumer runs"
