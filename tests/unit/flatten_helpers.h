@@ -4,8 +4,8 @@
 
 #include <doctest/doctest.h>
 
-#include <atomic>
-#include <chrono>
+#include "temp_tree.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,35 +20,7 @@ namespace flattentest {
 
 namespace fs = std::filesystem;
 
-// A folder of small files, removed when the test ends.
-class TempTree {
-public:
-    TempTree() {
-        static std::atomic<int> counter{0};
-        root_ = fs::temp_directory_path() /
-                ("mxkit_flatten_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "_" +
-                 std::to_string(counter++));
-        fs::create_directories(root_);
-    }
-    ~TempTree() {
-        std::error_code ec;
-        fs::remove_all(root_, ec);
-    }
-    TempTree(const TempTree&) = delete;
-    TempTree& operator=(const TempTree&) = delete;
-
-    fs::path write(const std::string& relative, const std::string& text) const {
-        fs::path p = root_ / relative;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary) << text;
-        return p;
-    }
-    fs::path operator/(const std::string& relative) const { return root_ / relative; }
-    const fs::path& root() const { return root_; }
-
-private:
-    fs::path root_;
-};
+using mxkit_test::TempTree;
 
 inline std::string readText(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

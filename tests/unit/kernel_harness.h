@@ -29,6 +29,15 @@ struct Input {
     }
 };
 
+// One lane holding the components `v`.
+inline Input vec(std::vector<float> v) { return Input(std::vector<std::vector<float>>{std::move(v)}); }
+// One single-component value per lane (lane i gets values[i]).
+inline Input scalars(std::vector<float> values) {
+    std::vector<std::vector<float>> lanes;
+    for (float v : values) lanes.push_back({v});
+    return Input(lanes);
+}
+
 struct Result {
     std::vector<std::vector<std::vector<float>>> outputs;  // outputs[output][lane][component]
     mxkit::Diagnostics diagnostics;                          // what prepare() reported

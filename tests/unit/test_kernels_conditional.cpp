@@ -5,16 +5,8 @@
 using kernel_test::checkNear;
 using kernel_test::Input;
 using kernel_test::run;
-
-namespace {
-Input vec(std::vector<float> v) { return Input(std::vector<std::vector<float>>{std::move(v)}); }
-// One single-component value per lane (lane i gets values[i]).
-Input scalars(std::vector<float> values) {
-    std::vector<std::vector<float>> lanes;
-    for (float v : values) lanes.push_back({v});
-    return Input(lanes);
-}
-}  // namespace
+using kernel_test::scalars;
+using kernel_test::vec;
 
 TEST_CASE("conditional: ifgreater, ifgreatereq, ifequal choose per lane") {
     // value1 per lane 2, 1, 0 against value2 = 1; in1 = (1, 2, 3), in2 = (4, 5, 6)

@@ -8,20 +8,14 @@
 using kernel_test::checkNear;
 using kernel_test::Input;
 using kernel_test::run;
+using kernel_test::scalars;
+using kernel_test::vec;
 
 namespace {
 
 const float kPi = 3.14159265358979f;
 const std::vector<float> kIdentity3 = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 const std::vector<float> kIdentity4 = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-
-Input vec(std::vector<float> v) { return Input(std::vector<std::vector<float>>{std::move(v)}); }
-// One single-component value per lane (lane i gets values[i]).
-Input scalars(std::vector<float> values) {
-    std::vector<std::vector<float>> lanes;
-    for (float v : values) lanes.push_back({v});
-    return Input(lanes);
-}
 
 }  // namespace
 

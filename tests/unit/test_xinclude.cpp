@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
-#include <atomic>
-#include <chrono>
+#include "temp_tree.h"
+
 #include <fstream>
 #include <string>
 
@@ -12,34 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A directory of small .mtlx files, removed when the test ends.
-class TempTree {
-public:
-    TempTree() {
-        static std::atomic<int> counter{0};
-        root_ = fs::temp_directory_path() /
-                ("mxkit_xinclude_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
-                 "_" + std::to_string(counter++));
-        fs::create_directories(root_);
-    }
-    ~TempTree() {
-        std::error_code ec;
-        fs::remove_all(root_, ec);
-    }
-    TempTree(const TempTree&) = delete;
-    TempTree& operator=(const TempTree&) = delete;
-
-    fs::path write(const std::string& relative, const std::string& text) const {
-        fs::path p = root_ / relative;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary) << text;
-        return p;
-    }
-    fs::path operator/(const std::string& relative) const { return root_ / relative; }
-
-private:
-    fs::path root_;
-};
+using mxkit_test::TempTree;
 
 // A document whose body is the given lines, one per line, starting on line 2.
 std::string mtlx(const std::string& body, const std::string& rootAttributes = {}) {
