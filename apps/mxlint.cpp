@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <vector>
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -232,15 +234,15 @@ int main(int argc, char** argv) {
     }
 
     // The linter is deliberately never destroyed: the library sets it caches are read once per process,
-    // and freeing their thousands of elements at exit would only cost time. It is held from a static, so
-    // that it stays reachable (a leak checker sees it kept, not lost).
-    static std::vector<Linter*> keptLinters;
+    // and freeing their thousands of elements at exit would only cost time. It is held from a static
+    // pointer, itself never destroyed, so that it stays reachable (a leak checker sees it kept, not lost).
+    static auto* keptLinters = new std::vector<std::unique_ptr<Linter>>();
     LintReport report;
     bool progress = !quiet && files.size() > 1 && ::isatty(::fileno(stderr)) == 1;
     std::optional<Diagnostic> fatal;
     auto lintAll = [&]() {
-        keptLinters.push_back(new Linter(options));
-        Linter& linter = *keptLinters.back();
+        keptLinters->push_back(std::make_unique<Linter>(options));
+        Linter& linter = *keptLinters->back();
         report = {};
         for (std::size_t i = 0; i < files.size(); ++i) {
             const fs::path& file = files[i];
