@@ -167,9 +167,10 @@ void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Doc
     for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
         Attribute attr{a.name(), a.value(), atPointer(a.name())};
         // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
+        // A raw '<' survives parsing as '<', so a value without one (nearly all) needs no look at the file.
         const char* v = a.value();
         const char* begin = buffer_.data();
-        if (v >= begin && v < begin + buffer_.size() && v > begin) {
+        if (attr.value.find('<') != std::string::npos && v >= begin && v < begin + buffer_.size() && v > begin) {
             std::size_t start = static_cast<std::size_t>(v - begin);
             char quote = original_[start - 1];
             if (quote == '"' || quote == '\'') {
