@@ -5,15 +5,14 @@
 #include <doctest/doctest.h>
 
 #include "mxkit/image/image_io.h"
+#include "temp_tree.h"
 
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 #include "mxkit/bake/baker.h"
 #include "mxkit/io/reader.h"
@@ -23,18 +22,9 @@ namespace bakeharness {
 
 namespace fs = std::filesystem;
 
-struct Scratch {
-    fs::path root;
-    Scratch() {
-        static std::atomic<int> counter{0};
-        root = fs::temp_directory_path() / ("mxkit_baketest_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-        fs::remove_all(root);
-        fs::create_directories(root);
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
+// A scratch folder (temp_tree.h), removed when the test ends.
+struct Scratch : mxkit_test::TempTree {
+    const fs::path& root = TempTree::root();
     // Every file name in the folder, sorted (hidden temporaries included).
     std::vector<std::string> files(const fs::path& folder) const {
         std::vector<std::string> out;
