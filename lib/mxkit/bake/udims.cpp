@@ -45,7 +45,7 @@ void collectUdimSets(const Element& element, std::set<int>& out) {
 // Every filename value holding <UDIM>, with the path of elements it inherits fileprefix through.
 void collectUdimFiles(const Element& element, ElementPath& path, std::vector<std::string>& out) {
     path.push_back(&element);
-    if ((element.category == "input" || element.category == "token") && element.type() == "filename") {
+    if ((element.is("input") || element.is("token")) && element.type() == "filename") {
         SubstitutionResult r = resolveFilenameValue(path);
         if (r.text.find("<UDIM>") != std::string::npos) out.push_back(r.text);
     }

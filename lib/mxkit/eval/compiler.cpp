@@ -334,7 +334,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     }
     if (std::string_view graphName = port.attribute("nodegraph"); !graphName.empty()) {
         const Element* graph = childNamed(doc_.root, graphName);
-        if (!graph || graph->category != "nodegraph") {
+        if (!graph || !graph->is("nodegraph")) {
             error("'" + std::string(port.name()) + "' connects to nodegraph '" + std::string(graphName) + "', which does not exist",
                   port.location, "eval/connection");
             return std::nullopt;
@@ -363,7 +363,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
             std::string key(iface);
             if (auto it = scope.interface.find(key); it != scope.interface.end()) return checkType(it->second);
             const Element* ndInput = scope.nodedef->findChild(iface);
-            if (!ndInput || ndInput->category != "input") {
+            if (!ndInput || !ndInput->is("input")) {
                 error("interfacename '" + key + "' names no input of nodedef '" + std::string(scope.nodedef->name()) + "'",
                       port.location, "eval/connection");
                 return std::nullopt;
@@ -379,7 +379,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
             return checkType(b);
         }
         const Element* graphInput = childNamed(*scope.container, iface);
-        if (!graphInput || (graphInput->category != "input" && graphInput->category != "token")) {
+        if (!graphInput || (!graphInput->is("input") && !graphInput->is("token"))) {
             error("interfacename '" + std::string(iface) + "' names no input of '" +
                       (scope.prefix.empty() ? std::string("the document") : scope.prefix.substr(0, scope.prefix.size() - 1)) + "'",
                   port.location, "eval/connection");
@@ -705,7 +705,7 @@ std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Elem
     r.names = outputNames(nodedef, types);
     for (const std::string& name : r.names) {
         const Element* out = graph.findChild(name);
-        if (!out || out->category != "output") {
+        if (!out || !out->is("output")) {
             error("nodegraph '" + std::string(graph.name()) + "' has no output '" + name + "' for nodedef '" +
                       std::string(nodedef.name()) + "'",
                   graph.location, "eval/connection");
@@ -728,7 +728,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
     std::string second = elementPath.find('/') == std::string_view::npos ? std::string()
                                                                           : std::string(elementPath.substr(elementPath.find('/') + 1));
     const Element* top = doc_.root.findChild(first);
-    if (!top || (!second.empty() && top->category != "nodegraph") || second.find('/') != std::string::npos) {
+    if (!top || (!second.empty() && !top->is("nodegraph")) || second.find('/') != std::string::npos) {
         error("no element '" + std::string(elementPath) + "' to evaluate in the document", doc_.root.location, "eval/no-element");
         return std::move(result_);
     }
@@ -765,10 +765,10 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         }
     }
 
-    if (target->category == "output") {
+    if (target->is("output")) {
         std::optional<Binding> b = compileGraphOutput(*target, *scope, 0);
         if (b) addOutput(std::string(target->name()), *b);
-    } else if (target->category == "nodegraph") {
+    } else if (target->is("nodegraph")) {
         Scope& g = newScope();
         g.container = target;
         g.path = {&doc_.root, target};
@@ -780,8 +780,8 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
             std::optional<Binding> b = compileGraphOutput(*out, g, 0);
             if (b) addOutput(std::string(out->name()), *b);
         }
-    } else if (target->category == "nodedef" || target->category == "input" || target->category == "typedef" ||
-               target->category == "implementation") {
+    } else if (target->is("nodedef") || target->is("input") || target->is("typedef") ||
+               target->is("implementation")) {
         error("'" + std::string(elementPath) + "' is a <" + target->category + ">, which has no value to evaluate",
               target->location, "eval/no-element");
     } else {

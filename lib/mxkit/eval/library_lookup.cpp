@@ -26,7 +26,7 @@ std::optional<Implementation> LibraryLookup::implementationFor(const Element& no
 
 const Element* LibraryLookup::findGeomPropDef(std::string_view name) const {
     const Element* e = definitions_.element(name);
-    return e && e->category == "geompropdef" ? e : nullptr;
+    return e && e->is("geompropdef") ? e : nullptr;
 }
 
 }  // namespace mxkit::eval

@@ -37,7 +37,7 @@ std::optional<Diagnostic> applyInputOverride(Document& document, const InputOver
     const Element* nodedef = definitions.nodedefFor(*node, why);
     if (!nodedef) return fail("no nodedef for '" + override.node + "'" + (why.empty() ? "" : ": " + why), node->location);
     const Element* declared = nodedef->findChild(override.input);
-    if (!declared || declared->category != "input")
+    if (!declared || !declared->is("input"))
         return fail("nodedef '" + std::string(nodedef->name()) + "' of '" + override.node + "' has no input '" +
                         override.input + "'",
                     node->location);
@@ -49,7 +49,7 @@ std::optional<Diagnostic> applyInputOverride(Document& document, const InputOver
                     node->location);
     Element* input = nullptr;
     for (Element& c : node->children)
-        if (c.isElement() && c.category == "input" && c.name() == override.input) input = &c;
+        if (c.isElement() && c.is("input") && c.name() == override.input) input = &c;
     if (!input) {
         Element e = makeElement("input", override.input);
         e.setAttribute("type", type);

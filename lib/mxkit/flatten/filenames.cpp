@@ -36,7 +36,7 @@ std::regex tileRegex(const std::string& pattern) {
 }
 
 bool isFilenameInput(const Element& e) {
-    return e.isElement() && (e.category == "input" || e.category == "token") && e.type() == "filename" &&
+    return e.isElement() && (e.is("input") || e.is("token")) && e.type() == "filename" &&
            e.hasAttribute("value");
 }
 
@@ -145,7 +145,7 @@ void forEachFilenameAttribute(Element& root, const std::function<void(Element& o
     for (Element& child : root.children) {
         if (!child.isElement()) continue;
         if (isFilenameInput(child)) visit(child, *child.findAttribute("value"));
-        if (child.category == "implementation")
+        if (child.is("implementation"))
             if (Attribute* file = child.findAttribute("file"); file && !file->value.empty()) visit(child, *file);
         forEachFilenameAttribute(child, visit);
     }
@@ -162,7 +162,7 @@ void rebaseBelow(Element& element, ElementPath& path, const std::string& topFile
         if (isFilenameInput(child)) {
             std::string value = rebaseFilename(path, {}, file, searchPath, diagnostics);
             child.setAttribute("value", value);
-        } else if (child.category == "implementation") {
+        } else if (child.is("implementation")) {
             if (Attribute* attr = child.findAttribute("file"); attr && !attr->value.empty() && !isUriValue(attr->value)) {
                 fs::path expected;
                 std::optional<fs::path> found = locateReference(attr->value, file, searchPath, &expected);

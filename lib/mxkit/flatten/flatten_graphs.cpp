@@ -100,7 +100,7 @@ std::optional<std::string> GraphFlattener::geometricNode(const std::string& geom
         }
     } else {
         const Element* def = defs_.own().element(geomprop);
-        if (!def || def->category != "geompropdef") def = nullptr;
+        if (!def || !def->is("geompropdef")) def = nullptr;
         if (def) {
             category = std::string(def->attribute("geomprop"));
             space = std::string(def->attribute("space"));
@@ -200,7 +200,7 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
             if (it->second.kind == Binding::Kind::None) port.removeAttribute("interfacename");
             return;
         }
-        if (port.category == "input" && port.type() == "filename" && port.hasAttribute("value")) {
+        if (port.is("input") && port.type() == "filename" && port.hasAttribute("value")) {
             const std::string& file = port.location.path().empty() ? graph.location.path() : port.location.path();
             port.setAttribute("value", rebaseFilename(path, tokens, file, searchPath_, diagnostics_));
         }
@@ -211,7 +211,7 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
         if (const Attribute* cs = graph.findAttribute("colorspace"); cs && !copy.hasAttribute("colorspace"))
             copy.attributes.push_back(*cs);
         for (Element& port : copy.children) {
-            if (!port.isElement() || port.category != "input") continue;
+            if (!port.isElement() || !port.is("input")) continue;
             ElementPath path{&graph, c, &port};
             rewire(port, path);
         }
@@ -220,7 +220,7 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
 
     for (const PortDef& out : set.allOutputs(nodedef)) {
         const Element* graphOut = graph.findChild(out.name);
-        if (!graphOut || graphOut->category != "output") {
+        if (!graphOut || !graphOut->is("output")) {
             report(Severity::Error, "flatten/connection",
                    "nodegraph '" + std::string(graph.name()) + "' has no output '" + out.name + "' for nodedef '" +
                        nodedef.name + "'",
@@ -307,11 +307,11 @@ void GraphFlattener::flattenContainer(Element& container, bool isRoot) {
         };
         for (Element& other : container.children) {
             if (!other.isElement() || &other == &node) continue;
-            if (other.category == "output") reconnect(other);
+            if (other.is("output")) reconnect(other);
             // A compound nodegraph's interface inputs may connect out to the document's nodes.
-            if (other.category == "nodegraph" && (!isRoot || other.hasAttribute("nodedef"))) continue;
+            if (other.is("nodegraph") && (!isRoot || other.hasAttribute("nodedef"))) continue;
             for (Element& port : other.children)
-                if (port.isElement() && port.category == "input") reconnect(port);
+                if (port.isElement() && port.is("input")) reconnect(port);
         }
         names_.erase(instanceName);
         container.children.erase(container.children.begin() + static_cast<std::ptrdiff_t>(i));
@@ -345,7 +345,7 @@ std::size_t flattenGraphs(Document& document, const LibrarySet& libraries, const
     GraphFlattener flattener(document, libraries, searchPath, diagnostics, options);
     flattener.flattenContainer(document.root, true);
     for (Element& child : document.root.children)
-        if (child.isElement() && child.category == "nodegraph") flattener.flattenContainer(child, false);
+        if (child.isElement() && child.is("nodegraph")) flattener.flattenContainer(child, false);
     return flattener.expansions;
 }
 

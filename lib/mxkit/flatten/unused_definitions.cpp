@@ -10,8 +10,8 @@ namespace {
 
 bool isDefinition(const Element& e) {
     if (!e.isElement()) return false;
-    return e.category == "nodedef" || e.category == "implementation" || e.category == "typedef" ||
-           (e.category == "nodegraph" && e.hasAttribute("nodedef"));
+    return e.is("nodedef") || e.is("implementation") || e.is("typedef") ||
+           (e.is("nodegraph") && e.hasAttribute("nodedef"));
 }
 
 class UsageScan {
@@ -20,7 +20,7 @@ public:
 
     // An element and everything below it: each node instance marks the nodedef it resolves to.
     void visit(const Element& element) {
-        if (element.category != "input" && element.category != "output" && element.category != "token") {
+        if (!element.is("input") && !element.is("output") && !element.is("token")) {
             std::string why;
             FlattenDefinitions::Found found = defs_.nodedefFor(element, why);
             if (found.nodedef && found.set == &defs_.own()) use(*found.nodedef);
@@ -64,8 +64,8 @@ std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& librarie
 
     auto keep = [&](const Element& e) {
         if (!isDefinition(e)) return true;
-        if (e.category == "nodedef") return usage.usedNodeDefs.count(std::string(e.name())) != 0;
-        if (e.category == "typedef") return true;  // decided below, once the other definitions are settled
+        if (e.is("nodedef")) return usage.usedNodeDefs.count(std::string(e.name())) != 0;
+        if (e.is("typedef")) return true;  // decided below, once the other definitions are settled
         return usedImplementationNames.count(std::string(e.name())) != 0;
     };
     std::size_t removed = 0;
@@ -86,8 +86,8 @@ std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& librarie
     sweep(keep);
     std::set<std::string> types;
     for (const Element* top : document.root.childElements())
-        if (top->category != "typedef") collectTypes(*top, types);
-    sweep([&](const Element& e) { return !e.isElement() || e.category != "typedef" || types.count(std::string(e.name())); });
+        if (!top->is("typedef")) collectTypes(*top, types);
+    sweep([&](const Element& e) { return !e.isElement() || !e.is("typedef") || types.count(std::string(e.name())); });
     return removed;
 }
 

@@ -334,7 +334,7 @@ ReadResult Reader::run() {
         while (!todo.empty()) {
             const Element* e = todo.back();
             todo.pop_back();
-            if (e->category == "xi:include" && !e->hasAttribute("xmlns:xi")) {
+            if (e->is("xi:include") && !e->hasAttribute("xmlns:xi")) {
                 note(doc, "xml/undeclared-xinclude-prefix",
                      "the xi: prefix is used without xmlns:xi=\"http://www.w3.org/2001/XInclude\" on the root",
                      e->location);

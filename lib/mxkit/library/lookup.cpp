@@ -106,7 +106,7 @@ NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_vi
     std::string_view version = node.attribute("version");
     std::vector<const Element*> setInputs;
     for (const Element* child : node.childElements())
-        if (child->category == "input" || child->category == "token") setInputs.push_back(child);
+        if (child->is("input") || child->is("token")) setInputs.push_back(child);
 
     std::size_t typeMatches = 0;
     for (const NodeDef* nd : candidates) {
@@ -142,7 +142,7 @@ const ImplementationDef* LibrarySet::implementation(std::string_view name) const
 
 const Element* LibrarySet::nodeGraph(std::string_view name) const {
     const Element* e = element(name);
-    return e && e->category == "nodegraph" ? e : nullptr;
+    return e && e->is("nodegraph") ? e : nullptr;
 }
 
 std::vector<const ImplementationDef*> LibrarySet::implementationsOf(std::string_view nodedefName) const {

@@ -61,7 +61,7 @@ void collectReferences(const Element& parent, ElementPath& path, std::vector<Pac
             SubstitutionResult resolved = resolveFilenameValue(path);
             if (!resolved.text.empty()) out.push_back({&child, "value", resolved.text});
         }
-        if (child.category == "implementation" && !child.attribute("file").empty()) {
+        if (child.is("implementation") && !child.attribute("file").empty()) {
             std::string prefix = effectiveFilePrefix(path);
             out.push_back({&child, "file", prefix + std::string(child.attribute("file"))});
         }

@@ -4,23 +4,6 @@
 
 namespace mxkit {
 
-const Attribute* Element::findAttribute(std::string_view attributeName) const {
-    for (const Attribute& a : attributes)
-        if (a.name == attributeName) return &a;
-    return nullptr;
-}
-
-Attribute* Element::findAttribute(std::string_view attributeName) {
-    for (Attribute& a : attributes)
-        if (a.name == attributeName) return &a;
-    return nullptr;
-}
-
-std::string_view Element::attribute(std::string_view attributeName) const {
-    const Attribute* a = findAttribute(attributeName);
-    return a ? std::string_view(a->value) : std::string_view();
-}
-
 Attribute& Element::setAttribute(std::string_view attributeName, std::string_view value) {
     if (Attribute* a = findAttribute(attributeName)) {
         a->value = std::string(value);

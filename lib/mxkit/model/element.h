@@ -30,11 +30,27 @@ struct Element {
     bool isElement() const { return kind == NodeKind::Element; }
     bool isComment() const { return kind == NodeKind::Comment; }
 
-    const Attribute* findAttribute(std::string_view attributeName) const;
-    Attribute* findAttribute(std::string_view attributeName);
+    // Is this element of that category? (A string_view comparison, inline: comparing a std::string with a
+    // literal calls out of line into libstdc++, and rules compare categories millions of times a run.)
+    bool is(std::string_view ofCategory) const { return std::string_view(category) == ofCategory; }
+
+    // Inline for the same reason: rules look attributes up about a million times in a corpus run.
+    const Attribute* findAttribute(std::string_view attributeName) const {
+        for (const Attribute& a : attributes)
+            if (std::string_view(a.name) == attributeName) return &a;
+        return nullptr;
+    }
+    Attribute* findAttribute(std::string_view attributeName) {
+        for (Attribute& a : attributes)
+            if (std::string_view(a.name) == attributeName) return &a;
+        return nullptr;
+    }
     bool hasAttribute(std::string_view attributeName) const { return findAttribute(attributeName) != nullptr; }
     // The attribute's value, or empty when the attribute is absent.
-    std::string_view attribute(std::string_view attributeName) const;
+    std::string_view attribute(std::string_view attributeName) const {
+        const Attribute* a = findAttribute(attributeName);
+        return a ? std::string_view(a->value) : std::string_view();
+    }
     // Sets the value, appending the attribute when it is new; returns it.
     Attribute& setAttribute(std::string_view attributeName, std::string_view value);
     bool removeAttribute(std::string_view attributeName);

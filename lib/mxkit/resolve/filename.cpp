@@ -7,7 +7,7 @@ namespace mxkit {
 
 namespace {
 
-bool isRoot(const Element* e) { return e && e->category == "materialx"; }
+bool isRoot(const Element* e) { return e && e->is("materialx"); }
 
 // Token values are plain attribute text whatever their declared type; surrounding whitespace is never part
 // of an integer or a float, and for strings it is almost certainly a typing accident in a path.

@@ -53,7 +53,7 @@ public:
 private:
     bool graphCovered(const Element& graph, std::string& why) {
         for (const Element* node : graph.childElements()) {
-            if (node->category == "input" || node->category == "output" || node->category == "token" || !node->isElement()) continue;
+            if (node->is("input") || node->is("output") || node->is("token") || !node->isElement()) continue;
             NodeDefResolution r = definitions_.resolveNodeDef(*node);
             if (!r.nodedef) continue;  // an unknown node is spec/unknown-node's finding
             std::string inner;

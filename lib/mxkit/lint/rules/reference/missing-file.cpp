@@ -27,12 +27,12 @@ bool isUri(const std::string& s) {
 void check(const LintContext& context, Findings& findings) {
     const Element& root = context.raw->root;
     forEachElement(root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
-        if (e.category != "input" || e.type() != "filename") return;
+        if (!e.is("input") || e.type() != "filename") return;
         const Attribute* value = e.findAttribute("value");
         if (!value || value->value.empty()) return;
         // A nodedef's default is resolved where the node is used, not here.
         for (const Element* a : ancestry)
-            if (a->category == "nodedef") return;
+            if (a->is("nodedef")) return;
         ElementPath path{&root};
         path.insert(path.end(), ancestry.begin(), ancestry.end());
         path.push_back(&e);

@@ -7,7 +7,7 @@ namespace {
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
-        if (e.category != "input" || !e.hasAttribute("defaultgeomprop") || !e.hasAttribute("value")) return;
+        if (!e.is("input") || !e.hasAttribute("defaultgeomprop") || !e.hasAttribute("value")) return;
         findings.add(e, "input '" + std::string(e.name()) + "' has both a value and a defaultgeomprop ('" +
                             std::string(e.attribute("defaultgeomprop")) + "'): which one applies differs between tools",
                      &e.findAttribute("value")->location);

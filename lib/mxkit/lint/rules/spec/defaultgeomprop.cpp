@@ -6,9 +6,9 @@ namespace {
 
 const Element* findGeomPropDef(const LintContext& context, std::string_view name) {
     for (const Element& e : context.document->root.children)
-        if (e.isElement() && e.category == "geompropdef" && e.name() == name) return &e;
+        if (e.isElement() && e.is("geompropdef") && e.name() == name) return &e;
     const Element* e = context.definitions->element(name);
-    return e && e->category == "geompropdef" ? e : nullptr;
+    return e && e->is("geompropdef") ? e : nullptr;
 }
 
 void check(const LintContext& context, Findings& findings) {
@@ -18,7 +18,7 @@ void check(const LintContext& context, Findings& findings) {
         if (!geomprop || ancestry.empty()) return;
         const Element& parent = *ancestry.back();
         std::string name(e.name());
-        if (e.category != "input" || (parent.category != "nodedef" && parent.category != "nodegraph")) {
+        if (!e.is("input") || (!parent.is("nodedef") && !parent.is("nodegraph"))) {
             findings.add(e, "defaultgeomprop on '" + name + "', which is not an input of a nodedef or nodegraph: it has no effect",
                          &geomprop->location);
             return;

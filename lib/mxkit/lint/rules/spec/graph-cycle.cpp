@@ -36,7 +36,7 @@ struct CycleFinder {
                     if (on) chain += std::string(e->name()) + " -> ";
                 }
                 chain += std::string(next->name());
-                findings.add(*input, "cycle in " + (graph.category == "materialx" ? std::string("the document's graph")
+                findings.add(*input, "cycle in " + (graph.is("materialx") ? std::string("the document's graph")
                                                                                    : "nodegraph '" + std::string(graph.name()) + "'") +
                                          ": " + chain);
             }
@@ -56,7 +56,7 @@ void checkGraph(const Element& graph, Findings& findings) {
 void check(const LintContext& context, Findings& findings) {
     checkGraph(context.document->root, findings);
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
-        if (e.category == "nodegraph") checkGraph(e, findings);
+        if (e.is("nodegraph")) checkGraph(e, findings);
     });
 }
 

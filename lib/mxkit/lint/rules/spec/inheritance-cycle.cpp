@@ -9,7 +9,7 @@ namespace {
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
     for (const Element& e : context.document->root.children) {
-        if (!e.isElement() || (e.category != "nodedef" && e.category != "typedef") || !e.hasAttribute("inherit")) continue;
+        if (!e.isElement() || (!e.is("nodedef") && !e.is("typedef")) || !e.hasAttribute("inherit")) continue;
         std::string chain(e.name());
         std::set<std::string_view> seen{e.name()};
         const Element* at = &e;

@@ -19,7 +19,7 @@ std::pair<std::string, std::set<std::pair<std::string, std::string>>> signature(
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
     for (const Element& e : context.document->root.children) {
-        if (!e.isElement() || e.category != "nodedef" || e.attribute("isdefaultversion") != "true") continue;
+        if (!e.isElement() || !e.is("nodedef") || e.attribute("isdefaultversion") != "true") continue;
         const NodeDef* self = definitions.nodeDef(e.name());
         if (!self) continue;
         auto selfSignature = signature(definitions, *self);

@@ -9,7 +9,7 @@ using namespace spec;
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
     for (const Element& graph : context.document->root.children) {
-        if (!graph.isElement() || graph.category != "nodegraph") continue;
+        if (!graph.isElement() || !graph.is("nodegraph")) continue;
         std::string_view name = graph.attribute("nodedef");
         const NodeDef* nodedef = context.definitions->nodeDefOfGraph(graph);
         if (!nodedef && name.empty()) continue;  // not a functional graph

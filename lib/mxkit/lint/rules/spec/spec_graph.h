@@ -26,7 +26,7 @@ inline bool isNonNodeCategory(std::string_view c) {
 }
 
 inline bool isNode(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
-inline bool isGraph(const Element& e) { return e.category == "nodegraph" || e.category == "materialx"; }
+inline bool isGraph(const Element& e) { return e.is("nodegraph") || e.is("materialx"); }
 
 // The nodes of each graph by name, built on first use: rules look nodes up once per connection, and a
 // linear search per connection would make large graphs quadratic.
@@ -63,11 +63,11 @@ struct Port {
 template <typename Visit>
 void forEachPort(const Document& document, Visit&& visit) {
     forEachElement(document.root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
-        if (e.category != "input" && e.category != "output") return;
+        if (!e.is("input") && !e.is("output")) return;
         const Element* owner = ancestry.empty() ? &document.root : ancestry.back();
-        if (owner->category == "nodedef" || owner->category == "implementation") return;
+        if (owner->is("nodedef") || owner->is("implementation")) return;
         const Element* graph = nullptr;
-        if (isGraph(*owner) && e.category == "input") {
+        if (isGraph(*owner) && e.is("input")) {
             // A nodegraph's own input connects to the scope around the graph.
             if (owner == &document.root) return;
             graph = ancestry.size() >= 2 ? ancestry[ancestry.size() - 2] : &document.root;
@@ -87,7 +87,7 @@ void forEachPort(const Document& document, Visit&& visit) {
 inline const Element* findNodeGraph(const LintContext& context, std::string_view name) {
     if (const Element* g = findChildOf(context.document->root, "nodegraph", name)) return g;
     const Element* e = context.definitions->element(name);
-    return e && e->category == "nodegraph" ? e : nullptr;
+    return e && e->is("nodegraph") ? e : nullptr;
 }
 
 // The declaration whose inputs an interfacename inside `graph` names: the nodedef of a functional nodegraph,
@@ -100,7 +100,7 @@ inline Interface interfaceOf(const LintContext& context, const Element& graph) {
     Interface i;
     // At the top level, interfacename names an <input> of the document itself.
     i.graph = &graph;
-    if (graph.category != "nodegraph") return i;
+    if (!graph.is("nodegraph")) return i;
     i.nodedef = context.definitions->nodeDefOfGraph(graph);
     return i;
 }
@@ -114,7 +114,7 @@ inline std::string interfaceInputType(const LintContext& context, const Interfac
     }
     if (i.graph)
         for (const Element& c : i.graph->children)
-            if (c.isElement() && (c.category == "input" || c.category == "token") && c.name() == name)
+            if (c.isElement() && (c.is("input") || c.is("token")) && c.name() == name)
                 return std::string(c.type().empty() ? "?" : c.type());
     return {};
 }

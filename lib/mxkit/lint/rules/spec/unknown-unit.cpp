@@ -20,7 +20,7 @@ void check(const LintContext& context, Findings& findings) {
             allUnits.emplace(unit->name());
         }
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
-        if (e.category == "unitdef" || e.category == "unit" || e.category == "unittypedef") return;
+        if (e.is("unitdef") || e.is("unit") || e.is("unittypedef")) return;
         const Attribute* unittype = e.findAttribute("unittype");
         if (unittype && !unittype->value.empty() && !unitTypes.count(unittype->value)) {
             findings.add(e, "unit type '" + unittype->value + "' has no unittypedef", &unittype->location);
