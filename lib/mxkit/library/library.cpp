@@ -27,19 +27,24 @@ std::string qualify(const std::string& prefix, std::string_view name) {
 bool isTrue(std::string_view value) { return value == "true"; }
 
 // Library files read in this process, by the path as given. A linter run builds one LibrarySet per library
-// folder it meets, each holding the embedded libraries again: reading them once and copying the model is
-// several times cheaper than parsing them for every set. An entry is taken only while the file keeps its
-// size and modification time and the limits are the same, so an edited file is read afresh.
+// folder it meets, each holding the embedded libraries again: every set shares the one model read first
+// (documents are immutable once in a set), instead of parsing or copying it again. An entry is taken only
+// while the file keeps its size and modification time and the limits are the same, so an edited file is
+// read afresh.
+struct LibraryRead {
+    Diagnostics diagnostics;
+    std::shared_ptr<const Document> document;  // null when the file could not be read
+};
+
 struct CachedRead {
     std::uintmax_t size = 0;
     std::filesystem::file_time_type modified;
     std::uint64_t maxFileBytes = 0;
     std::size_t maxElementDepth = 0;
-    Diagnostics diagnostics;
-    std::shared_ptr<const Document> document;  // null when the file could not be read
+    LibraryRead read;
 };
 
-ReadResult readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
+LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
     static std::mutex mutex;
     static std::map<std::string, CachedRead> cache;
     std::error_code sizeEc, timeEc;
@@ -51,33 +56,24 @@ ReadResult readLibraryFile(const std::filesystem::path& file, const ReadLimits& 
         std::lock_guard<std::mutex> lock(mutex);
         auto it = cache.find(key);
         if (it != cache.end() && it->second.size == size && it->second.modified == modified &&
-            it->second.maxFileBytes == limits.maxFileBytes && it->second.maxElementDepth == limits.maxElementDepth) {
-            ReadResult copy;
-            copy.diagnostics = it->second.diagnostics;
-            if (it->second.document) copy.document = *it->second.document;
-            return copy;
-        }
+            it->second.maxFileBytes == limits.maxFileBytes && it->second.maxElementDepth == limits.maxElementDepth)
+            return it->second.read;
     }
     ReadResult read = readDocumentFromFile(file, limits);
-    // A process that reads the file once (one tool run, one library set) should not pay for the copy the
-    // cache keeps: the first read only marks the path, the second one fills the entry.
-    static std::set<std::string> seenOnce;
-    if (cacheable) {
-        std::lock_guard<std::mutex> lock(mutex);
-        cacheable = !seenOnce.insert(key).second;
-    }
+    LibraryRead result;
+    result.diagnostics = std::move(read.diagnostics);
+    if (read.document) result.document = std::make_shared<const Document>(std::move(*read.document));
     if (cacheable) {
         CachedRead entry;
         entry.size = size;
         entry.modified = modified;
         entry.maxFileBytes = limits.maxFileBytes;
         entry.maxElementDepth = limits.maxElementDepth;
-        entry.diagnostics = read.diagnostics;
-        if (read.document) entry.document = std::make_shared<const Document>(*read.document);
+        entry.read = result;
         std::lock_guard<std::mutex> lock(mutex);
         cache[key] = std::move(entry);
     }
-    return read;
+    return result;
 }
 
 }  // namespace
@@ -130,12 +126,17 @@ bool LibrarySet::addFile(const std::filesystem::path& file) {
 }
 
 void LibrarySet::addDocument(const Document& document) {
+    documents_.push_back(std::make_shared<const Document>(document));
+    indexDocument(*documents_.back());
+}
+
+void LibrarySet::addBorrowedDocument(const Document& document) { indexDocument(document); }
+
+void LibrarySet::indexDocument(const Document& doc) {
     auto entry = std::make_unique<LibraryFile>();
-    entry->path = document.path();
+    entry->path = doc.path();
     const LibraryFile* libraryFile = entry.get();
     files_.push_back(std::move(entry));
-    documents_.push_back(std::make_unique<Document>(document));
-    const Document& doc = *documents_.back();
     std::string ns(doc.root.attribute("namespace"));
     for (const Element& child : doc.root.children)
         if (child.isElement() && !isIncludeElement(child, doc.xincludePrefix)) indexElement(child, ns, libraryFile);
@@ -146,7 +147,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     std::filesystem::path canonical = canonicalOf(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
-    ReadResult read = readLibraryFile(file, options_.limits);
+    LibraryRead read = readLibraryFile(file, options_.limits);
     for (Diagnostic& d : read.diagnostics) {
         if (includedAt.known()) d.related.push_back({"included from here", includedAt});
         diagnostics_.push_back(std::move(d));
@@ -160,7 +161,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     const LibraryFile* libraryFile = entry.get();
     files_.push_back(std::move(entry));
     loaded_[canonical] = libraryFile;
-    documents_.push_back(std::make_unique<Document>(std::move(*read.document)));
+    documents_.push_back(std::move(read.document));
     const Document& doc = *documents_.back();
 
     // The file's own namespace qualifies its names; the including file's does not pass into it.
@@ -223,14 +224,14 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
     ordered_.push_back(&element);
     fileOf_[&element] = file;
 
-    const std::string& category = element.category;
+    std::string_view category = element.category;
     if (category == "typedef") {
         TypeDef def;
         def.name = name;
         def.semantic = element.hasAttribute("semantic") ? std::string(element.attribute("semantic")) : "default";
         def.inherit = std::string(element.attribute("inherit"));
         for (const Element& member : element.children)
-            if (member.isElement() && member.category == "member")
+            if (member.isElement() && member.is("member"))
                 def.members.push_back({std::string(member.name()), std::string(member.type()),
                                        std::string(member.attribute("value"))});
         def.location = element.location;
@@ -247,8 +248,8 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
         nd->inputs.reserve(element.children.size());
         for (const Element& child : element.children) {
             if (!child.isElement()) continue;
-            bool input = child.category == "input" || child.category == "token";
-            if (!input && child.category != "output") continue;
+            bool input = child.is("input") || child.is("token");
+            if (!input && !child.is("output")) continue;
             PortDef port{std::string(child.name()), std::string(child.type()), &child};
             (input ? nd->inputs : nd->outputs).push_back(std::move(port));
         }

@@ -112,6 +112,9 @@ public:
     // includes are skipped, not followed). The set keeps its own copy. This is how a document's own
     // nodedefs and nodegraphs are found alongside the libraries'.
     void addDocument(const Document& document);
+    // The same without the copy, for a set that lives shorter than the document (the linter's per-file
+    // definitions): the caller keeps `document` alive and unchanged for as long as the set.
+    void addBorrowedDocument(const Document& document);
 
     const std::vector<std::filesystem::path>& roots() const { return roots_; }
     std::vector<const LibraryFile*> files() const;
@@ -166,6 +169,7 @@ public:
 private:
     void loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                   const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain);
+    void indexDocument(const Document& document);
     void indexElement(const Element& element, const std::string& namespacePrefix, const LibraryFile* file);
     void report(Severity severity, std::string code, std::string message, SourceLocation where,
                 std::vector<Diagnostic::Related> related = {});
@@ -173,7 +177,8 @@ private:
     LibraryOptions options_;
     std::vector<std::filesystem::path> roots_;
     std::vector<std::unique_ptr<LibraryFile>> files_;
-    std::vector<std::unique_ptr<Document>> documents_;
+    // Shared: a library file read for one set is the same immutable model in every later set (library.cpp).
+    std::vector<std::shared_ptr<const Document>> documents_;
     std::map<std::filesystem::path, const LibraryFile*> loaded_;  // by canonical path
     Diagnostics diagnostics_;
     std::vector<DuplicateDefinition> duplicates_;
