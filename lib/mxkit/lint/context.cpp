@@ -13,6 +13,22 @@ std::string elementPath(const std::vector<const Element*>& ancestry) {
     return path;
 }
 
+std::string ElementPaths::pathOf(const Element& element) const {
+    if (!indexed_) {
+        for (const Element* root : roots_)
+            forEachElement(*root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
+                parents_.emplace(&e, ancestry.empty() ? nullptr : ancestry.back());
+            });
+        indexed_ = true;
+    }
+    auto found = parents_.find(&element);
+    if (found == parents_.end()) return {};
+    std::vector<const Element*> chain{&element};
+    for (const Element* parent = found->second; parent; parent = parents_.at(parent)) chain.push_back(parent);
+    std::reverse(chain.begin(), chain.end());
+    return elementPath(chain);
+}
+
 void Findings::add(const Element& element, std::string message, const SourceLocation* where,
                    std::vector<Diagnostic::Related> related) {
     Finding f;
@@ -21,12 +37,8 @@ void Findings::add(const Element& element, std::string message, const SourceLoca
     f.diagnostic.message = std::move(message);
     f.diagnostic.location = where ? *where : element.location;
     f.diagnostic.related = std::move(related);
-    if (paths_) {
-        auto found = paths_->find(&element);
-        if (found != paths_->end()) f.element = found->second;
-    }
-    // Definitions indexed from a copy of the document (Definitions::own()) are top-level: their name is
-    // their path.
+    if (paths_) f.element = paths_->pathOf(element);
+    // An element outside the linted documents (a library's definition) goes by its name.
     if (f.element.empty()) f.element = std::string(element.name());
     items_.push_back(std::move(f));
 }
@@ -44,7 +56,7 @@ void Findings::addAt(SourceLocation where, std::string message, std::string elem
 }
 
 Definitions::Definitions(const LibrarySet& libraries, const Document* document) : libraries_(&libraries) {
-    if (document) own_.addDocument(*document);
+    if (document) own_.addBorrowedDocument(*document);
     for (const TypeDef& t : libraries.typeDefs()) types_.add(t);
     for (const TypeDef& t : own_.typeDefs()) types_.add(t);
 }
@@ -72,13 +84,15 @@ const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
     if (graph.hasAttribute("nodedef")) return nodeDef(graph.attribute("nodedef"));
     // The order of elements("implementation"): the document's, then the libraries' it does not shadow. The
     // cheap nodegraph= test comes first: building that list for every graph dominated linting libraries.
-    std::string_view name = graph.name();
-    for (const Element* impl : own_.elements("implementation"))
-        if (impl->attribute("nodegraph") == name)
-            if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
-    for (const Element* impl : libraries_->elements("implementation"))
-        if (impl->attribute("nodegraph") == name && !own_.element(impl->name()))
-            if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
+    if (!graphImplementations_) {
+        graphImplementations_.emplace();
+        for (const Element* impl : elements("implementation"))
+            if (impl->hasAttribute("nodegraph")) (*graphImplementations_)[impl->attribute("nodegraph")].push_back(impl);
+    }
+    auto found = graphImplementations_->find(graph.name());
+    if (found == graphImplementations_->end()) return nullptr;
+    for (const Element* impl : found->second)
+        if (const NodeDef* n = nodeDef(impl->attribute("nodedef"))) return n;
     return nullptr;
 }
 
@@ -88,16 +102,22 @@ const NodeDef* Definitions::nodeDef(std::string_view name) const {
 }
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
+    auto found = resolved_.find(&node);
+    if (found == resolved_.end()) found = resolved_.emplace(&node, resolveUncached(node)).first;
+    return found->second;
+}
+
+NodeDefResolution Definitions::resolveUncached(const Element& node) const {
     // A node instance's tokens are its own (for filename substitution), not part of its signature, as
     // MaterialX matches nodedefs on inputs only.
     bool hasTokens = false;
-    for (const Element& c : node.children) hasTokens = hasTokens || (c.isElement() && c.category == "token");
+    for (const Element& c : node.children) hasTokens = hasTokens || (c.isElement() && c.is("token"));
     if (hasTokens) {
         Element withoutTokens = node;
         withoutTokens.children.erase(std::remove_if(withoutTokens.children.begin(), withoutTokens.children.end(),
-                                                    [](const Element& c) { return c.isElement() && c.category == "token"; }),
+                                                    [](const Element& c) { return c.isElement() && c.is("token"); }),
                                      withoutTokens.children.end());
-        return resolveNodeDef(withoutTokens);
+        return resolveUncached(withoutTokens);
     }
     // An explicit nodedef= may name a library nodedef from a document that defines others.
     if (node.hasAttribute("nodedef")) {
@@ -126,20 +146,24 @@ NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
     return library;
 }
 
-std::vector<PortDef> Definitions::allInputs(const NodeDef& nodedef) const {
-    if (own_.nodeDef(nodedef.name) == &nodedef) {
-        std::vector<PortDef> inputs = own_.allInputs(nodedef);
-        // A document's nodedef may inherit from a library's.
-        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
-        const NodeDef* last = chain.empty() ? &nodedef : chain.back();
-        if (!last->inherit.empty())
-            if (const NodeDef* base = libraries_->nodeDef(last->inherit))
-                for (const PortDef& p : libraries_->allInputs(*base))
-                    if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
-                        inputs.push_back(p);
+const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const {
+    auto found = allInputs_.find(&nodedef);
+    if (found != allInputs_.end()) return found->second;
+    std::vector<PortDef>& inputs = allInputs_[&nodedef];
+    if (own_.nodeDef(nodedef.name) != &nodedef) {
+        inputs = libraries_->allInputs(nodedef);
         return inputs;
     }
-    return libraries_->allInputs(nodedef);
+    inputs = own_.allInputs(nodedef);
+    // A document's nodedef may inherit from a library's.
+    std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+    const NodeDef* last = chain.empty() ? &nodedef : chain.back();
+    if (!last->inherit.empty())
+        if (const NodeDef* base = libraries_->nodeDef(last->inherit))
+            for (const PortDef& p : libraries_->allInputs(*base))
+                if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
+                    inputs.push_back(p);
+    return inputs;
 }
 
 std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const {

@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "mxkit/library/library.h"
@@ -26,7 +28,10 @@ struct LibraryContext {
     std::filesystem::path folder;  // empty when the file is in no library
     std::string name;              // the folder's name ("stdlib", "studiolib")
 };
-LibraryContext findLibraryContext(const std::filesystem::path& file);
+// Folders already looked at, by absolute path, with the library each belongs to: a run over many files
+// asks the same folders again, and each answer costs a listing of the folder and of its ancestors.
+using LibraryContextCache = std::map<std::filesystem::path, LibraryContext>;
+LibraryContext findLibraryContext(const std::filesystem::path& file, LibraryContextCache* cache = nullptr);
 
 // A finding: a diagnostic whose code is the rule id, and the name path of the element it is about.
 struct Finding {
@@ -40,6 +45,20 @@ struct Finding {
 // The name path of an element of `root`'s tree ("NG_bar/node1"); unnamed elements appear as their category.
 std::string elementPath(const std::vector<const Element*>& ancestry);
 
+// The name paths of the elements of the linted documents, worked out when a finding asks for one: most
+// elements never need theirs, and building every path up front was a noticeable part of a corpus run.
+class ElementPaths {
+public:
+    void addRoot(const Element& root) { roots_.push_back(&root); }
+    // Empty when the element is not below one of the roots.
+    std::string pathOf(const Element& element) const;
+
+private:
+    std::vector<const Element*> roots_;
+    mutable bool indexed_ = false;
+    mutable std::unordered_map<const Element*, const Element*> parents_;  // a top-level element's is null
+};
+
 class Findings {
 public:
     explicit Findings(const Rule& rule) : rule_(&rule) {}
@@ -50,12 +69,12 @@ public:
     void addAt(SourceLocation where, std::string message, std::string elementPath = {},
                std::vector<Diagnostic::Related> related = {});
     // Element paths are known for every element of the linted documents (LintContext fills them in).
-    void setPaths(const std::map<const Element*, std::string>* paths) { paths_ = paths; }
+    void setPaths(const ElementPaths* paths) { paths_ = paths; }
     std::vector<Finding>& items() { return items_; }
 
 private:
     const Rule* rule_;
-    const std::map<const Element*, std::string>* paths_ = nullptr;
+    const ElementPaths* paths_ = nullptr;
     std::vector<Finding> items_;
 };
 
@@ -73,16 +92,24 @@ public:
     NodeDefResolution resolveNodeDef(const Element& node) const;
     // The nodedef a nodegraph implements: its nodedef attribute, else an <implementation nodegraph=...>.
     const NodeDef* nodeDefOfGraph(const Element& graph) const;
-    std::vector<PortDef> allInputs(const NodeDef& nodedef) const;
+    const std::vector<PortDef>& allInputs(const NodeDef& nodedef) const;
     std::vector<PortDef> allOutputs(const NodeDef& nodedef) const;
     // Any top-level element of that name, the document's first.
     const Element* element(std::string_view name) const;
     std::vector<const Element*> elements(std::string_view category) const;
 
 private:
+    NodeDefResolution resolveUncached(const Element& node) const;
+
     const LibrarySet* libraries_;
-    LibrarySet own_;
+    LibrarySet own_;  // indexes the document in place: a Definitions lives shorter than its document
     TypeTable types_;
+    // Several rules ask the same questions of every node; the answers do not change while a file is linted.
+    mutable std::unordered_map<const Element*, NodeDefResolution> resolved_;
+    mutable std::unordered_map<const NodeDef*, std::vector<PortDef>> allInputs_;
+    // The implementations naming each nodegraph (nodegraph= attribute), in elements("implementation")
+    // order; built on the first nodeDefOfGraph.
+    mutable std::optional<std::unordered_map<std::string_view, std::vector<const Element*>>> graphImplementations_;
 };
 
 struct LintContext {
@@ -99,8 +126,8 @@ struct LintContext {
     // The document is older than MaterialX 1.39: MaterialX upgrades it on reading (renamed nodes, inputs,
     // colour spaces), so the rules that check it against the 1.39 definitions skip it (spec/legacy-version).
     bool legacy = false;
-    // Every element of `document` and `raw` with its name path.
-    const std::map<const Element*, std::string>* paths = nullptr;
+    // The name paths of the elements of `document` and `raw`.
+    const ElementPaths* paths = nullptr;
     // Set only in the package pass (Linter::lintPackage), which runs the package/ rules once per package
     // folder; null while linting a file, so those rules do nothing there. mxkit/lint/package.h.
     const PackageContext* package = nullptr;

@@ -127,18 +127,13 @@ bool covers(const Suppression& s, const Finding& finding, const std::string& fil
     return s.toLine == 0 || before(at.line, at.column, s.toLine, s.toColumn);
 }
 
-// ---- Element paths -------------------------------------------------------------------------------------
-
-void addPaths(const Element& root, std::map<const Element*, std::string>& paths) {
-    forEachElement(root, [&](const Element& element, const std::vector<const Element*>& ancestry) {
-        std::string segment(element.name().empty() ? std::string_view(element.category) : element.name());
-        if (ancestry.empty()) {
-            paths.emplace(&element, segment);
-        } else {
-            auto parent = paths.find(ancestry.back());
-            paths.emplace(&element, (parent != paths.end() ? parent->second + "/" : std::string()) + segment);
-        }
+// True when the document holds an XInclude anywhere, so that expanding its includes would change it.
+bool hasIncludes(const Document& document) {
+    bool found = false;
+    forEachElement(document.root, [&](const Element& e, const std::vector<const Element*>&) {
+        found = found || isIncludeElement(e, document.xincludePrefix);
     });
+    return found;
 }
 
 const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression"); }
@@ -147,23 +142,37 @@ const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression")
 
 // ---- Library context -----------------------------------------------------------------------------------
 
-LibraryContext findLibraryContext(const fs::path& file) {
+LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cache) {
     std::error_code ec;
     fs::path dir = fs::absolute(file, ec).lexically_normal().parent_path();
+    std::vector<fs::path> asked;  // folders looked at on the way up, all in the library found (or none)
+    LibraryContext library;
     for (; !dir.empty(); dir = dir.parent_path()) {
+        if (cache) {
+            auto known = cache->find(dir);
+            if (known != cache->end()) {
+                library = known->second;
+                break;
+            }
+            asked.push_back(dir);
+        }
+        bool holdsDefs = false;
         for (auto it = fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
-             !ec && it != fs::directory_iterator(); it.increment(ec)) {
+             !ec && !holdsDefs && it != fs::directory_iterator(); it.increment(ec)) {
             std::string name = it->path().filename().string();
-            if (name.size() > 10 && name.compare(name.size() - 10, 10, "_defs.mtlx") == 0)
-                return {dir, dir.filename().string()};
+            holdsDefs = name.size() > 10 && name.compare(name.size() - 10, 10, "_defs.mtlx") == 0;
         }
         // The folders of MaterialX's own libraries count too, although some (bxdf) hold no *_defs.mtlx.
-        if (isOfficialLibraryName(dir.filename().string()) && dir.parent_path().filename() == "libraries")
-            return {dir, dir.filename().string()};
+        if (holdsDefs || (isOfficialLibraryName(dir.filename().string()) && dir.parent_path().filename() == "libraries")) {
+            library = {dir, dir.filename().string()};
+            break;
+        }
         ec.clear();
         if (dir == dir.parent_path()) break;
     }
-    return {};
+    if (cache)
+        for (const fs::path& folder : asked) cache->emplace(folder, library);
+    return library;
 }
 
 std::string displayPath(const std::string& path) {
@@ -317,8 +326,12 @@ FileLint Linter::lintFile(const fs::path& file) {
     SearchPath searchPath = searchPathFor(config);
     ReadResult read = readDocumentFromFile(file, options_.load.limits);
     LoadResult loaded;
-    std::optional<Document> raw;
-    if (read.document) {
+    std::optional<Document> raw;  // the file alone, kept apart only when expanding its XIncludes changes it
+    if (read.document && !hasIncludes(*read.document)) {
+        loaded.document = std::move(read.document);
+        loaded.diagnostics = std::move(read.diagnostics);
+        loaded.files.push_back(loaded.document->path());
+    } else if (read.document) {
         raw = *read.document;
         loaded = expandIncludes(std::move(*read.document), searchPath, options_.load);
         loaded.diagnostics.insert(loaded.diagnostics.begin(), read.diagnostics.begin(), read.diagnostics.end());
@@ -331,16 +344,16 @@ FileLint Linter::lintFile(const fs::path& file) {
     context.file = file;
     context.loaded = &loaded;
     context.document = loaded.document ? &*loaded.document : nullptr;
-    context.raw = raw ? &*raw : nullptr;
-    context.library = findLibraryContext(file);
+    context.raw = raw ? &*raw : context.document;
+    context.library = findLibraryContext(file, &libraryContexts_);
     context.libraries = &librariesFor(context.library, config);
     context.searchPath = &searchPath;
     context.config = config;
     context.targets = options_.targets;
     if (config) context.targets.insert(context.targets.end(), config->targets.begin(), config->targets.end());
-    std::map<const Element*, std::string> paths;
-    if (context.document) addPaths(context.document->root, paths);
-    if (context.raw) addPaths(context.raw->root, paths);
+    ElementPaths paths;
+    if (context.document) paths.addRoot(context.document->root);
+    if (context.raw && context.raw != context.document) paths.addRoot(context.raw->root);
     context.paths = &paths;
     if (context.document) {
         std::string_view version = context.document->version();

@@ -63,6 +63,7 @@ private:
     LintOptions options_;
     std::map<std::filesystem::path, ConfigResult> configs_;
     std::map<LibraryKey, std::unique_ptr<LibrarySet>> librarySets_;
+    LibraryContextCache libraryContexts_;
 };
 
 // Whether a rule runs for a file, and at which severity: nothing when it is off.

@@ -25,13 +25,8 @@ FileLint Linter::lintPackage(const fs::path& folder) {
     context.raw = context.document;
     context.config = config;
     context.package = &package;
-    std::map<const Element*, std::string> paths;
-    if (package.raw)
-        forEachElement(package.raw->root, [&](const Element& element, const std::vector<const Element*>& ancestry) {
-            std::string segment(element.name().empty() ? std::string_view(element.category) : element.name());
-            auto parent = ancestry.empty() ? paths.end() : paths.find(ancestry.back());
-            paths.emplace(&element, parent != paths.end() ? parent->second + "/" + segment : segment);
-        });
+    ElementPaths paths;
+    if (package.raw) paths.addRoot(package.raw->root);
     context.paths = &paths;
 
     for (const Rule* rule : allRules()) {

@@ -23,14 +23,14 @@ void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
     // A nodedef's own defaults.
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
-        if (e.category == "input" && !ancestry.empty() && ancestry.back()->category == "nodedef")
+        if (e.is("input") && !ancestry.empty() && ancestry.back()->category == "nodedef")
             checkValue(e, e.attribute("enum"), "its enum", findings);
     });
     // Instances, against their nodedef's enum.
     forEachNode(*context.document, [&](const Element& node, const Element&) {
         NodeDefResolution r = definitions.resolveNodeDef(node);
         if (!r.nodedef) return;
-        std::vector<PortDef> inputs = definitions.allInputs(*r.nodedef);
+        const std::vector<PortDef>& inputs = definitions.allInputs(*r.nodedef);
         for (const Element* input : node.childElements("input"))
             for (const PortDef& p : inputs)
                 if (p.name == input->name() && p.element)

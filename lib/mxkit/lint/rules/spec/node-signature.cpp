@@ -32,7 +32,7 @@ void check(const LintContext& context, Findings& findings) {
         // An input no nodedef of the category declares is spec/unknown-input's finding.
         for (const Element* input : node.childElements("input")) {
             bool declared = std::any_of(candidates.begin(), candidates.end(), [&](const NodeDef* n) {
-                std::vector<PortDef> inputs = definitions.allInputs(*n);
+                const std::vector<PortDef>& inputs = definitions.allInputs(*n);
                 return std::any_of(inputs.begin(), inputs.end(), [&](const PortDef& p) { return p.name == input->name(); });
             });
             if (!declared) return;

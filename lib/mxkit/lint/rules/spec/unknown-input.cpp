@@ -9,7 +9,7 @@ namespace {
 using namespace spec;
 
 bool declares(const Definitions& definitions, const NodeDef& nodedef, std::string_view input) {
-    std::vector<PortDef> inputs = definitions.allInputs(nodedef);
+    const std::vector<PortDef>& inputs = definitions.allInputs(nodedef);
     return std::any_of(inputs.begin(), inputs.end(), [&](const PortDef& p) { return p.name == input; });
 }
 
@@ -22,7 +22,7 @@ void check(const LintContext& context, Findings& findings) {
         NodeDefResolution resolved = definitions.resolveNodeDef(node);
         for (const Element& input : node.children) {
             // Tokens of a node instance are its own, for filename substitution: they need no declaration.
-            if (!input.isElement() || input.category != "input") continue;
+            if (!input.isElement() || !input.is("input")) continue;
             std::string_view name = input.name();
             if (resolved.nodedef) {
                 if (!declares(definitions, *resolved.nodedef, name))
