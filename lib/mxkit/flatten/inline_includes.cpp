@@ -3,6 +3,7 @@
 #include <set>
 
 #include "mxkit/library/core_libraries.h"
+#include "mxkit/resolve/canonical_path.h"
 #include "mxkit/resolve/loader.h"
 
 namespace mxkit {
@@ -12,12 +13,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kHierarchicalAttributes[] = {"colorspace", "namespace", "fileprefix", "geomprefix"};
-
-fs::path canonicalOf(const fs::path& p) {
-    std::error_code ec;
-    fs::path c = fs::weakly_canonical(p, ec);
-    return ec ? fs::absolute(p, ec).lexically_normal() : c;
-}
 
 class Inliner {
 public:
@@ -58,7 +53,7 @@ std::vector<Element> Inliner::include(const Element& inc, const Document& from, 
                inc.location);
         return {};
     }
-    fs::path canonical = canonicalOf(*found);
+    fs::path canonical = canonicalPath(*found);
     for (const fs::path& step : chain)
         if (step == canonical) {
             report(Severity::Error, "xinclude/cycle", "include cycle: '" + href + "' includes itself, directly or not",
@@ -117,10 +112,10 @@ bool isCoreInclude(std::string_view href, const std::optional<fs::path>& resolve
     fs::path written{std::string(href)};
     if (written.is_relative() && isCoreLibraryFile(written)) return true;
     if (!resolved) return false;
-    fs::path file = canonicalOf(*resolved);
+    fs::path file = canonicalPath(*resolved);
     for (const SearchPathEntry& entry : searchPath.entries()) {
         if (entry.origin != "library") continue;
-        fs::path root = canonicalOf(entry.directory);
+        fs::path root = canonicalPath(entry.directory);
         fs::path relative = file.lexically_relative(root);
         if (relative.empty() || *relative.begin() == "..") continue;
         if (isCoreLibraryFile(root.filename() / relative)) return true;
@@ -136,7 +131,7 @@ InlineResult inlineIncludes(const fs::path& file, const SearchPath& searchPath, 
     if (!read.document) return result;
     result.document = std::move(read.document);
     Inliner inliner(searchPath, options, result);
-    fs::path top = canonicalOf(file);
+    fs::path top = canonicalPath(file);
     inliner.seen.insert(top);
     std::vector<fs::path> chain{top};
     inliner.expand(result.document->root, *result.document, chain);

@@ -31,16 +31,20 @@ std::optional<std::filesystem::path> embeddedLibraryRoot() {
         if (isDirectory(over)) return std::filesystem::path(over);
         return std::nullopt;
     }
-    std::filesystem::path exe = executablePath();
-    if (!exe.empty()) {
+    // Where the executable is does not change while it runs: worked out once (the linter asks per file, and
+    // each answer cost a dozen system calls).
+    static const std::optional<std::filesystem::path> besideExecutable = []() -> std::optional<std::filesystem::path> {
+        std::filesystem::path exe = executablePath();
+        if (exe.empty()) return std::nullopt;
         // An installed tool lives in <prefix>/bin.
         std::filesystem::path installed = exe.parent_path().parent_path() / MXKIT_INSTALL_LIBRARIES_SUBDIR;
         if (isDirectory(installed)) return installed;
         // A tool (or test) run from the build tree uses the source tree's libraries.
         if (isInside(exe, MXKIT_BUILD_DIR) && isDirectory(MXKIT_SOURCE_LIBRARIES_DIR))
             return std::filesystem::path(MXKIT_SOURCE_LIBRARIES_DIR);
-    }
-    return std::nullopt;
+        return std::nullopt;
+    }();
+    return besideExecutable;
 }
 
 }  // namespace mxkit

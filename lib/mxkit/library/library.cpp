@@ -8,16 +8,11 @@
 #include <tuple>
 
 #include "mxkit/library/default_libraries.h"
+#include "mxkit/resolve/canonical_path.h"
 #include "mxkit/resolve/loader.h"
 
 namespace mxkit {
 namespace {
-
-std::filesystem::path canonicalOf(const std::filesystem::path& p) {
-    std::error_code ec;
-    std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
-    return ec ? std::filesystem::absolute(p, ec).lexically_normal() : c;
-}
 
 std::string qualify(const std::string& prefix, std::string_view name) {
     if (name.empty() || prefix.empty() || name.find(':') != std::string_view::npos) return std::string(name);
@@ -122,7 +117,7 @@ bool LibrarySet::addFile(const std::filesystem::path& file) {
     std::size_t before = files_.size();
     std::vector<std::filesystem::path> chain;
     loadFile(file, {}, {}, chain);
-    return files_.size() > before || loaded_.count(canonicalOf(file)) != 0;
+    return files_.size() > before || loaded_.count(canonicalPath(file)) != 0;
 }
 
 void LibrarySet::addDocument(const Document& document) {
@@ -144,7 +139,7 @@ void LibrarySet::indexDocument(const Document& doc) {
 
 void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                           const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain) {
-    std::filesystem::path canonical = canonicalOf(file);
+    std::filesystem::path canonical = canonicalPath(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
     LibraryRead read = readLibraryFile(file, options_.limits);
@@ -158,6 +153,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     entry->path = file;
     entry->root = root;
     entry->includedAt = includedAt;
+    entry->document = read.document.get();
     const LibraryFile* libraryFile = entry.get();
     files_.push_back(std::move(entry));
     loaded_[canonical] = libraryFile;
@@ -195,7 +191,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
                    child.location);
             continue;
         }
-        std::filesystem::path targetCanonical = canonicalOf(*target);
+        std::filesystem::path targetCanonical = canonicalPath(*target);
         if (std::find(chain.begin(), chain.end(), targetCanonical) != chain.end()) {
             // Harmless for loading (the file is taken once already) but a sign of a tangled library.
             report(Severity::Warning, "xinclude/cycle",
@@ -284,6 +280,11 @@ std::vector<const LibraryFile*> LibrarySet::files() const {
     std::vector<const LibraryFile*> out;
     for (const auto& f : files_) out.push_back(f.get());
     return out;
+}
+
+const LibraryFile* LibrarySet::findFile(const std::filesystem::path& file) const {
+    auto found = loaded_.find(canonicalPath(file));
+    return found == loaded_.end() ? nullptr : found->second;
 }
 
 const TypeDef* LibrarySet::typeDef(std::string_view name) const {

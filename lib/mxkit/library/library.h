@@ -37,6 +37,7 @@ struct LibraryFile {
     std::filesystem::path path;       // as found (scan) or resolved (include)
     std::filesystem::path root;       // the root whose loading reached it; empty for addFile()
     SourceLocation includedAt;        // where it was first included from; unknown when a scan found it first
+    const Document* document = nullptr;  // the file as read, owned by the set; null for addDocument()
 };
 
 // An input, token or output of a nodedef.
@@ -118,6 +119,8 @@ public:
 
     const std::vector<std::filesystem::path>& roots() const { return roots_; }
     std::vector<const LibraryFile*> files() const;
+    // The file of the set at that path (however spelled: compared canonically), or null.
+    const LibraryFile* findFile(const std::filesystem::path& file) const;
     const Diagnostics& diagnostics() const { return diagnostics_; }
     // For callers that find a problem about the set as a whole (loadLibraries: no embedded root).
     void addDiagnostic(Diagnostic diagnostic) { diagnostics_.push_back(std::move(diagnostic)); }

@@ -13,6 +13,7 @@
 #include "mxkit/io/reader.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/lint/linter.h"
+#include "mxkit/resolve/canonical_path.h"
 
 namespace fs = std::filesystem;
 
@@ -41,12 +42,6 @@ std::optional<std::string> readText(const fs::path& file) {
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-fs::path canonicalPath(const fs::path& p) {
-    std::error_code ec;
-    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
-    return ec ? fs::absolute(p).lexically_normal() : c;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "mxkit/io/reader.h"
 #include "mxkit/library/default_libraries.h"
+#include "mxkit/resolve/canonical_path.h"
 
 namespace fs = std::filesystem;
 
@@ -250,8 +251,7 @@ SearchPath Linter::searchPathFor(const LintConfig* config) const {
 namespace {
 
 bool isBelow(const fs::path& inner, const fs::path& outer) {
-    std::error_code ec;
-    fs::path a = fs::weakly_canonical(inner, ec), b = fs::weakly_canonical(outer, ec);
+    fs::path a = canonicalPath(inner), b = canonicalPath(outer);
     auto [stop, ignored] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
     return stop == b.end();
 }

@@ -1,5 +1,7 @@
 #include "mxkit/resolve/loader.h"
 
+#include "mxkit/resolve/canonical_path.h"
+
 #include <algorithm>
 #include <set>
 #include <system_error>
@@ -17,12 +19,6 @@ namespace {
 
 // Root-level attributes whose meaning is hierarchical, and so pass to the children of an included root.
 constexpr const char* kHierarchicalAttributes[] = {"colorspace", "namespace"};
-
-std::filesystem::path canonicalOf(const std::filesystem::path& p) {
-    std::error_code ec;
-    std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
-    return ec ? std::filesystem::absolute(p, ec).lexically_normal() : c;
-}
 
 class Expander {
 public:
@@ -75,7 +71,7 @@ std::vector<Element> Expander::include(const Element& inc, const Document& from,
                inc.location, chainNotes(chain));
         return {};
     }
-    std::filesystem::path canonical = canonicalOf(*found);
+    std::filesystem::path canonical = canonicalPath(*found);
     for (std::size_t i = 0; i < chain.size(); ++i) {
         if (chain[i].file != canonical) continue;
         std::string cycle;
@@ -165,7 +161,7 @@ LoadResult expandIncludes(Document document, const SearchPath& searchPath, const
     result.files.push_back(document.path());
     result.document = std::move(document);
     Expander expander(searchPath, options, result);
-    std::filesystem::path top = canonicalOf(result.document->path());
+    std::filesystem::path top = canonicalPath(result.document->path());
     expander.seen.insert(top);
     std::vector<Expander::Step> chain{{top, {}}};
     expander.expand(*result.document, chain);

@@ -11,17 +11,14 @@
 
 #include "mxkit/io/reader.h"
 #include "mxkit/lint/context.h"
+#include "mxkit/resolve/canonical_path.h"
 #include "mxkit/resolve/loader.h"
 
 namespace mxkit::lint::layout {
 
 namespace fs = std::filesystem;
 
-inline fs::path canonicalPath(const fs::path& p) {
-    std::error_code ec;
-    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
-    return ec ? fs::absolute(p).lexically_normal() : c;
-}
+using mxkit::canonicalPath;
 
 // The linted file relative to its library folder ("genglsl/foo_genglsl_impl.mtlx"); empty outside one.
 inline fs::path relativeToLibrary(const LintContext& context) {
@@ -34,17 +31,22 @@ inline fs::path definitionsFile(const LintContext& context) {
 }
 
 // Every file `file` XIncludes, directly or through the files it includes (hrefs taken relative to the
-// including file, then through the search path), canonical; unreadable files are skipped.
-inline std::set<fs::path> includeClosure(const fs::path& file, const SearchPath& searchPath) {
+// including file, then through the search path), canonical; unreadable files are skipped. Files of the
+// library set are taken as the set read them (a library's defs file is asked about for each of its files).
+inline std::set<fs::path> includeClosure(const fs::path& file, const SearchPath& searchPath,
+                                         const LibrarySet* libraries = nullptr) {
     std::set<fs::path> seen;
     std::vector<fs::path> pending{canonicalPath(file)};
     while (!pending.empty()) {
         fs::path current = pending.back();
         pending.pop_back();
-        ReadResult read = readDocumentFromFile(current);
-        if (!read.document) continue;
-        std::string prefix = read.document->xincludePrefix;
-        forEachElement(read.document->root, [&](const Element& e, const std::vector<const Element*>&) {
+        const LibraryFile* known = libraries ? libraries->findFile(current) : nullptr;
+        ReadResult read;
+        if (!known || !known->document) read = readDocumentFromFile(current);
+        const Document* document = known && known->document ? known->document : read.document ? &*read.document : nullptr;
+        if (!document) continue;
+        const std::string& prefix = document->xincludePrefix;
+        forEachElement(document->root, [&](const Element& e, const std::vector<const Element*>&) {
             if (!isIncludeElement(e, prefix)) return;
             std::string href(e.attribute("href"));
             if (href.empty()) return;

@@ -15,10 +15,10 @@ void check(const LintContext& context, Findings& findings) {
     std::error_code ec;
     if (!fs::exists(defsFile, ec)) return;  // layout/missing-defs
     fs::path self = layout::canonicalPath(context.file);
-    if (layout::includeClosure(defsFile, *context.searchPath).count(self)) return;
+    if (layout::includeClosure(defsFile, *context.searchPath, context.libraries).count(self)) return;
     // A file that XIncludes the defs file uses the library (materials, tests): including it back would be
     // a cycle.
-    if (layout::includeClosure(self, *context.searchPath).count(layout::canonicalPath(defsFile))) return;
+    if (layout::includeClosure(self, *context.searchPath, context.libraries).count(layout::canonicalPath(defsFile))) return;
     findings.add(context.raw->root, name + " is not XIncluded by " + defs + " (directly or through the files it includes)");
 }
 

@@ -4,21 +4,19 @@
 #include <set>
 
 #include "mxkit/lint/context.h"
+#include "mxkit/resolve/canonical_path.h"
 
 namespace mxkit::lint {
 namespace {
 
 // Canonical file names, each worked out once per check: the library set's duplicates name the same few
-// files hundreds of times, and resolving a name costs a system call per path component (linting the
-// corpus made ~60,000 of them before this was remembered).
+// files hundreds of times (canonicalPath remembers the resolving; this saves building the strings again).
 class CanonicalNames {
 public:
     const std::string& operator()(const std::string& path) {
         auto it = known_.find(path);
         if (it != known_.end()) return it->second;
-        std::error_code ec;
-        std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
-        return known_.emplace(path, ec ? path : p.string()).first->second;
+        return known_.emplace(path, canonicalPath(path).string()).first->second;
     }
 
 private:
