@@ -67,8 +67,11 @@ bool Definitions::knownType(std::string_view type) const {
     return types_.find(type) != nullptr;
 }
 
-std::vector<const NodeDef*> Definitions::nodeDefsFor(std::string_view category) const {
-    std::vector<const NodeDef*> all = own_.nodeDefsFor(category);
+const std::vector<const NodeDef*>& Definitions::nodeDefsFor(std::string_view category) const {
+    auto found = nodeDefsFor_.find(category);
+    if (found != nodeDefsFor_.end()) return found->second;
+    std::vector<const NodeDef*>& all = nodeDefsFor_[std::string(category)];
+    all = own_.nodeDefsFor(category);
     for (const NodeDef* n : libraries_->nodeDefsFor(category))
         if (!own_.nodeDef(n->name)) all.push_back(n);
     // "ns:node" is also defined by a nodedef with namespace="ns" of its own (not from its file's root).
@@ -183,8 +186,11 @@ const Element* Definitions::element(std::string_view name) const {
     return libraries_->element(name);
 }
 
-std::vector<const Element*> Definitions::elements(std::string_view category) const {
-    std::vector<const Element*> all = own_.elements(category);
+const std::vector<const Element*>& Definitions::elements(std::string_view category) const {
+    auto found = elements_.find(category);
+    if (found != elements_.end()) return found->second;
+    std::vector<const Element*>& all = elements_[std::string(category)];
+    all = own_.elements(category);
     for (const Element* e : libraries_->elements(category))
         if (!own_.element(e->name())) all.push_back(e);
     return all;

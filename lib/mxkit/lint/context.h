@@ -87,7 +87,7 @@ public:
     const TypeTable& types() const { return types_; }
     bool knownType(std::string_view type) const;
     // Nodedefs for a node category, the document's first.
-    std::vector<const NodeDef*> nodeDefsFor(std::string_view category) const;
+    const std::vector<const NodeDef*>& nodeDefsFor(std::string_view category) const;
     const NodeDef* nodeDef(std::string_view name) const;
     NodeDefResolution resolveNodeDef(const Element& node) const;
     // The nodedef a nodegraph implements: its nodedef attribute, else an <implementation nodegraph=...>.
@@ -96,7 +96,7 @@ public:
     std::vector<PortDef> allOutputs(const NodeDef& nodedef) const;
     // Any top-level element of that name, the document's first.
     const Element* element(std::string_view name) const;
-    std::vector<const Element*> elements(std::string_view category) const;
+    const std::vector<const Element*>& elements(std::string_view category) const;
 
 private:
     NodeDefResolution resolveUncached(const Element& node) const;
@@ -107,6 +107,8 @@ private:
     // Several rules ask the same questions of every node; the answers do not change while a file is linted.
     mutable std::unordered_map<const Element*, NodeDefResolution> resolved_;
     mutable std::unordered_map<const NodeDef*, std::vector<PortDef>> allInputs_;
+    mutable std::map<std::string, std::vector<const NodeDef*>, std::less<>> nodeDefsFor_;
+    mutable std::map<std::string, std::vector<const Element*>, std::less<>> elements_;
     // The implementations naming each nodegraph (nodegraph= attribute), in elements("implementation")
     // order; built on the first nodeDefOfGraph.
     mutable std::optional<std::unordered_map<std::string_view, std::vector<const Element*>>> graphImplementations_;

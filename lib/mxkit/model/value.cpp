@@ -204,12 +204,12 @@ private:
         if (!array && parts.size() > static_cast<std::size_t>(width))
             return fail(countMessage(v.typeName, width, parts.size()), parts[width].offset);
         const TypeKind element = arrayElement(kind);
+        if (element != TypeKind::Integer && element != TypeKind::Boolean) v.floats.reserve(parts.size());
         for (std::size_t i = 0; i < parts.size(); ++i) {
-            std::string subject = (!array && width == 1)
-                                      ? v.typeName
-                                      : "component " + std::to_string(i + 1) + " of " + v.typeName;
+            // What a message calls the component; only a failure spells it out.
+            Subject subject{v.typeName, i, !array && width == 1};
             const Span& part = parts[i];
-            if (part.text.empty()) return fail(subject + " is empty", part.offset);
+            if (part.text.empty()) return fail(subject.str() + " is empty", part.offset);
             bool ok = element == TypeKind::Integer   ? readIntegerInto(v, subject, part)
                       : element == TypeKind::Boolean ? readBooleanInto(v, subject, part)
                                                      : readFloatInto(v, subject, part, array || width > 1);
@@ -224,12 +224,19 @@ private:
         return v;
     }
 
+    struct Subject {
+        const std::string& typeName;
+        std::size_t index;
+        bool whole;  // a single-component type: the value is the component
+        std::string str() const { return whole ? typeName : "component " + std::to_string(index + 1) + " of " + typeName; }
+    };
+
     static std::string countMessage(const std::string& type, int width, std::size_t got) {
         return type + " needs " + std::to_string(width) + (width == 1 ? " component" : " components") +
                ", got " + std::to_string(got);
     }
 
-    bool readFloatInto(Value& v, const std::string& subject, Span part, bool multiComponent) {
+    bool readFloatInto(Value& v, const Subject& subject, Span part, bool multiComponent) {
         float f = 0;
         NumberRead r = readFloat(part.text, f);
         switch (r.status) {
@@ -237,11 +244,11 @@ private:
             v.floats.push_back(f);
             return true;
         case NumberStatus::NotNumber:
-            fail(subject + " is " + quote(part.text) + ", not a number", part.offset);
+            fail(subject.str() + " is " + quote(part.text) + ", not a number", part.offset);
             return false;
         case NumberStatus::Trailing: {
             std::string_view rest = part.text.substr(r.consumed);
-            std::string message = subject + " is " + quote(part.text) + ", not a number: " + quote(rest) +
+            std::string message = subject.str() + " is " + quote(part.text) + ", not a number: " + quote(rest) +
                                   " follows " + quote(part.text.substr(0, r.consumed));
             // "0.5 0.5" is the mistake real documents make most: say what the separator is.
             Span restTrimmed = trim(Span{rest, 0});
@@ -253,16 +260,16 @@ private:
             return false;
         }
         case NumberStatus::NotFinite:
-            fail(subject + " is " + quote(part.text) + ", not a finite number", part.offset);
+            fail(subject.str() + " is " + quote(part.text) + ", not a finite number", part.offset);
             return false;
         case NumberStatus::OutOfRange:
-            fail(subject + " is " + quote(part.text) + ", too large for a 32-bit float", part.offset);
+            fail(subject.str() + " is " + quote(part.text) + ", too large for a 32-bit float", part.offset);
             return false;
         }
         return false;
     }
 
-    bool readIntegerInto(Value& v, const std::string& subject, Span part) {
+    bool readIntegerInto(Value& v, const Subject& subject, Span part) {
         int i = 0;
         NumberRead r = readInteger(part.text, i);
         if (r.status == NumberStatus::Ok) {
@@ -270,20 +277,20 @@ private:
             return true;
         }
         if (r.status == NumberStatus::OutOfRange)
-            fail(subject + " is " + quote(part.text) + ", out of range for a 32-bit integer", part.offset);
+            fail(subject.str() + " is " + quote(part.text) + ", out of range for a 32-bit integer", part.offset);
         else
-            fail(subject + " is " + quote(part.text) + ", not an integer",
+            fail(subject.str() + " is " + quote(part.text) + ", not an integer",
                  part.offset + (r.status == NumberStatus::Trailing ? r.consumed : 0));
         return false;
     }
 
-    bool readBooleanInto(Value& v, const std::string& subject, Span part) {
+    bool readBooleanInto(Value& v, const Subject& subject, Span part) {
         // The spec allows exactly these two lower-case words; "True", "1" or "yes" are mistakes worth naming.
         if (part.text == "true" || part.text == "false") {
             v.integers.push_back(part.text == "true" ? 1 : 0);
             return true;
         }
-        fail(subject + " is 'true' or 'false', not " + quote(part.text), part.offset);
+        fail(subject.str() + " is 'true' or 'false', not " + quote(part.text), part.offset);
         return false;
     }
 

@@ -12,7 +12,7 @@ void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
     const Definitions& definitions = *context.definitions;
     forEachNode(*context.document, [&](const Element& node, const Element&) {
-        std::vector<const NodeDef*> candidates = definitions.nodeDefsFor(node.category);
+        const std::vector<const NodeDef*>& candidates = definitions.nodeDefsFor(node.category);
         if (candidates.empty()) return;  // spec/unknown-node
         NodeDefResolution resolved = definitions.resolveNodeDef(node);
         if (resolved.nodedef) {
