@@ -203,16 +203,21 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     chain.pop_back();
 }
 
+std::string_view LibrarySet::qualifiedName(const std::string& ns, std::string_view name) {
+    if (name.empty() || ns.empty() || name.find(':') != std::string_view::npos) return name;
+    return qualifiedNames_.emplace_back(qualify(ns, name));
+}
+
 void LibrarySet::indexElement(const Element& element, const std::string& ns, const LibraryFile* file) {
-    std::string name = qualify(ns, element.name());
+    std::string_view name = qualifiedName(ns, element.name());
     if (!name.empty()) {
         auto [it, inserted] = byName_.emplace(name, &element);
         if (!inserted) {
             const Element* winner = it->second;
-            duplicates_.push_back({name, winner->category, element.category, winner->location, element.location});
+            duplicates_.push_back({std::string(name), winner->category, element.category, winner->location, element.location});
             report(Severity::Warning, "library/duplicate-definition",
-                   "<" + element.category + " name=\"" + name + "\"> is defined again; the first definition is "
-                   "kept and this one ignored",
+                   "<" + element.category + " name=\"" + std::string(name) + "\"> is defined again; the first "
+                   "definition is kept and this one ignored",
                    element.location, {{"first defined here", winner->location}});
             return;
         }
@@ -223,7 +228,7 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
     std::string_view category = element.category;
     if (category == "typedef") {
         TypeDef def;
-        def.name = name;
+        def.name = std::string(name);
         def.semantic = element.hasAttribute("semantic") ? std::string(element.attribute("semantic")) : "default";
         def.inherit = std::string(element.attribute("inherit"));
         for (const Element& member : element.children)
@@ -235,7 +240,7 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
     } else if (category == "nodedef") {
         auto nd = std::make_unique<NodeDef>();
         nd->element = &element;
-        nd->name = name;
+        nd->name = std::string(name);
         nd->node = qualify(ns, element.attribute("node"));
         nd->version = std::string(element.attribute("version"));
         nd->isDefaultVersion = isTrue(element.attribute("isdefaultversion"));
@@ -264,7 +269,7 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
         impl->kind = category == "nodegraph" ? ImplementationDef::Kind::NodeGraph
                                              : ImplementationDef::Kind::Implementation;
         impl->element = &element;
-        impl->name = name;
+        impl->name = std::string(name);
         impl->nodedef = qualify(ns, element.attribute("nodedef"));
         impl->target = std::string(element.attribute("target"));
         impl->file = file;
@@ -272,7 +277,7 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
         if (!impl->nodedef.empty()) implementationsByNodeDef_[impl->nodedef].push_back(impl.get());
         implementations_.push_back(std::move(impl));
     } else if (category == "targetdef") {
-        targetInherit_[name] = std::string(element.attribute("inherit"));
+        targetInherit_[std::string(name)] = std::string(element.attribute("inherit"));
     }
 }
 

@@ -16,12 +16,14 @@
 //    This is also what MaterialX's Document::importLibrary does (it skips names already present).
 //  * Problems (unreadable files, unresolved includes, missing roots) become diagnostics; nothing throws.
 
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "mxkit/io/reader.h"
@@ -174,6 +176,8 @@ private:
                   const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain);
     void indexDocument(const Document& document);
     void indexElement(const Element& element, const std::string& namespacePrefix, const LibraryFile* file);
+    // The name qualified by the namespace, viewing a string that lives as long as the set.
+    std::string_view qualifiedName(const std::string& namespacePrefix, std::string_view name);
     void report(Severity severity, std::string code, std::string message, SourceLocation where,
                 std::vector<Diagnostic::Related> related = {});
 
@@ -186,16 +190,20 @@ private:
     Diagnostics diagnostics_;
     std::vector<DuplicateDefinition> duplicates_;
 
-    std::map<std::string, const Element*, std::less<>> byName_;
+    // The indexes' keys view strings that live as long as the set: names in the (immutable) documents,
+    // the names of NodeDefs and ImplementationDefs, and qualifiedNames_ for names a namespace qualifies.
+    // Building string keys for every set was a large part of loading the libraries again per library set.
+    std::deque<std::string> qualifiedNames_;
+    std::map<std::string_view, const Element*, std::less<>> byName_;
     std::vector<const Element*> ordered_;  // every indexed element, load order
-    std::map<const Element*, const LibraryFile*> fileOf_;
+    std::unordered_map<const Element*, const LibraryFile*> fileOf_;
     std::vector<TypeDef> typeDefs_;
     std::vector<std::unique_ptr<NodeDef>> nodeDefs_;
-    std::map<std::string, const NodeDef*, std::less<>> nodeDefByName_;
-    std::map<std::string, std::vector<const NodeDef*>, std::less<>> nodeDefsByCategory_;
+    std::map<std::string_view, const NodeDef*, std::less<>> nodeDefByName_;
+    std::map<std::string_view, std::vector<const NodeDef*>, std::less<>> nodeDefsByCategory_;
     std::vector<std::unique_ptr<ImplementationDef>> implementations_;
-    std::map<std::string, const ImplementationDef*, std::less<>> implementationByName_;
-    std::map<std::string, std::vector<const ImplementationDef*>, std::less<>> implementationsByNodeDef_;
+    std::map<std::string_view, const ImplementationDef*, std::less<>> implementationByName_;
+    std::map<std::string_view, std::vector<const ImplementationDef*>, std::less<>> implementationsByNodeDef_;
     std::map<std::string, std::string, std::less<>> targetInherit_;
 };
 

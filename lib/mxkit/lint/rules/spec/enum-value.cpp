@@ -31,10 +31,13 @@ void check(const LintContext& context, Findings& findings) {
         NodeDefResolution r = definitions.resolveNodeDef(node);
         if (!r.nodedef) return;
         const std::vector<PortDef>& inputs = definitions.allInputs(*r.nodedef);
-        for (const Element* input : node.childElements("input"))
+        for (const Element& input : node.children) {
+            // Only string inputs have enums that checkValue checks; most inputs are not.
+            if (!input.is("input") || input.type() != "string") continue;
             for (const PortDef& p : inputs)
-                if (p.name == input->name() && p.element)
-                    checkValue(*input, p.element->attribute("enum"), r.nodedef->name, findings);
+                if (p.name == input.name() && p.element)
+                    checkValue(input, p.element->attribute("enum"), r.nodedef->name, findings);
+        }
     });
 }
 
