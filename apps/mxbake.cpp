@@ -20,11 +20,6 @@ using namespace mxkit;
 
 namespace {
 
-bool parseInt(const std::string& text, int& out) {
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && end == text.data() + text.size();
-}
-
 int usageError(const std::string& message) {
     fmt::print(stderr, "mxbake: error: {}\nRun 'mxbake --help' for usage.\n", message);
     return cli::kExitUsage;
@@ -83,12 +78,12 @@ int main(int argc, char** argv) {
     if (!resolution.empty() && !size.empty()) return usageError("give --resolution or --size, not both");
     if (!resolution.empty()) {
         int n = 0;
-        if (!parseInt(resolution, n) || n <= 0) return usageError("--resolution '" + resolution + "' is not a positive whole number");
+        if (!cli::parseInt(resolution, n) || n <= 0) return usageError("--resolution '" + resolution + "' is not a positive whole number");
         options.width = options.height = n;
     }
     if (!size.empty()) {
         std::size_t x = size.find_first_of("xX");
-        if (x == std::string::npos || !parseInt(size.substr(0, x), options.width) || !parseInt(size.substr(x + 1), options.height) ||
+        if (x == std::string::npos || !cli::parseInt(size.substr(0, x), options.width) || !cli::parseInt(size.substr(x + 1), options.height) ||
             options.width <= 0 || options.height <= 0)
             return usageError("--size '" + size + "' is not WxH with positive whole numbers");
     }
@@ -108,12 +103,12 @@ int main(int argc, char** argv) {
         options.udims.emplace();
         for (const bake::UdimTile& t : *tiles) options.udims->push_back(t.udim);
     }
-    if (!parseInt(samples, options.samples) || options.samples < 1) return usageError("--samples '" + samples + "' is not a positive whole number");
-    if (!parseInt(threads, options.threads) || options.threads < 0) return usageError("--threads '" + threads + "' is not a whole number >= 0");
+    if (!cli::parseInt(samples, options.samples) || options.samples < 1) return usageError("--samples '" + samples + "' is not a positive whole number");
+    if (!cli::parseInt(threads, options.threads) || options.threads < 0) return usageError("--threads '" + threads + "' is not a whole number >= 0");
     if (!shard.empty()) {
         std::size_t slash = shard.find('/');
-        if (slash == std::string::npos || !parseInt(shard.substr(0, slash), options.shardIndex) ||
-            !parseInt(shard.substr(slash + 1), options.shardCount) || options.shardCount < 1 || options.shardIndex < 0 ||
+        if (slash == std::string::npos || !cli::parseInt(shard.substr(0, slash), options.shardIndex) ||
+            !cli::parseInt(shard.substr(slash + 1), options.shardCount) || options.shardCount < 1 || options.shardIndex < 0 ||
             options.shardIndex >= options.shardCount)
             return usageError("--shard '" + shard + "' is not I/N with 0 <= I < N");
     }

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
                  "Exit codes: 0 no error-level findings, 1 error-level findings, 2 could not run.",
                  "mxlint"};
     std::vector<std::string> inputs, paths, libraries, selectLists, ignoreLists, targets;
-    std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile;
+    std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile, threadsText = "0";
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
     bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false, fix = false;
     app.add_option("PATH", inputs, "Files and folders to lint (folders are searched recursively for *.mtlx)");
@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
     app.add_option("--write-baseline", writeBaselineFile, "Record the current findings in FILE and exit 0")->type_name("FILE");
     app.add_flag("--fix", fix, "Apply the safe fixes in place (renames of misnamed definitions, with their references), then report what remains");
     app.add_flag("--warnings-as-errors", warningsAsErrors, "Treat warning-level findings as errors");
+    app.add_option("--threads", threadsText, "Lint N files at once (default 0: one per core); the report is the same")->type_name("N");
     app.add_flag("-q,--quiet", quiet, "Print nothing but error-level findings");
     app.add_flag("-v,--verbose", verbose, "Also print each file read");
     app.add_flag("--no-color", noColor, "Never colour the output (NO_COLOR in the environment does the same)");
@@ -131,6 +132,9 @@ int main(int argc, char** argv) {
     if (format == "markdown" && !listRulesFlag) return usageError("--format markdown is only for --list-rules");
     if (noConfig && !configFile.empty()) return usageError("--config and --no-config contradict each other");
     if (fix && !writeBaselineFile.empty()) return usageError("--fix and --write-baseline contradict each other");
+    int threads = 0;
+    if (!cli::parseInt(threadsText, threads) || threads < 0)
+        return usageError(fmt::format("--threads '{}' is not a whole number >= 0", threadsText));
     std::optional<std::vector<std::string>> select;
     if (!selectLists.empty()) select = selected;
 
@@ -244,20 +248,24 @@ int main(int argc, char** argv) {
         keptLinters->push_back(std::make_unique<Linter>(options));
         Linter& linter = *keptLinters->back();
         report = {};
+        std::function<void(std::size_t, const fs::path&)> showProgress;
+        if (progress)
+            showProgress = [&](std::size_t done, const fs::path& file) {
+                fmt::print(stderr, "\r\x1b[K[{}/{}] {}", done, files.size(), file.string());
+            };
+        std::vector<FileLint> results = linter.lintFiles(files, static_cast<unsigned>(threads), showProgress);
+        if (progress) fmt::print(stderr, "\r\x1b[K");
+        // In the order given, whichever thread linted them; the first fatal result ends the run.
         for (std::size_t i = 0; i < files.size(); ++i) {
-            const fs::path& file = files[i];
-            if (progress) fmt::print(stderr, "\r\x1b[K[{}/{}] {}", i + 1, files.size(), file.string());
-            FileLint result = linter.lintFile(file);
+            FileLint& result = results[i];
             if (result.fatal) {
-                if (progress) fmt::print(stderr, "\r\x1b[K");
                 fatal = result.fatal;
                 return;
             }
-            if (verbose) fmt::print(stderr, "{}mxlint: linted {} ({} finding(s))\n", progress ? "\r\x1b[K" : "", file.string(), result.findings.size());
-            report.files.push_back(displayPath(file.string()));
+            if (verbose) fmt::print(stderr, "mxlint: linted {} ({} finding(s))\n", files[i].string(), result.findings.size());
+            report.files.push_back(displayPath(files[i].string()));
             for (Finding& f : result.findings) report.findings.push_back(std::move(f));
         }
-        if (progress) fmt::print(stderr, "\r\x1b[K");
         for (const fs::path& folder : packages) {
             FileLint result = linter.lintPackage(folder);
             if (result.fatal) {

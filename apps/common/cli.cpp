@@ -1,5 +1,6 @@
 #include "common/cli.h"
 
+#include <charconv>
 #include <cstdlib>
 #include <fmt/core.h>
 #include <unistd.h>
@@ -55,6 +56,11 @@ int parse(CLI::App& app, int argc, char** argv) {
         return kExitUsage;
     }
     return -1;
+}
+
+bool parseInt(const std::string& text, int& out) {
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
 }
 
 }  // namespace mxkit::cli

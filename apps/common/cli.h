@@ -36,4 +36,7 @@ void addVersionFlag(CLI::App& app, const std::string& tool);
 // prints and returns kExitOk; returns -1 when the tool should go on.
 int parse(CLI::App& app, int argc, char** argv);
 
+// A whole decimal number and nothing else ("8", "-1"; not "8x", " 8" or ""), for flags such as --threads.
+bool parseInt(const std::string& text, int& out);
+
 }  // namespace mxkit::cli

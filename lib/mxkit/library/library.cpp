@@ -223,6 +223,7 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
         }
     }
     ordered_.push_back(&element);
+    byCategory_[element.category].push_back(&element);
     fileOf_[&element] = file;
 
     std::string_view category = element.category;
@@ -304,10 +305,8 @@ const Element* LibrarySet::element(std::string_view name) const {
 }
 
 std::vector<const Element*> LibrarySet::elements(std::string_view category) const {
-    std::vector<const Element*> out;
-    for (const Element* e : ordered_)
-        if (e->category == category) out.push_back(e);
-    return out;
+    auto found = byCategory_.find(category);
+    return found == byCategory_.end() ? std::vector<const Element*>{} : found->second;
 }
 
 const LibraryFile* LibrarySet::fileOf(const Element* element) const {

@@ -196,6 +196,7 @@ private:
     std::deque<std::string> qualifiedNames_;
     std::map<std::string_view, const Element*, std::less<>> byName_;
     std::vector<const Element*> ordered_;  // every indexed element, load order
+    std::map<std::string_view, std::vector<const Element*>, std::less<>> byCategory_;  // likewise, per category
     std::unordered_map<const Element*, const LibraryFile*> fileOf_;
     std::vector<TypeDef> typeDefs_;
     std::vector<std::unique_ptr<NodeDef>> nodeDefs_;

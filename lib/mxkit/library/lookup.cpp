@@ -81,8 +81,19 @@ std::string LibrarySet::outputType(const NodeDef& nodedef) const {
 }
 
 const PortDef* LibrarySet::findInput(const NodeDef& nodedef, std::string_view inputName) const {
-    for (const NodeDef* nd : inheritChain(nodedef))
+    // Resolution asks this for every input of every candidate nodedef: the chain is walked in place, without
+    // building it. Inheritance is a few levels deep; past kShortChain steps (a deep chain, or a cycle) the
+    // walk falls back to inheritChain, which stops at a cycle.
+    constexpr int kShortChain = 16;
+    const NodeDef* nd = &nodedef;
+    for (int step = 0; nd && step < kShortChain; ++step) {
         for (const PortDef& port : nd->inputs)
+            if (port.name == inputName) return &port;
+        nd = nd->inherit.empty() ? nullptr : nodeDef(nd->inherit);
+    }
+    if (!nd) return nullptr;
+    for (const NodeDef* each : inheritChain(nodedef))
+        for (const PortDef& port : each->inputs)
             if (port.name == inputName) return &port;
     return nullptr;
 }
@@ -97,23 +108,25 @@ NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_vi
         return result;
     }
 
-    std::vector<const NodeDef*> candidates = nodeDefsFor(node.category);
-    if (candidates.empty()) {
+    auto byCategory = nodeDefsByCategory_.find(node.category);
+    if (byCategory == nodeDefsByCategory_.end() || byCategory->second.empty()) {
         result.message = "no nodedef for node category '" + node.category + "'";
         return result;
     }
+    const std::vector<const NodeDef*>& candidates = byCategory->second;
     std::string_view type = node.type();
     std::string_view version = node.attribute("version");
     std::vector<const Element*> setInputs;
-    for (const Element* child : node.childElements())
-        if (child->is("input") || child->is("token")) setInputs.push_back(child);
+    for (const Element& child : node.children)
+        if (child.is("input") || child.is("token")) setInputs.push_back(&child);
 
     std::size_t typeMatches = 0;
     for (const NodeDef* nd : candidates) {
         if (!target.empty() && !nd->target.empty() && !targetListHas(nd->target, target)) continue;
         // An untyped instance is already wrong; matching on inputs alone still lets a linter name the
-        // nodedef it was probably meant to be.
-        if (!type.empty() && outputType(*nd) != type) continue;
+        // nodedef it was probably meant to be. (Its own type is its output type unless it inherits outputs.)
+        bool ownType = !nd->outputs.empty() || nd->inherit.empty();
+        if (!type.empty() && (ownType ? std::string_view(nd->type) != type : outputType(*nd) != type)) continue;
         if (version.empty() ? !(nd->version.empty() || nd->isDefaultVersion) : nd->version != version) continue;
         ++typeMatches;
         bool inputsFit = std::all_of(setInputs.begin(), setInputs.end(), [&](const Element* in) {

@@ -3,8 +3,10 @@
 #include "mxkit/library/core_libraries.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <set>
+#include <thread>
 
 #include <fmt/core.h>
 
@@ -227,6 +229,7 @@ Linter::~Linter() = default;
 
 ConfigResult Linter::configFor(const fs::path& path) {
     if (!options_.useConfig) return {};
+    std::lock_guard<std::mutex> lock(mutex_);
     std::optional<fs::path> file = options_.configFile ? options_.configFile : findConfig(path);
     if (!file) return {};
     auto found = configs_.find(*file);
@@ -259,6 +262,9 @@ bool isBelow(const fs::path& inner, const fs::path& outer) {
 }  // namespace
 
 const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const LintConfig* config) {
+    // Held while a set is built: another thread that needs the same set waits for it rather than building
+    // it again (sets are few, and each is built once).
+    std::lock_guard<std::mutex> lock(mutex_);
     LibraryContext library = requested;
     std::vector<fs::path> extra = options_.libraries;
     if (config) extra.insert(extra.end(), config->libraries.begin(), config->libraries.end());
@@ -303,6 +309,34 @@ const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const Li
     return *librarySets_.emplace(key, std::move(set)).first->second;
 }
 
+std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsigned threads,
+                                       const std::function<void(std::size_t, const fs::path&)>& progress) {
+    std::vector<FileLint> results(files.size());
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = static_cast<unsigned>(std::min<std::size_t>(threads, files.size()));
+    allRules();  // the registry sorts itself on first use: done here, before any thread reads it
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::mutex progressMutex;
+    std::size_t done = 0;
+    auto work = [&] {
+        for (std::size_t i; !stop && (i = next++) < files.size();) {
+            results[i] = lintFile(files[i]);
+            if (results[i].fatal) stop = true;
+            if (progress) {
+                std::lock_guard<std::mutex> lock(progressMutex);
+                progress(++done, files[i]);
+            }
+        }
+    };
+    // One thread is this one; a file at a time needs no others.
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    return results;
+}
+
 FileLint Linter::lintFile(const fs::path& file) {
     FileLint result;
     ConfigResult configResult = configFor(file);
@@ -345,7 +379,10 @@ FileLint Linter::lintFile(const fs::path& file) {
     context.loaded = &loaded;
     context.document = loaded.document ? &*loaded.document : nullptr;
     context.raw = raw ? &*raw : context.document;
-    context.library = findLibraryContext(file, &libraryContexts_);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        context.library = findLibraryContext(file, &libraryContexts_);
+    }
     context.libraries = &librariesFor(context.library, config);
     context.searchPath = &searchPath;
     context.config = config;

@@ -3,8 +3,10 @@
 // applying severities, suppressions and per-file ignores. docs/lint.md.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +45,13 @@ public:
     Linter& operator=(const Linter&) = delete;
 
     FileLint lintFile(const std::filesystem::path& file);
+    // Lints the files on `threads` threads (0: one per core; never more than there are files) and gives the
+    // results in the order of `files`. Once a file's lint is fatal (a bad configuration) no further file is
+    // started: every file before it is linted, the ones after may not be. `progress`, when given, is called
+    // after each file with the number done so far, one call at a time. lintFile is safe to call from
+    // several threads at once; this is the way to do it.
+    std::vector<FileLint> lintFiles(const std::vector<std::filesystem::path>& files, unsigned threads = 0,
+                                    const std::function<void(std::size_t done, const std::filesystem::path& file)>& progress = {});
     // The package/ rules on a package folder (one holding manifest.json; mxkit/lint/package.h). Its
     // documents are linted as files besides; this checks the package as a whole. In package_linter.cpp.
     FileLint lintPackage(const std::filesystem::path& folder);
@@ -64,6 +73,7 @@ private:
     std::map<std::filesystem::path, ConfigResult> configs_;
     std::map<LibraryKey, std::unique_ptr<LibrarySet>> librarySets_;
     LibraryContextCache libraryContexts_;
+    std::mutex mutex_;  // guards the caches above while lintFiles runs lintFile on several threads
 };
 
 // Whether a rule runs for a file, and at which severity: nothing when it is off.

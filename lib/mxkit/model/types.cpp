@@ -9,7 +9,7 @@ namespace {
 
 struct BuiltinName {
     TypeKind kind;
-    const char* name;
+    std::string_view name;  // a literal, so data() is NUL-terminated; a view so that lookups need no strlen
 };
 
 // One table serves both directions, so a name and its kind cannot drift apart.
@@ -49,7 +49,7 @@ std::optional<TypeKind> builtinType(std::string_view name) {
 
 const char* typeName(TypeKind kind) {
     for (const BuiltinName& b : kBuiltins)
-        if (b.kind == kind) return b.name;
+        if (b.kind == kind) return b.name.data();
     // Struct and opaque types have no name of their own: the typedef gives it.
     return kind == TypeKind::Struct ? "struct" : "opaque";
 }
