@@ -123,6 +123,20 @@ expect_rc 2
 run "--library that is not a folder" mxlint --library "$WORK/nolib" "$LINT/spec"
 expect_rc 2
 
+# ---- Threads: the same report however many files are linted at once --------------------------------------
+run "--threads 1" mxlint --no-config --format json "$LINT"
+one_thread="$out"
+[ "$rc" -eq 1 ] && ok || fail "expected exit code 1 (the fixtures have error-level findings)"
+for threads in 2 3 0; do
+  run "--threads $threads gives the --threads 1 report" mxlint --no-config --threads $threads --format json "$LINT"
+  [ "$out" = "$one_thread" ] && ok || fail "the report differs from the one-thread report"
+done
+for bad in -1 abc 2x ""; do
+  run "--threads '$bad'" mxlint --no-config --threads "$bad" "$LINT/spec/version.mtlx"
+  expect_rc 2
+  expect_err "--threads '$bad' is not a whole number >= 0"
+done
+
 # ---- Configuration -------------------------------------------------------------------------------------
 mkdir -p "$WORK/proj/sub/deeper" "$WORK/proj/legacy"
 cp "$LINT/spec/duplicate-name.mtlx" "$WORK/proj/sub/deeper/a.mtlx"

@@ -11,6 +11,12 @@ run "the corpus against the embedded libraries" mxlint --no-config "$MX"
 [ "$rc" -le 1 ] && ok || fail "expected exit code 0 or 1"
 expect_err "[0-9]+ file\(s\) checked"
 
+# Files linted at once share the library sets the run builds: the report must not depend on the threads.
+run "the corpus, one thread, json" mxlint --no-config --threads 1 --format json "$MX"
+one_thread="$out"
+run "the corpus, two threads, json: the one-thread report" mxlint --no-config --threads 2 --format json "$MX"
+[ -n "$out" ] && [ "$out" = "$one_thread" ] && ok || fail "the two-thread report differs from the one-thread report"
+
 for format in json sarif; do
   run "the corpus as $format" mxlint --no-config --no-default-libraries --library "$MX/libraries" --format $format -o "$WORK/report.$format" "$MX"
   [ "$rc" -le 1 ] && ok || fail "expected exit code 0 or 1"

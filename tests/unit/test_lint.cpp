@@ -14,6 +14,7 @@
 #include "mxkit/lint/config.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/report.h"
+#include "temp_tree.h"
 
 namespace fs = std::filesystem;
 using namespace mxkit;
@@ -266,4 +267,62 @@ TEST_CASE("lint library context: a file in a library folder sees its library's d
     CHECK(outside.findings[0].diagnostic.code == "spec/unknown-node");
     CHECK(outside.findings[0].element == "f");
     fs::remove_all(root);
+}
+
+TEST_CASE("lint library context: the cache gives the same answers, for every folder on the way up") {
+    mxkit_test::TempTree tree;
+    tree.write("foo/foo_defs.mtlx", "<materialx version=\"1.39\"/>\n");
+    fs::path deep = tree.write("foo/materials/deeper/a.mtlx", "<materialx version=\"1.39\"/>\n");
+    fs::path outside = tree.write("elsewhere/b.mtlx", "<materialx version=\"1.39\"/>\n");
+    LibraryContextCache cache;
+    CHECK(findLibraryContext(deep, &cache).name == "foo");
+    // The folders between the file and its library were remembered with the library's answer.
+    REQUIRE(cache.count(fs::absolute(tree / "foo/materials").lexically_normal()) == 1);
+    CHECK(cache.at(fs::absolute(tree / "foo/materials").lexically_normal()).name == "foo");
+    CHECK(findLibraryContext(tree / "foo/materials/c.mtlx", &cache).name == "foo");
+    CHECK(findLibraryContext(outside, &cache).folder.empty());
+    CHECK(findLibraryContext(outside, &cache).folder == findLibraryContext(outside).folder);
+}
+
+TEST_CASE("lint lintFiles: the order of the files whatever the threads; a fatal file stops the later ones") {
+    mxkit_test::TempTree tree;
+    std::vector<fs::path> files;
+    for (int i = 0; i < 12; ++i)
+        files.push_back(tree.write("f" + std::to_string(i) + ".mtlx",
+                                   "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n  <nope" + std::to_string(i) +
+                                       " name=\"n" + std::to_string(i) + "\" type=\"float\"/>\n</materialx>\n"));
+    LintOptions options;
+    options.useConfig = false;
+    Linter one(options);
+    std::vector<FileLint> sequential = one.lintFiles(files, 1);
+    Linter four(options);
+    std::size_t progressCalls = 0;
+    std::vector<FileLint> parallel = four.lintFiles(files, 4, [&](std::size_t done, const fs::path&) {
+        ++progressCalls;
+        CHECK(done == progressCalls);  // one call at a time, counting up
+    });
+    CHECK(progressCalls == files.size());
+    REQUIRE(parallel.size() == files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        REQUIRE(parallel[i].findings.size() == sequential[i].findings.size());
+        REQUIRE(parallel[i].findings.size() == 1);
+        CHECK(parallel[i].findings[0].diagnostic.code == "spec/unknown-node");
+        CHECK(parallel[i].findings[0].element == "n" + std::to_string(i));
+    }
+
+    // A configuration that cannot be read makes the lint of the files below it fatal.
+    fs::path badConfig = tree.write("broken/.mxlint.json", "{ \"select\": [");
+    fs::path underBad = tree.write("broken/x.mtlx", "<materialx version=\"1.39\"/>\n");
+    LintOptions configured;
+    Linter withConfig(configured);
+    std::vector<fs::path> mixed{files[0], files[1], underBad, files[2]};
+    std::vector<FileLint> results = withConfig.lintFiles(mixed, 2);
+    REQUIRE(results.size() == 4);
+    CHECK_FALSE(results[0].fatal);
+    CHECK_FALSE(results[1].fatal);
+    CHECK(results[0].findings.size() == 1);
+    CHECK(results[1].findings.size() == 1);
+    REQUIRE(results[2].fatal);
+    CHECK(results[2].fatal->code == "config/syntax");
+    CHECK(results[2].fatal->location.path() == badConfig.string());
 }
