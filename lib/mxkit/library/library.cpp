@@ -2,6 +2,7 @@
 #include "mxkit/library/library.h"
 
 #include <algorithm>
+#include <future>
 #include <mutex>
 #include <set>
 #include <system_error>
@@ -31,13 +32,23 @@ struct LibraryRead {
     std::shared_ptr<const Document> document;  // null when the file could not be read
 };
 
+// A read in progress is in the cache too (as a future), so that two threads building library sets at once
+// read a file once: the second waits for the first's result.
 struct CachedRead {
     std::uintmax_t size = 0;
     std::filesystem::file_time_type modified;
     std::uint64_t maxFileBytes = 0;
     std::size_t maxElementDepth = 0;
-    LibraryRead read;
+    std::shared_future<LibraryRead> read;
 };
+
+LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
+    ReadResult read = readDocumentFromFile(file, limits);
+    LibraryRead result;
+    result.diagnostics = std::move(read.diagnostics);
+    if (read.document) result.document = std::make_shared<const Document>(std::move(*read.document));
+    return result;
+}
 
 LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
     static std::mutex mutex;
@@ -45,29 +56,22 @@ LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits&
     std::error_code sizeEc, timeEc;
     std::uintmax_t size = std::filesystem::file_size(file, sizeEc);
     std::filesystem::file_time_type modified = std::filesystem::last_write_time(file, timeEc);
-    bool cacheable = !sizeEc && !timeEc;
-    std::string key = file.string();
-    if (cacheable) {
+    if (sizeEc || timeEc) return readFile(file, limits);
+    std::promise<LibraryRead> reading;
+    std::shared_future<LibraryRead> known;
+    {
         std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find(key);
-        if (it != cache.end() && it->second.size == size && it->second.modified == modified &&
-            it->second.maxFileBytes == limits.maxFileBytes && it->second.maxElementDepth == limits.maxElementDepth)
-            return it->second.read;
+        CachedRead& entry = cache[file.string()];
+        if (entry.read.valid() && entry.size == size && entry.modified == modified &&
+            entry.maxFileBytes == limits.maxFileBytes && entry.maxElementDepth == limits.maxElementDepth)
+            known = entry.read;
+        else
+            entry = CachedRead{size, modified, limits.maxFileBytes, limits.maxElementDepth, reading.get_future().share()};
     }
-    ReadResult read = readDocumentFromFile(file, limits);
-    LibraryRead result;
-    result.diagnostics = std::move(read.diagnostics);
-    if (read.document) result.document = std::make_shared<const Document>(std::move(*read.document));
-    if (cacheable) {
-        CachedRead entry;
-        entry.size = size;
-        entry.modified = modified;
-        entry.maxFileBytes = limits.maxFileBytes;
-        entry.maxElementDepth = limits.maxElementDepth;
-        entry.read = result;
-        std::lock_guard<std::mutex> lock(mutex);
-        cache[key] = std::move(entry);
-    }
+    // Outside the lock: the read may still be in progress on another thread.
+    if (known.valid()) return known.get();
+    LibraryRead result = readFile(file, limits);
+    reading.set_value(result);
     return result;
 }
 

@@ -262,9 +262,6 @@ bool isBelow(const fs::path& inner, const fs::path& outer) {
 }  // namespace
 
 const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const LintConfig* config) {
-    // Held while a set is built: another thread that needs the same set waits for it rather than building
-    // it again (sets are few, and each is built once).
-    std::lock_guard<std::mutex> lock(mutex_);
     LibraryContext library = requested;
     std::vector<fs::path> extra = options_.libraries;
     if (config) extra.insert(extra.end(), config->libraries.begin(), config->libraries.end());
@@ -277,9 +274,21 @@ const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const Li
         if (inLoadedRoot) library = {};
     }
     LibraryKey key{library.folder, extra};
-    auto found = librarySets_.find(key);
-    if (found != librarySets_.end()) return *found->second;
+    // Each set is built once, by the first thread that needs it; a thread that needs a set being built
+    // waits for it, while sets for other libraries are built at the same time.
+    LibrarySlot* slot = nullptr;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        std::unique_ptr<LibrarySlot>& entry = librarySets_[key];
+        if (!entry) entry = std::make_unique<LibrarySlot>();
+        slot = entry.get();
+    }
+    std::call_once(slot->built, [&] { slot->set = buildLibrarySet(library, key.extra, config); });
+    return *slot->set;
+}
 
+std::unique_ptr<LibrarySet> Linter::buildLibrarySet(const LibraryContext& library, const std::vector<fs::path>& extraRoots,
+                                                    const LintConfig* config) const {
     LibraryOptions libraryOptions;
     libraryOptions.searchPath = searchPathFor(config);
     libraryOptions.limits = options_.load.limits;
@@ -288,7 +297,7 @@ const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const Li
     // against; then --library folders; then the embedded libraries, except one the linted library
     // replaces (linting a copy of stdlib checks it against itself, not against mxkit's stdlib).
     if (!library.folder.empty()) set->addRoot(library.folder);
-    for (const fs::path& extra : key.extra) set->addRoot(extra);
+    for (const fs::path& extra : extraRoots) set->addRoot(extra);
     if (options_.useDefaultLibraries) {
         if (auto root = embeddedLibraryRoot()) {
             std::vector<fs::path> entries;
@@ -306,7 +315,7 @@ const LibrarySet& Linter::librariesFor(const LibraryContext& requested, const Li
             }
         }
     }
-    return *librarySets_.emplace(key, std::move(set)).first->second;
+    return set;
 }
 
 std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsigned threads,
@@ -315,14 +324,34 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, files.size()));
     allRules();  // the registry sorts itself on first use: done here, before any thread reads it
+    // Threads take the files in turns across library folders (the first file of each folder, then the
+    // second of each, ...), so that at the start they build different library sets at once instead of
+    // waiting for the same one. With one thread, the files' own order.
+    std::vector<std::size_t> order(files.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (threads > 1) {
+        std::map<fs::path, std::size_t> folderOf;  // library folder -> its number, in order of appearance
+        std::vector<std::pair<std::size_t, std::size_t>> turn(files.size());  // (index within folder, folder)
+        std::vector<std::size_t> seen;
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            fs::path folder;
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                folder = findLibraryContext(files[i], &libraryContexts_).folder;
+            }
+            std::size_t f = folderOf.emplace(folder, folderOf.size()).first->second;
+            if (f == seen.size()) seen.push_back(0);
+            turn[i] = {seen[f]++, f};
+        }
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return turn[a] < turn[b]; });
+    }
     std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
     std::mutex progressMutex;
     std::size_t done = 0;
     auto work = [&] {
-        for (std::size_t i; !stop && (i = next++) < files.size();) {
+        for (std::size_t n; (n = next++) < files.size();) {
+            std::size_t i = order[n];
             results[i] = lintFile(files[i]);
-            if (results[i].fatal) stop = true;
             if (progress) {
                 std::lock_guard<std::mutex> lock(progressMutex);
                 progress(++done, files[i]);

@@ -46,10 +46,10 @@ public:
 
     FileLint lintFile(const std::filesystem::path& file);
     // Lints the files on `threads` threads (0: one per core; never more than there are files) and gives the
-    // results in the order of `files`. Once a file's lint is fatal (a bad configuration) no further file is
-    // started: every file before it is linted, the ones after may not be. `progress`, when given, is called
+    // results in the order of `files`, the same whatever the number of threads (a caller that stops at the
+    // first fatal result, a bad configuration, stops at the same one). `progress`, when given, is called
     // after each file with the number done so far, one call at a time. lintFile is safe to call from
-    // several threads at once; this is the way to do it.
+    // several threads at once.
     std::vector<FileLint> lintFiles(const std::vector<std::filesystem::path>& files, unsigned threads = 0,
                                     const std::function<void(std::size_t done, const std::filesystem::path& file)>& progress = {});
     // The package/ rules on a package folder (one holding manifest.json; mxkit/lint/package.h). Its
@@ -67,11 +67,18 @@ private:
         }
     };
     const LibrarySet& librariesFor(const LibraryContext& library, const LintConfig* config);
+    std::unique_ptr<LibrarySet> buildLibrarySet(const LibraryContext& library,
+                                                const std::vector<std::filesystem::path>& extraRoots,
+                                                const LintConfig* config) const;
+    struct LibrarySlot {
+        std::once_flag built;
+        std::unique_ptr<LibrarySet> set;
+    };
     SearchPath searchPathFor(const LintConfig* config) const;
 
     LintOptions options_;
     std::map<std::filesystem::path, ConfigResult> configs_;
-    std::map<LibraryKey, std::unique_ptr<LibrarySet>> librarySets_;
+    std::map<LibraryKey, std::unique_ptr<LibrarySlot>> librarySets_;
     LibraryContextCache libraryContexts_;
     std::mutex mutex_;  // guards the caches above while lintFiles runs lintFile on several threads
 };
