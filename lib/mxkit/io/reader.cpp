@@ -165,12 +165,17 @@ void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Doc
     for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) ++children;
     element.children.reserve(children);
     for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
-        Attribute attr{a.name(), a.value(), atPointer(a.name())};
+        // Built in place (an attribute moved into the vector cost as much again as building it).
+        Attribute& attr = element.attributes.emplace_back();
+        const char* v = a.value();
+        std::size_t valueSize = std::strlen(v);
+        attr.name = a.name();
+        attr.value.assign(v, valueSize);
+        attr.location = atPointer(a.name());
         // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
         // A raw '<' survives parsing as '<', so a value without one (nearly all) needs no look at the file.
-        const char* v = a.value();
         const char* begin = buffer_.data();
-        if (attr.value.find('<') != std::string::npos && v >= begin && v < begin + buffer_.size() && v > begin) {
+        if (std::memchr(v, '<', valueSize) && v >= begin && v < begin + buffer_.size() && v > begin) {
             std::size_t start = static_cast<std::size_t>(v - begin);
             char quote = original_[start - 1];
             if (quote == '"' || quote == '\'') {
@@ -183,7 +188,6 @@ void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Doc
                 }
             }
         }
-        element.attributes.push_back(std::move(attr));
     }
 }
 
@@ -207,19 +211,20 @@ bool Reader::convertTree(const pugi::xml_node& rootNode, Document& doc) {
         Element* parent = stack.back().element;
         switch (node.type()) {
             case pugi::node_element: {
-                Element e;
-                e.category = node.name();
-                e.location = atPointer(node.name(), -1);
                 if (stack.size() >= limits_.maxElementDepth) {
                     error("xml/too-deep",
                           "elements nest deeper than " + std::to_string(limits_.maxElementDepth) +
                               " levels (mxkit's limit; MaterialX documents nest a few levels)",
-                          e.location);
+                          atPointer(node.name(), -1));
                     return false;
                 }
+                // Built in place, as the attributes are. (The parent's children were reserved, so the
+                // pointers the stack holds stay valid.)
+                Element& e = parent->children.emplace_back();
+                e.category = node.name();
+                e.location = atPointer(node.name(), -1);
                 convertAttributes(node, e, doc);
-                parent->children.push_back(std::move(e));
-                stack.push_back({node.first_child(), &parent->children.back()});
+                stack.push_back({node.first_child(), &e});
                 break;
             }
             case pugi::node_comment: {

@@ -193,18 +193,19 @@ private:
     // The indexes' keys view strings that live as long as the set: names in the (immutable) documents,
     // the names of NodeDefs and ImplementationDefs, and qualifiedNames_ for names a namespace qualifies.
     // Building string keys for every set was a large part of loading the libraries again per library set.
+    // Hashed: rules look names up hundreds of thousands of times in a corpus run, and nothing iterates them.
     std::deque<std::string> qualifiedNames_;
-    std::map<std::string_view, const Element*, std::less<>> byName_;
+    std::unordered_map<std::string_view, const Element*> byName_;
     std::vector<const Element*> ordered_;  // every indexed element, load order
-    std::map<std::string_view, std::vector<const Element*>, std::less<>> byCategory_;  // likewise, per category
+    std::unordered_map<std::string_view, std::vector<const Element*>> byCategory_;  // likewise, per category
     std::unordered_map<const Element*, const LibraryFile*> fileOf_;
     std::vector<TypeDef> typeDefs_;
     std::vector<std::unique_ptr<NodeDef>> nodeDefs_;
-    std::map<std::string_view, const NodeDef*, std::less<>> nodeDefByName_;
-    std::map<std::string_view, std::vector<const NodeDef*>, std::less<>> nodeDefsByCategory_;
+    std::unordered_map<std::string_view, const NodeDef*> nodeDefByName_;
+    std::unordered_map<std::string_view, std::vector<const NodeDef*>> nodeDefsByCategory_;
     std::vector<std::unique_ptr<ImplementationDef>> implementations_;
-    std::map<std::string_view, const ImplementationDef*, std::less<>> implementationByName_;
-    std::map<std::string_view, std::vector<const ImplementationDef*>, std::less<>> implementationsByNodeDef_;
+    std::unordered_map<std::string_view, const ImplementationDef*> implementationByName_;
+    std::unordered_map<std::string_view, std::vector<const ImplementationDef*>> implementationsByNodeDef_;
     std::map<std::string, std::string, std::less<>> targetInherit_;
 };
 

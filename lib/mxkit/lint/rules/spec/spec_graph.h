@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "mxkit/lint/context.h"
@@ -42,7 +43,7 @@ public:
     }
 
 private:
-    std::map<const Element*, std::map<std::string_view, const Element*>> graphs_;
+    std::unordered_map<const Element*, std::unordered_map<std::string_view, const Element*>> graphs_;
 };
 
 inline const Element* findChildOf(const Element& parent, std::string_view category, std::string_view name) {
