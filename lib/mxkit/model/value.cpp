@@ -1,5 +1,6 @@
 #include "mxkit/model/value.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -49,6 +50,7 @@ std::string quote(std::string_view text) {
 std::vector<Span> splitComponents(Span text) {
     std::vector<Span> parts;
     if (trim(text).text.empty()) return parts;
+    parts.reserve(static_cast<std::size_t>(std::count(text.text.begin(), text.text.end(), ',')) + 1);
     std::size_t start = 0;
     for (std::size_t i = 0; i <= text.text.size(); ++i) {
         if (i == text.text.size() || text.text[i] == ',') {

@@ -23,4 +23,22 @@ inline std::string commaSeparated(std::string_view text) {
     return out;
 }
 
+// Whether commaSeparated would put a comma where there is none: whitespace between two characters that are
+// not commas. When it would not, the value with commas parses exactly as the value does (components are
+// trimmed either way), so there is no space-separated value to report.
+inline bool needsCommas(std::string_view text) {
+    bool pendingSpace = false;
+    char last = 0;  // the last character that is not whitespace
+    for (char c : text) {
+        if (c == ' ' || c == '\t') {
+            pendingSpace = last != 0;
+            continue;
+        }
+        if (pendingSpace && c != ',' && last != ',') return true;
+        pendingSpace = false;
+        last = c;
+    }
+    return false;
+}
+
 }  // namespace mxkit::lint::spec

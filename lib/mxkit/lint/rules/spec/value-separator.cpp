@@ -15,8 +15,8 @@ void check(const LintContext& context, Findings& findings) {
         std::string_view type = e.type();
         std::optional<TypeKind> kind = builtinType(type);
         if (!value || !kind || isStringLike(*kind) || *kind == TypeKind::StringArray || *kind == TypeKind::GeomnameArray) return;
-        // Without a space or tab there is nothing to turn into commas (commaSeparated would return the value).
-        if (value->value.find_first_of(" \t") == std::string::npos) return;
+        // Only whitespace between components can be a missing comma (spec_values.h).
+        if (!spec::needsCommas(value->value)) return;
         if (parseValue(type, value->value, &definitions.types())) return;
         std::string commas = commaSeparated(value->value);
         if (commas == value->value || !parseValue(type, commas, &definitions.types())) return;  // spec/invalid-value
