@@ -52,9 +52,9 @@ inline DefinitionSignature signatureOf(const NodeDef& nodedef, const Definitions
 }
 
 // The nodedef's name if it is acceptable (conventional or baselined), else the conventional one it is to get.
-inline std::string acceptedNodeDefName(const NodeDef& nodedef, const Definitions& definitions) {
+// `signature` is signatureOf(nodedef, ...).
+inline std::string acceptedNodeDefName(const NodeDef& nodedef, const DefinitionSignature& signature) {
     std::string name = unqualified(nodedef.name);
-    DefinitionSignature signature = signatureOf(nodedef, definitions);
     if (exceptions().count(name) || followsNamingConvention(DefinitionKind::NodeDef, name, signature)) return name;
     return conventionalName(DefinitionKind::NodeDef, signature);
 }
@@ -92,11 +92,12 @@ inline void checkNames(const LintContext& context, Findings& findings, Definitio
             nodedef = definitions.nodeDef(of);
             if (!nodedef) continue;  // coverage/orphan-implementation
             signature = signatureOf(*nodedef, definitions);
+            // (Before the target is replaced: the nodedef's own signature.)
+            std::string ndName = acceptedNodeDefName(*nodedef, signature);
             signature.target = std::string(e->attribute("target"));
             // Named after its nodedef: ND_ replaced by IM_/NG_, optionally followed by the target; that
             // holds only while the nodedef's own name is acceptable, so that fixing a nodedef's name fixes
             // the names mirroring it in the same pass.
-            std::string ndName = acceptedNodeDefName(*nodedef, definitions);
             if (ndName.compare(0, 3, "ND_") == 0) {
                 mirror = prefix + ndName.substr(3);
                 if (name == mirror || (!signature.target.empty() && name == mirror + "_" + signature.target)) continue;

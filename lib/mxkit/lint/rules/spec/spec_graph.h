@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "mxkit/lint/context.h"
@@ -14,16 +15,17 @@ namespace mxkit::lint::spec {
 
 // Categories that are never node instances, at a document's top level or inside a nodegraph.
 inline bool isNonNodeCategory(std::string_view c) {
-    static constexpr std::string_view kNonNodes[] = {
+    // Hashed: rules ask this for every element they walk, several times per element and file.
+    static const std::unordered_set<std::string_view> kNonNodes = {
         "input", "output", "token", "parameter", "nodedef", "nodegraph", "implementation", "typedef", "member",
         "unittypedef", "unitdef", "unit", "geompropdef", "targetdef", "attributedef", "look", "lookgroup",
         "materialassign", "visibility", "propertyset", "propertysetassign", "propertyassign", "property",
         "variantset", "variant", "variantassign", "collection", "geominfo", "geomprop", "backdrop", "comment",
         "generic", "newline", "material", "shaderref", "bindinput", "bindparam", "bindtoken", "override",
         "materialinherit"};
-    for (std::string_view n : kNonNodes)
-        if (c == n) return true;
-    return c.find(':') != std::string_view::npos && c.substr(c.find(':')) == ":include";
+    if (kNonNodes.count(c)) return true;
+    std::size_t colon = c.find(':');
+    return colon != std::string_view::npos && c.substr(colon) == ":include";
 }
 
 inline bool isNode(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
