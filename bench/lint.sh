@@ -24,8 +24,10 @@ median_ms() {
 if [ -d "$corpus" ]; then
   mapfile -t files < <(find "$corpus" -name '*.mtlx' | sort)
   printf 'corpus, %d files, one run:\n' "${#files[@]}"
+  # mxlint lints files on every core by default (--threads 0); one thread is the like-for-like figure.
   printf '  mxlint (official libraries):  %s ms\n' "$(median_ms "$mxlint" --no-config --no-default-libraries --library "$corpus/libraries" "$corpus")"
   printf '  mxlint (embedded libraries):  %s ms\n' "$(median_ms "$mxlint" --no-config "$corpus")"
+  printf '  mxlint (embedded, 1 thread):  %s ms\n' "$(median_ms "$mxlint" --no-config --threads 1 "$corpus")"
   if command -v xmllint >/dev/null; then
     printf '  xmllint --noout:              %s ms\n' "$(median_ms xmllint --noout "${files[@]}")"
   fi

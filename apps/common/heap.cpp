@@ -39,9 +39,24 @@ void prepareHeap() {
         auto end = (reinterpret_cast<std::uintptr_t>(block) + kHeapReserve) & ~(kHugePage - 1);
         if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
         std::free(block);
+        // The block's start up to the first 2 MiB boundary cannot have large pages, and the allocations
+        // that follow would be carved from it first (a cold lint took ~250 small-page faults there). A
+        // spacer allocated from the heap top and kept takes it out of use; it is never touched, so it costs
+        // address space, not memory. malloc(n) from the top takes n + 8 rounded up to 16 bytes (its header),
+        // so the next allocation starts at the boundary.
+        std::size_t head = begin - reinterpret_cast<std::uintptr_t>(block);
+        if (end > begin && head >= 4096) {
+            // (volatile: a pointer stored and never read again is dead to the compiler, and GCC would
+            // drop the malloc along with it.)
+            static void* volatile spacer = nullptr;
+            spacer = std::malloc(head - 8);
+        }
     }
-    // Large buffers (images) are mapped and unmapped on their own again, as by default.
-    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+    // Large buffers (images) are mapped and unmapped on their own again. Not from 128 KiB, glibc's
+    // starting point: a threshold set by mallopt stays where it is set (glibc's own one rises after the
+    // first large free), and files of a few hundred KiB, read one after another, would each be mapped and
+    // faulted in afresh.
+    mallopt(M_MMAP_THRESHOLD, 4 << 20);
 #endif
 }
 
