@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <exception>
 #include <set>
 #include <thread>
 
@@ -323,7 +324,6 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     std::vector<FileLint> results(files.size());
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, files.size()));
-    allRules();  // the registry sorts itself on first use: done here, before any thread reads it
     // Threads take the files in turns across library folders (the first file of each folder, then the
     // second of each, ...), so that at the start they build different library sets at once instead of
     // waiting for the same one. With one thread, the files' own order.
@@ -348,10 +348,20 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     std::atomic<std::size_t> next{0};
     std::mutex progressMutex;
     std::size_t done = 0;
+    // An exception (out of memory) ends the thread's work and is rethrown here once all have stopped, as
+    // a loop on one thread would have thrown it.
+    std::vector<std::exception_ptr> failures(files.size());
+    std::atomic<bool> failed{false};
     auto work = [&] {
-        for (std::size_t n; (n = next++) < files.size();) {
+        for (std::size_t n; !failed && (n = next++) < files.size();) {
             std::size_t i = order[n];
-            results[i] = lintFile(files[i]);
+            try {
+                results[i] = lintFile(files[i]);
+            } catch (...) {
+                failures[i] = std::current_exception();
+                failed = true;
+                return;
+            }
             if (progress) {
                 std::lock_guard<std::mutex> lock(progressMutex);
                 progress(++done, files[i]);
@@ -363,6 +373,8 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
     work();
     for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& failure : failures)
+        if (failure) std::rethrow_exception(failure);
     return results;
 }
 

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <mutex>
 #include <set>
 
 #include <fmt/core.h>
@@ -27,6 +28,9 @@ RuleRegistration::RuleRegistration(const Rule& r) : rule(r) {
 }
 
 const std::vector<const Rule*>& allRules() {
+    // Linter::lintFile may run on several threads at once; the first of them sorts.
+    static std::mutex mutex;
+    std::lock_guard<std::mutex> lock(mutex);
     if (!sorted()) {
         std::sort(registry().begin(), registry().end(), [](const Rule* a, const Rule* b) { return a->id < b->id; });
         sorted() = true;
