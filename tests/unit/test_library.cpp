@@ -329,3 +329,27 @@ TEST_CASE("library roots: --library folders in order, then the embedded root unl
     CHECK(set.roots().size() == 2);
     CHECK(set.duplicates().size() == 1);
 }
+
+TEST_CASE("sharedLibraryRead: the read a library set made, while the file is unchanged") {
+    TempTree t;
+    fs::path defs = t.write("mylib/mylib_defs.mtlx",
+                            "  <nodedef name=\"ND_a\" node=\"a\"><output name=\"out\" type=\"float\"/></nodedef>\n");
+    fs::path other = t.write("elsewhere/b.mtlx", "");
+    CHECK_FALSE(sharedLibraryRead(defs, {}));  // no set has read it yet
+    LibrarySet set;
+    REQUIRE(set.addRoot(t.root / "mylib"));
+    const LibraryFile* file = set.findFile(defs);
+    REQUIRE(file);
+    REQUIRE(file->document);
+    std::optional<SharedRead> shared = sharedLibraryRead(defs, {});
+    REQUIRE(shared);
+    CHECK(shared->document.get() == file->document);  // the same model, not a copy
+    CHECK(shared->diagnostics.empty());
+    CHECK_FALSE(sharedLibraryRead(other, {}));
+    ReadLimits tighter;
+    tighter.maxElementDepth = 3;
+    CHECK_FALSE(sharedLibraryRead(defs, tighter));  // read with other limits: not the same read
+    // An edited file (another size) is not the one the set read.
+    std::ofstream(defs, std::ios::app) << "<!-- edited -->\n";
+    CHECK_FALSE(sharedLibraryRead(defs, {}));
+}

@@ -27,10 +27,6 @@ bool isTrue(std::string_view value) { return value == "true"; }
 // (documents are immutable once in a set), instead of parsing or copying it again. An entry is taken only
 // while the file keeps its size and modification time and the limits are the same, so an edited file is
 // read afresh.
-struct LibraryRead {
-    Diagnostics diagnostics;
-    std::shared_ptr<const Document> document;  // null when the file could not be read
-};
 
 // A read in progress is in the cache too (as a future), so that two threads building library sets at once
 // read a file once: the second waits for the first's result.
@@ -39,43 +35,70 @@ struct CachedRead {
     std::filesystem::file_time_type modified;
     std::uint64_t maxFileBytes = 0;
     std::size_t maxElementDepth = 0;
-    std::shared_future<LibraryRead> read;
+    std::shared_future<SharedRead> read;
 };
 
-LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
+SharedRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
     ReadResult read = readDocumentFromFile(file, limits);
-    LibraryRead result;
+    SharedRead result;
     result.diagnostics = std::move(read.diagnostics);
     if (read.document) result.document = std::make_shared<const Document>(std::move(*read.document));
     return result;
 }
 
-LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
+std::mutex& cacheMutex() {
     static std::mutex mutex;
-    static std::map<std::string, CachedRead> cache;
+    return mutex;
+}
+
+std::map<std::string, CachedRead>& cache() {
+    static std::map<std::string, CachedRead> entries;
+    return entries;
+}
+
+bool fresh(const CachedRead& entry, std::uintmax_t size, std::filesystem::file_time_type modified, const ReadLimits& limits) {
+    return entry.read.valid() && entry.size == size && entry.modified == modified &&
+           entry.maxFileBytes == limits.maxFileBytes && entry.maxElementDepth == limits.maxElementDepth;
+}
+
+SharedRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
     std::error_code sizeEc, timeEc;
     std::uintmax_t size = std::filesystem::file_size(file, sizeEc);
     std::filesystem::file_time_type modified = std::filesystem::last_write_time(file, timeEc);
     if (sizeEc || timeEc) return readFile(file, limits);
-    std::promise<LibraryRead> reading;
-    std::shared_future<LibraryRead> known;
+    std::promise<SharedRead> reading;
+    std::shared_future<SharedRead> known;
     {
-        std::lock_guard<std::mutex> lock(mutex);
-        CachedRead& entry = cache[file.string()];
-        if (entry.read.valid() && entry.size == size && entry.modified == modified &&
-            entry.maxFileBytes == limits.maxFileBytes && entry.maxElementDepth == limits.maxElementDepth)
+        std::lock_guard<std::mutex> lock(cacheMutex());
+        CachedRead& entry = cache()[file.string()];
+        if (fresh(entry, size, modified, limits))
             known = entry.read;
         else
             entry = CachedRead{size, modified, limits.maxFileBytes, limits.maxElementDepth, reading.get_future().share()};
     }
     // Outside the lock: the read may still be in progress on another thread.
     if (known.valid()) return known.get();
-    LibraryRead result = readFile(file, limits);
+    SharedRead result = readFile(file, limits);
     reading.set_value(result);
     return result;
 }
 
 }  // namespace
+
+std::optional<SharedRead> sharedLibraryRead(const std::filesystem::path& file, const ReadLimits& limits) {
+    std::error_code sizeEc, timeEc;
+    std::uintmax_t size = std::filesystem::file_size(file, sizeEc);
+    std::filesystem::file_time_type modified = std::filesystem::last_write_time(file, timeEc);
+    if (sizeEc || timeEc) return std::nullopt;
+    std::shared_future<SharedRead> known;
+    {
+        std::lock_guard<std::mutex> lock(cacheMutex());
+        auto found = cache().find(file.string());
+        if (found == cache().end() || !fresh(found->second, size, modified, limits)) return std::nullopt;
+        known = found->second.read;
+    }
+    return known.get();
+}
 
 LibrarySet::LibrarySet(LibraryOptions options) : options_(std::move(options)) {}
 
@@ -146,7 +169,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     std::filesystem::path canonical = canonicalPath(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
-    LibraryRead read = readLibraryFile(file, options_.limits);
+    SharedRead read = readLibraryFile(file, options_.limits);
     for (Diagnostic& d : read.diagnostics) {
         if (includedAt.known()) d.related.push_back({"included from here", includedAt});
         diagnostics_.push_back(std::move(d));

@@ -209,6 +209,17 @@ private:
     std::map<std::string, std::string, std::less<>> targetInherit_;
 };
 
+// A library file as this process read it, shared: library sets keep each file they read in a process-wide
+// cache (library.cpp), and every later set uses that read instead of parsing the file again.
+struct SharedRead {
+    std::shared_ptr<const Document> document;  // null when the file could not be read
+    Diagnostics diagnostics;
+};
+// The cached read of `file` (spelled as the set spelled it) with these limits, while the file keeps its
+// size and modification time; nothing when no library set has read it. The linter lints a library's own
+// files from it rather than reading them once more.
+std::optional<SharedRead> sharedLibraryRead(const std::filesystem::path& file, const ReadLimits& limits);
+
 // The library roots a tool loads, in order: the embedded root (embeddedLibraryRoot()) unless
 // `useDefaultLibraries` is false (--no-default-libraries), then `extraRoots` (each --library DIR) in order.
 // Since the first definition loaded wins, a --library folder cannot replace an embedded definition; its

@@ -117,7 +117,7 @@ private:
 struct LintContext {
     std::filesystem::path file;         // as given (or found below a given folder)
     const LoadResult* loaded = nullptr;   // XIncludes expanded; loaded->document may be absent
-    const Document* document = nullptr;   // loaded->document, or null when the file could not be read
+    const Document* document = nullptr;   // the file as loaded, or null when it could not be read
     const Document* raw = nullptr;        // the file alone, XIncludes not expanded; null when unreadable
     const LibrarySet* libraries = nullptr;
     const Definitions* definitions = nullptr;  // null when document is

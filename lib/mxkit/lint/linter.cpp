@@ -399,10 +399,25 @@ FileLint Linter::lintFile(const fs::path& file) {
         }
 
     SearchPath searchPath = searchPathFor(config);
-    ReadResult read = readDocumentFromFile(file, options_.load.limits);
+    LintContext context;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        context.library = findLibraryContext(file, &libraryContexts_);
+    }
+    context.libraries = &librariesFor(context.library, config);
+
     LoadResult loaded;
     std::optional<Document> raw;  // the file alone, kept apart only when expanding its XIncludes changes it
-    if (read.document && !hasIncludes(*read.document)) {
+    // A file of a library is in its library set already (as read, immutable): linted from there when
+    // expanding includes would not change it, instead of being read a second time.
+    std::optional<SharedRead> shared = sharedLibraryRead(file, options_.load.limits);
+    if (shared && shared->document && hasIncludes(*shared->document)) shared.reset();
+    ReadResult read;
+    if (!shared) read = readDocumentFromFile(file, options_.load.limits);
+    if (shared) {
+        loaded.diagnostics = shared->diagnostics;
+        loaded.files.push_back(shared->document ? fs::path(shared->document->path()) : file);
+    } else if (read.document && !hasIncludes(*read.document)) {
         loaded.document = std::move(read.document);
         loaded.diagnostics = std::move(read.diagnostics);
         loaded.files.push_back(loaded.document->path());
@@ -415,16 +430,10 @@ FileLint Linter::lintFile(const fs::path& file) {
         loaded.files.push_back(file);
     }
 
-    LintContext context;
     context.file = file;
     context.loaded = &loaded;
-    context.document = loaded.document ? &*loaded.document : nullptr;
+    context.document = shared ? shared->document.get() : loaded.document ? &*loaded.document : nullptr;
     context.raw = raw ? &*raw : context.document;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        context.library = findLibraryContext(file, &libraryContexts_);
-    }
-    context.libraries = &librariesFor(context.library, config);
     context.searchPath = &searchPath;
     context.config = config;
     context.targets = options_.targets;
