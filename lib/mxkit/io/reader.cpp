@@ -169,8 +169,10 @@ void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Doc
         Attribute& attr = element.attributes.emplace_back();
         const char* v = a.value();
         std::size_t valueSize = std::strlen(v);
-        attr.name = a.name();
-        attr.value.assign(v, valueSize);
+        // (Constructed and moved in: assigning into the empty strings goes through libstdc++'s general,
+        // out-of-line replace.)
+        attr.name = std::string(a.name());
+        attr.value = std::string(v, valueSize);
         attr.location = atPointer(a.name());
         // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
         // A raw '<' survives parsing as '<', so a value without one (nearly all) needs no look at the file.
@@ -221,7 +223,7 @@ bool Reader::convertTree(const pugi::xml_node& rootNode, Document& doc) {
                 // Built in place, as the attributes are. (The parent's children were reserved, so the
                 // pointers the stack holds stay valid.)
                 Element& e = parent->children.emplace_back();
-                e.category = node.name();
+                e.category = std::string(node.name());
                 e.location = atPointer(node.name(), -1);
                 convertAttributes(node, e, doc);
                 stack.push_back({node.first_child(), &e});

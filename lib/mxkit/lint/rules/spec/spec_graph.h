@@ -2,11 +2,11 @@
 // What the spec/ rules share: which elements are nodes, the graph a port belongs to, and how connection
 // attributes (nodename, nodegraph, output, interfacename) resolve, following MaterialX's rules.
 
+#include <array>
 #include <map>
 #include <string>
 #include <string_view>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "mxkit/lint/context.h"
@@ -15,15 +15,24 @@ namespace mxkit::lint::spec {
 
 // Categories that are never node instances, at a document's top level or inside a nodegraph.
 inline bool isNonNodeCategory(std::string_view c) {
-    // Hashed: rules ask this for every element they walk, several times per element and file.
-    static const std::unordered_set<std::string_view> kNonNodes = {
+    static constexpr std::string_view kNonNodes[] = {
         "input", "output", "token", "parameter", "nodedef", "nodegraph", "implementation", "typedef", "member",
         "unittypedef", "unitdef", "unit", "geompropdef", "targetdef", "attributedef", "look", "lookgroup",
         "materialassign", "visibility", "propertyset", "propertysetassign", "propertyassign", "property",
         "variantset", "variant", "variantassign", "collection", "geominfo", "geomprop", "backdrop", "comment",
         "generic", "newline", "material", "shaderref", "bindinput", "bindparam", "bindtoken", "override",
         "materialinherit"};
-    if (kNonNodes.count(c)) return true;
+    // Grouped by length once: rules ask this for every element they walk, several times per element and
+    // file, and a category is then compared with the few names of its length only.
+    constexpr std::size_t kLongest = 24;
+    static const auto byLength = [] {
+        std::array<std::vector<std::string_view>, kLongest + 1> groups;
+        for (std::string_view n : kNonNodes) groups[n.size()].push_back(n);
+        return groups;
+    }();
+    if (c.size() <= kLongest)
+        for (std::string_view n : byLength[c.size()])
+            if (c == n) return true;
     std::size_t colon = c.find(':');
     return colon != std::string_view::npos && c.substr(colon) == ":include";
 }
