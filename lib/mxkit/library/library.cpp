@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <future>
 #include <mutex>
-#include <set>
 #include <system_error>
 #include <tuple>
 
@@ -22,14 +21,12 @@ std::string qualify(const std::string& prefix, std::string_view name) {
 
 bool isTrue(std::string_view value) { return value == "true"; }
 
-// Library files read in this process, by the path as given. A linter run builds one LibrarySet per library
-// folder it meets, each holding the embedded libraries again: every set shares the one model read first
-// (documents are immutable once in a set), instead of parsing or copying it again. An entry is taken only
-// while the file keeps its size and modification time and the limits are the same, so an edited file is
-// read afresh.
-
-// A read in progress is in the cache too (as a future), so that two threads building library sets at once
-// read a file once: the second waits for the first's result.
+// Library files read in this process, by the path as given, kept for the process. A linter run builds one
+// LibrarySet per library folder it meets, each holding the embedded libraries again: every set shares the
+// one model read first (documents are immutable once in a set), instead of parsing or copying it again. An
+// entry is taken only while the file keeps its size and modification time and the limits are the same, so
+// an edited file is read afresh. A read in progress is in the cache too (as a future), so that two threads
+// building library sets at once read a file once: the second waits for the first's result.
 struct CachedRead {
     std::uintmax_t size = 0;
     std::filesystem::file_time_type modified;
@@ -78,7 +75,16 @@ SharedRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& 
     }
     // Outside the lock: the read may still be in progress on another thread.
     if (known.valid()) return known.get();
-    SharedRead result = readFile(file, limits);
+    SharedRead result;
+    try {
+        result = readFile(file, limits);
+    } catch (...) {
+        // (Out of memory.) Whoever waits for this read gets the exception; the next asker reads again.
+        reading.set_exception(std::current_exception());
+        std::lock_guard<std::mutex> lock(cacheMutex());
+        cache().erase(file.string());
+        throw;
+    }
     reading.set_value(result);
     return result;
 }
