@@ -48,7 +48,7 @@ void prepareHeap() {
         if (end > begin && head >= 4096) {
             // (volatile: a pointer stored and never read again is dead to the compiler, and GCC would
             // drop the malloc along with it.)
-            static void* volatile spacer = nullptr;
+            [[maybe_unused]] static void* volatile spacer = nullptr;
             spacer = std::malloc(head - 8);
         }
     }

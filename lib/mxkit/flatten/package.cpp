@@ -1,6 +1,5 @@
 #include "mxkit/flatten/package.h"
 
-#include <cstring>
 #include <map>
 #include <regex>
 #include <set>
@@ -53,15 +52,6 @@ struct Reference {
     std::string packageName;   // under textures/
     std::vector<std::string> targets;  // the name under textures/ of each of `files`
 };
-
-// The tokens of a tile pattern, in order: "<UDIM>" or "<UVTILE>".
-std::vector<std::string> tileTokens(const std::string& pattern) {
-    std::vector<std::string> tokens;
-    for (std::size_t i = 0; i < pattern.size(); ++i)
-        for (const char* t : {"<UDIM>", "<UVTILE>"})
-            if (pattern.compare(i, std::strlen(t), t) == 0) tokens.emplace_back(t);
-    return tokens;
-}
 
 // The package name of each tile: the package pattern with each token replaced by the tile's own number.
 std::vector<std::string> tileTargets(const std::string& sourcePattern, const std::string& packagePattern,
