@@ -164,7 +164,7 @@ TEST_CASE("limits: the graph depth limit holds whatever the caller's stack") {
     };
     embeddedLibraries();  // loaded here, on the big stack
     for (std::size_t length : {1500, 2100}) {
-        Job job{addChain(length), "a" + std::to_string(length)};
+        Job job{addChain(length), "a" + std::to_string(length), false, {}};
         pthread_attr_t attributes;
         REQUIRE(pthread_attr_init(&attributes) == 0);
         REQUIRE(pthread_attr_setstacksize(&attributes, 256 * 1024) == 0);
