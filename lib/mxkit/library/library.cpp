@@ -7,6 +7,8 @@
 #include <system_error>
 #include <tuple>
 
+#include <sys/stat.h>
+
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/resolve/canonical_path.h"
 #include "mxkit/resolve/loader.h"
@@ -29,7 +31,7 @@ bool isTrue(std::string_view value) { return value == "true"; }
 // building library sets at once read a file once: the second waits for the first's result.
 struct CachedRead {
     std::uintmax_t size = 0;
-    std::filesystem::file_time_type modified;
+    std::int64_t modified = 0;  // nanoseconds since the epoch
     std::uint64_t maxFileBytes = 0;
     std::size_t maxElementDepth = 0;
     std::shared_future<SharedRead> read;
@@ -53,16 +55,27 @@ std::map<std::string, CachedRead>& cache() {
     return entries;
 }
 
-bool fresh(const CachedRead& entry, std::uintmax_t size, std::filesystem::file_time_type modified, const ReadLimits& limits) {
+// A file's size and modification time, from one stat (the cache checks them for every file of every set).
+struct FileStamp {
+    std::uintmax_t size = 0;
+    std::int64_t modified = 0;
+};
+std::optional<FileStamp> stampOf(const std::filesystem::path& file) {
+    struct stat st;
+    if (::stat(file.c_str(), &st) != 0) return std::nullopt;
+    return FileStamp{static_cast<std::uintmax_t>(st.st_size),
+                     static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec};
+}
+
+bool fresh(const CachedRead& entry, std::uintmax_t size, std::int64_t modified, const ReadLimits& limits) {
     return entry.read.valid() && entry.size == size && entry.modified == modified &&
            entry.maxFileBytes == limits.maxFileBytes && entry.maxElementDepth == limits.maxElementDepth;
 }
 
 SharedRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
-    std::error_code sizeEc, timeEc;
-    std::uintmax_t size = std::filesystem::file_size(file, sizeEc);
-    std::filesystem::file_time_type modified = std::filesystem::last_write_time(file, timeEc);
-    if (sizeEc || timeEc) return readFile(file, limits);
+    std::optional<FileStamp> stamp = stampOf(file);
+    if (!stamp) return readFile(file, limits);
+    auto [size, modified] = *stamp;
     std::promise<SharedRead> reading;
     std::shared_future<SharedRead> known;
     {
@@ -92,10 +105,9 @@ SharedRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& 
 }  // namespace
 
 std::optional<SharedRead> sharedLibraryRead(const std::filesystem::path& file, const ReadLimits& limits) {
-    std::error_code sizeEc, timeEc;
-    std::uintmax_t size = std::filesystem::file_size(file, sizeEc);
-    std::filesystem::file_time_type modified = std::filesystem::last_write_time(file, timeEc);
-    if (sizeEc || timeEc) return std::nullopt;
+    std::optional<FileStamp> stamp = stampOf(file);
+    if (!stamp) return std::nullopt;
+    auto [size, modified] = *stamp;
     std::shared_future<SharedRead> known;
     {
         std::lock_guard<std::mutex> lock(cacheMutex());
