@@ -21,6 +21,10 @@ add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
 target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}")
+# ctest takes a ';' in a test case's name as a list separator: the case becomes two entries whose filters
+# match no test case, and it is never run (while "passing"). Names must not hold one.
+add_test(NAME "unit test names hold no ';'"
+         COMMAND sh -c "! \"$1\" --list-test-cases --no-version | grep -n ';'" sh $<TARGET_FILE:mxkit_unit_tests>)
 
 # Corpus tests: one process walks the shared corpus; exit 77 (skipped) when it is absent.
 file(GLOB MXKIT_CORPUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*.cpp)

@@ -47,7 +47,7 @@ std::optional<std::vector<std::vector<float>>> evaluate(const Document& doc, con
 
 }  // namespace
 
-TEST_CASE("every test-suite document flattens and reads back; evaluation agrees before and after") {
+TEST_CASE("every test-suite document flattens and reads back - evaluation agrees before and after") {
     fs::path searchRoot = corpusRoot() / "materialx";
     LibrarySet libraries = loadLibraries(LibraryRootOptions{});
     SearchPath searchPath;

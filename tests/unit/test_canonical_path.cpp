@@ -21,7 +21,7 @@ TEST_CASE("canonicalPath: spellings of one file give one name") {
     CHECK(canonicalPath(tree / "lib/../lib/./a.mtlx") == real);
 }
 
-TEST_CASE("canonicalPath: links are resolved; a path that does not exist keeps its missing part") {
+TEST_CASE("canonicalPath: links are resolved - a path that does not exist keeps its missing part") {
     mxkit_test::TempTree tree;
     fs::path file = tree.write("real/a.mtlx", "<materialx/>");
     std::error_code ec;

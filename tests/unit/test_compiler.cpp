@@ -137,7 +137,7 @@ std::string firstError(const CompileResult& r) {
 
 }  // namespace
 
-TEST_CASE("compiler: values, defaults and connections; constants fold to no instruction") {
+TEST_CASE("compiler: values, defaults and connections - constants fold to no instruction") {
     Fixture f(R"(<tadd name="a" type="float"><input name="in1" type="float" value="1.5"/></tadd>
                  <tadd name="b" type="float"><input name="in1" type="float" nodename="a"/><input name="in2" type="float" value="2"/></tadd>)");
     CompileResult r = f.compile("b");
@@ -153,7 +153,7 @@ TEST_CASE("compiler: values, defaults and connections; constants fold to no inst
     CHECK(evaluateAt(*unfolded.program, {})[0] == std::vector<float>{3.5f});
 }
 
-TEST_CASE("compiler: defaultgeomprop connects the geometry; a varying node is not folded") {
+TEST_CASE("compiler: defaultgeomprop connects the geometry - a varying node is not folded") {
     Fixture f(R"(<tscale name="s" type="vector2"><input name="mode" type="string" value="double"/></tscale>)");
     CompileResult r = f.compile("s");
     REQUIRE_MESSAGE(r.program, firstError(r));

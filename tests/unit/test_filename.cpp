@@ -99,7 +99,7 @@ TEST_CASE("tokens: siblings of the input beat the nodegraph's, which beat the in
     CHECK(partial.unresolved == std::vector<std::string>{"[Res]"});
 }
 
-TEST_CASE("tokens: top-level tokens are not used; integer tokens give their text") {
+TEST_CASE("tokens: top-level tokens are not used - integer tokens give their text") {
     Document doc = parse(R"(<materialx version="1.39">
   <token name="Ext" type="string" value="jpg"/>
   <token name="Only_top" type="string" value="nope"/>
@@ -163,7 +163,7 @@ TEST_CASE("substitution: malformed brackets are text, never tokens") {
     CHECK(substituteFilename("{4frame}", ctx).text == "{4frame}");
 }
 
-TEST_CASE("locateFile: absolute, beside the document, then the search path; URIs are not located") {
+TEST_CASE("locateFile: absolute, beside the document, then the search path - URIs are not located") {
     namespace fs = std::filesystem;
     fs::path root = fs::temp_directory_path() /
                     ("mxkit_filename_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));

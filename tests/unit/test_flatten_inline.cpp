@@ -66,7 +66,7 @@ TEST_CASE("flatten: --keep-unused keeps every inlined definition") {
         CHECK_MESSAGE(r.document->root.findChild(name), name);
 }
 
-TEST_CASE("flatten: definitions used through inheritance and from inside a used graph are kept; a typedef only when used") {
+TEST_CASE("flatten: definitions used through inheritance and from inside a used graph are kept - a typedef only when used") {
     TempTree tree;
     fs::path in = tree.write("m.mtlx", mtlx(
         "  <typedef name=\"mystruct\" />\n"
@@ -91,7 +91,7 @@ TEST_CASE("flatten: definitions used through inheritance and from inside a used 
     CHECK(text.find("an unused node") == std::string::npos);
 }
 
-TEST_CASE("flatten: fileprefix is folded into each filename and removed; --paths relative and absolute") {
+TEST_CASE("flatten: fileprefix is folded into each filename and removed - --paths relative and absolute") {
     TempTree tree;
     tree.write("src/textures/wood.png", "png");
     tree.write("src/lib/maps/inc.png", "png");
@@ -117,7 +117,7 @@ TEST_CASE("flatten: fileprefix is folded into each filename and removed; --paths
     CHECK(absolute.find("value=\"" + wood.generic_string() + "\"") != std::string::npos);
 }
 
-TEST_CASE("flatten: tokens with a known value are resolved; others stay as written") {
+TEST_CASE("flatten: tokens with a known value are resolved - others stay as written") {
     TempTree tree;
     tree.write("tex/brick_color.png", "png");
     fs::path in = tree.write("m.mtlx", mtlx(

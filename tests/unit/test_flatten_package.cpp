@@ -216,7 +216,7 @@ TEST_CASE("package: a symlink is copied as the file it points to") {
     checkManifest(dir);
 }
 
-TEST_CASE("package: a non-empty folder is refused; --force replaces it; an empty one is used") {
+TEST_CASE("package: a non-empty folder is refused - --force replaces it - an empty one is used") {
     TempTree tree;
     tree.write("src/a.png", "a");
     fs::path in = tree.write("src/m.mtlx", mtlx(imageNode("a", "a.png")));

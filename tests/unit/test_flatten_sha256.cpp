@@ -31,7 +31,7 @@ TEST_CASE("sha256: fed in pieces of every size, the digest is the same") {
     }
 }
 
-TEST_CASE("sha256: of a file equals that of its contents; an unreadable file has none") {
+TEST_CASE("sha256: of a file equals that of its contents - an unreadable file has none") {
     flattentest::TempTree tree;
     fs::path f = tree.write("a.bin", std::string(70000, 'q'));
     CHECK(sha256HexOfFile(f) == sha256Hex(std::string(70000, 'q')));

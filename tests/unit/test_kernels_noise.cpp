@@ -261,7 +261,7 @@ TEST_CASE("noise: fractal2d/3d with one octave is the base noise times the ampli
               1e-4f);
 }
 
-TEST_CASE("noise: fractal sums octaves with lacunarity and diminish; the extra channels use offset points") {
+TEST_CASE("noise: fractal sums octaves with lacunarity and diminish - the extra channels use offset points") {
     const double x = 0.37, y = -1.21, z = 2.6;
     auto fbm2 = [](double px, double py, int octaves, double lac, double dim, int channel) {
         double sum = 0, amp = 1;

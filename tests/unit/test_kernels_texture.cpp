@@ -198,7 +198,7 @@ TEST_CASE("image: address modes outside [0, 1]") {
     checkNear(image(c, {{0.25f, 1.25f}}).lane(0), {0, 0, 1});
 }
 
-TEST_CASE("image: output types take the first channels; missing ones are 0, alpha 1; one channel is grey") {
+TEST_CASE("image: output types take the first channels - missing ones are 0, alpha 1 - one channel is grey") {
     TempFolder dir;
     writeCorners(dir.file("corners.exr"));
     ImageCall c;
@@ -298,7 +298,7 @@ TEST_CASE("image: a named layer picks its channels, ordered R, G, B") {
     checkNear(r.lane(0), {0.1f, 0.2f, 0.3f});
 }
 
-TEST_CASE("image: colour spaces convert the texels once; vectors are not colour-managed") {
+TEST_CASE("image: colour spaces convert the texels once - vectors are not colour-managed") {
     TempFolder dir;
     writeImage(dir.file("half.exr"), 1, 1, {"R", "G", "B"}, {0.5f, 0.5f, 0.5f});
     ImageCall c;
@@ -359,7 +359,7 @@ std::vector<PrepareContext::Input> hextilePrep(const std::string& file, const ch
 
 }  // namespace
 
-TEST_CASE("hextiledimage: weights sum to one, so a uniform image stays uniform; no file gives the default") {
+TEST_CASE("hextiledimage: weights sum to one, so a uniform image stays uniform - no file gives the default") {
     TempFolder dir;
     writeImage(dir.file("uniform.exr"), 2, 2, {"R", "G", "B", "A"},
                {0.2f, 0.4f, 0.6f, 0.8f, 0.2f, 0.4f, 0.6f, 0.8f, 0.2f, 0.4f, 0.6f, 0.8f, 0.2f, 0.4f, 0.6f, 0.8f});

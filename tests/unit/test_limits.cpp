@@ -123,7 +123,7 @@ TEST_CASE("limits: XInclude depth (64 files) gives xinclude/too-deep at the incl
     CHECK(findCode(limited.diagnostics, "xinclude/too-deep")->message.find("deeper than 3 files") != std::string::npos);
 }
 
-TEST_CASE("limits: graph depth (2000 nodes) gives eval/too-deep; shorter chains compile") {
+TEST_CASE("limits: graph depth (2000 nodes) gives eval/too-deep - shorter chains compile") {
     const LibrarySet& libraries = embeddedLibraries();
     ReadResult ok = readDocumentFromString(addChain(1500), "chain.mtlx");
     REQUIRE(ok.document);

@@ -284,7 +284,7 @@ TEST_CASE("lint library context: the cache gives the same answers, for every fol
     CHECK(findLibraryContext(outside, &cache).folder == findLibraryContext(outside).folder);
 }
 
-TEST_CASE("lint lintFiles: the order of the files whatever the threads; a fatal file in its place") {
+TEST_CASE("lint lintFiles: the order of the files whatever the threads - a fatal file in its place") {
     mxkit_test::TempTree tree;
     std::vector<fs::path> files;
     for (int i = 0; i < 12; ++i)
