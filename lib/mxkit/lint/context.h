@@ -116,7 +116,9 @@ private:
 
 struct LintContext {
     std::filesystem::path file;         // as given (or found below a given folder)
-    const LoadResult* loaded = nullptr;   // XIncludes expanded; loaded->document may be absent
+    // What loading gave: its diagnostics and files. Its document is absent when the file could not be read
+    // or was taken from its library set's read (sharedLibraryRead); rules use `document`.
+    const LoadResult* loaded = nullptr;
     const Document* document = nullptr;   // the file as loaded, or null when it could not be read
     const Document* raw = nullptr;        // the file alone, XIncludes not expanded; null when unreadable
     const LibrarySet* libraries = nullptr;
