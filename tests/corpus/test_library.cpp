@@ -47,7 +47,7 @@ TEST_CASE("the official libraries load cleanly and completely") {
     test::checkCleanLoad(set);
     std::size_t stdlibNodeDefs = 0;
     for (const auto& nd : set.nodeDefs())
-        if (nd->file->path.filename() == "stdlib_defs.mtlx") ++stdlibNodeDefs;
+        if (set.fileOf(nd->element)->path.filename() == "stdlib_defs.mtlx") ++stdlibNodeDefs;
     CHECK(stdlibNodeDefs == 703);
     CHECK(set.matchingTargets("essl") == std::vector<std::string>{"essl", "genglsl"});
     CHECK(set.typeDef("color3"));
@@ -131,7 +131,7 @@ TEST_CASE("the example library and materials use only nodes that resolve, wired 
         const ImplementationDef* impl = set.implementationFor("ND_studio_tint_color3", target);
         REQUIRE(impl);
         CHECK(impl->name == "IM_studio_tint_color3_genglsl");
-        fs::path source = fs::path(impl->file->path).parent_path() / std::string(impl->element->attribute("file"));
+        fs::path source = fs::path(set.fileOf(impl->element)->path).parent_path() / std::string(impl->element->attribute("file"));
         CHECK(fs::exists(source));
     }
     test::checkImplementingNodeGraphs(set);

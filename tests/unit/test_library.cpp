@@ -353,3 +353,30 @@ TEST_CASE("sharedLibraryRead: the read a library set made, while the file is unc
     std::ofstream(defs, std::ios::app) << "<!-- edited -->\n";
     CHECK_FALSE(sharedLibraryRead(defs, {}));
 }
+
+TEST_CASE("sets that load the same file share its definition records and keep their own files") {
+    TempTree t;
+    fs::path defs = t.write("shared/shared_defs.mtlx",
+                            "  <nodedef name=\"ND_s\" node=\"s\"><output name=\"out\" type=\"float\"/></nodedef>\n"
+                            "  <implementation name=\"IM_s\" nodedef=\"ND_s\" target=\"cpu\"/>\n");
+    fs::path first = t.write("first/first_defs.mtlx", "  <typedef name=\"firsttype\"/>\n");
+    LibrarySet a, b;
+    REQUIRE(a.addRoot(t.root / "shared"));
+    REQUIRE(b.addRoot(t.root / "first"));
+    REQUIRE(b.addRoot(t.root / "shared"));
+    const NodeDef* inA = a.nodeDef("ND_s");
+    REQUIRE(inA);
+    CHECK(b.nodeDef("ND_s") == inA);  // one record, made when the file was read
+    CHECK(b.implementation("IM_s") == a.implementation("IM_s"));
+    // Each set's own file: b found it through another root, second.
+    REQUIRE(a.fileOf(inA->element));
+    REQUIRE(b.fileOf(inA->element));
+    CHECK(a.fileOf(inA->element) != b.fileOf(inA->element));
+    CHECK(a.fileOf(inA->element)->path == defs);
+    CHECK(b.fileOf(inA->element)->root == t.root / "shared");
+    CHECK(b.fileOf(b.element("firsttype"))->path == first);
+    CHECK(a.fileOf(b.element("firsttype")) == nullptr);        // not a file of a
+    CHECK(a.fileOf(&inA->element->children.front()) == nullptr);  // not a top-level element
+    CHECK(a.nodeDefs().size() == 1);
+    CHECK(b.nodeDefs().size() == 1);
+}

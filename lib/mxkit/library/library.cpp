@@ -10,22 +10,23 @@
 #include <sys/stat.h>
 
 #include "mxkit/library/default_libraries.h"
+#include "mxkit/library/document_index.h"
 #include "mxkit/resolve/canonical_path.h"
 #include "mxkit/resolve/loader.h"
 
 namespace mxkit {
 namespace {
 
-std::string qualify(const std::string& prefix, std::string_view name) {
-    if (name.empty() || prefix.empty() || name.find(':') != std::string_view::npos) return std::string(name);
-    return prefix + ":" + std::string(name);
-}
-
-bool isTrue(std::string_view value) { return value == "true"; }
+// A library file as read, with the index of its definitions (null when it could not be read).
+struct LibraryRead {
+    SharedRead read;
+    std::shared_ptr<const DocumentIndex> index;
+};
 
 // Library files read in this process, by the path as given, kept for the process. A linter run builds one
 // LibrarySet per library folder it meets, each holding the embedded libraries again: every set shares the
-// one model read first (documents are immutable once in a set), instead of parsing or copying it again. An
+// one model read first (documents are immutable once in a set), and the index of its definitions made with
+// it (document_index.h), instead of parsing, copying or indexing it again. An
 // entry is taken only while the file keeps its size and modification time and the limits are the same, so
 // an edited file is read afresh. A read in progress is in the cache too (as a future), so that two threads
 // building library sets at once read a file once: the second waits for the first's result.
@@ -34,14 +35,17 @@ struct CachedRead {
     std::int64_t modified = 0;  // nanoseconds since the epoch
     std::uint64_t maxFileBytes = 0;
     std::size_t maxElementDepth = 0;
-    std::shared_future<SharedRead> read;
+    std::shared_future<LibraryRead> read;
 };
 
-SharedRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
+LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
     ReadResult read = readDocumentFromFile(file, limits);
-    SharedRead result;
-    result.diagnostics = std::move(read.diagnostics);
-    if (read.document) result.document = std::make_shared<const Document>(std::move(*read.document));
+    LibraryRead result;
+    result.read.diagnostics = std::move(read.diagnostics);
+    if (read.document) {
+        result.read.document = std::make_shared<const Document>(std::move(*read.document));
+        result.index = indexDocument(*result.read.document);
+    }
     return result;
 }
 
@@ -72,12 +76,12 @@ bool fresh(const CachedRead& entry, std::uintmax_t size, std::int64_t modified, 
            entry.maxFileBytes == limits.maxFileBytes && entry.maxElementDepth == limits.maxElementDepth;
 }
 
-SharedRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
+LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& limits) {
     std::optional<FileStamp> stamp = stampOf(file);
     if (!stamp) return readFile(file, limits);
     auto [size, modified] = *stamp;
-    std::promise<SharedRead> reading;
-    std::shared_future<SharedRead> known;
+    std::promise<LibraryRead> reading;
+    std::shared_future<LibraryRead> known;
     {
         std::lock_guard<std::mutex> lock(cacheMutex());
         CachedRead& entry = cache()[file.string()];
@@ -88,7 +92,7 @@ SharedRead readLibraryFile(const std::filesystem::path& file, const ReadLimits& 
     }
     // Outside the lock: the read may still be in progress on another thread.
     if (known.valid()) return known.get();
-    SharedRead result;
+    LibraryRead result;
     try {
         result = readFile(file, limits);
     } catch (...) {
@@ -108,14 +112,14 @@ std::optional<SharedRead> sharedLibraryRead(const std::filesystem::path& file, c
     std::optional<FileStamp> stamp = stampOf(file);
     if (!stamp) return std::nullopt;
     auto [size, modified] = *stamp;
-    std::shared_future<SharedRead> known;
+    std::shared_future<LibraryRead> known;
     {
         std::lock_guard<std::mutex> lock(cacheMutex());
         auto found = cache().find(file.string());
         if (found == cache().end() || !fresh(found->second, size, modified, limits)) return std::nullopt;
         known = found->second.read;
     }
-    return known.get();
+    return known.get().read;
 }
 
 LibrarySet::LibrarySet(LibraryOptions options) : options_(std::move(options)) {}
@@ -167,19 +171,20 @@ bool LibrarySet::addFile(const std::filesystem::path& file) {
 
 void LibrarySet::addDocument(const Document& document) {
     documents_.push_back(std::make_shared<const Document>(document));
-    indexDocument(*documents_.back());
+    addIndexedDocument(*documents_.back(), indexDocument(*documents_.back()));
 }
 
-void LibrarySet::addBorrowedDocument(const Document& document) { indexDocument(document); }
+void LibrarySet::addBorrowedDocument(const Document& document) { addIndexedDocument(document, indexDocument(document)); }
 
-void LibrarySet::indexDocument(const Document& doc) {
+void LibrarySet::addIndexedDocument(const Document& doc, std::shared_ptr<const DocumentIndex> index) {
     auto entry = std::make_unique<LibraryFile>();
     entry->path = doc.path();
     const LibraryFile* libraryFile = entry.get();
     files_.push_back(std::move(entry));
-    std::string ns(doc.root.attribute("namespace"));
-    for (const Element& child : doc.root.children)
-        if (child.isElement() && !isIncludeElement(child, doc.xincludePrefix)) indexElement(child, ns, libraryFile);
+    if (!doc.root.children.empty())
+        ranges_.push_back({doc.root.children.data(), doc.root.children.data() + doc.root.children.size(), libraryFile});
+    for (std::size_t i = 0; i < index->entries.size(); ++i) indexEntry(*index, i);
+    indexes_.push_back(std::move(index));
 }
 
 void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
@@ -187,7 +192,8 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     std::filesystem::path canonical = canonicalPath(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
-    SharedRead read = readLibraryFile(file, options_.limits);
+    LibraryRead libraryRead = readLibraryFile(file, options_.limits);
+    SharedRead& read = libraryRead.read;
     for (Diagnostic& d : read.diagnostics) {
         if (includedAt.known()) d.related.push_back({"included from here", includedAt});
         diagnostics_.push_back(std::move(d));
@@ -204,15 +210,20 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     loaded_[canonical] = libraryFile;
     documents_.push_back(std::move(read.document));
     const Document& doc = *documents_.back();
+    const DocumentIndex& index = *libraryRead.index;
+    indexes_.push_back(std::move(libraryRead.index));
+    if (!doc.root.children.empty())
+        ranges_.push_back({doc.root.children.data(), doc.root.children.data() + doc.root.children.size(), libraryFile});
 
-    // The file's own namespace qualifies its names; the including file's does not pass into it.
-    std::string ns(doc.root.attribute("namespace"));
+    // Elements are indexed in document order, an included file's at the point of its include; the index
+    // lists the same elements in the same order, includes left out.
+    std::size_t next = 0;
     std::filesystem::path here = file.parent_path();
     chain.push_back(canonical);
     for (const Element& child : doc.root.children) {
         if (!child.isElement()) continue;
         if (!isIncludeElement(child, doc.xincludePrefix)) {
-            indexElement(child, ns, libraryFile);
+            indexEntry(index, next++);
             // (Over the children directly: a list of them per element was a noticeable part of a cold start.)
             for (const Element& nested : child.children)
                 if (nested.isElement() && isIncludeElement(nested, doc.xincludePrefix))
@@ -248,13 +259,10 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
     chain.pop_back();
 }
 
-std::string_view LibrarySet::qualifiedName(const std::string& ns, std::string_view name) {
-    if (name.empty() || ns.empty() || name.find(':') != std::string_view::npos) return name;
-    return qualifiedNames_.emplace_back(qualify(ns, name));
-}
-
-void LibrarySet::indexElement(const Element& element, const std::string& ns, const LibraryFile* file) {
-    std::string_view name = qualifiedName(ns, element.name());
+void LibrarySet::indexEntry(const DocumentIndex& index, std::size_t entryIndex) {
+    const DocumentIndex::Entry& entry = index.entries[entryIndex];
+    const Element& element = *entry.element;
+    std::string_view name = entry.name;
     if (!name.empty()) {
         auto [it, inserted] = byName_.emplace(name, &element);
         if (!inserted) {
@@ -269,61 +277,18 @@ void LibrarySet::indexElement(const Element& element, const std::string& ns, con
     }
     ordered_.push_back(&element);
     byCategory_[element.category].push_back(&element);
-    fileOf_[&element] = file;
 
-    std::string_view category = element.category;
-    if (category == "typedef") {
-        TypeDef def;
-        def.name = std::string(name);
-        def.semantic = element.hasAttribute("semantic") ? std::string(element.attribute("semantic")) : "default";
-        def.inherit = std::string(element.attribute("inherit"));
-        for (const Element& member : element.children)
-            if (member.isElement() && member.is("member"))
-                def.members.push_back({std::string(member.name()), std::string(member.type()),
-                                       std::string(member.attribute("value"))});
-        def.location = element.location;
-        typeDefs_.push_back(std::move(def));
-    } else if (category == "nodedef") {
-        auto nd = std::make_unique<NodeDef>();
-        nd->element = &element;
-        nd->name = std::string(name);
-        nd->node = qualify(ns, element.attribute("node"));
-        nd->version = std::string(element.attribute("version"));
-        nd->isDefaultVersion = isTrue(element.attribute("isdefaultversion"));
-        nd->inherit = qualify(ns, element.attribute("inherit"));
-        nd->target = std::string(element.attribute("target"));
-        nd->inputs.reserve(element.children.size());
-        for (const Element& child : element.children) {
-            if (!child.isElement()) continue;
-            bool input = child.is("input") || child.is("token");
-            if (!input && !child.is("output")) continue;
-            PortDef port{std::string(child.name()), std::string(child.type()), &child};
-            (input ? nd->inputs : nd->outputs).push_back(std::move(port));
-        }
-        // Before 1.38 a single-output nodedef could give its type on itself instead of an <output>.
-        if (nd->outputs.empty() && !element.type().empty() && element.type() != "multioutput")
-            nd->outputs.push_back({"out", std::string(element.type()), &element});
-        nd->type = nd->outputs.size() == 1 ? nd->outputs.front().type
-                   : nd->outputs.empty()   ? std::string(element.type())
-                                           : std::string("multioutput");
-        nd->file = file;
-        nodeDefByName_[nd->name] = nd.get();
-        nodeDefsByCategory_[nd->node].push_back(nd.get());
-        nodeDefs_.push_back(std::move(nd));
-    } else if (category == "implementation" || (category == "nodegraph" && element.hasAttribute("nodedef"))) {
-        auto impl = std::make_unique<ImplementationDef>();
-        impl->kind = category == "nodegraph" ? ImplementationDef::Kind::NodeGraph
-                                             : ImplementationDef::Kind::Implementation;
-        impl->element = &element;
-        impl->name = std::string(name);
-        impl->nodedef = qualify(ns, element.attribute("nodedef"));
-        impl->target = std::string(element.attribute("target"));
-        impl->file = file;
-        implementationByName_[impl->name] = impl.get();
-        if (!impl->nodedef.empty()) implementationsByNodeDef_[impl->nodedef].push_back(impl.get());
-        implementations_.push_back(std::move(impl));
-    } else if (category == "targetdef") {
-        targetInherit_[std::string(name)] = std::string(element.attribute("inherit"));
+    if (entry.typeDef) {
+        typeDefs_.push_back(*entry.typeDef);
+    } else if (const NodeDef* nd = entry.nodedef) {
+        nodeDefByName_[nd->name] = nd;
+        nodeDefsByCategory_[nd->node].push_back(nd);
+        nodeDefs_.push_back(nd);
+    } else if (const ImplementationDef* impl = entry.implementation) {
+        implementationByName_[impl->name] = impl;
+        if (!impl->nodedef.empty()) implementationsByNodeDef_[impl->nodedef].push_back(impl);
+    } else if (entry.targetDef) {
+        targetInherit_[std::string(name)] = std::string(entry.targetInherit);
     }
 }
 
@@ -355,8 +320,11 @@ std::vector<const Element*> LibrarySet::elements(std::string_view category) cons
 }
 
 const LibraryFile* LibrarySet::fileOf(const Element* element) const {
-    auto it = fileOf_.find(element);
-    return it == fileOf_.end() ? nullptr : it->second;
+    // (std::less: pointers into different documents are compared, which the built-in < leaves unspecified.)
+    std::less<const Element*> before;
+    for (const ElementRange& range : ranges_)
+        if (!before(element, range.begin) && before(element, range.end)) return range.file;
+    return nullptr;
 }
 
 std::vector<std::filesystem::path> libraryRoots(const LibraryRootOptions& options) {

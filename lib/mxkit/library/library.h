@@ -42,6 +42,11 @@ struct LibraryFile {
     const Document* document = nullptr;  // the file as read, owned by the set; null for addDocument()
 };
 
+struct DocumentIndex;  // document_index.h
+
+// NodeDef and ImplementationDef records belong to the document they were read from and are shared by every
+// set that loads it (document_index.h); LibrarySet::fileOf(record.element) gives the file in a set.
+
 // An input, token or output of a nodedef.
 struct PortDef {
     std::string name;
@@ -60,7 +65,6 @@ struct NodeDef {
     std::string target;    // the target(s) it is restricted to, empty for all
     std::vector<PortDef> inputs;   // its own <input> and <token> children, in order (not inherited ones)
     std::vector<PortDef> outputs;  // its own outputs; a legacy nodedef with only a type gets one "out"
-    const LibraryFile* file = nullptr;
 };
 
 // An <implementation> element, or a <nodegraph> with a nodedef attribute.
@@ -71,7 +75,6 @@ struct ImplementationDef {
     std::string name;
     std::string nodedef;  // qualified
     std::string target;   // comma-separated targets, empty for all
-    const LibraryFile* file = nullptr;
 };
 
 // A later top-level element whose name was already taken; the winner stays indexed.
@@ -131,7 +134,7 @@ public:
     // Any indexed top-level element by (qualified) name, and all of one category in load order.
     const Element* element(std::string_view name) const;
     std::vector<const Element*> elements(std::string_view category) const;
-    // The file a top-level element was read from.
+    // The file of the set a top-level element was read from; null for an element of no file of the set.
     const LibraryFile* fileOf(const Element* element) const;
 
     // The <typedef>s, in load order (built-in types are declared by stdlib's typedefs too). TypeTable is
@@ -139,7 +142,8 @@ public:
     const std::vector<TypeDef>& typeDefs() const { return typeDefs_; }
     const TypeDef* typeDef(std::string_view name) const;
 
-    const std::vector<std::unique_ptr<NodeDef>>& nodeDefs() const { return nodeDefs_; }
+    // Every indexed nodedef, in load order.
+    const std::vector<const NodeDef*>& nodeDefs() const { return nodeDefs_; }
     const NodeDef* nodeDef(std::string_view name) const;
     // Nodedefs for a node category, in load order.
     std::vector<const NodeDef*> nodeDefsFor(std::string_view category) const;
@@ -174,36 +178,43 @@ public:
 private:
     void loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                   const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain);
-    void indexDocument(const Document& document);
-    void indexElement(const Element& element, const std::string& namespacePrefix, const LibraryFile* file);
-    // The name qualified by the namespace, viewing a string that lives as long as the set.
-    std::string_view qualifiedName(const std::string& namespacePrefix, std::string_view name);
+    // addDocument and addBorrowedDocument: a file of the set with no path of its own to load.
+    void addIndexedDocument(const Document& document, std::shared_ptr<const DocumentIndex> index);
+    // Files entry `entry` of `index` in the set's indexes, unless its name is taken.
+    void indexEntry(const DocumentIndex& index, std::size_t entry);
     void report(Severity severity, std::string code, std::string message, SourceLocation where,
                 std::vector<Diagnostic::Related> related = {});
 
     LibraryOptions options_;
     std::vector<std::filesystem::path> roots_;
     std::vector<std::unique_ptr<LibraryFile>> files_;
-    // Shared: a library file read for one set is the same immutable model in every later set (library.cpp).
+    // Shared: a library file read for one set is the same immutable model in every later set, with the
+    // same index of its definitions (library.cpp, document_index.h).
     std::vector<std::shared_ptr<const Document>> documents_;
+    std::vector<std::shared_ptr<const DocumentIndex>> indexes_;
+    // The top-level elements of each file lie together in its document (root.children); fileOf looks the
+    // element up by address among these, instead of keeping an entry per element.
+    struct ElementRange {
+        const Element* begin;
+        const Element* end;
+        const LibraryFile* file;
+    };
+    std::vector<ElementRange> ranges_;
     std::map<std::filesystem::path, const LibraryFile*> loaded_;  // by canonical path
     Diagnostics diagnostics_;
     std::vector<DuplicateDefinition> duplicates_;
 
-    // The indexes' keys view strings that live as long as the set: names in the (immutable) documents,
-    // the names of NodeDefs and ImplementationDefs, and qualifiedNames_ for names a namespace qualifies.
-    // Building string keys for every set was a large part of loading the libraries again per library set.
-    // Hashed: rules look names up hundreds of thousands of times in a corpus run, and nothing iterates them.
-    std::deque<std::string> qualifiedNames_;
+    // The indexes' keys view strings that live as long as the set: names in the (immutable) documents and
+    // in their indexes. Building string keys for every set was a large part of loading the libraries again
+    // per library set. Hashed: rules look names up hundreds of thousands of times in a corpus run, and
+    // nothing iterates them.
     std::unordered_map<std::string_view, const Element*> byName_;
     std::vector<const Element*> ordered_;  // every indexed element, load order
     std::unordered_map<std::string_view, std::vector<const Element*>> byCategory_;  // likewise, per category
-    std::unordered_map<const Element*, const LibraryFile*> fileOf_;
     std::vector<TypeDef> typeDefs_;
-    std::vector<std::unique_ptr<NodeDef>> nodeDefs_;
+    std::vector<const NodeDef*> nodeDefs_;
     std::unordered_map<std::string_view, const NodeDef*> nodeDefByName_;
     std::unordered_map<std::string_view, std::vector<const NodeDef*>> nodeDefsByCategory_;
-    std::vector<std::unique_ptr<ImplementationDef>> implementations_;
     std::unordered_map<std::string_view, const ImplementationDef*> implementationByName_;
     std::unordered_map<std::string_view, std::vector<const ImplementationDef*>> implementationsByNodeDef_;
     std::map<std::string, std::string, std::less<>> targetInherit_;
