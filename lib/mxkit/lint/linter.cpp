@@ -324,27 +324,15 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     std::vector<FileLint> results(files.size());
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, files.size()));
-    // Threads take the files in turns across library folders (the first file of each folder, then the
-    // second of each, ...), so that at the start they build different library sets at once instead of
-    // waiting for the same one. With one thread, the files' own order.
-    std::vector<std::size_t> order(files.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    if (threads > 1) {
-        std::map<fs::path, std::size_t> folderOf;  // library folder -> its number, in order of appearance
-        std::vector<std::pair<std::size_t, std::size_t>> turn(files.size());  // (index within folder, folder)
-        std::vector<std::size_t> seen;
-        for (std::size_t i = 0; i < files.size(); ++i) {
-            fs::path folder;
-            {
-                std::lock_guard<std::mutex> lock(mutex_);
-                folder = findLibraryContext(files[i], &libraryContexts_).folder;
-            }
-            std::size_t f = folderOf.emplace(folder, folderOf.size()).first->second;
-            if (f == seen.size()) seen.push_back(0);
-            turn[i] = {seen[f]++, f};
-        }
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return turn[a] < turn[b]; });
-    }
+    // This thread builds the library sets, in the order of the files: the first file's before the other
+    // threads start, the others while they lint, and only then lints too. What a set keeps for the run
+    // (the libraries' documents and indexes) is so allocated in this thread's malloc arena, the main one:
+    // another thread allocates from an arena of its own, which the tools cannot give large pages
+    // (apps/common/heap.cpp), and building sets on several threads cost more in page faults than it
+    // gained (docs/performance.md). A worker that reaches a file whose set is not built yet waits for it,
+    // or builds it itself when this thread has not started it. A file whose set cannot be built (a bad
+    // configuration) is left to lintFile, which reports it in its place.
+    if (threads > 1) setUp(files.front());
     std::atomic<std::size_t> next{0};
     std::mutex progressMutex;
     std::size_t done = 0;
@@ -353,8 +341,7 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     std::vector<std::exception_ptr> failures(files.size());
     std::atomic<bool> failed{false};
     auto work = [&] {
-        for (std::size_t n; !failed && (n = next++) < files.size();) {
-            std::size_t i = order[n];
+        for (std::size_t i; !failed && (i = next++) < files.size();) {
             try {
                 results[i] = lintFile(files[i]);
             } catch (...) {
@@ -368,24 +355,34 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
             }
         }
     };
-    // One thread is this one; a file at a time needs no others.
+    // One thread is this one; a file at a time needs no others. Whatever this thread throws (no thread to
+    // be had, out of memory building a set) waits until the others have stopped.
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
+    std::exception_ptr failure;
+    try {
+        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+        if (threads > 1)
+            for (const fs::path& file : files) setUp(file);
+        work();
+    } catch (...) {
+        failure = std::current_exception();
+        failed = true;
+    }
     for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& failure : failures)
-        if (failure) std::rethrow_exception(failure);
+    if (failure) std::rethrow_exception(failure);
+    for (const std::exception_ptr& fileFailure : failures)
+        if (fileFailure) std::rethrow_exception(fileFailure);
     return results;
 }
 
-FileLint Linter::lintFile(const fs::path& file) {
-    FileLint result;
-    ConfigResult configResult = configFor(file);
-    if (configResult.error) {
-        result.fatal = configResult.error;
-        return result;
+Linter::FileSetup Linter::setUp(const fs::path& file) {
+    FileSetup setup;
+    setup.config = configFor(file);
+    if (setup.config.error) {
+        setup.fatal = setup.config.error;
+        return setup;
     }
-    const LintConfig* config = configResult.config ? &*configResult.config : nullptr;
+    const LintConfig* config = setup.config.config ? &*setup.config.config : nullptr;
     if (config)
         for (const fs::path& l : config->libraries) {
             std::error_code ec;
@@ -393,18 +390,31 @@ FileLint Linter::lintFile(const fs::path& file) {
                 Diagnostic d;
                 d.code = "config/invalid";
                 d.message = fmt::format("library folder '{}' (from {}) does not exist", l.string(), config->file.string());
-                result.fatal = std::move(d);
-                return result;
+                setup.fatal = std::move(d);
+                return setup;
             }
         }
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        setup.library = findLibraryContext(file, &libraryContexts_);
+    }
+    setup.libraries = &librariesFor(setup.library, config);
+    return setup;
+}
+
+FileLint Linter::lintFile(const fs::path& file) {
+    FileLint result;
+    FileSetup setup = setUp(file);
+    if (setup.fatal) {
+        result.fatal = std::move(setup.fatal);
+        return result;
+    }
+    const LintConfig* config = setup.config.config ? &*setup.config.config : nullptr;
 
     SearchPath searchPath = searchPathFor(config);
     LintContext context;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        context.library = findLibraryContext(file, &libraryContexts_);
-    }
-    context.libraries = &librariesFor(context.library, config);
+    context.library = setup.library;
+    context.libraries = setup.libraries;
 
     LoadResult loaded;
     std::optional<Document> raw;  // the file alone, kept apart only when expanding its XIncludes changes it

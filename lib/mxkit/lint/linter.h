@@ -66,6 +66,15 @@ private:
             return std::tie(folder, extra) < std::tie(other.folder, other.extra);
         }
     };
+    // What lintFile needs of a file before reading it: its configuration, library context and set, or the
+    // fatal problem (a bad configuration) that stops it.
+    struct FileSetup {
+        ConfigResult config;
+        LibraryContext library;
+        const LibrarySet* libraries = nullptr;
+        std::optional<Diagnostic> fatal;
+    };
+    FileSetup setUp(const std::filesystem::path& file);
     const LibrarySet& librariesFor(const LibraryContext& library, const LintConfig* config);
     std::unique_ptr<LibrarySet> buildLibrarySet(const LibraryContext& library,
                                                 const std::vector<std::filesystem::path>& extraRoots,
