@@ -1,5 +1,6 @@
 // spec/duplicate-name: siblings that share a name.
-#include <map>
+#include <array>
+#include <unordered_map>
 
 #include "mxkit/lint/context.h"
 
@@ -7,16 +8,33 @@ namespace mxkit::lint {
 namespace {
 
 void checkChildren(const Element& parent, Findings& findings) {
-    std::map<std::string_view, const Element*> seen;
+    // Most elements have a handful of named children (a node's inputs): an earlier one of the same name is
+    // found by looking back over them, and a map (one allocation per name) is only for a large scope, where
+    // looking back would be quadratic.
+    constexpr std::size_t kLookBack = 16;
+    std::array<std::pair<std::string_view, const Element*>, kLookBack> named;
+    std::size_t count = 0;
+    std::unordered_map<std::string_view, const Element*> byName;
     for (const Element& child : parent.children) {
         if (!child.isElement()) continue;
-        checkChildren(child, findings);
+        if (!child.children.empty()) checkChildren(child, findings);
         std::string_view name = child.name();
         if (name.empty()) continue;
-        auto [it, inserted] = seen.emplace(name, &child);
-        if (inserted) continue;
+        const Element* first = nullptr;
+        if (count < kLookBack) {
+            for (std::size_t i = 0; i < count && !first; ++i)
+                if (named[i].first == name) first = named[i].second;
+            if (!first) {
+                named[count++] = {name, &child};
+                if (count == kLookBack) byName.insert(named.begin(), named.end());
+            }
+        } else {
+            auto [it, inserted] = byName.emplace(name, &child);
+            if (!inserted) first = it->second;
+        }
+        if (!first) continue;
         findings.add(child, "another element in the same scope is already named '" + std::string(name) + "'", nullptr,
-                     {{"the first '" + std::string(name) + "' is here", it->second->location}});
+                     {{"the first '" + std::string(name) + "' is here", first->location}});
     }
 }
 
