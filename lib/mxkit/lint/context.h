@@ -28,9 +28,11 @@ struct LibraryContext {
     std::filesystem::path folder;  // empty when the file is in no library
     std::string name;              // the folder's name ("stdlib", "studiolib")
 };
-// Folders already looked at, by absolute path, with the library each belongs to: a run over many files
-// asks the same folders again, and each answer costs a listing of the folder and of its ancestors.
-using LibraryContextCache = std::map<std::filesystem::path, LibraryContext>;
+// Folders already looked at, by absolute path (lexically normal, as a string), with the library each
+// belongs to: a run over many files asks the same folders again, and each answer costs a listing of the
+// folder and of its ancestors. (Hashed strings: comparing filesystem::paths goes component by component,
+// and a map of them cost more than the rest of a cached answer.)
+using LibraryContextCache = std::unordered_map<std::string, LibraryContext>;
 LibraryContext findLibraryContext(const std::filesystem::path& file, LibraryContextCache* cache = nullptr);
 
 // A finding: a diagnostic whose code is the rule id, and the name path of the element it is about.

@@ -153,7 +153,7 @@ LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cac
     LibraryContext library;
     for (; !dir.empty(); dir = dir.parent_path()) {
         if (cache) {
-            auto known = cache->find(dir);
+            auto known = cache->find(dir.native());
             if (known != cache->end()) {
                 library = known->second;
                 break;
@@ -175,7 +175,7 @@ LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cac
         if (dir == dir.parent_path()) break;
     }
     if (cache)
-        for (const fs::path& folder : asked) cache->emplace(folder, library);
+        for (const fs::path& folder : asked) cache->emplace(folder.native(), library);
     return library;
 }
 
