@@ -456,3 +456,18 @@ TEST_CASE("equality compares kind, type name and contents") {
     CHECK(parsed("integer", "1") != parsed("boolean", "true"));
     CHECK(parsed("stringarray", "a,b") != parsed("stringarray", "a,c"));
 }
+
+TEST_CASE("a type table in front of a fallback: its own definitions first, then the fallback's") {
+    TypeTable libraryTypes = exampleTypes();
+    TypeTable documentTypes(&libraryTypes);
+    CHECK(documentTypes.find("texcoord_struct") == libraryTypes.find("texcoord_struct"));
+    CHECK(documentTypes.all().empty());  // the fallback's are not copied in
+    documentTypes.add(typeDef("texcoord_struct", {{"u", "float", "1.0"}}));
+    REQUIRE(documentTypes.find("texcoord_struct"));
+    CHECK(documentTypes.find("texcoord_struct")->members.front().name == "u");
+    CHECK(libraryTypes.find("texcoord_struct")->members.front().name == "s");
+    CHECK(documentTypes.find("nosuchtype") == nullptr);
+    // A value of a struct type nested in a fallback type resolves through the document's table.
+    CHECK(parseValue("exampletype", "{2;0.2,0.4,0.6;whiz,bang;{0.2};0.5,0.7}", &documentTypes));
+    CHECK_FALSE(parseValue("exampletype", "{2;0.2,0.4,0.6;whiz,bang;{0.2,0.2};0.5,0.7}", &documentTypes));
+}

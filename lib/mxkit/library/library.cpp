@@ -279,7 +279,7 @@ void LibrarySet::indexEntry(const DocumentIndex& index, std::size_t entryIndex) 
     byCategory_[element.category].push_back(&element);
 
     if (entry.typeDef) {
-        typeDefs_.push_back(*entry.typeDef);
+        types_.add(*entry.typeDef);
     } else if (const NodeDef* nd = entry.nodedef) {
         nodeDefByName_[nd->name] = nd;
         nodeDefsByCategory_[nd->node].push_back(nd);
@@ -301,12 +301,6 @@ std::vector<const LibraryFile*> LibrarySet::files() const {
 const LibraryFile* LibrarySet::findFile(const std::filesystem::path& file) const {
     auto found = loaded_.find(canonicalPath(file));
     return found == loaded_.end() ? nullptr : found->second;
-}
-
-const TypeDef* LibrarySet::typeDef(std::string_view name) const {
-    for (const TypeDef& def : typeDefs_)
-        if (def.name == name) return &def;
-    return nullptr;
 }
 
 const Element* LibrarySet::element(std::string_view name) const {

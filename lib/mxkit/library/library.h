@@ -137,10 +137,11 @@ public:
     // The file of the set a top-level element was read from; null for an element of no file of the set.
     const LibraryFile* fileOf(const Element* element) const;
 
-    // The <typedef>s, in load order (built-in types are declared by stdlib's typedefs too). TypeTable is
-    // the model's view of them; filling one is the caller's choice.
-    const std::vector<TypeDef>& typeDefs() const { return typeDefs_; }
-    const TypeDef* typeDef(std::string_view name) const;
+    // The <typedef>s, in load order (built-in types are declared by stdlib's typedefs too).
+    const std::vector<TypeDef>& typeDefs() const { return types_.all(); }
+    const TypeDef* typeDef(std::string_view name) const { return types_.find(name); }
+    // The same as a TypeTable, to parse values with or to put behind a document's own (its fallback).
+    const TypeTable& types() const { return types_; }
 
     // Every indexed nodedef, in load order.
     const std::vector<const NodeDef*>& nodeDefs() const { return nodeDefs_; }
@@ -211,7 +212,7 @@ private:
     std::unordered_map<std::string_view, const Element*> byName_;
     std::vector<const Element*> ordered_;  // every indexed element, load order
     std::unordered_map<std::string_view, std::vector<const Element*>> byCategory_;  // likewise, per category
-    std::vector<TypeDef> typeDefs_;
+    TypeTable types_;
     std::vector<const NodeDef*> nodeDefs_;
     std::unordered_map<std::string_view, const NodeDef*> nodeDefByName_;
     std::unordered_map<std::string_view, std::vector<const NodeDef*>> nodeDefsByCategory_;

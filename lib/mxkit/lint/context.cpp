@@ -55,9 +55,9 @@ void Findings::addAt(SourceLocation where, std::string message, std::string elem
     items_.push_back(std::move(f));
 }
 
-Definitions::Definitions(const LibrarySet& libraries, const Document* document) : libraries_(&libraries) {
+Definitions::Definitions(const LibrarySet& libraries, const Document* document)
+    : libraries_(&libraries), types_(&libraries.types()) {
     if (document) own_.addBorrowedDocument(*document);
-    for (const TypeDef& t : libraries.typeDefs()) types_.add(t);
     for (const TypeDef& t : own_.typeDefs()) types_.add(t);
 }
 

@@ -121,7 +121,7 @@ bool TypeTable::add(TypeDef def) {
 const TypeDef* TypeTable::find(std::string_view name) const {
     for (const TypeDef& def : defs_)
         if (def.name == name) return &def;
-    return nullptr;
+    return fallback_ ? fallback_->find(name) : nullptr;
 }
 
 }  // namespace mxkit

@@ -50,13 +50,18 @@ struct TypeDef {
 // The custom types a document (and its libraries) declare; built-in types need no entry.
 class TypeTable {
 public:
+    // `fallback` (which must outlive this table) answers for the names this one has none of: a document's
+    // types in front of its libraries', without copying the libraries' into every document's table.
+    explicit TypeTable(const TypeTable* fallback = nullptr) : fallback_(fallback) {}
     // Adds or replaces a definition; returns false when one of that name was already present.
     bool add(TypeDef def);
     const TypeDef* find(std::string_view typeName) const;
+    // This table's own definitions, not the fallback's.
     const std::vector<TypeDef>& all() const { return defs_; }
 
 private:
     std::vector<TypeDef> defs_;
+    const TypeTable* fallback_;
 };
 
 }  // namespace mxkit
