@@ -179,15 +179,23 @@ LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cac
     return library;
 }
 
-std::string displayPath(const std::string& path) {
-    fs::path p(path);
-    if (!p.is_absolute()) return path;
+std::string displayPath(const std::string& path) { return DisplayPaths()(path); }
+
+DisplayPaths::DisplayPaths() {
     std::error_code ec;
     fs::path cwd = fs::current_path(ec);
-    if (ec) return path;
-    fs::path relative = p.lexically_normal().lexically_relative(cwd);
-    if (relative.empty() || *relative.begin() == "..") return path;
-    return relative.string();
+    if (!ec) workingFolder_ = std::move(cwd);
+}
+
+const std::string& DisplayPaths::operator()(const std::string& path) {
+    auto [it, inserted] = shown_.try_emplace(path);
+    if (!inserted) return it->second;
+    it->second = path;
+    fs::path p(path);
+    if (!p.is_absolute() || !workingFolder_) return it->second;
+    fs::path relative = p.lexically_normal().lexically_relative(*workingFolder_);
+    if (!relative.empty() && *relative.begin() != "..") it->second = relative.string();
+    return it->second;
 }
 
 // ---- Severity and selection ----------------------------------------------------------------------------

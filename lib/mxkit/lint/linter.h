@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mxkit/library/library.h"
@@ -98,5 +99,17 @@ std::optional<Severity> effectiveSeverity(const Rule& rule, const LintOptions& o
 
 // The path as the user should see it: relative to the working folder when below it, else as given.
 std::string displayPath(const std::string& path);
+
+// displayPath for many paths (a report's findings): the working folder is read once, and each path's answer
+// is remembered (a report names a few files many times; each answer costs path arithmetic).
+class DisplayPaths {
+public:
+    DisplayPaths();
+    const std::string& operator()(const std::string& path);
+
+private:
+    std::optional<std::filesystem::path> workingFolder_;  // none when it cannot be read
+    std::unordered_map<std::string, std::string> shown_;
+};
 
 }  // namespace mxkit::lint

@@ -14,19 +14,18 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-std::string shownFile(const Finding& f) { return displayPath(f.diagnostic.location.path()); }
-
-std::string locationText(const SourceLocation& where) {
+std::string locationText(const SourceLocation& where, DisplayPaths& displayPath) {
     SourceLocation shown = where;
     if (where.file) shown.file = std::make_shared<std::string>(displayPath(where.path()));
     return shown.str();
 }
 
 std::string text(const LintReport& report, bool color) {
+    DisplayPaths displayPath;
     std::string out;
     for (const Finding& f : report.findings) {
         const Diagnostic& d = f.diagnostic;
-        std::string where = locationText(d.location);
+        std::string where = locationText(d.location, displayPath);
         const char* tint = d.severity == Severity::Error ? "\x1b[1;31m" : d.severity == Severity::Warning ? "\x1b[1;35m" : "\x1b[1;36m";
         if (color) {
             if (!where.empty()) out += fmt::format("\x1b[1m{}:\x1b[0m ", where);
@@ -36,7 +35,7 @@ std::string text(const LintReport& report, bool color) {
             out += fmt::format("{}: {} [{}]\n", severityName(d.severity), d.message, d.code);
         }
         for (const Diagnostic::Related& r : d.related) {
-            std::string at = locationText(r.location);
+            std::string at = locationText(r.location, displayPath);
             out += fmt::format("  {}{}{}note:{} {}\n", at, at.empty() ? "" : ": ", color ? "\x1b[1;36m" : "",
                                color ? "\x1b[0m" : "", r.message);
         }
@@ -50,6 +49,7 @@ ordered_json summary(const LintReport& report) {
 }
 
 std::string json(const LintReport& report) {
+    DisplayPaths displayPath;
     ordered_json root;
     root["tool"] = "mxlint";
     root["version"] = MXKIT_VERSION;
@@ -57,7 +57,7 @@ std::string json(const LintReport& report) {
     root["diagnostics"] = ordered_json::array();
     for (const Finding& f : report.findings) {
         const Diagnostic& d = f.diagnostic;
-        ordered_json item{{"rule", d.code}, {"severity", severityWord(d.severity)}, {"file", shownFile(f)},
+        ordered_json item{{"rule", d.code}, {"severity", severityWord(d.severity)}, {"file", displayPath(d.location.path())},
                           {"line", d.location.line}, {"column", d.location.column}, {"message", d.message},
                           {"element", f.element}};
         if (!d.related.empty()) {
@@ -76,7 +76,7 @@ const char* sarifLevel(Severity s) {
     return s == Severity::Error ? "error" : s == Severity::Warning ? "warning" : "note";
 }
 
-ordered_json sarifLocation(const SourceLocation& where, const std::string& message = {}) {
+ordered_json sarifLocation(const SourceLocation& where, DisplayPaths& displayPath, const std::string& message = {}) {
     ordered_json physical{{"artifactLocation", {{"uri", std::filesystem::path(displayPath(where.path())).generic_string()}}}};
     if (where.known()) {
         ordered_json region{{"startLine", where.line}};
@@ -89,6 +89,7 @@ ordered_json sarifLocation(const SourceLocation& where, const std::string& messa
 }
 
 std::string sarif(const LintReport& report) {
+    DisplayPaths displayPath;
     ordered_json rules = ordered_json::array();
     std::map<std::string, std::size_t> ruleIndex;
     for (const Rule* rule : allRules()) {
@@ -107,12 +108,12 @@ std::string sarif(const LintReport& report) {
         if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
         result["level"] = sarifLevel(d.severity);
         result["message"] = {{"text", d.message}};
-        result["locations"] = ordered_json::array({sarifLocation(d.location)});
+        result["locations"] = ordered_json::array({sarifLocation(d.location, displayPath)});
         if (!f.element.empty())
             result["locations"][0]["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
         if (!d.related.empty()) {
             result["relatedLocations"] = ordered_json::array();
-            for (const Diagnostic::Related& r : d.related) result["relatedLocations"].push_back(sarifLocation(r.location, r.message));
+            for (const Diagnostic::Related& r : d.related) result["relatedLocations"].push_back(sarifLocation(r.location, displayPath, r.message));
         }
         results.push_back(std::move(result));
     }
@@ -144,11 +145,12 @@ std::string escapeData(std::string_view s, bool property) {
 }
 
 std::string github(const LintReport& report) {
+    DisplayPaths displayPath;
     std::string out;
     for (const Finding& f : report.findings) {
         const Diagnostic& d = f.diagnostic;
         const char* command = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "notice";
-        std::string properties = "file=" + escapeData(std::filesystem::path(shownFile(f)).generic_string(), true);
+        std::string properties = "file=" + escapeData(std::filesystem::path(displayPath(d.location.path())).generic_string(), true);
         if (d.location.line) properties += fmt::format(",line={}", d.location.line);
         if (d.location.column) properties += fmt::format(",col={}", d.location.column);
         properties += ",title=" + escapeData(d.code, true);
