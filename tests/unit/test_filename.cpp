@@ -187,3 +187,35 @@ TEST_CASE("locateFile: absolute, beside the document, then the search path - URI
     CHECK_FALSE(locateFile("cmsscheme:near.png", docFile, sp));
     fs::remove_all(root);
 }
+
+TEST_CASE("SearchPath::find: a found file is spelled lexically normal whatever the spelling of its parts") {
+    namespace fs = std::filesystem;
+    fs::path root = fs::temp_directory_path() /
+                    ("mxkit_find_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    fs::create_directories(root / "lib" / "sub");
+    fs::create_directories(root / "lib" / "folder.png");  // a folder is never the file found
+    std::ofstream(root / "lib" / "tex.png") << "x";
+    std::ofstream(root / "lib" / "sub" / "deep.png") << "x";
+    const fs::path expected = root / "lib" / "tex.png";
+    for (const fs::path& folder : {root / "lib", fs::path(root.string() + "/lib/"), fs::path(root.string() + "//lib"),
+                                   root / "lib" / "." , root / "lib" / "sub" / ".."}) {
+        INFO("folder spelled " << folder.string());
+        SearchPath sp;
+        sp.addPath(folder);
+        CHECK(sp.find("tex.png") == expected);
+        CHECK(sp.find("./tex.png") == expected);
+        CHECK(sp.find("sub/../tex.png") == expected);
+        CHECK(sp.find("sub//deep.png") == root / "lib" / "sub" / "deep.png");
+        CHECK_FALSE(sp.find("folder.png"));
+        CHECK_FALSE(sp.find("missing.png"));
+        fs::path beside = folder;
+        CHECK(sp.find("tex.png", &beside) == expected);
+    }
+    // Beside a document named without a folder: the working folder, as the empty path says.
+    fs::path cwd = fs::current_path();
+    fs::current_path(root / "lib");
+    fs::path none;
+    CHECK(SearchPath().find("tex.png", &none) == fs::path("tex.png"));
+    fs::current_path(cwd);
+    fs::remove_all(root);
+}

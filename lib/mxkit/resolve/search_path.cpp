@@ -1,9 +1,64 @@
 #include "mxkit/resolve/search_path.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <string_view>
 #include <system_error>
 
+#ifndef _WIN32
+#include <sys/stat.h>
+#endif
+
 namespace mxkit {
+namespace {
+
+// Whether a path so spelled is lexically normal already: no empty (doubled or trailing slash), "." or ".."
+// component. Most references and folders are; joining and normalizing them with std::filesystem::path is
+// path arithmetic that cost more than the file check it comes before (a corpus lint tries ~4,000
+// candidates for its filename inputs).
+bool plainSpelling(std::string_view spelling) {
+    for (std::size_t start = 0; start < spelling.size();) {
+        std::size_t end = std::min(spelling.find('/', start), spelling.size());
+        std::string_view part = spelling.substr(start, end - start);
+        if ((part.empty() && start != 0) || part == "." || part == "..") return false;
+        start = end + 1;
+    }
+    return !spelling.empty() && (spelling.size() == 1 || spelling.back() != '/');
+}
+
+// A file, or anything that is not a folder (a device, a link to either): one stat.
+bool isFile(const std::filesystem::path& p) {
+#ifndef _WIN32
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0 && !S_ISDIR(st.st_mode);
+#else
+    std::error_code ec;
+    std::filesystem::file_status status = std::filesystem::status(p, ec);
+    return !ec && std::filesystem::exists(status) && !std::filesystem::is_directory(status);
+#endif
+}
+
+// `directory`/`reference` (relative), lexically normal, when it is a file.
+std::optional<std::filesystem::path> fileIn(const std::filesystem::path& directory, const std::filesystem::path& reference) {
+#ifndef _WIN32
+    const std::string& folder = directory.native();
+    if (plainSpelling(folder) && plainSpelling(reference.native())) {
+        std::string joined;
+        joined.reserve(folder.size() + 1 + reference.native().size());
+        joined += folder;
+        if (joined.back() != '/') joined += '/';
+        joined += reference.native();
+        struct stat st;
+        if (::stat(joined.c_str(), &st) != 0 || S_ISDIR(st.st_mode)) return std::nullopt;
+        return std::filesystem::path(std::move(joined));
+    }
+#endif
+    std::filesystem::path candidate = (directory / reference).lexically_normal();
+    if (isFile(candidate)) return candidate;
+    return std::nullopt;
+}
+
+}  // namespace
 
 char SearchPath::environmentSeparator() {
 #ifdef _WIN32
@@ -46,25 +101,16 @@ std::vector<SearchPathEntry> SearchPath::entries() const {
 
 std::optional<std::filesystem::path> SearchPath::find(const std::filesystem::path& reference,
                                                       const std::filesystem::path* relativeTo) const {
-    std::error_code ec;
-    auto isFile = [&](const std::filesystem::path& p) {
-        return std::filesystem::exists(p, ec) && !std::filesystem::is_directory(p, ec);
-    };
     if (reference.empty()) return std::nullopt;
     if (reference.is_absolute()) {
         if (isFile(reference)) return reference;
         return std::nullopt;
     }
-    if (relativeTo) {
-        std::filesystem::path candidate = (*relativeTo / reference).lexically_normal();
-        if (isFile(candidate)) return candidate;
-    }
-    for (const auto* group : {&paths_, &environment_, &libraries_}) {
-        for (const SearchPathEntry& entry : *group) {
-            std::filesystem::path candidate = (entry.directory / reference).lexically_normal();
-            if (isFile(candidate)) return candidate;
-        }
-    }
+    if (relativeTo)
+        if (std::optional<std::filesystem::path> found = fileIn(*relativeTo, reference)) return found;
+    for (const auto* group : {&paths_, &environment_, &libraries_})
+        for (const SearchPathEntry& entry : *group)
+            if (std::optional<std::filesystem::path> found = fileIn(entry.directory, reference)) return found;
     return std::nullopt;
 }
 
