@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # mxlint benchmarks; prints figures (median of REPEAT runs, default 11).
-#  1. the whole corpus in one mxlint run, against `xmllint --noout` on the same files;
+#  1. the whole corpus in one mxlint run, against `xmllint --noout` on the same files (in turns), target <= 1.5x;
 #  2. one small file, cold (a new process that loads the embedded libraries), target <= 15 ms;
 #  3. a generated 20,000-node document against a 2,000-node one, target <= 12x.
 # Usage: bench/lint.sh [BUILD_DIR] [CORPUS_DIR]
@@ -24,13 +24,22 @@ median_ms() {
 if [ -d "$corpus" ]; then
   mapfile -t files < <(find "$corpus" -name '*.mtlx' | sort)
   printf 'corpus, %d files, one run:\n' "${#files[@]}"
+  # against_xmllint LABEL MXLINT-ARGS...: mxlint and `xmllint --noout` on the same files, in turns; the
+  # ratio is the median of the two's times in the same turn (the target: at most 1.5).
+  against_xmllint() {
+    local label=$1; shift
+    if command -v xmllint >/dev/null; then
+      "$timeit" "$repeat" "$mxlint" "$@" --vs xmllint --noout "${files[@]}" |
+        awk -v label="$label" 'NR == 1 { m = $5 } NR == 2 { x = $5 } NR == 3 { r = $3 }
+          END { printf "  %-30s %7s ms, xmllint %7s ms: ratio %s (target <= 1.5)\n", label, m, x, r }'
+    else
+      printf '  %-30s %7s ms (no xmllint here to compare with)\n' "$label" "$(median_ms "$mxlint" "$@")"
+    fi
+  }
   # mxlint lints files on every core by default (--threads 0); one thread is the like-for-like figure.
-  printf '  mxlint (official libraries):  %s ms\n' "$(median_ms "$mxlint" --no-config --no-default-libraries --library "$corpus/libraries" "$corpus")"
-  printf '  mxlint (embedded libraries):  %s ms\n' "$(median_ms "$mxlint" --no-config "$corpus")"
-  printf '  mxlint (embedded, 1 thread):  %s ms\n' "$(median_ms "$mxlint" --no-config --threads 1 "$corpus")"
-  if command -v xmllint >/dev/null; then
-    printf '  xmllint --noout:              %s ms\n' "$(median_ms xmllint --noout "${files[@]}")"
-  fi
+  against_xmllint 'mxlint (embedded libraries):' --no-config "$corpus"
+  against_xmllint 'mxlint (embedded, 1 thread):' --no-config --threads 1 "$corpus"
+  against_xmllint 'mxlint (official libraries):' --no-config --no-default-libraries --library "$corpus/libraries" "$corpus"
 fi
 
 small="$here/../tests/data/lint/spec/duplicate-name.mtlx"
