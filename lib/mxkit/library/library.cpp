@@ -264,9 +264,9 @@ void LibrarySet::indexEntry(const DocumentIndex& index, std::size_t entryIndex) 
     const Element& element = *entry.element;
     std::string_view name = entry.name;
     if (!name.empty()) {
-        auto [it, inserted] = byName_.emplace(name, &element);
+        auto [it, inserted] = byName_.emplace(name, Named{&element, entry.nodedef, entry.implementation});
         if (!inserted) {
-            const Element* winner = it->second;
+            const Element* winner = it->second.element;
             duplicates_.push_back({std::string(name), winner->category, element.category, winner->location, element.location});
             report(Severity::Warning, "library/duplicate-definition",
                    "<" + element.category + " name=\"" + std::string(name) + "\"> is defined again; the first "
@@ -276,16 +276,17 @@ void LibrarySet::indexEntry(const DocumentIndex& index, std::size_t entryIndex) 
         }
     }
     ordered_.push_back(&element);
-    byCategory_[element.category].push_back(&element);
+    if (!lastCategory_ || lastCategory_->front()->category != element.category)
+        lastCategory_ = &byCategory_[element.category];
+    lastCategory_->push_back(&element);
 
     if (entry.typeDef) {
         types_.add(*entry.typeDef);
     } else if (const NodeDef* nd = entry.nodedef) {
-        nodeDefByName_[nd->name] = nd;
-        nodeDefsByCategory_[nd->node].push_back(nd);
+        if (!lastNode_ || lastNode_->front()->node != nd->node) lastNode_ = &nodeDefsByCategory_[nd->node];
+        lastNode_->push_back(nd);
         nodeDefs_.push_back(nd);
     } else if (const ImplementationDef* impl = entry.implementation) {
-        implementationByName_[impl->name] = impl;
         if (!impl->nodedef.empty()) implementationsByNodeDef_[impl->nodedef].push_back(impl);
     } else if (entry.targetDef) {
         targetInherit_[std::string(name)] = std::string(entry.targetInherit);
@@ -305,7 +306,7 @@ const LibraryFile* LibrarySet::findFile(const std::filesystem::path& file) const
 
 const Element* LibrarySet::element(std::string_view name) const {
     auto it = byName_.find(name);
-    return it == byName_.end() ? nullptr : it->second;
+    return it == byName_.end() ? nullptr : it->second.element;
 }
 
 std::vector<const Element*> LibrarySet::elements(std::string_view category) const {

@@ -209,14 +209,22 @@ private:
     // in their indexes. Building string keys for every set was a large part of loading the libraries again
     // per library set. Hashed: rules look names up hundreds of thousands of times in a corpus run, and
     // nothing iterates them.
-    std::unordered_map<std::string_view, const Element*> byName_;
+    // One entry per name: the element and, when it is one, its nodedef or implementation record.
+    struct Named {
+        const Element* element = nullptr;
+        const NodeDef* nodedef = nullptr;
+        const ImplementationDef* implementation = nullptr;
+    };
+    std::unordered_map<std::string_view, Named> byName_;
     std::vector<const Element*> ordered_;  // every indexed element, load order
     std::unordered_map<std::string_view, std::vector<const Element*>> byCategory_;  // likewise, per category
     TypeTable types_;
     std::vector<const NodeDef*> nodeDefs_;
-    std::unordered_map<std::string_view, const NodeDef*> nodeDefByName_;
     std::unordered_map<std::string_view, std::vector<const NodeDef*>> nodeDefsByCategory_;
-    std::unordered_map<std::string_view, const ImplementationDef*> implementationByName_;
+    // The lists the last element and nodedef went to: a file's elements come in runs of one category, its
+    // nodedefs in runs of one node, and the next one of the run needs no hashing.
+    std::vector<const Element*>* lastCategory_ = nullptr;
+    std::vector<const NodeDef*>* lastNode_ = nullptr;
     std::unordered_map<std::string_view, std::vector<const ImplementationDef*>> implementationsByNodeDef_;
     std::map<std::string, std::string, std::less<>> targetInherit_;
 };

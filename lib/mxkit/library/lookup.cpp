@@ -26,8 +26,8 @@ bool targetListHas(std::string_view list, std::string_view target) {
 }  // namespace
 
 const NodeDef* LibrarySet::nodeDef(std::string_view name) const {
-    auto it = nodeDefByName_.find(name);
-    return it == nodeDefByName_.end() ? nullptr : it->second;
+    auto it = byName_.find(name);
+    return it == byName_.end() ? nullptr : it->second.nodedef;
 }
 
 std::vector<const NodeDef*> LibrarySet::nodeDefsFor(std::string_view category) const {
@@ -149,8 +149,8 @@ NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_vi
 }
 
 const ImplementationDef* LibrarySet::implementation(std::string_view name) const {
-    auto it = implementationByName_.find(name);
-    return it == implementationByName_.end() ? nullptr : it->second;
+    auto it = byName_.find(name);
+    return it == byName_.end() ? nullptr : it->second.implementation;
 }
 
 const Element* LibrarySet::nodeGraph(std::string_view name) const {
