@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <typeindex>
+#include <typeinfo>
 #include <unordered_map>
 #include <vector>
 
@@ -137,6 +139,19 @@ struct LintContext {
     // Set only in the package pass (Linter::lintPackage), which runs the package/ rules once per package
     // folder; null while linting a file, so those rules do nothing there. mxkit/lint/package.h.
     const PackageContext* package = nullptr;
+
+    // What several rules derive from the file and share, built by the first rule that asks (a default-made
+    // T it then fills) and kept while the file is linted: spec::NodeIndex, the nodes of each graph by
+    // name. The rules of one file run one after another, so no rule sees another's half-built T.
+    template <typename T>
+    T& shared() const {
+        std::shared_ptr<void>& slot = shared_[std::type_index(typeid(T))];
+        if (!slot) slot = std::make_shared<T>();
+        return *static_cast<T*>(slot.get());
+    }
+
+private:
+    mutable std::map<std::type_index, std::shared_ptr<void>> shared_;
 };
 
 // Calls `visit(element, ancestry)` for every element below `root` (comments and text skipped), depth first;

@@ -46,17 +46,17 @@ struct CycleFinder {
     }
 };
 
-void checkGraph(const Element& graph, Findings& findings) {
-    NodeIndex nodes;
+void checkGraph(const Element& graph, NodeIndex& nodes, Findings& findings) {
     CycleFinder finder{graph, nodes, findings, {}, {}};
     for (const Element& child : graph.children)
         if (isNode(child) && finder.state[&child] == 0) finder.visit(child);
 }
 
 void check(const LintContext& context, Findings& findings) {
-    checkGraph(context.document->root, findings);
+    NodeIndex& nodes = context.shared<NodeIndex>();
+    checkGraph(context.document->root, nodes, findings);
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
-        if (e.is("nodegraph")) checkGraph(e, findings);
+        if (e.is("nodegraph")) checkGraph(e, nodes, findings);
     });
 }
 

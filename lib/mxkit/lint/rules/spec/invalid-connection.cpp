@@ -8,7 +8,7 @@ using namespace spec;
 
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
-    NodeIndex nodes;
+    NodeIndex& nodes = context.shared<NodeIndex>();
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
         std::string_view nodename = e.attribute("nodename"), nodegraph = e.attribute("nodegraph");

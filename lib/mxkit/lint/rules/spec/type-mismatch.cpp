@@ -54,7 +54,7 @@ std::string connectedType(const LintContext& context, NodeIndex& nodes, const Po
 
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
-    NodeIndex nodes;
+    NodeIndex& nodes = context.shared<NodeIndex>();
     forEachPort(*context.document, [&](const Port& port) {
         std::string_view type = port.element->type();
         if (type.empty()) return;
