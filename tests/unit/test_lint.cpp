@@ -14,6 +14,7 @@
 #include "mxkit/lint/config.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/report.h"
+#include "mxkit/lint/rules/spec/spec_graph.h"
 #include "temp_tree.h"
 
 namespace fs = std::filesystem;
@@ -327,4 +328,34 @@ TEST_CASE("lint lintFiles: the order of the files whatever the threads - a fatal
     CHECK(results[2].fatal->location.path() == badConfig.string());
     CHECK_FALSE(results[3].fatal);
     CHECK(results[3].findings.size() == 1);
+}
+
+TEST_CASE("isNonNodeCategory: definitions, ports and document structure are not nodes, node categories are") {
+    for (const char* c : {"input", "output", "token", "parameter", "nodedef", "nodegraph", "implementation", "typedef",
+                          "member", "unittypedef", "unitdef", "unit", "geompropdef", "targetdef", "attributedef",
+                          "look", "lookgroup", "materialassign", "visibility", "propertyset", "propertysetassign",
+                          "propertyassign", "property", "variantset", "variant", "variantassign", "collection",
+                          "geominfo", "geomprop", "backdrop", "comment", "generic", "newline", "material",
+                          "shaderref", "bindinput", "bindparam", "bindtoken", "override", "materialinherit",
+                          "xi:include", "xinclude:include"}) {
+        INFO(std::string(c));
+        CHECK(lint::spec::isNonNodeCategory(c));
+    }
+    for (const char* c : {"add", "image", "constant", "surfacematerial", "standard_surface", "inputs", "outputs",
+                          "looks", "", "include", "studio:tint", "nodedefs", "propertysetassignx"}) {
+        INFO(std::string(c));
+        CHECK_FALSE(lint::spec::isNonNodeCategory(c));
+    }
+}
+
+TEST_CASE("LintContext::shared: one object per type, made on first use and kept") {
+    lint::LintContext context;
+    struct Counter {
+        int n = 0;
+    };
+    context.shared<Counter>().n += 2;
+    context.shared<Counter>().n += 3;
+    CHECK(context.shared<Counter>().n == 5);
+    CHECK(&context.shared<Counter>() == &context.shared<Counter>());
+    CHECK(context.shared<std::string>().empty());  // another type, another object
 }

@@ -2,7 +2,7 @@
 // What the spec/ rules share: which elements are nodes, the graph a port belongs to, and how connection
 // attributes (nodename, nodegraph, output, interfacename) resolve, following MaterialX's rules.
 
-#include <array>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
@@ -13,26 +13,41 @@
 
 namespace mxkit::lint::spec {
 
-// Categories that are never node instances, at a document's top level or inside a nodegraph.
+// Whether `c` is one of `names`.
+inline bool oneOf(std::string_view c, std::initializer_list<std::string_view> names) {
+    for (std::string_view n : names)
+        if (c == n) return true;
+    return false;
+}
+
+// Categories that are never node instances, at a document's top level or inside a nodegraph. Rules ask
+// this for every element they walk, several times per element and file: a switch on the length compares
+// a category with the few names of its length only.
 inline bool isNonNodeCategory(std::string_view c) {
-    static constexpr std::string_view kNonNodes[] = {
-        "input", "output", "token", "parameter", "nodedef", "nodegraph", "implementation", "typedef", "member",
-        "unittypedef", "unitdef", "unit", "geompropdef", "targetdef", "attributedef", "look", "lookgroup",
-        "materialassign", "visibility", "propertyset", "propertysetassign", "propertyassign", "property",
-        "variantset", "variant", "variantassign", "collection", "geominfo", "geomprop", "backdrop", "comment",
-        "generic", "newline", "material", "shaderref", "bindinput", "bindparam", "bindtoken", "override",
-        "materialinherit"};
-    // Grouped by length once: rules ask this for every element they walk, several times per element and
-    // file, and a category is then compared with the few names of its length only.
-    constexpr std::size_t kLongest = 24;
-    static const auto byLength = [] {
-        std::array<std::vector<std::string_view>, kLongest + 1> groups;
-        for (std::string_view n : kNonNodes) groups[n.size()].push_back(n);
-        return groups;
-    }();
-    if (c.size() <= kLongest)
-        for (std::string_view n : byLength[c.size()])
-            if (c == n) return true;
+    bool listed = false;
+    switch (c.size()) {
+        case 4: listed = oneOf(c, {"unit", "look"}); break;
+        case 5: listed = oneOf(c, {"input", "token"}); break;
+        case 6: listed = oneOf(c, {"output", "member"}); break;
+        case 7:
+            listed = oneOf(c, {"nodedef", "typedef", "unitdef", "variant", "comment", "generic", "newline"});
+            break;
+        case 8: listed = oneOf(c, {"property", "geominfo", "geomprop", "backdrop", "material", "override"}); break;
+        case 9:
+            listed = oneOf(c, {"parameter", "nodegraph", "targetdef", "lookgroup", "shaderref", "bindinput",
+                            "bindparam", "bindtoken"});
+            break;
+        case 10: listed = oneOf(c, {"visibility", "variantset", "collection"}); break;
+        case 11: listed = oneOf(c, {"unittypedef", "geompropdef", "propertyset"}); break;
+        case 12: listed = oneOf(c, {"attributedef"}); break;
+        case 13: listed = oneOf(c, {"variantassign"}); break;
+        case 14: listed = oneOf(c, {"implementation", "materialassign", "propertyassign"}); break;
+        case 15: listed = oneOf(c, {"materialinherit"}); break;
+        case 17: listed = oneOf(c, {"propertysetassign"}); break;
+        default: break;
+    }
+    if (listed) return true;
+    // An XInclude, whatever its prefix ("xi:include").
     std::size_t colon = c.find(':');
     return colon != std::string_view::npos && c.substr(colon) == ":include";
 }
