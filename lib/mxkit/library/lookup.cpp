@@ -65,12 +65,13 @@ std::vector<PortDef> mergePorts(const std::vector<const NodeDef*>& chain, bool i
 
 }  // namespace
 
+// (Most nodedefs inherit from none: no chain to look up, and no set to build for finding a cycle in it.)
 std::vector<PortDef> LibrarySet::allInputs(const NodeDef& nodedef) const {
-    return mergePorts(inheritChain(nodedef), true);
+    return mergePorts(nodedef.inherit.empty() ? std::vector<const NodeDef*>{&nodedef} : inheritChain(nodedef), true);
 }
 
 std::vector<PortDef> LibrarySet::allOutputs(const NodeDef& nodedef) const {
-    return mergePorts(inheritChain(nodedef), false);
+    return mergePorts(nodedef.inherit.empty() ? std::vector<const NodeDef*>{&nodedef} : inheritChain(nodedef), false);
 }
 
 std::string LibrarySet::outputType(const NodeDef& nodedef) const {
