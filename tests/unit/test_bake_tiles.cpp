@@ -2,6 +2,9 @@
 // the number of threads.
 #include "bake_harness.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include "mxkit/bake/tile_renderer.h"
 
 using namespace mxkit;
@@ -79,12 +82,14 @@ TEST_CASE("bake: --samples N averages N x N stratified samples per texel") {
     CHECK(readImage(scratch.root / "four.exr").at(0, 0, 1) == doctest::Approx(0.3125));
 }
 
-TEST_CASE("bake: the same pixels, byte for byte, with 1 and 2 threads") {
+TEST_CASE("bake: the same pixels, bit for bit, with 1 and 2 threads") {
+    // The pixels as decoded, not the files: TIFF and OpenEXR files carry the time they were written
+    // (OpenImageIO's DateTime), and two bakes a second apart differ there.
     Scratch scratch;
     ReadResult marble = readDocumentFromFile(fs::path(MXKIT_TEST_DATA) / ".." / ".." / "examples" / "materials" / "marble.mtlx");
     REQUIRE(marble.document);
     for (const char* ext : {"png", "exr", "tif"}) {
-        std::vector<std::string> bytes;
+        std::vector<Image> images;
         for (int threads : {1, 2}) {
             BakeOptions options;
             options.element = "NG_marble/base_color";
@@ -94,10 +99,17 @@ TEST_CASE("bake: the same pixels, byte for byte, with 1 and 2 threads") {
             options.threads = threads;
             BakeResult r = bake::bake(*marble.document, standardLibraries(), options);
             REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
-            bytes.push_back(fileBytes(options.output));
+            images.push_back(readImage(options.output));
         }
-        CHECK_MESSAGE(bytes[0] == bytes[1], ext);
-        CHECK(bytes[0].size() > 100);
+        INFO(ext);
+        REQUIRE(images[0].width == 150);
+        REQUIRE(images[0].height == 70);
+        CHECK(images[0].channels == images[1].channels);
+        REQUIRE(images[0].pixels.size() == images[1].pixels.size());
+        CHECK(std::memcmp(images[0].pixels.data(), images[1].pixels.data(), images[0].pixels.size() * sizeof(float)) == 0);
+        // Not a flat image, which any thread count would get right.
+        CHECK(std::any_of(images[0].pixels.begin(), images[0].pixels.end(),
+                          [&](float p) { return p != images[0].pixels.front(); }));
     }
 }
 
