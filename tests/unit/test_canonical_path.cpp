@@ -40,3 +40,25 @@ TEST_CASE("canonicalPath: a relative path is taken from the working folder") {
     fs::current_path(before);
     CHECK(relative == fs::canonical(tree / "x.mtlx"));
 }
+
+TEST_CASE("canonicalPath: \"..\" after a link is the link's parent, and the files below a \"..\" folder resolve each") {
+    mxkit_test::TempTree tree;
+    fs::path inner = tree.write("real/sub/inner.mtlx", "<materialx/>");
+    fs::path beside = tree.write("real/beside/b.mtlx", "<materialx/>");
+    fs::path other = tree.write("real/beside/deeper/c.mtlx", "<materialx/>");
+    std::error_code ec;
+    fs::create_directory_symlink(tree / "real" / "sub", tree / "link", ec);
+    if (!ec) {
+        // tree/link/.. is tree/real, not tree: the part up to ".." is resolved whole.
+        CHECK(canonicalPath(tree / "link/../beside/b.mtlx") == fs::canonical(beside));
+        CHECK(canonicalPath(tree / "link/../beside/deeper/c.mtlx") == fs::canonical(other));
+        CHECK(canonicalPath(tree / "link/inner.mtlx") == fs::canonical(inner));
+    }
+    // Several files below one folder spelled with "..": each its own answer, the folder's part shared.
+    CHECK(canonicalPath(tree / "real/sub/../beside/b.mtlx") == fs::canonical(beside));
+    CHECK(canonicalPath(tree / "real/sub/../beside/deeper/c.mtlx") == fs::canonical(other));
+    CHECK(canonicalPath(tree / "real/sub/..") == fs::canonical(tree / "real"));
+    CHECK(canonicalPath(tree / "real/sub/../beside/missing.mtlx") == fs::canonical(tree / "real/beside") / "missing.mtlx");
+    // A doubled slash after the "..": still one name.
+    CHECK(canonicalPath(fs::path((tree / "real/sub/..").string() + "//beside/b.mtlx")) == fs::canonical(beside));
+}

@@ -1,8 +1,10 @@
 #include "mxkit/resolve/canonical_path.h"
 
+#include <algorithm>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <unordered_map>
 
@@ -47,6 +49,42 @@ std::filesystem::path resolve(const std::filesystem::path& normal) {
     return known().emplace(normal.native(), std::move(canonical)).first->second;
 }
 
+// The canonical form of an absolute path that lexically_normal would change: "." or ".." parts,
+// doubled slashes. The part up to the last "." or ".." is resolved whole, since ".." after a link means the
+// link's parent, and remembered by its spelling (the files below a folder given as "../libs" share it);
+// the plain rest is resolved folder by folder, as resolve does. (Resolving each such file whole was a
+// readlink per component: ~2,300 of them for a corpus given that way.)
+std::filesystem::path resolveSpelled(const std::filesystem::path& absolute) {
+    auto whole = [&](const std::filesystem::path& p) {
+        std::error_code ec;
+        std::filesystem::path canonical = std::filesystem::weakly_canonical(p, ec);
+        return ec ? p.lexically_normal() : canonical;
+    };
+    const std::string& spelled = absolute.native();
+    std::size_t cut = 0;
+    for (std::size_t start = 0; start < spelled.size();) {
+        std::size_t end = std::min(spelled.find('/', start), spelled.size());
+        std::string_view part(spelled.data() + start, end - start);
+        if (part == "." || part == "..") cut = end;
+        start = end + 1;
+    }
+    if (cut == 0 || !absolute.is_absolute()) return whole(absolute);  // a doubled slash only; or no working folder
+    std::string head = spelled.substr(0, cut);
+    std::filesystem::path headCanonical;
+    if (auto answer = remembered(head)) {
+        headCanonical = *answer;
+    } else {
+        headCanonical = whole(head);
+        std::lock_guard<std::mutex> lock(knownMutex());
+        known().emplace(head, headCanonical);
+    }
+    // (The rest without its leading slashes: a doubled one would make it an absolute path of its own.)
+    std::size_t rest = std::min(spelled.find_first_not_of('/', cut), spelled.size());
+    std::filesystem::path joined = rest < spelled.size() ? headCanonical / spelled.substr(rest) : headCanonical;
+    if (joined.is_absolute() && joined.lexically_normal() == joined) return resolve(joined);
+    return whole(absolute);
+}
+
 }  // namespace
 
 std::filesystem::path canonicalPath(const std::filesystem::path& path) {
@@ -57,14 +95,7 @@ std::filesystem::path canonicalPath(const std::filesystem::path& path) {
     std::filesystem::path absolute = path.is_absolute() ? path : std::filesystem::absolute(path, ec);
     if (ec) absolute = path;
     std::filesystem::path normal = absolute.lexically_normal();
-    std::filesystem::path canonical;
-    if (normal == absolute && normal.is_absolute()) {
-        canonical = resolve(normal);
-    } else {
-        // "." or ".." in the path: resolved whole, since ".." after a link means the link's parent.
-        canonical = std::filesystem::weakly_canonical(absolute, ec);
-        if (ec) canonical = normal;
-    }
+    std::filesystem::path canonical = normal == absolute && normal.is_absolute() ? resolve(normal) : resolveSpelled(absolute);
     if (path.is_absolute()) {
         std::lock_guard<std::mutex> lock(knownMutex());
         known().emplace(path.native(), canonical);
