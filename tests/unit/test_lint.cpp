@@ -285,6 +285,31 @@ TEST_CASE("lint library context: the cache gives the same answers, for every fol
     CHECK(findLibraryContext(outside, &cache).folder == findLibraryContext(outside).folder);
 }
 
+TEST_CASE("lint library context: the library folder is spelled as the file is, when dropping names gives it") {
+    mxkit_test::TempTree tree;
+    tree.write("libs/foo/foo_defs.mtlx", "<materialx version=\"1.39\">\n  <nodedef name=\"ND_foo_float\" node=\"foo\">"
+                                         "<output name=\"out\" type=\"float\"/></nodedef>\n</materialx>\n");
+    tree.write("libs/foo/materials/m.mtlx", "<materialx version=\"1.39\"/>\n");
+    tree.write("other/x.mtlx", "<materialx version=\"1.39\"/>\n");
+    fs::path before = fs::current_path();
+    fs::current_path(tree.root());
+    CHECK(findLibraryContext("libs/foo/materials/m.mtlx").folder == fs::path("libs/foo"));
+    CHECK(findLibraryContext("other/../libs/foo/materials/m.mtlx").folder == fs::path("other/../libs/foo"));
+    // A ".." among the names to drop: the absolute, lexically normal folder instead.
+    CHECK(findLibraryContext("libs/foo/materials/../materials/m.mtlx").folder ==
+          fs::absolute("libs/foo").lexically_normal());
+    CHECK(findLibraryContext("libs/foo/foo_defs.mtlx").folder == fs::path("libs/foo"));
+    // The library's own file, given so, is linted from the read its library set made with that spelling.
+    LintOptions options;
+    options.useConfig = false;
+    options.useDefaultLibraries = false;
+    Linter linter(options);
+    FileLint lint = linter.lintFile("other/../libs/foo/foo_defs.mtlx");
+    CHECK_FALSE(lint.fatal);
+    CHECK(sharedLibraryRead("other/../libs/foo/foo_defs.mtlx", options.load.limits));
+    fs::current_path(before);
+}
+
 TEST_CASE("lint lintFiles: the order of the files whatever the threads - a fatal file in its place") {
     mxkit_test::TempTree tree;
     std::vector<fs::path> files;

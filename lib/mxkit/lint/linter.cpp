@@ -146,12 +146,33 @@ const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression")
 
 // ---- Library context -----------------------------------------------------------------------------------
 
+namespace {
+
+// The library folder found `up` levels above the folder of `file`, spelled as `file` is when that spelling
+// can be had by dropping plain trailing names; else `found` (absolute, lexically normal). A library set
+// spells its files after its root, and the linter lints a library's file from its set's read only when
+// the spellings agree (the read's locations name the file): a folder given as "../libs" or "corpus/libs"
+// would otherwise have every library file read twice.
+fs::path spelledLike(const fs::path& file, std::size_t up, const fs::path& found) {
+    fs::path spelled = file.parent_path();
+    for (; up > 0 && !spelled.empty(); --up) {
+        fs::path name = spelled.filename();
+        if (name.empty() || name == "." || name == "..") return found;
+        spelled = spelled.parent_path();
+    }
+    fs::path last = spelled.filename();
+    if (up > 0 || last.empty() || last == "." || last == "..") return found;
+    return spelled;
+}
+
+}  // namespace
+
 LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cache) {
     std::error_code ec;
     fs::path dir = fs::absolute(file, ec).lexically_normal().parent_path();
     std::vector<fs::path> asked;  // folders looked at on the way up, all in the library found (or none)
     LibraryContext library;
-    for (; !dir.empty(); dir = dir.parent_path()) {
+    for (std::size_t up = 0; !dir.empty(); dir = dir.parent_path(), ++up) {
         if (cache) {
             auto known = cache->find(dir.native());
             if (known != cache->end()) {
@@ -168,7 +189,7 @@ LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cac
         }
         // The folders of MaterialX's own libraries count too, although some (bxdf) hold no *_defs.mtlx.
         if (holdsDefs || (isOfficialLibraryName(dir.filename().string()) && dir.parent_path().filename() == "libraries")) {
-            library = {dir, dir.filename().string()};
+            library = {spelledLike(file, up, dir), dir.filename().string()};
             break;
         }
         ec.clear();
