@@ -278,8 +278,8 @@ TEST_CASE("lint library context: the cache gives the same answers, for every fol
     LibraryContextCache cache;
     CHECK(findLibraryContext(deep, &cache).name == "foo");
     // The folders between the file and its library were remembered with the library's answer.
-    REQUIRE(cache.count(fs::absolute(tree / "foo/materials").lexically_normal()) == 1);
-    CHECK(cache.at(fs::absolute(tree / "foo/materials").lexically_normal()).name == "foo");
+    REQUIRE(cache.folders.count(fs::absolute(tree / "foo/materials").lexically_normal()) == 1);
+    CHECK(cache.folders.at(fs::absolute(tree / "foo/materials").lexically_normal()).name == "foo");
     CHECK(findLibraryContext(tree / "foo/materials/c.mtlx", &cache).name == "foo");
     CHECK(findLibraryContext(outside, &cache).folder.empty());
     CHECK(findLibraryContext(outside, &cache).folder == findLibraryContext(outside).folder);
@@ -299,6 +299,14 @@ TEST_CASE("lint library context: the library folder is spelled as the file is, w
     CHECK(findLibraryContext("libs/foo/materials/../materials/m.mtlx").folder ==
           fs::absolute("libs/foo").lexically_normal());
     CHECK(findLibraryContext("libs/foo/foo_defs.mtlx").folder == fs::path("libs/foo"));
+    // One cache, several spellings: each file gets the folder spelled its own way.
+    LibraryContextCache cache;
+    CHECK(findLibraryContext("libs/foo/materials/m.mtlx", &cache).folder == fs::path("libs/foo"));
+    CHECK(findLibraryContext(tree / "libs/foo/foo_defs.mtlx", &cache).folder ==
+          fs::absolute(tree / "libs/foo").lexically_normal());
+    CHECK(findLibraryContext("other/../libs/foo/foo_defs.mtlx", &cache).folder == fs::path("other/../libs/foo"));
+    CHECK(findLibraryContext("libs/foo/materials/../materials/m.mtlx", &cache).folder ==
+          fs::absolute("libs/foo").lexically_normal());
     // The library's own file, given so, is linted from the read its library set made with that spelling.
     LintOptions options;
     options.useConfig = false;

@@ -30,11 +30,17 @@ struct LibraryContext {
     std::filesystem::path folder;  // empty when the file is in no library
     std::string name;              // the folder's name ("stdlib", "studiolib")
 };
-// Folders already looked at, by absolute path (lexically normal, as a string), with the library each
-// belongs to: a run over many files asks the same folders again, and each answer costs a listing of the
-// folder and of its ancestors. (Hashed strings: comparing filesystem::paths goes component by component,
-// and a map of them cost more than the rest of a cached answer.)
-using LibraryContextCache = std::unordered_map<std::string, LibraryContext>;
+// What findLibraryContext has worked out, for a run over many files that asks the same folders again.
+// (Hashed strings: comparing filesystem::paths goes component by component, and a map of them cost more
+// than the rest of a cached answer.)
+struct LibraryContextCache {
+    // Folders already looked at, by absolute, lexically normal path, with the library each belongs to
+    // (its folder absolute and lexically normal too): each answer costs a listing of the folder and of its
+    // ancestors.
+    std::unordered_map<std::string, LibraryContext> folders;
+    // A file's folder as the file spells it, with its library folder spelled the same way.
+    std::unordered_map<std::string, std::filesystem::path> spellings;
+};
 LibraryContext findLibraryContext(const std::filesystem::path& file, LibraryContextCache* cache = nullptr);
 
 // A finding: a diagnostic whose code is the rule id, and the name path of the element it is about.

@@ -148,34 +148,38 @@ const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression")
 
 namespace {
 
-// The library folder found `up` levels above the folder of `file`, spelled as `file` is when that spelling
-// can be had by dropping plain trailing names; else `found` (absolute, lexically normal). A library set
-// spells its files after its root, and the linter lints a library's file from its set's read only when
-// the spellings agree (the read's locations name the file): a folder given as "../libs" or "corpus/libs"
-// would otherwise have every library file read twice.
-fs::path spelledLike(const fs::path& file, std::size_t up, const fs::path& found) {
+// The library folder `found` (absolute, lexically normal; an ancestor of `dir`, the folder of `file` made
+// so), spelled as `file` is when that spelling can be had by dropping plain trailing names and names the
+// same folder (a ".." after a link would not); else `found`. A library set spells its files after its
+// root, and the linter lints a library's file from its set's read only when the spellings agree (the
+// read's locations name the file): a folder given as "../libs" or "corpus/libs" would otherwise have
+// every library file read twice.
+fs::path spelledLike(const fs::path& file, fs::path dir, const fs::path& found) {
     fs::path spelled = file.parent_path();
-    for (; up > 0 && !spelled.empty(); --up) {
+    for (; dir != found; dir = dir.parent_path()) {
         fs::path name = spelled.filename();
-        if (name.empty() || name == "." || name == "..") return found;
+        if (spelled.empty() || name.empty() || name == "." || name == ".." || dir == dir.parent_path()) return found;
         spelled = spelled.parent_path();
     }
     fs::path last = spelled.filename();
-    if (up > 0 || last.empty() || last == "." || last == "..") return found;
-    return spelled;
+    if (last.empty() || last == "." || last == "..") return found;
+    // Without a "..", the spelling names the folder found; with one, it does unless a link is in the way.
+    bool dotDot = std::any_of(spelled.begin(), spelled.end(), [](const fs::path& part) { return part == ".."; });
+    return !dotDot || canonicalPath(spelled) == canonicalPath(found) ? spelled : found;
 }
 
 }  // namespace
 
 LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cache) {
     std::error_code ec;
-    fs::path dir = fs::absolute(file, ec).lexically_normal().parent_path();
+    const fs::path start = fs::absolute(file, ec).lexically_normal().parent_path();
+    fs::path dir = start;
     std::vector<fs::path> asked;  // folders looked at on the way up, all in the library found (or none)
-    LibraryContext library;
-    for (std::size_t up = 0; !dir.empty(); dir = dir.parent_path(), ++up) {
+    LibraryContext library;  // its folder absolute, as the cache keeps it; spelled like `file` at the end
+    for (; !dir.empty(); dir = dir.parent_path()) {
         if (cache) {
-            auto known = cache->find(dir.native());
-            if (known != cache->end()) {
+            auto known = cache->folders.find(dir.native());
+            if (known != cache->folders.end()) {
                 library = known->second;
                 break;
             }
@@ -189,14 +193,22 @@ LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cac
         }
         // The folders of MaterialX's own libraries count too, although some (bxdf) hold no *_defs.mtlx.
         if (holdsDefs || (isOfficialLibraryName(dir.filename().string()) && dir.parent_path().filename() == "libraries")) {
-            library = {spelledLike(file, up, dir), dir.filename().string()};
+            library = {dir, dir.filename().string()};
             break;
         }
         ec.clear();
         if (dir == dir.parent_path()) break;
     }
     if (cache)
-        for (const fs::path& folder : asked) cache->emplace(folder.native(), library);
+        for (const fs::path& folder : asked) cache->folders.emplace(folder.native(), library);
+    if (library.folder.empty()) return library;
+    if (!cache) {
+        library.folder = spelledLike(file, start, library.folder);
+        return library;
+    }
+    auto [spelling, added] = cache->spellings.try_emplace(file.parent_path().native());
+    if (added) spelling->second = spelledLike(file, start, library.folder);
+    library.folder = spelling->second;
     return library;
 }
 
@@ -391,7 +403,7 @@ std::vector<FileLint> Linter::lintFiles(const std::vector<fs::path>& files, unsi
     try {
         for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
         if (threads > 1)
-            for (const fs::path& file : files) setUp(file);
+            for (std::size_t i = 0; i < files.size() && !failed; ++i) setUp(files[i]);
         work();
     } catch (...) {
         failure = std::current_exception();
