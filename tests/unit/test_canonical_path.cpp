@@ -62,3 +62,14 @@ TEST_CASE("canonicalPath: \"..\" after a link is the link's parent, and the file
     // A doubled slash after the "..": still one name.
     CHECK(canonicalPath(fs::path((tree / "real/sub/..").string() + "//beside/b.mtlx")) == fs::canonical(beside));
 }
+
+TEST_CASE("canonicalPath: a folder with a trailing slash is the folder") {
+    mxkit_test::TempTree tree;
+    tree.write("libs/a/a_defs.mtlx", "<materialx/>");
+    fs::path real = fs::canonical(tree / "libs");
+    CHECK(canonicalPath(tree / "libs") == real);
+    CHECK(canonicalPath(fs::path((tree / "libs").string() + "/")) == real);
+    CHECK(canonicalPath(fs::path((tree / "libs/a/..").string() + "/")) == real);
+    CHECK(canonicalPath(fs::path((tree / "libs/a/../").string() + "//")) == real);
+    CHECK(canonicalPath("/") == fs::path("/"));
+}

@@ -94,11 +94,21 @@ std::filesystem::path canonicalPath(const std::filesystem::path& path) {
     std::error_code ec;
     std::filesystem::path absolute = path.is_absolute() ? path : std::filesystem::absolute(path, ec);
     if (ec) absolute = path;
+    // A relative path is remembered by its absolute spelling (the working folder's and its own): asked
+    // again while the working folder stays, it needs no more than that.
+    const std::string asked = absolute.native();
+    if (!path.is_absolute() && absolute.is_absolute())
+        if (auto answer = remembered(asked)) return *answer;
+    // A folder named with a trailing slash ("libs/") is the folder: one name either way.
+    if (std::string spelled = absolute.native(); spelled.size() > 1 && spelled.back() == '/') {
+        while (spelled.size() > 1 && spelled.back() == '/') spelled.pop_back();
+        absolute = spelled;
+    }
     std::filesystem::path normal = absolute.lexically_normal();
     std::filesystem::path canonical = normal == absolute && normal.is_absolute() ? resolve(normal) : resolveSpelled(absolute);
-    if (path.is_absolute()) {
+    if (absolute.is_absolute()) {
         std::lock_guard<std::mutex> lock(knownMutex());
-        known().emplace(path.native(), canonical);
+        known().emplace(asked, canonical);
     }
     return canonical;
 }
