@@ -380,3 +380,23 @@ TEST_CASE("sets that load the same file share its definition records and keep th
     CHECK(a.nodeDefs().size() == 1);
     CHECK(b.nodeDefs().size() == 1);
 }
+
+TEST_CASE("a set moved from keeps nothing of the set it was moved to") {
+    TempTree t;
+    t.write("mylib/mylib_defs.mtlx",
+            "  <nodedef name=\"ND_a\" node=\"a\"><output name=\"out\" type=\"float\"/></nodedef>\n");
+    LibrarySet from;
+    REQUIRE(from.addRoot(t.root / "mylib"));
+    LibrarySet to = std::move(from);
+    // Adding to the moved-from set (valid, if unusual) must not reach into `to`'s indexes.
+    ReadResult more = readDocumentFromString(
+        "<materialx version=\"1.39\"><nodedef name=\"ND_a2\" node=\"a\"><output name=\"out\" type=\"float\"/>"
+        "</nodedef></materialx>",
+        "more.mtlx");
+    REQUIRE(more.document);
+    from.addDocument(*more.document);
+    CHECK(to.elements("nodedef").size() == 1);
+    CHECK(to.nodeDefsFor("a").size() == 1);
+    CHECK(from.nodeDefsFor("a").size() == 1);
+    CHECK(from.nodeDef("ND_a2"));
+}

@@ -276,15 +276,15 @@ void LibrarySet::indexEntry(const DocumentIndex& index, std::size_t entryIndex) 
         }
     }
     ordered_.push_back(&element);
-    if (!lastCategory_ || lastCategory_->front()->category != element.category)
-        lastCategory_ = &byCategory_[element.category];
-    lastCategory_->push_back(&element);
+    if (!last_.category || last_.category->front()->category != element.category)
+        last_.category = &byCategory_[element.category];
+    last_.category->push_back(&element);
 
     if (entry.typeDef) {
         types_.add(*entry.typeDef);
     } else if (const NodeDef* nd = entry.nodedef) {
-        if (!lastNode_ || lastNode_->front()->node != nd->node) lastNode_ = &nodeDefsByCategory_[nd->node];
-        lastNode_->push_back(nd);
+        if (!last_.node || last_.node->front()->node != nd->node) last_.node = &nodeDefsByCategory_[nd->node];
+        last_.node->push_back(nd);
         nodeDefs_.push_back(nd);
     } else if (const ImplementationDef* impl = entry.implementation) {
         if (!impl->nodedef.empty()) implementationsByNodeDef_[impl->nodedef].push_back(impl);

@@ -24,6 +24,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "mxkit/io/reader.h"
@@ -222,9 +223,21 @@ private:
     std::vector<const NodeDef*> nodeDefs_;
     std::unordered_map<std::string_view, std::vector<const NodeDef*>> nodeDefsByCategory_;
     // The lists the last element and nodedef went to: a file's elements come in runs of one category, its
-    // nodedefs in runs of one node, and the next one of the run needs no hashing.
-    std::vector<const Element*>* lastCategory_ = nullptr;
-    std::vector<const NodeDef*>* lastNode_ = nullptr;
+    // nodedefs in runs of one node, and the next one of the run needs no hashing. They point into the maps
+    // above, so a move hands them over and leaves the moved-from set without them.
+    struct LastLists {
+        std::vector<const Element*>* category = nullptr;
+        std::vector<const NodeDef*>* node = nullptr;
+        LastLists() = default;
+        LastLists(LastLists&& other) noexcept
+            : category(std::exchange(other.category, nullptr)), node(std::exchange(other.node, nullptr)) {}
+        LastLists& operator=(LastLists&& other) noexcept {
+            category = std::exchange(other.category, nullptr);
+            node = std::exchange(other.node, nullptr);
+            return *this;
+        }
+    };
+    LastLists last_;
     std::unordered_map<std::string_view, std::vector<const ImplementationDef*>> implementationsByNodeDef_;
     std::map<std::string, std::string, std::less<>> targetInherit_;
 };
