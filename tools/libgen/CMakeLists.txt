@@ -8,6 +8,7 @@ set(MXKIT_LIBGEN_TABLES
   ${CMAKE_CURRENT_SOURCE_DIR}/stdlib.table
   ${CMAKE_CURRENT_SOURCE_DIR}/stdlib_cpu.table
   ${CMAKE_CURRENT_SOURCE_DIR}/pbrlib.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/pbrlib_cpu.table
   ${CMAKE_CURRENT_SOURCE_DIR}/bxdf.table)
 
 # `ninja libraries` regenerates libraries/ in the source tree.
