@@ -11,7 +11,14 @@ run "coverage: --target cpu" mxlint --no-config --target cpu --select coverage "
 expect_rc 0
 expect_out "missing-implementation.mtlx:12:.*nodedef 'ND_cov_b_float' has no implementation or nodegraph for target cpu \[coverage/missing-implementation\]"
 expect_out "missing-implementation.mtlx:31:.*nodedef 'ND_cov_d_float' is implemented by a nodegraph that uses 'ND_cov_b_float', which has no implementation for target cpu"
-[ "$(echo "$out" | grep -c 'coverage/missing-implementation')" -eq 2 ] && ok || fail "two findings for cpu"
+expect_out "missing-implementation.mtlx:43:.*nodedef 'ND_cov_f_vector3' has no implementation or nodegraph for target cpu"
+expect_no_out "ND_cov_[ghi]"
+[ "$(echo "$out" | grep -c 'coverage/missing-implementation')" -eq 3 ] && ok || fail "three findings for cpu"
+
+run "coverage: the embedded libraries are covered for cpu (closures and shaders are declared unimplemented)" mxlint --no-config --target cpu "$SOURCE/libraries"
+expect_rc 0
+[ -z "$out" ] && ok || fail "no findings expected on libraries/ for cpu"
+expect_err "0 error\(s\), 0 warning\(s\), 0 info\(s\)"
 
 run "coverage: --target is repeatable, one finding per target" mxlint --no-config --target cpu --target genglsl --select coverage/missing-implementation "$LINT/coverage/missing-implementation.mtlx"
 expect_out "ND_cov_a_float' has no implementation or nodegraph for target genglsl"
@@ -22,7 +29,7 @@ mkdir -p "$WORK/proj"
 cp "$LINT/coverage/missing-implementation.mtlx" "$WORK/proj/"
 printf '{"targets": ["cpu"]}\n' > "$WORK/proj/.mxlint.json"
 run "coverage: the configuration's targets" mxlint --select coverage "$WORK/proj/missing-implementation.mtlx"
-[ "$(echo "$out" | grep -c 'target cpu \[coverage/missing-implementation\]')" -eq 2 ] && ok || fail "two findings from the config's targets"
+[ "$(echo "$out" | grep -c 'target cpu \[coverage/missing-implementation\]')" -eq 3 ] && ok || fail "three findings from the config's targets"
 printf '{"targets": "cpu"}\n' > "$WORK/proj/.mxlint.json"
 run "coverage: targets must be a list" mxlint "$WORK/proj/missing-implementation.mtlx"
 expect_rc 2

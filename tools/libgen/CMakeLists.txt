@@ -27,9 +27,14 @@ if(MXKIT_BUILD_TESTS)
 endif()
 
 if(MXKIT_BUILD_TESTS)
-  # A malformed table stops the generator with the table's file and line.
-  add_test(NAME "libgen: rejects a variant that binds no types"
-    COMMAND mxkit-libgen -o ${CMAKE_CURRENT_BINARY_DIR}/rejected ${CMAKE_CURRENT_SOURCE_DIR}/testdata/unbound_variant.table)
-  set_tests_properties("libgen: rejects a variant that binds no types" PROPERTIES
-    PASS_REGULAR_EXPRESSION "unbound_variant.table:3: variant color3FA of add does not name its types")
+  # A malformed table stops the generator with the table's file and line, and the message `expected`.
+  function(libgen_rejects name table expected)
+    add_test(NAME "libgen: rejects ${name}"
+      COMMAND mxkit-libgen -o ${CMAKE_CURRENT_BINARY_DIR}/rejected ${CMAKE_CURRENT_SOURCE_DIR}/testdata/${table})
+    set_tests_properties("libgen: rejects ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${table}:${expected}")
+  endfunction()
+  libgen_rejects("a variant that binds no types" unbound_variant.table "3: variant color3FA of add does not name its types")
+  # @implementations reads which nodedefs its target implements from the target's generated <targetdef>.
+  libgen_rejects("implementations for a target without a targetdef" implementations_without_targetdef.table
+                 "5: @implementations target=nosuch: no <targetdef> of that name generated earlier")
 endif()

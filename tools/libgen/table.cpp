@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "mxkit/library/target_types.h"
+
 namespace libgen {
 namespace {
 
@@ -135,12 +137,6 @@ struct PortSpec {
     std::vector<KeyValue> attributes;
 };
 
-const std::set<std::string>& closureTypes() {
-    static const std::set<std::string> types = {"BSDF", "EDF", "VDF", "surfaceshader", "displacementshader",
-                                                "volumeshader", "lightshader", "material"};
-    return types;
-}
-
 class Expander {
 public:
     Expander(std::string file, Generated& out) : file_(std::move(file)), out_(out) {}
@@ -224,8 +220,9 @@ private:
     }
 
     // @implementations of=<file> target=<target> [except=node,node,...]: one implementation for every
-    // nodedef of that generated file whose outputs all have data types, named IM_<rest of ND name>_<target>,
-    // with function="mx_<node>".
+    // nodedef of that generated file with no output of a type the target's generated <targetdef> leaves
+    // unimplemented (mxkit/library/target_types.h), named IM_<rest of ND name>_<target>, with
+    // function="mx_<node>".
     void implementations(const std::vector<std::string>& tokens) {
         std::string of, target;
         std::set<std::string> except;
@@ -244,12 +241,22 @@ private:
         }
         Element* root = document();
         if (!root) return;
+        auto targetDef = [&](std::string_view name) -> const Element* {
+            for (const auto& file : out_.files)
+                for (const Element* e : file.second.root.childElements("targetdef"))
+                    if (e->name() == name) return e;
+            return nullptr;
+        };
+        if (!targetDef(target)) {
+            error("@implementations target=" + target + ": no <targetdef> of that name generated earlier");
+            return;
+        }
+        std::vector<std::string> unimplemented = mxkit::unimplementedTypes(targetDef, target);
         for (const Element& nd : found->second) {
             if (except.count(std::string(nd.attribute("node")))) continue;
-            bool data = true;
-            for (const Element* output : nd.childElements("output"))
-                if (closureTypes().count(std::string(output->type()))) data = false;
-            if (!data) continue;
+            std::vector<mxkit::PortDef> outputs;
+            for (const Element* output : nd.childElements("output")) outputs.push_back({std::string(output->name()), std::string(output->type()), output});
+            if (!mxkit::implementable(outputs, unimplemented)) continue;
             std::string name(nd.name());
             if (name.rfind("ND_", 0) != 0) {
                 error("nodedef " + name + " does not start with ND_; cannot derive its implementation's name");
