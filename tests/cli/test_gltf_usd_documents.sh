@@ -10,6 +10,14 @@ run "the base texture is baked beside the document" mxbake "$DOC" base_texture -
 expect_rc 0
 [ -f "$WORK/textures/base.exr" ] && ok || fail "no textures/base.exr"
 
+run "a ramp texture (the texture coordinates) is baked beside the document" mxbake "$DOC" ramp -o "$WORK/textures/ramp.exr" --resolution 8 --depth float
+expect_rc 0
+# (0.25, 0.75) - pivot (0, 1) = (0.25, -0.25); * 2 = (0.5, -0.5); + pivot = (0.5, 0.5); + (0.1, -0.2) = (0.6, 0.3),
+# where the bilinear lookup of a linear ramp is exact
+run "gltf_image undoes glTF's texture transform" mxeval "$DOC" image_ramp_placed --uv 0.25,0.75
+expect_rc 0
+expect_out "^0.6, 0.3, 0$"
+
 run "gltf_colorimage reads the texture, tinted by its colour" mxeval "$DOC" image_basecolor
 expect_rc 0
 expect_out "^outcolor: 0.5, 0.25, 0.5$"
