@@ -10,6 +10,7 @@
 #include "../unit/our_libraries.h"
 #include "corpus.h"
 #include "mxkit/io/reader.h"
+#include "mxkit/library/target_types.h"
 
 using namespace mxkit;
 
@@ -174,8 +175,16 @@ TEST_CASE("stdlib's cpu implementations cover every data-typed nodedef the suppl
     const std::set<std::string> byGraphs = {"tiledimage", "triplanarprojection", "ramp4",     "place2d",
                                             "safepower",  "contrast",            "range",     "hsvadjust",
                                             "saturate",   "separate2",           "separate3", "separate4"};
-    const std::set<std::string> closures = {"BSDF", "EDF", "VDF", "surfaceshader", "displacementshader",
-                                            "volumeshader", "lightshader", "material"};
+    // What the cpu target implements, as its targetdef declares it (mxkit/library/target_types.h).
+    Document targets = ourlibs::load("targets/targets_defs.mtlx");
+    const std::vector<std::string> unimplemented = unimplementedTypes(
+        [&](std::string_view name) -> const Element* {
+            for (const Element* t : targets.root.childElements("targetdef"))
+                if (t->name() == name) return t;
+            return nullptr;
+        },
+        "cpu");
+    REQUIRE(!unimplemented.empty());
     std::map<std::string, const Element*> implementationOf;
     for (const Element* im : impls.root.childElements("implementation")) {
         std::string nodedef(im->attribute("nodedef"));
@@ -185,9 +194,7 @@ TEST_CASE("stdlib's cpu implementations cover every data-typed nodedef the suppl
     std::size_t expected = 0;
     for (const Element* nd : defs.root.childElements("nodedef")) {
         std::string name(nd->name());
-        bool data = true;
-        for (const Element* out : nd->childElements("output")) data = data && !closures.count(std::string(out->type()));
-        bool wanted = data && !byGraphs.count(std::string(nd->attribute("node")));
+        bool wanted = implementable(*nd, unimplemented) && !byGraphs.count(std::string(nd->attribute("node")));
         auto at = implementationOf.find(name);
         CHECK_MESSAGE(wanted == (at != implementationOf.end()),
                       name << (wanted ? " has no cpu implementation" : " must not have a cpu implementation"));

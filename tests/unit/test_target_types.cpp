@@ -45,6 +45,15 @@ TEST_CASE("target types: a targetdef's list, inherited from the nearest base tha
     CHECK_FALSE(implementable({{"out", "BSDF", nullptr}}, declared));
     CHECK_FALSE(implementable({{"weight", "float", nullptr}, {"shader", "surfaceshader", nullptr}}, declared));
     CHECK(implementable({{"out", "BSDF", nullptr}}, {}));
+
+    // A nodedef element's own outputs
+    CHECK(implementable(*set.element("ND_not_a_target"), declared));
+    Element closure = makeElement("nodedef", "ND_c");
+    Element out = makeElement("output", "out");
+    out.setAttribute("type", "surfaceshader");
+    closure.addChild(std::move(out));
+    CHECK_FALSE(implementable(closure, declared));
+    CHECK(implementable(closure, {"BSDF"}));
 }
 
 TEST_CASE("target types: the embedded cpu target leaves closures, shaders and materials unimplemented") {

@@ -254,9 +254,7 @@ private:
         std::vector<std::string> unimplemented = mxkit::unimplementedTypes(targetDef, target);
         for (const Element& nd : found->second) {
             if (except.count(std::string(nd.attribute("node")))) continue;
-            std::vector<mxkit::PortDef> outputs;
-            for (const Element* output : nd.childElements("output")) outputs.push_back({std::string(output->name()), std::string(output->type()), output});
-            if (!mxkit::implementable(outputs, unimplemented)) continue;
+            if (!mxkit::implementable(nd, unimplemented)) continue;
             std::string name(nd.name());
             if (name.rfind("ND_", 0) != 0) {
                 error("nodedef " + name + " does not start with ND_; cannot derive its implementation's name");

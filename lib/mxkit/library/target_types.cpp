@@ -52,4 +52,10 @@ bool implementable(const std::vector<PortDef>& outputs, const std::vector<std::s
     return true;
 }
 
+bool implementable(const Element& nodedef, const std::vector<std::string>& unimplemented) {
+    for (const Element* output : nodedef.childElements("output"))
+        if (std::find(unimplemented.begin(), unimplemented.end(), output->type()) != unimplemented.end()) return false;
+    return true;
+}
+
 }  // namespace mxkit

@@ -32,5 +32,8 @@ std::vector<std::string> unimplementedTypes(const LibrarySet& libraries, std::st
 // for the target: none of them has a type the target leaves unimplemented. `unimplemented` is what
 // unimplementedTypes() gave for the target.
 bool implementable(const std::vector<PortDef>& outputs, const std::vector<std::string>& unimplemented);
+// The same for the <output>s of a nodedef element itself (for a nodedef that inherits its outputs, pass
+// LibrarySet::allOutputs to the form above).
+bool implementable(const Element& nodedef, const std::vector<std::string>& unimplemented);
 
 }  // namespace mxkit
