@@ -1,9 +1,11 @@
-// mxkit's libraries/ against the official MaterialX libraries: every nodedef's interface, the stdlib data
-// types and units, the targets and the CPU implementations. The interface is every attribute of the nodedef
-// and of each of its inputs, outputs and tokens, except documentation and purely-UI attributes
-// (docs/libraries.md, "What is kept"); values compare after normalising whitespace.
+// mxkit's libraries/ against the official MaterialX libraries: the interface of every official nodedef (of
+// every library: stdlib, pbrlib, bxdf with Lama and the translation nodes, cmlib, lights, nprlib), the data
+// types, units and geometric properties, the targets and the CPU implementations. The interface is every
+// attribute of the nodedef and of each of its inputs, outputs and tokens, except documentation and purely-UI
+// attributes (docs/libraries.md, "What is kept"); values compare after normalising whitespace.
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -93,58 +95,79 @@ void report(const std::vector<std::string>& differences) {
     CHECK(differences.empty());
 }
 
-}  // namespace
+// The official definition files: every .mtlx of the corpus's libraries/ outside the target folders (those
+// hold implementations and source code, which mxkit does not carry).
+std::vector<Document> officialDefinitionFiles() {
+    std::vector<Document> out;
+    const std::filesystem::path root = corpusRoot() / "materialx/libraries";
+    for (const std::filesystem::path& file : corpusDocuments("materialx/libraries")) {
+        std::string relative = std::filesystem::relative(file, root).generic_string();
+        if (relative.find("/gen") != std::string::npos || relative.rfind("targets/", 0) == 0) continue;
+        out.push_back(readOfficial(relative));
+    }
+    return out;
+}
 
-TEST_CASE("every official stdlib, pbrlib and bxdf nodedef has the same interface in libraries/") {
-    std::vector<Document> ours;
-    for (const char* file : {"stdlib/stdlib_defs.mtlx", "pbrlib/pbrlib_defs.mtlx", "bxdf/bxdf_defs.mtlx"})
-        ours.push_back(ourlibs::load(file));
-    std::vector<Document> stdlib, others;
-    stdlib.push_back(readOfficial("stdlib/stdlib_defs.mtlx"));
-    for (const char* file : {"pbrlib/pbrlib_defs.mtlx", "bxdf/standard_surface.mtlx", "bxdf/open_pbr_surface.mtlx",
-                             "bxdf/gltf_pbr.mtlx", "bxdf/usd_preview_surface.mtlx", "bxdf/disney_principled.mtlx"})
-        others.push_back(readOfficial(file));
-    auto officialStdlib = byName(stdlib, "nodedef");
-    REQUIRE(officialStdlib.size() == 703);
-    auto official = byName(others, "nodedef");
-    official.insert(officialStdlib.begin(), officialStdlib.end());
-    auto mine = byName(ours, "nodedef");
+// Every .mtlx of libraries/, each read alone (XIncludes not expanded, so nothing is counted twice).
+std::vector<Document> ourFiles() {
+    std::vector<Document> out;
+    for (const std::string& file : ourlibs::files()) {
+        ReadResult read = readDocumentFromFile(ourlibs::root() / file);
+        REQUIRE_MESSAGE(read.document, "cannot read " << file);
+        out.push_back(std::move(*read.document));
+    }
+    return out;
+}
 
-    std::vector<std::string> differences;
+// Compares the elements of one category by name: each official one must be in libraries/ with the same
+// interface, and each of ours must be official.
+std::size_t compareCategory(const char* category, const std::vector<Document>& ours, const std::vector<Document>& official,
+                            std::vector<std::string>& differences) {
+    auto mine = byName(ours, category), theirs = byName(official, category);
     std::size_t compared = 0;
-    for (const auto& [name, nd] : official) {
+    for (const auto& [name, e] : theirs) {
         auto at = mine.find(name);
         if (at == mine.end()) {
-            differences.push_back("nodedef " + name + " is missing from libraries/");
+            differences.push_back(std::string(category) + " " + name + " is missing from libraries/");
             continue;
         }
-        compareElements("nodedef " + name, *at->second, *nd, differences);
+        compareElements(std::string(category) + " " + name, *at->second, *e, differences);
         ++compared;
     }
-    for (const auto& [name, nd] : mine)
-        if (!official.count(name)) differences.push_back("nodedef " + name + " is not an official nodedef");
+    for (const auto& [name, e] : mine)
+        if (!theirs.count(name))
+            differences.push_back(std::string(category) + " " + name + " is not an official " + category);
+    return compared;
+}
+
+}  // namespace
+
+TEST_CASE("every official nodedef has the same interface in libraries/") {
+    std::vector<Document> ours = ourFiles(), official = officialDefinitionFiles();
+    std::vector<std::string> differences;
+    std::size_t compared = compareCategory("nodedef", ours, official, differences);
     report(differences);
-    CHECK(compared == 703 + 42 + 26);
+    // stdlib 703, pbrlib 42, bxdf 26 (+ 15 Lama, 4 translation), cmlib 20, lights 3, nprlib 3.
+    CHECK(compared == 703 + 42 + 26 + 15 + 4 + 20 + 3 + 3);
     MESSAGE("compared " << compared << " nodedefs, " << differences.size() << " differences");
 }
 
-TEST_CASE("stdlib's data types, units and geometric properties are the official ones") {
-    Document ours = ourlibs::load("stdlib/stdlib_defs.mtlx");
-    Document official = readOfficial("stdlib/stdlib_defs.mtlx");
+TEST_CASE("the official data types, units and geometric properties are those of libraries/") {
+    std::vector<Document> ours = ourFiles(), official = officialDefinitionFiles();
     std::vector<std::string> differences;
     std::size_t compared = 0;
-    for (const char* category : {"typedef", "unittypedef", "unitdef", "geompropdef"}) {
-        std::vector<const Element*> a = ours.root.childElements(category), b = official.root.childElements(category);
-        if (a.size() != b.size()) {
-            differences.push_back(std::string(category) + ": " + std::to_string(a.size()) + " in libraries/, " +
-                                  std::to_string(b.size()) + " official");
-            continue;
-        }
-        for (std::size_t i = 0; i < a.size(); ++i, ++compared)
-            compareElements(std::string(category) + " '" + std::string(b[i]->name()) + "'", *a[i], *b[i], differences);
-    }
+    for (const char* category : {"typedef", "unittypedef", "unitdef", "geompropdef"})
+        compared += compareCategory(category, ours, official, differences);
+    // Nodegraphs and implementations are mxkit's own; any other category would be a definition this test does
+    // not compare yet.
+    const std::set<std::string> known = {"nodedef",     "nodegraph", "implementation", "typedef",
+                                         "unittypedef", "unitdef",   "geompropdef"};
+    for (const Document& d : official)
+        for (const Element* e : d.root.childElements())
+            if (!known.count(e->category)) differences.push_back("official " + e->category + " " + std::string(e->name()) + " is not compared");
     report(differences);
-    CHECK(compared == 28 + 2 + 2 + 9);
+    // stdlib's 28 types, pbrlib's BSDF, EDF and VDF, 2 unit types with their 2 unitdefs, 9 geomprops + Vworld.
+    CHECK(compared == 28 + 3 + 2 + 2 + 9 + 1);
 }
 
 TEST_CASE("the targets library holds the official targetdefs, with their inherit relations, and cpu") {

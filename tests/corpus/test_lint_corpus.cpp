@@ -72,13 +72,13 @@ TEST_CASE("lint corpus: with the official libraries, errors only where expected"
     CHECK_MESSAGE(errors == expectedErrors(), "errors:\n" << describe(errors));
 }
 
-TEST_CASE("lint corpus: with mxkit's embedded libraries, no crash and the official libraries' own files are clean") {
+TEST_CASE("lint corpus: with mxkit's embedded libraries, the same errors as with the official ones") {
+    // The embedded libraries declare every official nodedef (lights, nprlib, cmlib, Lama and the translation
+    // nodes included), so no document gets an error the official libraries would not give it. The official
+    // library folders are linted in their own context (each replaces the embedded library of its name).
     LintOptions options;
     std::size_t files = 0;
     std::set<Key> errors = lintCorpus(options, files);
     CHECK(files > 150);
-    // The official library folders are linted in their own context (each replaces the embedded library of
-    // its name), so they must be clean however mxkit's libraries differ.
-    for (const auto& [file, line, rule] : errors)
-        CHECK_MESSAGE(file.rfind("libraries/", 0) != 0, file << ":" << line << " " << rule);
+    CHECK_MESSAGE(errors == expectedErrors(), "errors:\n" << describe(errors));
 }

@@ -45,7 +45,9 @@ inline std::vector<std::string> files() {
 // The definition files: <lib>/<lib>_defs.mtlx, which XInclude the rest of their library's definitions.
 inline const std::vector<std::string>& definitionFiles() {
     static const std::vector<std::string> list = {"stdlib/stdlib_defs.mtlx", "pbrlib/pbrlib_defs.mtlx",
-                                                  "bxdf/bxdf_defs.mtlx", "targets/targets_defs.mtlx"};
+                                                  "bxdf/bxdf_defs.mtlx",     "lights/lights_defs.mtlx",
+                                                  "nprlib/nprlib_defs.mtlx", "cmlib/cmlib_defs.mtlx",
+                                                  "targets/targets_defs.mtlx"};
     return list;
 }
 

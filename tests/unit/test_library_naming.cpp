@@ -161,6 +161,6 @@ TEST_CASE("definition names are unique across libraries/") {
             CHECK_MESSAGE(fresh, e->category << " " << e->name() << " is defined in " << at->second << " and " << file);
         }
     }
-    CHECK(seen["nodedef"].size() == 703 + 42 + 26);
+    CHECK(seen["nodedef"].size() == 703 + 42 + 26 + 15 + 4 + 20 + 3 + 3);
     CHECK(seen["targetdef"].size() == 7);
 }

@@ -8,7 +8,12 @@ set(MXKIT_LIBGEN_TABLES
   ${CMAKE_CURRENT_SOURCE_DIR}/stdlib.table
   ${CMAKE_CURRENT_SOURCE_DIR}/stdlib_cpu.table
   ${CMAKE_CURRENT_SOURCE_DIR}/pbrlib.table
-  ${CMAKE_CURRENT_SOURCE_DIR}/bxdf.table)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bxdf.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/bxdf_lama.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/bxdf_translation.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/lights.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/nprlib.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmlib.table)
 
 # `ninja libraries` regenerates libraries/ in the source tree.
 add_custom_target(libraries
