@@ -23,12 +23,12 @@ for format in json sarif; do
   python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$WORK/report.$format" && ok || fail "$format report is not JSON"
 done
 # The naming rules over the official libraries: the names outside the convention that are not baselined
-# (docs/lint.md): the lama nodedefs and graphs (named after lama_* rather than their Lama* nodes), IMP_/IMPL_
-# prefixes, NG_NG_gltf_image, and the IM_geompropvalue_{string,filename}_* implementations of
-# geompropvalueuniform. 57 on the corpus's commit.
+# (docs/lint.md; the Lama nodedefs and the NG_ graphs named after them are, in libraries/naming_exceptions.txt):
+# IMP_/IMPL_ prefixes (the Lama ones among them), NG_NG_gltf_image, and the IM_geompropvalue_{string,filename}_*
+# implementations of geompropvalueuniform. 34 on the corpus's commit.
 run "naming over the official libraries" mxlint --no-config --no-default-libraries --library "$MX/libraries" --select naming "$MX/libraries"
 expect_rc 0
-[ "$(echo "$out" | grep -c '\[naming/')" -eq 57 ] && ok || fail "expected 57 naming findings, got $(echo "$out" | grep -c '\[naming/')"
+[ "$(echo "$out" | grep -c '\[naming/')" -eq 34 ] && ok || fail "expected 34 naming findings, got $(echo "$out" | grep -c '\[naming/')"
 expect_out "'NG_NG_gltf_image_color3_color3_1_0' .*it should be 'NG_gltf_image_color3_color3_1_0'"
 expect_out "'IM_geompropvalue_string_genglsl' .*node 'geompropvalueuniform'"
 expect_no_out "ND_add_color3FA|ND_ifgreater_floatI|ND_dotproduct_vector3|'IM_add_float_genglsl'|ND_logical_and"
