@@ -269,3 +269,21 @@ TEST_CASE("flatten graphs: the instance's tokens name the graph's files, found b
     CHECK(text.find("value=\"../lib/maps/pine.png\"") != std::string::npos);
     CHECK(text.find("[species]") == std::string::npos);
 }
+
+TEST_CASE("flatten graphs: a defaultgeomprop naming a library's geompropdef becomes the node it declares") {
+    // nprlib's facingratio defaults its viewdirection input to Vworld, a <geompropdef> of nprlib (not one of
+    // the P/N/T/B names), which declares a viewdirection node in world space.
+    TempTree tree;
+    fs::path in = tree.write("m.mtlx", mtlx("  <facingratio name=\"f\" type=\"float\" />\n"
+                                            "  <output name=\"out\" type=\"float\" nodename=\"f\" />\n"));
+    FlattenResult r = flattenGraphsOf(in, {});
+    const Element& root = r.document->root;
+    CHECK(countOf(root, "facingratio") == 0);
+    REQUIRE(countOf(root, "viewdirection") == 1);
+    const Element* view = nullptr;
+    for (const Element* e : root.childElements("viewdirection")) view = e;
+    REQUIRE(view);
+    REQUIRE(view->findChild("space"));
+    CHECK(view->findChild("space")->attribute("value") == "world");
+    CHECK(countOf(root, "normal") == 1);  // Nworld, the normal input's default
+}

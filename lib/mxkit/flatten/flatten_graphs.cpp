@@ -91,15 +91,13 @@ std::optional<std::string> GraphFlattener::geometricNode(const std::string& geom
     if (geomprop == "UV0") {
         category = "texcoord";
         index = "0";
-    } else if (geomprop.size() > 1 && (geomprop.compare(1, std::string::npos, "object") == 0 ||
-                                       geomprop.compare(1, std::string::npos, "world") == 0)) {
+    } else if (geomprop.size() > 1 && std::string_view("PNTB").find(geomprop[0]) != std::string_view::npos &&
+               (geomprop.compare(1, std::string::npos, "object") == 0 || geomprop.compare(1, std::string::npos, "world") == 0)) {
         static const std::map<char, std::string> kinds{{'P', "position"}, {'N', "normal"}, {'T', "tangent"}, {'B', "bitangent"}};
-        if (auto k = kinds.find(geomprop[0]); k != kinds.end()) {
-            category = k->second;
-            space = geomprop.substr(1);
-        }
-    } else {
-        const Element* def = defs_.own().element(geomprop);
+        category = kinds.at(geomprop[0]);
+        space = geomprop.substr(1);
+    } else {  // nprlib's Vworld, for one, is a <geompropdef>
+        const Element* def = defs_.element(geomprop);  // the document's, else a library's (as the evaluator)
         if (!def || !def->is("geompropdef")) def = nullptr;
         if (def) {
             category = std::string(def->attribute("geomprop"));
