@@ -8,7 +8,9 @@ set(MXKIT_LIBGEN_TABLES
   ${CMAKE_CURRENT_SOURCE_DIR}/stdlib.table
   ${CMAKE_CURRENT_SOURCE_DIR}/stdlib_cpu.table
   ${CMAKE_CURRENT_SOURCE_DIR}/pbrlib.table
-  ${CMAKE_CURRENT_SOURCE_DIR}/bxdf.table
+  ${CMAKE_CURRENT_SOURCE_DIR}/bxdf.table)
+# The other official libraries, and bxdf's Lama and translation nodes (XIncluded by bxdf_defs.mtlx).
+list(APPEND MXKIT_LIBGEN_TABLES
   ${CMAKE_CURRENT_SOURCE_DIR}/bxdf_lama.table
   ${CMAKE_CURRENT_SOURCE_DIR}/bxdf_translation.table
   ${CMAKE_CURRENT_SOURCE_DIR}/lights.table

@@ -1,11 +1,12 @@
-// Native CPU kernel for nprlib's viewdirection: the direction from the viewer to the shaded point (OSL's I).
+// Native CPU kernel for nprlib's view-dependent node: viewdirection. (nprlib's other data-typed nodes,
+// facingratio and gooch_shade, are nodegraphs of stdlib nodes and this one.)
 //
-// mxkit's geometric context has no camera (docs/evaluator-color-and-adjustment.md, "Geometric context"). It
-// is a bake: every point is seen head-on, from the side its normal faces, so the view direction is the
-// negated normal. Without a normal array that is the unit plane seen from +Z: (0, 0, -1). As for the other
-// geometric nodes there is one coordinate space, so `space` changes nothing.
+// mxkit's context has no camera: a point is seen head-on, along its normal, as an orthographic view of the
+// baked surface sees it. The view direction points from the eye to the point, as MaterialX's generators
+// compute it (position - eye), so it is the opposite of the normal: (0, 0, -1) on the unit plane of a bake
+// with no mesh. facingratio is then 1 everywhere, with faceforward on or off. Object, world and model space
+// are one space, so `space` changes nothing (docs/evaluator-color-and-adjustment.md, "Geometric context").
 
-#include <algorithm>
 #include <cstddef>
 
 #include "mxkit/eval/kernel.h"
@@ -23,7 +24,8 @@ void mx_viewdirection(const KernelCall& call) {
             const float* n = normal + c * kBatchSize;
             for (int i = 0; i < call.count; ++i) o[i] = -n[i];
         } else {
-            std::fill_n(o, call.count, c == 2 ? -1.0f : 0.0f);
+            const float flat = c == 2 ? -1.0f : 0.0f;
+            for (int i = 0; i < call.count; ++i) o[i] = flat;
         }
     }
 }
@@ -32,7 +34,7 @@ const KernelDefinition kViewKernels[] = {
     {"mx_viewdirection", mx_viewdirection, nullptr, true},
 };
 
-const KernelRegistration kRegisterViewKernels(kViewKernels, std::size(kViewKernels));
+const KernelRegistration kRegisterView(kViewKernels, std::size(kViewKernels));
 
 }  // namespace
 }  // namespace mxkit::eval
