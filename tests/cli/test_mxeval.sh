@@ -87,4 +87,13 @@ expect_rc 2
 run "a missing test file" mxeval --test "$WORK/none.json"
 expect_rc 2
 expect_err "cannot read the test file"
+run "vector components separated by spaces, as MaterialX reads them" mxeval "$DATA/separators.mtlx" spaces
+expect_rc 0
+expect_out "^1.5, 2.25$"
+run "commas and spaces mixed, doubled and at the ends" mxeval "$DATA/separators.mtlx" mixed
+expect_rc 0
+expect_out "^0.5, 0.25, 0.125$"
+run "two space-separated components for a vector3" mxeval "$DATA/separators.mtlx" too_few
+expect_rc 1
+expect_err "separators.mtlx:13:5: error: bad vector3 value '1 2': vector3 needs 3 components, got 2"
 finish

@@ -44,15 +44,9 @@ struct KnownInvalid {
     std::set<std::uint32_t> lines;
     const char* why;
 };
+// (Components separated by spaces, as in surface_ops.mtlx, tiledimage_unit.mtlx and chiang_hair's "1 1,1",
+// are valid: MaterialX splits vector values at commas and spaces alike.)
 const KnownInvalid kKnownInvalid[] = {
-    // "1 1,1": a typo, two of the three components run together.
-    {"resources/Materials/TestSuite/pbrlib/surfaceshader/chiang_hair_surfaceshader.mtlx", {12, 13, 14},
-     "color3 written '1 1,1'"},
-    // Components separated by spaces only; the spec separates them by commas.
-    {"resources/Materials/TestSuite/pbrlib/surfaceshader/surface_ops.mtlx", {71, 72},
-     "color3 separated by spaces"},
-    {"resources/Materials/TestSuite/stdlib/units/tiledimage_unit.mtlx",
-     {13, 14, 23, 24, 33, 34, 43, 44, 53, 54, 63, 64, 73, 74}, "vector2 separated by spaces"},
     // "0.5.0" in a matrix44: a typo for 0.5 or 0.0.
     {"resources/Materials/TestSuite/stdlib/math/vector_math.mtlx", {103}, "matrix44 component '0.5.0'"},
     // color2 was a type of MaterialX 1.36 and is gone since 1.37; this file tests upgrading 1.36 documents.

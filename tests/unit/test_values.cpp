@@ -156,6 +156,31 @@ TEST_CASE("vectors, colors and matrices") {
     CHECK(m4.floats[15] == 16.0f);
 }
 
+TEST_CASE("components are separated by commas, spaces or both, as MaterialX's reader splits them") {
+    Value v = parsed("vector2", "0.5, 0.25");
+    CHECK(parsed("vector2", "0.5 0.25") == v);
+    CHECK(parsed("vector2", "0.5,0.25") == v);
+    CHECK(parsed("vector2", "0.5  ,  0.25") == v);
+    // A run of separators is one separator, and separators at either end are dropped.
+    CHECK(parsed("vector2", "0.5,,0.25") == v);
+    CHECK(parsed("vector2", ", 0.5 , , 0.25 ,") == v);
+    CHECK(parsed("color3", "1 0.5, 0").floats == std::vector<float>{1.0f, 0.5f, 0.0f});
+    CHECK(parsed("matrix33", "1 0 0  0 1 0  0 0 1").floats == std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1});
+    CHECK(parsed("integerarray", "1 2 3").integers == std::vector<int>{1, 2, 3});
+    CHECK(parsed("booleanarray", "true false").integers == std::vector<int>{1, 0});
+    CHECK(parsed("floatarray", "1, 2,").floats == std::vector<float>{1.0f, 2.0f});
+    CHECK(parsed("floatarray", " , ").floats.empty());
+    // Other whitespace does not separate, but is trimmed around a component.
+    CHECK(parsed("vector2", "\t0.5,\n0.25\t") == v);
+    CHECK_FALSE(parseValue("vector2", "0.5\t0.25"));
+    // A scalar is not split: MaterialX reads it as one number.
+    CHECK_FALSE(parseValue("float", "0.5 0.25"));
+    CHECK_FALSE(parseValue("integer", "1 2"));
+    // Strings, and the items of string arrays, keep their spaces.
+    CHECK(parsed("string", "a b").strings == std::vector<std::string>{"a b"});
+    CHECK(parsed("stringarray", "a b, c").strings == std::vector<std::string>{"a b", "c"});
+}
+
 TEST_CASE("strings are taken as is") {
     CHECK(parsed("string", "some text").strings == std::vector<std::string>{"some text"});
     CHECK(parsed("string", "  a, b; {c}  ").strings == std::vector<std::string>{"  a, b; {c}  "});
@@ -226,13 +251,15 @@ TEST_CASE("errors name the component, what it is, and where") {
         {"boolean", "True", "boolean is 'true' or 'false', not 'True'", 0},
         {"booleanarray", "true, 1", "component 2 of booleanarray is 'true' or 'false', not '1'", 6},
         {"colour3", "1,1,1", "unknown type 'colour3'", 0},
-        {"vector3", "1,,2", "component 2 of vector3 is empty", 2},
-        {"floatarray", "1,2,", "component 3 of floatarray is empty", 4},
+        {"vector3", "1,,2", "vector3 needs 3 components, got 2", 4},
+        {"vector3", "1,\t,2", "component 2 of vector3 is empty", 3},
         {"float", "1.0x", "float is '1.0x', not a number: 'x' follows '1.0'", 3},
-        {"vector2", " 1, 2 3", "component 2 of vector2 is '2 3', not a number: ' 3' follows '2' (components are separated by commas)", 5},
-        {"vector2", "0.5 0.5", "component 1 of vector2 is '0.5 0.5', not a number: ' 0.5' follows '0.5' (components are separated by commas)", 3},
-        {"vector2", "0.5 x, 1", "component 1 of vector2 is '0.5 x', not a number: ' x' follows '0.5'", 3},
+        {"vector2", " 1, 2 3", "vector2 needs 2 components, got 3", 6},
+        {"vector2", "0.5\t0.5", "component 1 of vector2 is '0.5\t0.5', not a number: '\t0.5' follows '0.5'", 3},
+        {"vector2", "0.5 x", "component 2 of vector2 is 'x', not a number", 4},
+        {"vector2", "0.5 x, 1", "vector2 needs 2 components, got 3", 7},
         {"float", "0.5 0.5", "float is '0.5 0.5', not a number: ' 0.5' follows '0.5'", 3},
+        {"float", ",0.5", "float needs 1 component, got 2", 1},
         {"matrix44", "1,0,0,0, 0,1,0,0, 0,0.5.0,1,0, 0,0,0,1", "component 10 of matrix44 is '0.5.0', not a number: '.0' follows '0.5'", 23},
         {"float", "", "float value is empty", 0},
         {"color4", "  ", "color4 value is empty", 0},

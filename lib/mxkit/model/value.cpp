@@ -47,6 +47,7 @@ std::string quote(std::string_view text) {
 }
 
 // Comma-separated components, each trimmed; an empty (or blank) text has none, which is how arrays are empty.
+// Scalars and the comma form of struct values split this way.
 std::vector<Span> splitComponents(Span text) {
     std::vector<Span> parts;
     if (trim(text).text.empty()) return parts;
@@ -58,6 +59,26 @@ std::vector<Span> splitComponents(Span text) {
             start = i + 1;
         }
     }
+    return parts;
+}
+
+// The components of a vector, colour, matrix or numeric array, split as MaterialX's reader splits them: any
+// run of commas and spaces separates, so "0.5 0.25", "0.5, 0.25" and "0.5,,0.25" are the same two numbers,
+// and separators at either end are dropped. Other whitespace (a tab, a newline written as a character
+// reference) does not separate; around a component it is trimmed, as a C++ stream skips it.
+std::vector<Span> splitAtSeparators(Span text) {
+    std::vector<Span> parts;
+    auto separates = [](char c) { return c == ',' || c == ' '; };
+    std::size_t i = 0;
+    const std::size_t n = text.text.size();
+    while (i < n) {
+        while (i < n && separates(text.text[i])) ++i;
+        std::size_t start = i;
+        while (i < n && !separates(text.text[i])) ++i;
+        if (i > start) parts.push_back(trim(text.sub(start, i - start)));
+    }
+    // A text of other whitespace alone has no component either, as an empty one has.
+    if (parts.size() == 1 && parts.front().text.empty()) parts.clear();
     return parts;
 }
 
@@ -199,9 +220,10 @@ private:
             v.strings = splitItems(text.text, inStruct);
             return v;
         }
-        std::vector<Span> parts = splitComponents(text);
         const bool array = isArray(kind);
         const int width = floatComponents(kind) > 0 ? floatComponents(kind) : 1;
+        // A scalar is not split by MaterialX at all: "0.5 0.25" is no float, whatever a stream would read.
+        std::vector<Span> parts = array || width > 1 ? splitAtSeparators(text) : splitComponents(text);
         if (!array && parts.empty()) return fail(v.typeName + " value is empty", text.offset);
         if (!array && parts.size() > static_cast<std::size_t>(width))
             return fail(countMessage(v.typeName, width, parts.size()), parts[width].offset);
@@ -214,7 +236,7 @@ private:
             if (part.text.empty()) return fail(subject.str() + " is empty", part.offset);
             bool ok = element == TypeKind::Integer   ? readIntegerInto(v, subject, part)
                       : element == TypeKind::Boolean ? readBooleanInto(v, subject, part)
-                                                     : readFloatInto(v, subject, part, array || width > 1);
+                                                     : readFloatInto(v, subject, part);
             if (!ok) return std::nullopt;
         }
         if (!array && parts.size() < static_cast<std::size_t>(width))
@@ -238,7 +260,7 @@ private:
                ", got " + std::to_string(got);
     }
 
-    bool readFloatInto(Value& v, const Subject& subject, Span part, bool multiComponent) {
+    bool readFloatInto(Value& v, const Subject& subject, Span part) {
         float f = 0;
         NumberRead r = readFloat(part.text, f);
         switch (r.status) {
@@ -250,15 +272,9 @@ private:
             return false;
         case NumberStatus::Trailing: {
             std::string_view rest = part.text.substr(r.consumed);
-            std::string message = subject.str() + " is " + quote(part.text) + ", not a number: " + quote(rest) +
-                                  " follows " + quote(part.text.substr(0, r.consumed));
-            // "0.5 0.5" is the mistake real documents make most: say what the separator is.
-            Span restTrimmed = trim(Span{rest, 0});
-            float ignored = 0;
-            bool anotherNumber = readFloat(restTrimmed.text, ignored).status != NumberStatus::NotNumber;
-            if (multiComponent && restTrimmed.offset > 0 && anotherNumber)
-                message += " (components are separated by commas)";
-            fail(std::move(message), part.offset + r.consumed);
+            fail(subject.str() + " is " + quote(part.text) + ", not a number: " + quote(rest) + " follows " +
+                     quote(part.text.substr(0, r.consumed)),
+                 part.offset + r.consumed);
             return false;
         }
         case NumberStatus::NotFinite:

@@ -35,8 +35,10 @@ struct ValueResult {
 };
 
 // Parses `text` as a value of the named type. Custom types are looked up in `types` (may be null, in which
-// case any non-built-in type is an error). An empty string is a valid value only for string-like, array and
-// opaque types. Inside struct values, string members are trimmed and "\;", "\{", "\}", "\\" stand for the
+// case any non-built-in type is an error). The components of vectors, colours, matrices and numeric arrays
+// are separated by any run of commas and spaces, as MaterialX's reader takes them ("0.5 0.25" and
+// "0.5, 0.25" are one value); a scalar is one component. An empty string is a valid value only for
+// string-like, array and opaque types. Inside struct values, string members are trimmed and "\;", "\{", "\}", "\\" stand for the
 // character itself, so that any string can be written without breaking the struct syntax. A struct whose
 // members are all single numbers may also be written with commas ("{0.0,1.0}"), as the spec's example does.
 ValueResult parseValue(std::string_view typeName, std::string_view text, const TypeTable* types = nullptr);

@@ -1,12 +1,9 @@
 // spec/invalid-value: a value that does not parse as its element's type.
 #include "mxkit/lint/context.h"
-#include "mxkit/lint/rules/spec/spec_values.h"
 #include "mxkit/model/value.h"
 
 namespace mxkit::lint {
 namespace {
-
-using spec::commaSeparated;
 
 void check(const LintContext& context, Findings& findings) {
     const Definitions& definitions = *context.definitions;
@@ -19,9 +16,6 @@ void check(const LintContext& context, Findings& findings) {
         if (type == "multioutput" || type == "none" || (custom && custom->members.empty() && !builtinType(type))) return;
         ValueResult parsed = parseValue(type, value->value, &definitions.types());
         if (parsed) return;
-        // Components separated by spaces instead of commas are spec/value-separator's.
-        if (std::string commas = commaSeparated(value->value); commas != value->value && parseValue(type, commas, &definitions.types()))
-            return;
         findings.add(e, "the value '" + value->value + "' is not a valid " + std::string(type) +
                             (parsed.error ? ": " + parsed.error->message : std::string()),
                      &value->location);
