@@ -5,7 +5,7 @@ MX="$CORPUS/materialx"
 
 run "the corpus against the official libraries" mxlint --no-config --no-default-libraries --library "$MX/libraries" "$MX"
 [ "$rc" -eq 1 ] && ok || fail "expected exit code 1 (the known findings, tests/corpus/test_lint_corpus.cpp)"
-expect_err "[0-9]+ file\(s\) checked, 4 error\(s\)"
+expect_err "[0-9]+ file\(s\) checked, 3 error\(s\)"
 
 run "the corpus against the embedded libraries" mxlint --no-config "$MX"
 [ "$rc" -le 1 ] && ok || fail "expected exit code 0 or 1"

@@ -24,8 +24,6 @@ const std::set<Key>& expectedErrors() {
         // Extra check: the node is defined in a sibling file (light_compound_test.mtlx) the document does
         // not include; MaterialX accepts a node it has no nodedef for.
         {"resources/Materials/TestSuite/lights/light_rig_test_1.mtlx", 50, "spec/unknown-node"},
-        // MaterialX rejects it too: defaultgeomprop on a node instance's input.
-        {"resources/Materials/TestSuite/stdlib/animated/clock.mtlx", 12, "spec/defaultgeomprop"},
         // Extra check: the document's nodedef says nodename="pattern_shader" where node= is meant, so no
         // nodedef defines the pattern_shader node it instantiates.
         {"resources/Materials/TestSuite/stdlib/definition/definition_reduced_interface.mtlx", 46, "spec/unknown-node"},
@@ -81,4 +79,22 @@ TEST_CASE("lint corpus: with mxkit's embedded libraries, no crash and the offici
     // its name), so they must be clean however mxkit's libraries differ.
     for (const auto& [file, line, rule] : errors)
         CHECK_MESSAGE(file.rfind("libraries/", 0) != 0, file << ":" << line << " " << rule);
+}
+
+TEST_CASE("lint corpus: a defaultgeomprop on a node is a warning, not an error") {
+    // TestSuite/stdlib/animated/clock.mtlx puts defaultgeomprop="UV0" on a <texcoord> node, where it has no
+    // effect (the node's own input default applies).
+    fs::path clock = corpusRoot() / "materialx/resources/Materials/TestSuite/stdlib/animated/clock.mtlx";
+    LintOptions options;
+    options.useConfig = false;
+    options.environmentSearchPath = false;
+    FileLint result = Linter(options).lintFile(clock);
+    REQUIRE_FALSE(result.fatal);
+    bool warned = false;
+    for (const Finding& f : result.findings) {
+        CHECK(f.diagnostic.severity != Severity::Error);
+        warned = warned || (f.diagnostic.code == "spec/defaultgeomprop-ignored" && f.diagnostic.location.line == 12 &&
+                            f.diagnostic.severity == Severity::Warning);
+    }
+    CHECK(warned);
 }

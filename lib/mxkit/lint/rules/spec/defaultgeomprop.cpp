@@ -1,5 +1,5 @@
 // spec/defaultgeomprop: a defaultgeomprop that MaterialX cannot apply.
-#include "mxkit/lint/context.h"
+#include "mxkit/lint/rules/spec/spec_geomprop.h"
 
 namespace mxkit::lint {
 namespace {
@@ -12,28 +12,20 @@ const Element* findGeomPropDef(const LintContext& context, std::string_view name
 }
 
 void check(const LintContext& context, Findings& findings) {
-    if (context.legacy) return;  // spec/legacy-version
-    forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>& ancestry) {
-        const Attribute* geomprop = e.findAttribute("defaultgeomprop");
-        if (!geomprop || ancestry.empty()) return;
-        const Element& parent = *ancestry.back();
+    spec::forEachDefaultGeomProp(context, [&](const Element& e, const Element& parent, const Attribute& geomprop) {
+        if (!spec::takesDefaultGeomProp(e, parent)) return;  // spec/defaultgeomprop-ignored
         std::string name(e.name());
-        if (!e.is("input") || (!parent.is("nodedef") && !parent.is("nodegraph"))) {
-            findings.add(e, "defaultgeomprop on '" + name + "', which is not an input of a nodedef or nodegraph: it has no effect",
-                         &geomprop->location);
-            return;
-        }
-        const Element* def = findGeomPropDef(context, geomprop->value);
+        const Element* def = findGeomPropDef(context, geomprop.value);
         std::string_view type = e.type();
         if (!def) {
-            findings.add(e, "defaultgeomprop '" + geomprop->value + "' names no geompropdef", &geomprop->location);
+            findings.add(e, "defaultgeomprop '" + geomprop.value + "' names no geompropdef", &geomprop.location);
         } else if (type != "vector2" && type != "vector3" && type != "vector4" && type != "float" && type != "color3" &&
                    type != "color4" && type != "integer") {
             findings.add(e, "defaultgeomprop on '" + name + "', a " + std::string(type) + ": geometric properties are numeric",
-                         &geomprop->location);
+                         &geomprop.location);
         } else if (def->type() != type) {
-            findings.add(e, "defaultgeomprop '" + geomprop->value + "' is a " + std::string(def->type()) + " but input '" + name +
-                                "' is a " + std::string(type), &geomprop->location);
+            findings.add(e, "defaultgeomprop '" + geomprop.value + "' is a " + std::string(def->type()) + " but input '" + name +
+                                "' is a " + std::string(type), &geomprop.location);
         }
     });
 }
@@ -41,12 +33,13 @@ void check(const LintContext& context, Findings& findings) {
 const RuleRegistration registration{{
     "spec/defaultgeomprop", Severity::Error,
     "A defaultgeomprop cannot be applied",
-    "Reports a defaultgeomprop attribute on anything but an input of a nodedef or nodegraph, one that names no "
-    "geompropdef of the document or libraries, one on an input whose type is not numeric or differs from the "
-    "geompropdef's. (An input with both a value and a defaultgeomprop is spec/defaultgeomprop-value's.)",
+    "Reports a defaultgeomprop attribute of a nodedef's or nodegraph's input that names no geompropdef of the "
+    "document or libraries, or that is on an input whose type is not numeric or differs from the "
+    "geompropdef's. (One anywhere else is spec/defaultgeomprop-ignored's, an input with both a value and a "
+    "defaultgeomprop spec/defaultgeomprop-value's.)",
     "defaultgeomprop says which geometric stream (UV0, Nworld, Pobject, ...) feeds an unconnected input. "
-    "MaterialX rejects it elsewhere and for unknown names (\"Invalid defaultgeomprop ...\"); a type "
-    "mismatch reads the wrong data.",
+    "MaterialX rejects unknown names (\"Invalid defaultgeomprop string\"); a type mismatch reads the wrong "
+    "data.",
     R"xml(<nodedef name="ND_tex" node="tex">
   <input name="texcoord" type="vector2" defaultgeomprop="UV9"/>
   <output name="out" type="color3"/>
