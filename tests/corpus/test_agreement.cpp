@@ -1,0 +1,581 @@
+// Agreement of the tools over MaterialX's own documents (every .mtlx below resources/Materials), with the
+// embedded libraries and the corpus's materialx/ folder as search path (the folder MaterialX's own test
+// runners resolve "resources/Images/..." against):
+//
+//  * lint clean => eval compiles: a document mxlint finds no xml/ or spec/ error in compiles every material
+//    (each connected shader input, as mxbake compiles it), every nodegraph output and every data-typed
+//    top-level output and node;
+//  * flattening keeps values: each of those outputs gives the same values at a few fixed points after
+//    mxflatten, with and without --flatten-graphs (written to a file and read back, as a user would);
+//  * bake = eval: every material bakes, and every data-typed output bakes to an 8x8 float EXR whose texel
+//    centres hold what mxeval gives at the same uv.
+//
+// Each check names the failing document, element and reason. The failures understood but not fixed yet are
+// listed below with their reason; an entry that no longer fails is reported too, so the lists only shrink.
+// /work/agree-findings.md (the team's notes) groups them by cause.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <unistd.h>
+
+#include "corpus.h"
+#include "mxkit/bake/baker.h"
+#include "mxkit/bake/tile_renderer.h"
+#include "mxkit/eval/compiler.h"
+#include "mxkit/eval/context.h"
+#include "mxkit/eval/library_lookup.h"
+#include "mxkit/flatten/flatten.h"
+#include "mxkit/image/image_io.h"
+#include "mxkit/lint/linter.h"
+#include "mxkit/lint/rules/spec/spec_graph.h"
+#include "mxkit/model/value.h"
+#include "mxkit/resolve/loader.h"
+
+using namespace mxkit;
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------
+// Expected failures, each with its cause (/work/agree-findings.md has the categories and where they lie).
+
+enum Check : unsigned {
+    kCompiles = 1,  // a lint-clean document's target compiles
+    kFlattens = 2,  // the target evaluates the same after mxflatten
+    kBakes = 4,     // the target (of any document) evaluates and bakes, texels = mxeval
+};
+
+struct ExpectedFailure {
+    const char* document;  // below resources/Materials
+    const char* element;   // a target ("M", "graph/out", "node"; "node" covers each "node.output"), or "*": all
+    unsigned checks;       // which checks it fails
+    const char* reason;
+};
+
+const char* const kCustomShader =
+    "mxbake refuses a shader whose nodedef is the document's own: the baked document could not be read without it "
+    "(MaterialX's baker writes such a document anyway, naming a category it does not define)";
+const char* const kUpgrade =
+    "a document older than 1.39: MaterialX upgrades it on reading (Document::upgradeVersion), mxkit does not; mxlint "
+    "only notes spec/legacy-version";
+const char* const kLama = "bxdf/lama is not embedded yet (and the 1.38 document is not upgraded)";
+const char* const kNprlib = "nprlib is not embedded yet";
+const char* const kUsd = "ND_UsdUVTexture_23 has a nodedef but no cpu implementation yet";
+const char* const kMultiOutput =
+    "mxbake cannot bake one output of a multi-output node: BakeOptions names an element, not an output";
+const char* const kTexelSize =
+    "a derivative (heighttonormal): mxbake steps one texel (1/8 at 8x8), mxeval 1/1024, so they agree only at 1024";
+const char* const kSourceCode =
+    "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
+const char* const kSpaces = "'0.5 0.5': the evaluator rejects spaces between components, MaterialX (and mxlint) accept them";
+
+const std::vector<ExpectedFailure>& expectedFailures() {
+    static const std::vector<ExpectedFailure> list{
+        {"TestSuite/libraries/metal/brass_wire_mesh.mtlx", "Brass_Wire_Mesh", kCompiles | kBakes, kCustomShader},
+        {"TestSuite/pbrlib/bsdf/varying_ior.mtlx", "varying_ior_test1_mtrl", kCompiles | kBakes, kCustomShader},
+        {"TestSuite/pbrlib/bsdf/varying_ior.mtlx", "varying_ior_test2_mtrl", kCompiles | kBakes, kCustomShader},
+        {"TestSuite/pbrlib/surfaceshader/chiang_hair_surfaceshader.mtlx", "simple_hair_default", kCompiles | kBakes, kCustomShader},
+        {"TestSuite/pbrlib/surfaceshader/network_surfaceshader.mtlx", "N_surfacematerial", kCompiles | kBakes, kCustomShader},
+        {"TestSuite/pbrlib/surfaceshader/sheen.mtlx", "M_sheen", kCompiles | kBakes, kCustomShader},
+        {"TestSuite/stdlib/definition/definition_using_definitions.mtlx", "material_layered", kCompiles | kBakes, kCustomShader},
+
+        {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "*", kCompiles | kBakes, kUpgrade},
+        {"TestSuite/stdlib/upgrade/syntax_1_37.mtlx", "atan2", kCompiles | kBakes, kUpgrade},
+        {"TestSuite/stdlib/upgrade/syntax_1_38.mtlx", "*", kCompiles | kBakes, kUpgrade},
+
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_add.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_conductor.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_dielectric.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_diffuse.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_emission.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_layer.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_mix.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_sheen.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kBakes, kLama},
+        {"TestSuite/nprlib/edge_brighten.mtlx", "edge_brighten/out", kBakes, kNprlib},
+        {"TestSuite/nprlib/gooch_shade.mtlx", "*", kBakes, kNprlib},
+        {"TestSuite/nprlib/starfield.mtlx", "starfield/out", kBakes, kNprlib},
+        {"TestSuite/nprlib/toon_shade.mtlx", "*", kBakes,
+         "the document's nodedef has namespace=\"npr_test\": <npr_test:toon_shade> is not matched to it yet"},
+
+        {"TestSuite/pbrlib/bsdf/blackbody.mtlx", "*", kCompiles | kBakes, "blackbody has no cpu implementation yet"},
+        {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "multioutput_test2/out", kCompiles | kBakes,
+         "artistic_ior has no cpu implementation yet"},
+        {"TestSuite/pbrlib/surfaceshader/usd_normal_map.mtlx", "*", kCompiles | kBakes, kUsd},
+        {"TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx", "*", kCompiles | kBakes, kUsd},
+        {"TestSuite/stdlib/structs/struct_texcoord.mtlx", "*", kCompiles | kBakes, kSourceCode},
+        {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kCompiles | kBakes, kSourceCode},
+
+        {"TestSuite/stdlib/defaultgeomprop/defaultgeomprop.mtlx", "*", kCompiles | kBakes,
+         "a compound nodegraph's input with only a defaultgeomprop binds nothing: 'checkerboard1/out' has no output"},
+        {"TestSuite/stdlib/nodegraphs/cascade_nodegraphs.mtlx", "*", kCompiles | kBakes,
+         "an output or interface input connected to another nodegraph's output is compiled as a <nodegraph> node"},
+        {"TestSuite/stdlib/organization/organization.mtlx", "dot_filename/out", kCompiles | kBakes,
+         "a <dot type=\"filename\"> feeding an image's file is not followed: filename outputs are not data"},
+        {"TestSuite/stdlib/units/tiledimage_unit.mtlx", "*", kCompiles | kBakes, kSpaces},
+        {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
+         "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},
+
+        {"TestSuite/stdlib/texture/udim.mtlx", "image_color", kFlattens,
+         "a relative <UDIM> filename with '..' (as mxflatten writes it) is not rebased: its tiles are looked for "
+         "relative to the working directory"},
+
+        {"TestSuite/stdlib/convolution/heighttonormal.mtlx", "NG_heighttonormal/vec_out", kBakes, kTexelSize},
+        {"TestSuite/stdlib/color_management/color3_vec3_cm_test.mtlx", "height_to_normal_cm/out", kBakes, kTexelSize},
+        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
+         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
+         "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "color4split1", kBakes, kMultiOutput},
+        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/color_management/native_color_management.mtlx", "separate2_1", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/color_management/native_color_management.mtlx", "separate3_1", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/color_management/ocio_color_management.mtlx", "separate2_1", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/color_management/ocio_color_management.mtlx", "separate3_1", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/geometric/streams.mtlx", "separate", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/geometric/streams.mtlx", "separate2", kBakes, kMultiOutput},
+        {"TestSuite/stdlib/nodegraphs/nodegraph_nodegraph.mtlx", "upstream_graph_instance", kBakes, kMultiOutput},
+    };
+    return list;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+// Values are compared within 1e-5 relative (absolute below 1), NaN equal to NaN. The same kernels run on
+// the same inputs either way, so only the order of float operations may differ (a subgraph folded at
+// compile time instead of run per point, another batch lane, FMA contraction): a few ulps. Anything a real
+// disagreement produces (an unconverted colour, a lost fileprefix reading the default texture, a wrong
+// default) is orders of magnitude larger.
+constexpr float kTolerance = 1e-5f;
+
+bool close(float a, float b) {
+    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    if (std::isinf(a) || std::isinf(b)) return a == b;
+    return std::fabs(a - b) <= kTolerance * std::max(1.0f, std::fabs(a));
+}
+
+bool same(const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k)
+        if (!close(a[k], b[k])) return false;
+    return true;
+}
+
+std::string show(const std::vector<float>& v) {
+    std::string s;
+    for (float f : v) s += (s.empty() ? "" : ", ") + std::to_string(f);
+    return "(" + s + ")";
+}
+
+// The points every output is compared at: the plane mxeval assumes, and two points off it with their own
+// position and a tilted normal, so geometric nodes are exercised too.
+const std::vector<eval::EvalPoint>& fixedPoints() {
+    static const std::vector<eval::EvalPoint> points = [] {
+        std::vector<eval::EvalPoint> p(3);
+        p[0].uv = {0.3f, 0.7f};
+        p[1].uv = {0.83f, 0.21f};
+        p[1].position = std::array<float, 3>{0.4f, -1.2f, 0.65f};
+        p[1].normal = {0.3f, 0.4f, 0.8660254f};
+        p[2].uv = {0.05f, 0.95f};
+        p[2].position = std::array<float, 3>{-2.5f, 0.75f, 1.5f};
+        p[2].normal = {0.0f, 0.6f, 0.8f};
+        return p;
+    }();
+    return points;
+}
+
+enum class Kind { Material, GraphOutput, Output, Node };
+
+const char* kindName(Kind k) {
+    switch (k) {
+        case Kind::Material: return "material";
+        case Kind::GraphOutput: return "nodegraph output";
+        case Kind::Output: return "output";
+        case Kind::Node: return "node";
+    }
+    return "";
+}
+
+struct Target {
+    Kind kind;
+    std::string path;  // as mxeval/mxbake name it: "M", "graph/out", "out", "node"
+    std::string type;
+    std::string output;  // one output of a multi-output node; empty otherwise
+    std::string name() const { return output.empty() ? path : path + "." + output; }
+};
+
+bool isData(std::string_view type) { return eval::registerComponents(type) > 0; }
+
+// Materials, outputs of top-level nodegraphs that implement no nodedef (those run through their nodes'
+// instances), top-level outputs, and top-level nodes, each of a data type (each data-typed output of a
+// multi-output node, as its nodedef declares them).
+std::vector<Target> targetsOf(const Document& doc, const LibrarySet& libraries) {
+    eval::LibraryLookup lookup(doc, libraries);
+    std::vector<Target> targets;
+    for (const Element* top : doc.root.childElements()) {
+        std::string name(top->name());
+        if (top->type() == "material") {
+            targets.push_back({Kind::Material, name, "material", ""});
+        } else if (top->is("nodegraph")) {
+            if (top->hasAttribute("nodedef")) continue;
+            for (const Element* out : top->childElements("output"))
+                if (isData(out->type()))
+                    targets.push_back({Kind::GraphOutput, name + "/" + std::string(out->name()), std::string(out->type()), ""});
+        } else if (top->is("output")) {
+            if (isData(top->type())) targets.push_back({Kind::Output, name, std::string(top->type()), ""});
+        } else if (lint::spec::isNode(*top) && isData(top->type())) {
+            targets.push_back({Kind::Node, name, std::string(top->type()), ""});
+        } else if (lint::spec::isNode(*top) && top->type() == "multioutput") {
+            std::string why;
+            if (const Element* nodedef = lookup.nodedefFor(*top, why))
+                for (const Element* out : nodedef->childElements("output"))
+                    if (isData(out->type()))
+                        targets.push_back({Kind::Node, name, std::string(out->type()), std::string(out->name())});
+        }
+    }
+    return targets;
+}
+
+std::string errorsOf(const Diagnostics& diagnostics) {
+    std::string out;
+    for (const Diagnostic& d : diagnostics)
+        if (d.severity == Severity::Error) out += (out.empty() ? "" : " | ") + formatDiagnostic(d);
+    return out.empty() ? "no error reported" : out;
+}
+
+// What the tools share: the embedded libraries and the search path, set up as mxeval and mxbake do.
+struct Setup {
+    fs::path materials = corpusRoot() / "materialx" / "resources" / "Materials";
+    SearchPath searchPath;
+    LibrarySet libraries;
+    fs::path scratch;
+
+    Setup() {
+        searchPath.addPath(corpusRoot() / "materialx");
+        LibraryRootOptions rootOptions;
+        for (const fs::path& root : libraryRoots(rootOptions)) searchPath.addLibraryRoot(root);
+        LibraryOptions libraryOptions;
+        libraryOptions.searchPath = searchPath;
+        libraries = loadLibraries(rootOptions, libraryOptions);
+        scratch = fs::temp_directory_path() / ("mxkit_agreement_" + std::to_string(::getpid()));
+        fs::create_directories(scratch);
+    }
+    ~Setup() {
+        std::error_code ec;
+        fs::remove_all(scratch, ec);
+    }
+};
+
+Setup& setup() {
+    static Setup s;
+    return s;
+}
+
+eval::CompileResult compileTarget(const Document& doc, const Target& target) {
+    eval::LibraryLookup lookup(doc, setup().libraries);
+    eval::CompileOptions options;
+    options.searchPath = &setup().searchPath;
+    return eval::compile(doc, target.path, target.output, lookup, options);
+}
+
+// A material bake (8x8 float EXR, one thread) into a folder of its own; mxbake compiles each connected
+// shader input the same way.
+bake::BakeResult bakeMaterial(const Document& doc, const std::string& material, const fs::path& folder) {
+    bake::BakeOptions options;
+    options.element = material;
+    options.output = folder;
+    options.width = options.height = 8;
+    options.format = bake::ImageFormat::Exr;
+    options.depth = bake::BitDepth::Float;
+    options.threads = 1;
+    options.searchPath = &setup().searchPath;
+    return bake::bake(doc, setup().libraries, options);
+}
+
+// One checked outcome: failed (with why) or not.
+struct Outcome {
+    std::string document, element, why;
+};
+
+// Whether an entry covers a failure: the same document, and its element, the node of a "node.output", or "*".
+bool covers(const ExpectedFailure& e, const Outcome& f) {
+    if (f.document != e.document) return false;
+    std::string_view element = e.element;
+    return element == "*" || element == f.element || element == f.element.substr(0, f.element.find('.'));
+}
+
+// Compares the failures of one check with the expected ones: every unexpected failure and every entry that no
+// longer fails is a failed check.
+void judge(const std::vector<Outcome>& failures, Check check, const std::string& what) {
+    std::vector<const ExpectedFailure*> expected;
+    for (const ExpectedFailure& e : expectedFailures())
+        if (e.checks & check) expected.push_back(&e);
+    std::set<const ExpectedFailure*> used;
+    std::size_t unexpected = 0;
+    for (const Outcome& f : failures) {
+        auto entry = std::find_if(expected.begin(), expected.end(), [&](const ExpectedFailure* e) { return covers(*e, f); });
+        if (entry != expected.end()) {
+            used.insert(*entry);
+        } else {
+            ++unexpected;
+            FAIL_CHECK(what << ": " << f.document << " " << f.element << ": " << f.why);
+        }
+    }
+    for (const ExpectedFailure* e : expected)
+        if (!used.count(e))
+            FAIL_CHECK(what << ": " << std::string(e->document) << " " << std::string(e->element) << " is listed as failing ("
+                            << std::string(e->reason) << ") but passes now: remove it from the list");
+    MESSAGE(what << ": " << failures.size() << " failures, " << failures.size() - unexpected << " of them expected");
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The sweep: every document read, linted, its targets compiled once; the test cases below judge it.
+
+struct Compiled {
+    Target target;
+    std::optional<eval::Program> program;  // none for materials (baked instead) and failures
+    std::string why;                        // why it failed; empty when it compiled
+};
+
+struct DocumentSweep {
+    fs::path file;
+    std::string name;  // below resources/Materials
+    bool lintClean = true;
+    std::string lintErrors;
+    std::optional<Document> document;
+    std::string loadErrors;
+    std::vector<Compiled> targets;
+};
+
+struct Sweep {
+    std::vector<DocumentSweep> documents;
+    double seconds = 0.0;
+};
+
+const Sweep& sweep() {
+    static const Sweep s = [] {
+        auto start = std::chrono::steady_clock::now();
+        Sweep out;
+        lint::LintOptions lintOptions;
+        lintOptions.useConfig = false;
+        lintOptions.environmentSearchPath = false;
+        lintOptions.paths = {corpusRoot() / "materialx"};
+        lint::Linter linter(lintOptions);
+        std::size_t index = 0;
+        for (const fs::path& file : corpusDocuments("materialx/resources/Materials")) {
+            DocumentSweep d;
+            d.file = file;
+            d.name = file.lexically_relative(setup().materials).generic_string();
+            lint::FileLint lint = linter.lintFile(file);
+            for (const lint::Finding& f : lint.findings) {
+                const std::string& code = f.diagnostic.code;
+                if (f.diagnostic.severity == Severity::Error && (code.rfind("xml/", 0) == 0 || code.rfind("spec/", 0) == 0)) {
+                    d.lintClean = false;
+                    d.lintErrors += (d.lintErrors.empty() ? "" : " | ") + formatDiagnostic(f.diagnostic);
+                }
+            }
+            LoadResult loaded = loadDocument(file, setup().searchPath);
+            if (!loaded.document || hasErrors(loaded.diagnostics)) {
+                d.loadErrors = errorsOf(loaded.diagnostics);
+                out.documents.push_back(std::move(d));
+                continue;
+            }
+            d.document = std::move(loaded.document);
+            for (const Target& t : targetsOf(*d.document, setup().libraries)) {
+                Compiled c{t, std::nullopt, {}};
+                if (t.kind == Kind::Material) {
+                    bake::BakeResult r = bakeMaterial(*d.document, t.path, setup().scratch / ("m" + std::to_string(index++)));
+                    if (r.status != bake::BakeResult::Status::Ok) c.why = errorsOf(r.diagnostics);
+                } else {
+                    eval::CompileResult r = compileTarget(*d.document, t);
+                    if (r.program) c.program = std::move(r.program);
+                    else c.why = errorsOf(r.diagnostics);
+                }
+                d.targets.push_back(std::move(c));
+            }
+            out.documents.push_back(std::move(d));
+        }
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return out;
+    }();
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("agreement: a document mxlint finds no xml/ or spec/ error in compiles every material and data-typed output") {
+    const Sweep& s = sweep();
+    std::vector<Outcome> failures;
+    std::size_t clean = 0, compiled = 0;
+    for (const DocumentSweep& d : s.documents) {
+        if (!d.lintClean) continue;
+        ++clean;
+        if (!d.document) {
+            failures.push_back({d.name, "*", "lints clean but does not load: " + d.loadErrors});
+            continue;
+        }
+        for (const Compiled& c : d.targets) {
+            if (c.why.empty()) ++compiled;
+            else failures.push_back({d.name, c.target.name(), std::string(kindName(c.target.kind)) + ": " + c.why});
+        }
+    }
+    MESSAGE(s.documents.size() << " documents (sweep " << s.seconds << " s), " << clean << " lint clean; " << compiled
+                               << " of their materials and outputs compile");
+    CHECK(s.documents.size() > 100);
+    judge(failures, kCompiles, "lint clean => compiles");
+}
+
+TEST_CASE("agreement: every evaluable output gives the same values after mxflatten, with and without --flatten-graphs") {
+    const Sweep& s = sweep();
+    std::vector<Outcome> failures;
+    std::size_t compared = 0, replaced = 0, index = 0;
+    for (const DocumentSweep& d : s.documents) {
+        bool any = false;
+        for (const Compiled& c : d.targets) any = any || c.program;
+        if (!any) continue;
+        for (bool graphs : {false, true}) {
+            const std::string mode = graphs ? " (--flatten-graphs)" : "";
+            FlattenOptions options;
+            options.flattenGraphs = graphs;
+            FlattenResult r = flattenDocument(d.file, setup().searchPath, setup().libraries, options);
+            if (!r.document) {
+                failures.push_back({d.name, "*", "does not flatten" + mode + ": " + errorsOf(r.diagnostics)});
+                continue;
+            }
+            fs::path out = setup().scratch / ("flat" + std::to_string(index++) + ".mtlx");
+            if (std::optional<Diagnostic> failed = writeFlattened(std::move(*r.document), out, PathStyle::Relative)) {
+                failures.push_back({d.name, "*", "flattened" + mode + " but not written: " + formatDiagnostic(*failed)});
+                continue;
+            }
+            LoadResult back = loadDocument(out, setup().searchPath);
+            if (!back.document || hasErrors(back.diagnostics)) {
+                failures.push_back({d.name, "*", "flattened" + mode + " but does not load: " + errorsOf(back.diagnostics)});
+                continue;
+            }
+            for (const Compiled& c : d.targets) {
+                if (!c.program) continue;
+                // --flatten-graphs replaces an instance of a custom node by its graph's nodes: the node is
+                // gone, what was connected to it is rewired (and compared through those outputs).
+                if (graphs && c.target.kind == Kind::Node && !back.document->root.findChild(c.target.path)) {
+                    ++replaced;
+                    continue;
+                }
+                eval::CompileResult after = compileTarget(*back.document, c.target);
+                if (!after.program) {
+                    failures.push_back({d.name, c.target.name(), "no longer compiles" + mode + ": " + errorsOf(after.diagnostics)});
+                    continue;
+                }
+                std::string differs;
+                for (const eval::EvalPoint& p : fixedPoints()) {
+                    // One output per target: a graph output, a node's single output, or the one named.
+                    auto a = eval::evaluateAt(*c.program, p).at(0), b = eval::evaluateAt(*after.program, p).at(0);
+                    if (!same(a, b) && differs.empty())
+                        differs = "at uv (" + std::to_string(p.uv[0]) + ", " + std::to_string(p.uv[1]) + ") " + show(a) +
+                                  " before, " + show(b) + " after";
+                }
+                if (differs.empty()) {
+                    ++compared;
+                    continue;
+                }
+                for (const Diagnostic& diagnostic : after.diagnostics)
+                    if (diagnostic.severity != Severity::Note) differs += " | after: " + formatDiagnostic(diagnostic);
+                failures.push_back({d.name, c.target.name(), "evaluates differently after flattening" + mode + ": " + differs});
+            }
+        }
+    }
+    MESSAGE(compared << " output flattenings evaluate the same at " << fixedPoints().size() << " points; " << replaced
+                     << " top-level custom node instances replaced by their graphs");
+    CHECK(compared > 200);
+    judge(failures, kFlattens, "flatten keeps values");
+}
+
+TEST_CASE("agreement: every material and data-typed output evaluates and bakes, the texel centres as mxeval gives") {
+    const Sweep& s = sweep();
+    std::vector<Outcome> failures;
+    std::size_t agree = 0, images = 0, materials = 0, index = 0;
+    for (const DocumentSweep& d : s.documents) {
+        if (!d.document) {
+            failures.push_back({d.name, "*", "does not load: " + d.loadErrors});
+            continue;
+        }
+        for (const Compiled& c : d.targets) {
+            if (!c.why.empty()) {
+                failures.push_back({d.name, c.target.name(), std::string(kindName(c.target.kind)) + ": " + c.why});
+                continue;
+            }
+            if (c.target.kind == Kind::Material) {
+                ++materials;
+                continue;
+            }
+            // Image types bake to an image even when uniform; the others (integer, boolean, matrices) can
+            // only fold to a constant.
+            const bool image = c.target.type.rfind("float", 0) == 0 || c.target.type.rfind("color", 0) == 0 ||
+                               c.target.type.rfind("vector", 0) == 0;
+            bake::BakeOptions options;
+            options.element = c.target.path;
+            // <UDIM> in the name: a document with a udimset bakes one image per tile.
+            options.output = setup().scratch / ("out" + std::to_string(index++) + ".<UDIM>.exr");
+            options.width = options.height = 8;
+            options.depth = bake::BitDepth::Float;
+            options.threads = 1;
+            options.foldConstants = !image;
+            options.searchPath = &setup().searchPath;
+            bake::BakeResult r = bake::bake(*d.document, setup().libraries, options);
+            if (r.status != bake::BakeResult::Status::Ok || r.outputs.empty()) {
+                failures.push_back({d.name, c.target.name(), "does not bake: " + errorsOf(r.diagnostics)});
+                continue;
+            }
+            std::string differs;
+            for (const bake::BakedOutput& o : r.outputs) {
+                if (o.folded) {
+                    const std::vector<float> want = eval::evaluateAt(*c.program, eval::EvalPoint{}).at(0);
+                    ValueResult v = parseValue(o.type, o.value);
+                    std::vector<float> value = v ? v.value->floats : std::vector<float>{};
+                    if (v && value.empty())
+                        for (int i : v.value->integers) value.push_back(static_cast<float>(i));
+                    if (!same(value, want) && differs.empty()) differs = "folds to " + o.value + ", mxeval gives " + show(want);
+                    continue;
+                }
+                image::ReadResult read = image::readImage(o.path);
+                if (!read.image) {
+                    if (differs.empty()) differs = "baked image unreadable: " + read.error;
+                    continue;
+                }
+                bake::RenderRequest request;
+                request.grid = {8, 8};
+                if (o.udim) {
+                    request.udimU = (o.udim - 1001) % 10;
+                    request.udimV = (o.udim - 1001) / 10;
+                }
+                for (auto [x, y] : {std::pair{0, 0}, {7, 0}, {3, 4}, {0, 7}, {7, 7}}) {
+                    eval::EvalPoint p;
+                    bake::samplePoint(request, x, y, 0, 0, p.uv[0], p.uv[1]);
+                    std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
+                    std::vector<float> got;
+                    for (int k = 0; k < read.image->channels; ++k) got.push_back(read.image->at(x, y, k));
+                    if (!same(got, want) && differs.empty())
+                        differs = o.path.filename().string() + " texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                  ") holds " + show(got) + ", mxeval at uv (" + std::to_string(p.uv[0]) + ", " +
+                                  std::to_string(p.uv[1]) + ") gives " + show(want);
+                }
+                ++images;
+            }
+            if (differs.empty()) ++agree;
+            else failures.push_back({d.name, c.target.name(), differs});
+        }
+    }
+    MESSAGE(materials << " materials baked; " << agree << " outputs baked as mxeval gives them (" << images
+                      << " images checked at 5 texel centres each, the rest folded constants)");
+    CHECK(materials > 30);
+    judge(failures, kBakes, "evaluates and bakes");
+}
