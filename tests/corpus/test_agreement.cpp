@@ -6,7 +6,8 @@
 //    (each connected shader input, as mxbake compiles it), every nodegraph output and every data-typed
 //    top-level output and node;
 //  * flattening keeps values: each of those outputs gives the same values at a few fixed points after
-//    mxflatten, with and without --flatten-graphs (written to a file and read back, as a user would);
+//    mxflatten, with and without --flatten-graphs (written to a file and read back, as a user would), and a
+//    lint-clean document stays lint clean;
 //  * bake = eval: every material bakes, and every data-typed output bakes to an 8x8 float EXR whose texel
 //    centres hold what mxeval gives at the same uv.
 //
@@ -127,6 +128,10 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/stdlib/texture/udim.mtlx", "image_color", kFlattens,
          "a relative <UDIM> filename with '..' (as mxflatten writes it) is not rebased: its tiles are looked for "
          "relative to the working directory"},
+
+        {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kFlattens,
+         "mxflatten drops typedef texcoord_struct, used only as another typedef's member type: unused definitions "
+         "are judged without counting the types kept typedefs use"},
 
         {"TestSuite/stdlib/convolution/heighttonormal.mtlx", "NG_heighttonormal/vec_out", kBakes, kTexelSize},
         {"TestSuite/stdlib/color_management/color3_vec3_cm_test.mtlx", "height_to_normal_cm/out", kBakes, kTexelSize},
@@ -281,6 +286,25 @@ Setup& setup() {
     return s;
 }
 
+// mxlint's xml/ and spec/ errors in a file, with the embedded libraries and the same search path; empty when
+// there are none.
+std::string lintErrors(const fs::path& file) {
+    static lint::Linter linter = [] {
+        lint::LintOptions options;
+        options.useConfig = false;
+        options.environmentSearchPath = false;
+        options.paths = {corpusRoot() / "materialx"};
+        return lint::Linter(options);
+    }();
+    std::string errors;
+    for (const lint::Finding& f : linter.lintFile(file).findings) {
+        const std::string& code = f.diagnostic.code;
+        if (f.diagnostic.severity == Severity::Error && (code.rfind("xml/", 0) == 0 || code.rfind("spec/", 0) == 0))
+            errors += (errors.empty() ? "" : " | ") + formatDiagnostic(f.diagnostic);
+    }
+    return errors;
+}
+
 eval::CompileResult compileTarget(const Document& doc, const Target& target) {
     eval::LibraryLookup lookup(doc, setup().libraries);
     eval::CompileOptions options;
@@ -366,24 +390,13 @@ const Sweep& sweep() {
     static const Sweep s = [] {
         auto start = std::chrono::steady_clock::now();
         Sweep out;
-        lint::LintOptions lintOptions;
-        lintOptions.useConfig = false;
-        lintOptions.environmentSearchPath = false;
-        lintOptions.paths = {corpusRoot() / "materialx"};
-        lint::Linter linter(lintOptions);
         std::size_t index = 0;
         for (const fs::path& file : corpusDocuments("materialx/resources/Materials")) {
             DocumentSweep d;
             d.file = file;
             d.name = file.lexically_relative(setup().materials).generic_string();
-            lint::FileLint lint = linter.lintFile(file);
-            for (const lint::Finding& f : lint.findings) {
-                const std::string& code = f.diagnostic.code;
-                if (f.diagnostic.severity == Severity::Error && (code.rfind("xml/", 0) == 0 || code.rfind("spec/", 0) == 0)) {
-                    d.lintClean = false;
-                    d.lintErrors += (d.lintErrors.empty() ? "" : " | ") + formatDiagnostic(f.diagnostic);
-                }
-            }
+            d.lintErrors = lintErrors(file);
+            d.lintClean = d.lintErrors.empty();
             LoadResult loaded = loadDocument(file, setup().searchPath);
             if (!loaded.document || hasErrors(loaded.diagnostics)) {
                 d.loadErrors = errorsOf(loaded.diagnostics);
@@ -440,7 +453,8 @@ TEST_CASE("agreement: every evaluable output gives the same values after mxflatt
     std::vector<Outcome> failures;
     std::size_t compared = 0, replaced = 0, index = 0;
     for (const DocumentSweep& d : s.documents) {
-        bool any = false;
+        // A document is flattened when there is something to compare: an evaluable output, or a clean lint.
+        bool any = d.lintClean;
         for (const Compiled& c : d.targets) any = any || c.program;
         if (!any) continue;
         for (bool graphs : {false, true}) {
@@ -457,6 +471,9 @@ TEST_CASE("agreement: every evaluable output gives the same values after mxflatt
                 failures.push_back({d.name, "*", "flattened" + mode + " but not written: " + formatDiagnostic(*failed)});
                 continue;
             }
+            if (d.lintClean)
+                if (std::string errors = lintErrors(out); !errors.empty())
+                    failures.push_back({d.name, "*", "lints clean, but not once flattened" + mode + ": " + errors});
             LoadResult back = loadDocument(out, setup().searchPath);
             if (!back.document || hasErrors(back.diagnostics)) {
                 failures.push_back({d.name, "*", "flattened" + mode + " but does not load: " + errorsOf(back.diagnostics)});
