@@ -9,11 +9,11 @@
 //    mxflatten, with and without --flatten-graphs (written to a file and read back, as a user would), and a
 //    lint-clean document stays lint clean;
 //  * bake = eval: every material bakes, and every data-typed output bakes to an 8x8 float EXR whose texel
-//    centres hold what mxeval gives at the same uv.
+//    centres hold what mxeval gives at the same uv (a folded constant: mxeval's value). A material's images
+//    are not compared themselves: its shader inputs connect to graph outputs and nodes compared here.
 //
 // Each check names the failing document, element and reason. The failures understood but not fixed yet are
-// listed below with their reason; an entry that no longer fails is reported too, so the lists only shrink.
-// /work/agree-findings.md (the team's notes) groups them by cause.
+// listed below with their reason; an entry that no longer fails is reported too, so the list only shrinks.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -35,6 +35,7 @@
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/rules/spec/spec_graph.h"
 #include "mxkit/model/value.h"
+#include "mxkit/resolve/filename.h"
 #include "mxkit/resolve/loader.h"
 
 using namespace mxkit;
@@ -43,12 +44,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // ---------------------------------------------------------------------------------------------------------
-// Expected failures, each with its cause (/work/agree-findings.md has the categories and where they lie).
+// Expected failures, each with its cause.
 
 enum Check : unsigned {
     kCompiles = 1,  // a lint-clean document's target compiles
     kFlattens = 2,  // the target evaluates the same after mxflatten
     kBakes = 4,     // the target (of any document) evaluates and bakes, texels = mxeval
+    kRoundTrips = 8,  // a material's default bake reads back through its baked document
 };
 
 struct ExpectedFailure {
@@ -73,6 +75,12 @@ const char* const kTexelSize =
     "a derivative (heighttonormal): mxbake steps one texel (1/8 at 8x8), mxeval 1/1024, so they agree only at 1024";
 const char* const kSourceCode =
     "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
+const char* const kClipped =
+    "an 8-bit PNG (mxbake's default) holds 0..1: a negative displacement or normal component is clipped, as in "
+    "MaterialX's 8-bit bakes (which keep only normalmap nodes out of the image)";
+const char* const kMaterialNode =
+    "a material node of the document's own nodedef (a material nodegraph) names no shader for mxbake to bake: the "
+    "baked document keeps a node nothing defines";
 const char* const kSpaces = "'0.5 0.5': the evaluator rejects spaces between components, MaterialX (and mxlint) accept them";
 
 const std::vector<ExpectedFailure>& expectedFailures() {
@@ -139,6 +147,22 @@ const std::vector<ExpectedFailure>& expectedFailures() {
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
          "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
+
+        {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "multioutput_test5", kRoundTrips,
+         "mxbake does not follow a shader input's output= to a top-level <output>: nothing is baked, and the baked "
+         "document keeps output= naming an output it does not hold"},
+        {"TestSuite/pbrlib/surfaceshader/surfacematerial_with_graph.mtlx", "*", kRoundTrips,
+         "mxbake does not follow a material's shader from a nodegraph output: nothing is baked, and the baked "
+         "document keeps nodegraph= naming a graph it does not hold"},
+        {"TestSuite/stdlib/definition/surfacematerial_definition.mtlx", "*", kRoundTrips, kMaterialNode},
+        {"TestSuite/stdlib/materials/material_node_discovery.mtlx", "*", kRoundTrips, kMaterialNode},
+        {"TestSuite/stdlib/nodegraphs/top_level_input.mtlx", "surfacematerial", kRoundTrips,
+         "mxbake does not follow a shader input's interfacename= to a top-level <input>: the baked document keeps "
+         "interfacename= naming an input it does not hold"},
+        {"TestSuite/pbrlib/displacement/displaced_material.mtlx", "*", kRoundTrips, kClipped},
+        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake_surfaceshader", kRoundTrips, kClipped},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "test_flake2d", kRoundTrips, kClipped},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "test_flake3d", kRoundTrips, kClipped},
         {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "color4split1", kBakes, kMultiOutput},
         {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d", kBakes, kMultiOutput},
         {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d", kBakes, kMultiOutput},
@@ -312,15 +336,16 @@ eval::CompileResult compileTarget(const Document& doc, const Target& target) {
     return eval::compile(doc, target.path, target.output, lookup, options);
 }
 
-// A material bake (8x8 float EXR, one thread) into a folder of its own; mxbake compiles each connected
-// shader input the same way.
-bake::BakeResult bakeMaterial(const Document& doc, const std::string& material, const fs::path& folder) {
+// A material bake (8x8, one thread; float EXR unless `format` says otherwise) into a folder of its own;
+// mxbake compiles each connected shader input the same way.
+bake::BakeResult bakeMaterial(const Document& doc, const std::string& material, const fs::path& folder,
+                              std::optional<bake::ImageFormat> format = bake::ImageFormat::Exr) {
     bake::BakeOptions options;
     options.element = material;
     options.output = folder;
     options.width = options.height = 8;
-    options.format = bake::ImageFormat::Exr;
-    options.depth = bake::BitDepth::Float;
+    options.format = format;
+    if (format == bake::ImageFormat::Exr) options.depth = bake::BitDepth::Float;
     options.threads = 1;
     options.searchPath = &setup().searchPath;
     return bake::bake(doc, setup().libraries, options);
@@ -369,6 +394,7 @@ struct Compiled {
     Target target;
     std::optional<eval::Program> program;  // none for materials (baked instead) and failures
     std::string why;                        // why it failed; empty when it compiled
+    std::vector<bake::BakedOutput> baked;   // a material's float EXR bake
 };
 
 struct DocumentSweep {
@@ -405,10 +431,11 @@ const Sweep& sweep() {
             }
             d.document = std::move(loaded.document);
             for (const Target& t : targetsOf(*d.document, setup().libraries)) {
-                Compiled c{t, std::nullopt, {}};
+                Compiled c{t, std::nullopt, {}, {}};
                 if (t.kind == Kind::Material) {
                     bake::BakeResult r = bakeMaterial(*d.document, t.path, setup().scratch / ("m" + std::to_string(index++)));
                     if (r.status != bake::BakeResult::Status::Ok) c.why = errorsOf(r.diagnostics);
+                    else c.baked = std::move(r.outputs);
                 } else {
                     eval::CompileResult r = compileTarget(*d.document, t);
                     if (r.program) c.program = std::move(r.program);
@@ -595,4 +622,86 @@ TEST_CASE("agreement: every material and data-typed output evaluates and bakes, 
                       << " images checked at 5 texel centres each, the rest folded constants)");
     CHECK(materials > 30);
     judge(failures, kBakes, "evaluates and bakes");
+}
+
+TEST_CASE("agreement: a material baked with mxbake's defaults (8-bit PNG) lints clean and reads back through its baked document") {
+    // The float EXR bake of the sweep holds mxeval's values (the case above checks the graphs behind them);
+    // the default bake's document, evaluated with mxeval at every texel centre, must give them back within
+    // 8-bit quantization: half a step is 0.002 for data, and at most 0.0045 for sRGB-encoded colour in [0, 1].
+    constexpr float kQuantization = 0.005f;
+    const Sweep& s = sweep();
+    std::vector<Outcome> failures;
+    std::size_t materials = 0, images = 0, index = 0;
+    for (const DocumentSweep& d : s.documents) {
+        for (const Compiled& c : d.targets) {
+            if (c.target.kind != Kind::Material || !c.why.empty()) continue;
+            bake::BakeResult r = bakeMaterial(*d.document, c.target.path, setup().scratch / ("p" + std::to_string(index++)), std::nullopt);
+            if (r.status != bake::BakeResult::Status::Ok || !r.document) {
+                failures.push_back({d.name, c.target.name(), "bakes to EXR but not with the defaults: " + errorsOf(r.diagnostics)});
+                continue;
+            }
+            if (std::string errors = lintErrors(*r.document); !errors.empty())
+                failures.push_back({d.name, c.target.name(), "its baked document does not lint clean: " + errors});
+            LoadResult baked = loadDocument(*r.document, setup().searchPath);
+            if (!baked.document || hasErrors(baked.diagnostics)) {
+                failures.push_back({d.name, c.target.name(), "its baked document does not load: " + errorsOf(baked.diagnostics)});
+                continue;
+            }
+            ++materials;
+            std::string differs;
+            for (const bake::BakedOutput& o : r.outputs) {
+                if (o.folded) continue;
+                auto exr = std::find_if(c.baked.begin(), c.baked.end(), [&](const bake::BakedOutput& e) {
+                    return e.input == o.input && e.material == o.material && e.udim == o.udim;
+                });
+                if (exr == c.baked.end() || exr->folded) {
+                    differs = o.input + ": baked to an image with the defaults, but not to EXR";
+                    break;
+                }
+                // The baked document's image node reading this file (its name with the tile substituted).
+                const Element* reader = nullptr;
+                for (const Element* node : baked.document->root.childElements("image"))
+                    for (const Element* in : node->childElements("input")) {
+                        SubstitutionContext tile;
+                        if (o.udim) tile.udim = o.udim;
+                        if (in->name() == "file" && substituteFilename(in->attribute("value"), tile).text == o.path.filename().string())
+                            reader = node;
+                    }
+                image::ReadResult want = image::readImage(exr->path);
+                if (!reader || !want.image) {
+                    differs = o.input + ": " + (reader ? "the EXR bake is unreadable" : "no image node of the baked document reads " + o.path.filename().string());
+                    break;
+                }
+                Target node{Kind::Node, std::string(reader->name()), std::string(reader->type()), ""};
+                eval::CompileResult compiled = compileTarget(*baked.document, node);
+                if (!compiled.program) {
+                    differs = o.input + ": the baked document's " + node.path + " does not compile: " + errorsOf(compiled.diagnostics);
+                    break;
+                }
+                bake::RenderRequest request;
+                request.grid = {8, 8};
+                if (o.udim) {
+                    request.udimU = (o.udim - 1001) % 10;
+                    request.udimV = (o.udim - 1001) / 10;
+                }
+                for (int texel = 0; texel < 64; ++texel) {
+                    const int x = texel % 8, y = texel / 8;
+                    eval::EvalPoint p;
+                    bake::samplePoint(request, x, y, 0, 0, p.uv[0], p.uv[1]);
+                    std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
+                    for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));
+                    bool near = got.size() == expected.size();
+                    for (std::size_t k = 0; near && k < got.size(); ++k) near = std::fabs(got[k] - expected[k]) <= kQuantization;
+                    if (!near && differs.empty())
+                        differs = o.input + " (" + o.path.filename().string() + ") reads back " + show(got) + " at texel (" +
+                                  std::to_string(x) + ", " + std::to_string(y) + "), baked as " + show(expected);
+                }
+                ++images;
+            }
+            if (!differs.empty()) failures.push_back({d.name, c.target.name(), differs});
+        }
+    }
+    MESSAGE(materials << " materials baked with the defaults; " << images << " of their images read back through the baked document");
+    CHECK(materials > 30);
+    judge(failures, kRoundTrips, "baked document reads back");
 }
