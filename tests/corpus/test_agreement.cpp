@@ -388,7 +388,9 @@ void judge(const std::vector<Outcome>& failures, Check check, const std::string&
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// The sweep: every document read, linted, its targets compiled once; the test cases below judge it.
+// The checks, one document at a time: each appends its failures and counts to its tally. The sweep runs them
+// all while the document and its compiled programs are in memory (programs hold their decoded images, so
+// keeping every document's would take gigabytes), and the test cases judge the tallies.
 
 struct Compiled {
     Target target;
@@ -401,49 +403,283 @@ struct DocumentSweep {
     fs::path file;
     std::string name;  // below resources/Materials
     bool lintClean = true;
-    std::string lintErrors;
     std::optional<Document> document;
     std::string loadErrors;
     std::vector<Compiled> targets;
 };
 
+struct Tally {
+    std::vector<Outcome> failures;
+    std::size_t checked = 0;  // what passed: outputs, flattenings, images (each case's message says which)
+    std::size_t other = 0;    // a second count the case's message names
+};
+
+fs::path scratchPath(const std::string& stem) {
+    static std::size_t next = 0;
+    return setup().scratch / (stem + std::to_string(next++));
+}
+
+// The texels of an 8x8 bake of one UDIM tile (0 when the bake has none), for samplePoint.
+bake::RenderRequest texelGrid(int udim) {
+    bake::RenderRequest request;
+    request.grid = {8, 8};
+    if (udim) {
+        request.udimU = (udim - 1001) % 10;
+        request.udimV = (udim - 1001) / 10;
+    }
+    return request;
+}
+
+std::string failureOf(const Compiled& c) { return std::string(kindName(c.target.kind)) + ": " + c.why; }
+
+// Lint clean => compiles. `checked`: targets compiled; `other`: lint-clean documents.
+void checkCompiles(const DocumentSweep& d, Tally& t) {
+    if (!d.lintClean) return;
+    ++t.other;
+    if (!d.document) t.failures.push_back({d.name, "*", "lints clean but does not load: " + d.loadErrors});
+    for (const Compiled& c : d.targets) {
+        if (c.why.empty()) ++t.checked;
+        else t.failures.push_back({d.name, c.target.name(), failureOf(c)});
+    }
+}
+
+// Flattening keeps values. `checked`: output flattenings compared; `other`: custom node instances replaced.
+void checkFlattening(const DocumentSweep& d, Tally& t) {
+    // A document is flattened when there is something to compare: an evaluable output, or a clean lint.
+    bool any = d.lintClean;
+    for (const Compiled& c : d.targets) any = any || c.program;
+    if (!any) return;
+    for (bool graphs : {false, true}) {
+        const std::string mode = graphs ? " (--flatten-graphs)" : "";
+        FlattenOptions options;
+        options.flattenGraphs = graphs;
+        FlattenResult r = flattenDocument(d.file, setup().searchPath, setup().libraries, options);
+        if (!r.document) {
+            t.failures.push_back({d.name, "*", "does not flatten" + mode + ": " + errorsOf(r.diagnostics)});
+            continue;
+        }
+        fs::path out = scratchPath("flat").replace_extension(".mtlx");
+        if (std::optional<Diagnostic> failed = writeFlattened(std::move(*r.document), out, PathStyle::Relative)) {
+            t.failures.push_back({d.name, "*", "flattened" + mode + " but not written: " + formatDiagnostic(*failed)});
+            continue;
+        }
+        if (d.lintClean)
+            if (std::string errors = lintErrors(out); !errors.empty())
+                t.failures.push_back({d.name, "*", "lints clean, but not once flattened" + mode + ": " + errors});
+        LoadResult back = loadDocument(out, setup().searchPath);
+        if (!back.document || hasErrors(back.diagnostics)) {
+            t.failures.push_back({d.name, "*", "flattened" + mode + " but does not load: " + errorsOf(back.diagnostics)});
+            continue;
+        }
+        for (const Compiled& c : d.targets) {
+            if (!c.program) continue;
+            // --flatten-graphs replaces an instance of a custom node by its graph's nodes: the node is gone,
+            // what was connected to it is rewired (and compared through those outputs).
+            if (graphs && c.target.kind == Kind::Node && !back.document->root.findChild(c.target.path)) {
+                ++t.other;
+                continue;
+            }
+            eval::CompileResult after = compileTarget(*back.document, c.target);
+            if (!after.program) {
+                t.failures.push_back({d.name, c.target.name(), "no longer compiles" + mode + ": " + errorsOf(after.diagnostics)});
+                continue;
+            }
+            std::string differs;
+            for (const eval::EvalPoint& p : fixedPoints()) {
+                // One output per target: a graph output, a node's single output, or the one named.
+                auto a = eval::evaluateAt(*c.program, p).at(0), b = eval::evaluateAt(*after.program, p).at(0);
+                if (!same(a, b) && differs.empty())
+                    differs = "at uv (" + std::to_string(p.uv[0]) + ", " + std::to_string(p.uv[1]) + ") " + show(a) +
+                              " before, " + show(b) + " after";
+            }
+            if (differs.empty()) {
+                ++t.checked;
+                continue;
+            }
+            for (const Diagnostic& diagnostic : after.diagnostics)
+                if (diagnostic.severity != Severity::Note) differs += " | after: " + formatDiagnostic(diagnostic);
+            t.failures.push_back({d.name, c.target.name(), "evaluates differently after flattening" + mode + ": " + differs});
+        }
+    }
+}
+
+// Evaluates and bakes, texels = mxeval. `checked`: outputs baked as mxeval gives them; `other`: materials.
+void checkBakes(const DocumentSweep& d, Tally& t) {
+    if (!d.document) {
+        t.failures.push_back({d.name, "*", "does not load: " + d.loadErrors});
+        return;
+    }
+    for (const Compiled& c : d.targets) {
+        if (!c.why.empty()) {
+            t.failures.push_back({d.name, c.target.name(), failureOf(c)});
+            continue;
+        }
+        if (c.target.kind == Kind::Material) {
+            ++t.other;
+            continue;
+        }
+        // Image types bake to an image even when uniform; the others (integer, boolean, matrices) can only
+        // fold to a constant.
+        const bool image = c.target.type.rfind("float", 0) == 0 || c.target.type.rfind("color", 0) == 0 ||
+                           c.target.type.rfind("vector", 0) == 0;
+        bake::BakeOptions options;
+        options.element = c.target.path;
+        // <UDIM> in the name: a document with a udimset bakes one image per tile.
+        options.output = scratchPath("out").replace_extension(".<UDIM>.exr");
+        options.width = options.height = 8;
+        options.depth = bake::BitDepth::Float;
+        options.threads = 1;
+        options.foldConstants = !image;
+        options.searchPath = &setup().searchPath;
+        bake::BakeResult r = bake::bake(*d.document, setup().libraries, options);
+        if (r.status != bake::BakeResult::Status::Ok || r.outputs.empty()) {
+            t.failures.push_back({d.name, c.target.name(), "does not bake: " + errorsOf(r.diagnostics)});
+            continue;
+        }
+        std::string differs;
+        for (const bake::BakedOutput& o : r.outputs) {
+            if (o.folded) {
+                const std::vector<float> want = eval::evaluateAt(*c.program, eval::EvalPoint{}).at(0);
+                ValueResult v = parseValue(o.type, o.value);
+                std::vector<float> value = v ? v.value->floats : std::vector<float>{};
+                if (v && value.empty())
+                    for (int i : v.value->integers) value.push_back(static_cast<float>(i));
+                if (!same(value, want) && differs.empty()) differs = "folds to " + o.value + ", mxeval gives " + show(want);
+                continue;
+            }
+            image::ReadResult read = image::readImage(o.path);
+            if (!read.image) {
+                if (differs.empty()) differs = "baked image unreadable: " + read.error;
+                continue;
+            }
+            const bake::RenderRequest grid = texelGrid(o.udim);
+            for (auto [x, y] : {std::pair{0, 0}, {7, 0}, {3, 4}, {0, 7}, {7, 7}}) {
+                eval::EvalPoint p;
+                bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
+                std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
+                std::vector<float> got;
+                for (int k = 0; k < read.image->channels; ++k) got.push_back(read.image->at(x, y, k));
+                if (!same(got, want) && differs.empty())
+                    differs = o.path.filename().string() + " texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                              ") holds " + show(got) + ", mxeval at uv (" + std::to_string(p.uv[0]) + ", " +
+                              std::to_string(p.uv[1]) + ") gives " + show(want);
+            }
+        }
+        if (differs.empty()) ++t.checked;
+        else t.failures.push_back({d.name, c.target.name(), differs});
+    }
+}
+
+// The default bake reads back. The float EXR bake of the sweep holds mxeval's values (checkBakes compares the
+// graphs behind them); the default bake's document, evaluated with mxeval at every texel centre, must give
+// them back within 8-bit quantization: half a step is 0.002 for data, at most 0.0045 for sRGB-encoded colour
+// in [0, 1]. `checked`: images read back; `other`: materials baked with the defaults.
+void checkRoundTrip(const DocumentSweep& d, Tally& t) {
+    constexpr float kQuantization = 0.005f;
+    for (const Compiled& c : d.targets) {
+        if (c.target.kind != Kind::Material || !c.why.empty()) continue;
+        bake::BakeResult r = bakeMaterial(*d.document, c.target.path, scratchPath("png"), std::nullopt);
+        if (r.status != bake::BakeResult::Status::Ok || !r.document) {
+            t.failures.push_back({d.name, c.target.name(), "bakes to EXR but not with the defaults: " + errorsOf(r.diagnostics)});
+            continue;
+        }
+        if (std::string errors = lintErrors(*r.document); !errors.empty())
+            t.failures.push_back({d.name, c.target.name(), "its baked document does not lint clean: " + errors});
+        LoadResult baked = loadDocument(*r.document, setup().searchPath);
+        if (!baked.document || hasErrors(baked.diagnostics)) {
+            t.failures.push_back({d.name, c.target.name(), "its baked document does not load: " + errorsOf(baked.diagnostics)});
+            continue;
+        }
+        ++t.other;
+        std::string differs;
+        for (const bake::BakedOutput& o : r.outputs) {
+            if (o.folded) continue;
+            auto exr = std::find_if(c.baked.begin(), c.baked.end(), [&](const bake::BakedOutput& e) {
+                return e.input == o.input && e.material == o.material && e.udim == o.udim;
+            });
+            if (exr == c.baked.end() || exr->folded) {
+                differs = o.input + ": baked to an image with the defaults, but not to EXR";
+                break;
+            }
+            // The baked document's image node reading this file (its name with the tile substituted).
+            const Element* reader = nullptr;
+            for (const Element* node : baked.document->root.childElements("image"))
+                for (const Element* in : node->childElements("input")) {
+                    SubstitutionContext tile;
+                    if (o.udim) tile.udim = o.udim;
+                    if (in->name() == "file" && substituteFilename(in->attribute("value"), tile).text == o.path.filename().string())
+                        reader = node;
+                }
+            image::ReadResult want = image::readImage(exr->path);
+            if (!reader || !want.image) {
+                differs = o.input + ": " + (reader ? "the EXR bake is unreadable" : "no image node of the baked document reads " + o.path.filename().string());
+                break;
+            }
+            Target node{Kind::Node, std::string(reader->name()), std::string(reader->type()), ""};
+            eval::CompileResult compiled = compileTarget(*baked.document, node);
+            if (!compiled.program) {
+                differs = o.input + ": the baked document's " + node.path + " does not compile: " + errorsOf(compiled.diagnostics);
+                break;
+            }
+            const bake::RenderRequest grid = texelGrid(o.udim);
+            for (int texel = 0; texel < 64; ++texel) {
+                const int x = texel % 8, y = texel / 8;
+                eval::EvalPoint p;
+                bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
+                std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
+                for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));
+                bool near = got.size() == expected.size();
+                for (std::size_t k = 0; near && k < got.size(); ++k) near = std::fabs(got[k] - expected[k]) <= kQuantization;
+                if (!near && differs.empty())
+                    differs = o.input + " (" + o.path.filename().string() + ") reads back " + show(got) + " at texel (" +
+                              std::to_string(x) + ", " + std::to_string(y) + "), baked as " + show(expected);
+            }
+            ++t.checked;
+        }
+        if (!differs.empty()) t.failures.push_back({d.name, c.target.name(), differs});
+    }
+}
+
 struct Sweep {
-    std::vector<DocumentSweep> documents;
+    std::size_t documents = 0;
+    Tally compiles, flattens, bakes, roundTrips;
     double seconds = 0.0;
 };
 
+// Every document read, linted, its targets compiled (materials baked to EXR) once, then checked.
 const Sweep& sweep() {
     static const Sweep s = [] {
         auto start = std::chrono::steady_clock::now();
         Sweep out;
-        std::size_t index = 0;
         for (const fs::path& file : corpusDocuments("materialx/resources/Materials")) {
+            ++out.documents;
             DocumentSweep d;
             d.file = file;
             d.name = file.lexically_relative(setup().materials).generic_string();
-            d.lintErrors = lintErrors(file);
-            d.lintClean = d.lintErrors.empty();
+            d.lintClean = lintErrors(file).empty();
             LoadResult loaded = loadDocument(file, setup().searchPath);
             if (!loaded.document || hasErrors(loaded.diagnostics)) {
                 d.loadErrors = errorsOf(loaded.diagnostics);
-                out.documents.push_back(std::move(d));
-                continue;
-            }
-            d.document = std::move(loaded.document);
-            for (const Target& t : targetsOf(*d.document, setup().libraries)) {
-                Compiled c{t, std::nullopt, {}, {}};
-                if (t.kind == Kind::Material) {
-                    bake::BakeResult r = bakeMaterial(*d.document, t.path, setup().scratch / ("m" + std::to_string(index++)));
-                    if (r.status != bake::BakeResult::Status::Ok) c.why = errorsOf(r.diagnostics);
-                    else c.baked = std::move(r.outputs);
-                } else {
-                    eval::CompileResult r = compileTarget(*d.document, t);
-                    if (r.program) c.program = std::move(r.program);
-                    else c.why = errorsOf(r.diagnostics);
+            } else {
+                d.document = std::move(loaded.document);
+                for (const Target& t : targetsOf(*d.document, setup().libraries)) {
+                    Compiled c{t, std::nullopt, {}, {}};
+                    if (t.kind == Kind::Material) {
+                        bake::BakeResult r = bakeMaterial(*d.document, t.path, scratchPath("exr"));
+                        if (r.status != bake::BakeResult::Status::Ok) c.why = errorsOf(r.diagnostics);
+                        else c.baked = std::move(r.outputs);
+                    } else {
+                        eval::CompileResult r = compileTarget(*d.document, t);
+                        if (r.program) c.program = std::move(r.program);
+                        else c.why = errorsOf(r.diagnostics);
+                    }
+                    d.targets.push_back(std::move(c));
                 }
-                d.targets.push_back(std::move(c));
             }
-            out.documents.push_back(std::move(d));
+            checkCompiles(d, out.compiles);
+            checkFlattening(d, out.flattens);
+            checkBakes(d, out.bakes);
+            checkRoundTrip(d, out.roundTrips);
         }
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return out;
@@ -455,253 +691,32 @@ const Sweep& sweep() {
 
 TEST_CASE("agreement: a document mxlint finds no xml/ or spec/ error in compiles every material and data-typed output") {
     const Sweep& s = sweep();
-    std::vector<Outcome> failures;
-    std::size_t clean = 0, compiled = 0;
-    for (const DocumentSweep& d : s.documents) {
-        if (!d.lintClean) continue;
-        ++clean;
-        if (!d.document) {
-            failures.push_back({d.name, "*", "lints clean but does not load: " + d.loadErrors});
-            continue;
-        }
-        for (const Compiled& c : d.targets) {
-            if (c.why.empty()) ++compiled;
-            else failures.push_back({d.name, c.target.name(), std::string(kindName(c.target.kind)) + ": " + c.why});
-        }
-    }
-    MESSAGE(s.documents.size() << " documents (sweep " << s.seconds << " s), " << clean << " lint clean; " << compiled
-                               << " of their materials and outputs compile");
-    CHECK(s.documents.size() > 100);
-    judge(failures, kCompiles, "lint clean => compiles");
+    MESSAGE(s.documents << " documents (the sweep of all four checks took " << s.seconds << " s), " << s.compiles.other
+                        << " lint clean; " << s.compiles.checked << " of their materials and outputs compile");
+    CHECK(s.documents > 100);
+    judge(s.compiles.failures, kCompiles, "lint clean => compiles");
 }
 
 TEST_CASE("agreement: every evaluable output gives the same values after mxflatten, with and without --flatten-graphs") {
     const Sweep& s = sweep();
-    std::vector<Outcome> failures;
-    std::size_t compared = 0, replaced = 0, index = 0;
-    for (const DocumentSweep& d : s.documents) {
-        // A document is flattened when there is something to compare: an evaluable output, or a clean lint.
-        bool any = d.lintClean;
-        for (const Compiled& c : d.targets) any = any || c.program;
-        if (!any) continue;
-        for (bool graphs : {false, true}) {
-            const std::string mode = graphs ? " (--flatten-graphs)" : "";
-            FlattenOptions options;
-            options.flattenGraphs = graphs;
-            FlattenResult r = flattenDocument(d.file, setup().searchPath, setup().libraries, options);
-            if (!r.document) {
-                failures.push_back({d.name, "*", "does not flatten" + mode + ": " + errorsOf(r.diagnostics)});
-                continue;
-            }
-            fs::path out = setup().scratch / ("flat" + std::to_string(index++) + ".mtlx");
-            if (std::optional<Diagnostic> failed = writeFlattened(std::move(*r.document), out, PathStyle::Relative)) {
-                failures.push_back({d.name, "*", "flattened" + mode + " but not written: " + formatDiagnostic(*failed)});
-                continue;
-            }
-            if (d.lintClean)
-                if (std::string errors = lintErrors(out); !errors.empty())
-                    failures.push_back({d.name, "*", "lints clean, but not once flattened" + mode + ": " + errors});
-            LoadResult back = loadDocument(out, setup().searchPath);
-            if (!back.document || hasErrors(back.diagnostics)) {
-                failures.push_back({d.name, "*", "flattened" + mode + " but does not load: " + errorsOf(back.diagnostics)});
-                continue;
-            }
-            for (const Compiled& c : d.targets) {
-                if (!c.program) continue;
-                // --flatten-graphs replaces an instance of a custom node by its graph's nodes: the node is
-                // gone, what was connected to it is rewired (and compared through those outputs).
-                if (graphs && c.target.kind == Kind::Node && !back.document->root.findChild(c.target.path)) {
-                    ++replaced;
-                    continue;
-                }
-                eval::CompileResult after = compileTarget(*back.document, c.target);
-                if (!after.program) {
-                    failures.push_back({d.name, c.target.name(), "no longer compiles" + mode + ": " + errorsOf(after.diagnostics)});
-                    continue;
-                }
-                std::string differs;
-                for (const eval::EvalPoint& p : fixedPoints()) {
-                    // One output per target: a graph output, a node's single output, or the one named.
-                    auto a = eval::evaluateAt(*c.program, p).at(0), b = eval::evaluateAt(*after.program, p).at(0);
-                    if (!same(a, b) && differs.empty())
-                        differs = "at uv (" + std::to_string(p.uv[0]) + ", " + std::to_string(p.uv[1]) + ") " + show(a) +
-                                  " before, " + show(b) + " after";
-                }
-                if (differs.empty()) {
-                    ++compared;
-                    continue;
-                }
-                for (const Diagnostic& diagnostic : after.diagnostics)
-                    if (diagnostic.severity != Severity::Note) differs += " | after: " + formatDiagnostic(diagnostic);
-                failures.push_back({d.name, c.target.name(), "evaluates differently after flattening" + mode + ": " + differs});
-            }
-        }
-    }
-    MESSAGE(compared << " output flattenings evaluate the same at " << fixedPoints().size() << " points; " << replaced
-                     << " top-level custom node instances replaced by their graphs");
-    CHECK(compared > 200);
-    judge(failures, kFlattens, "flatten keeps values");
+    MESSAGE(s.flattens.checked << " output flattenings evaluate the same at " << fixedPoints().size() << " points; "
+                               << s.flattens.other << " top-level custom node instances replaced by their graphs");
+    CHECK(s.flattens.checked > 200);
+    judge(s.flattens.failures, kFlattens, "flatten keeps values");
 }
 
 TEST_CASE("agreement: every material and data-typed output evaluates and bakes, the texel centres as mxeval gives") {
     const Sweep& s = sweep();
-    std::vector<Outcome> failures;
-    std::size_t agree = 0, images = 0, materials = 0, index = 0;
-    for (const DocumentSweep& d : s.documents) {
-        if (!d.document) {
-            failures.push_back({d.name, "*", "does not load: " + d.loadErrors});
-            continue;
-        }
-        for (const Compiled& c : d.targets) {
-            if (!c.why.empty()) {
-                failures.push_back({d.name, c.target.name(), std::string(kindName(c.target.kind)) + ": " + c.why});
-                continue;
-            }
-            if (c.target.kind == Kind::Material) {
-                ++materials;
-                continue;
-            }
-            // Image types bake to an image even when uniform; the others (integer, boolean, matrices) can
-            // only fold to a constant.
-            const bool image = c.target.type.rfind("float", 0) == 0 || c.target.type.rfind("color", 0) == 0 ||
-                               c.target.type.rfind("vector", 0) == 0;
-            bake::BakeOptions options;
-            options.element = c.target.path;
-            // <UDIM> in the name: a document with a udimset bakes one image per tile.
-            options.output = setup().scratch / ("out" + std::to_string(index++) + ".<UDIM>.exr");
-            options.width = options.height = 8;
-            options.depth = bake::BitDepth::Float;
-            options.threads = 1;
-            options.foldConstants = !image;
-            options.searchPath = &setup().searchPath;
-            bake::BakeResult r = bake::bake(*d.document, setup().libraries, options);
-            if (r.status != bake::BakeResult::Status::Ok || r.outputs.empty()) {
-                failures.push_back({d.name, c.target.name(), "does not bake: " + errorsOf(r.diagnostics)});
-                continue;
-            }
-            std::string differs;
-            for (const bake::BakedOutput& o : r.outputs) {
-                if (o.folded) {
-                    const std::vector<float> want = eval::evaluateAt(*c.program, eval::EvalPoint{}).at(0);
-                    ValueResult v = parseValue(o.type, o.value);
-                    std::vector<float> value = v ? v.value->floats : std::vector<float>{};
-                    if (v && value.empty())
-                        for (int i : v.value->integers) value.push_back(static_cast<float>(i));
-                    if (!same(value, want) && differs.empty()) differs = "folds to " + o.value + ", mxeval gives " + show(want);
-                    continue;
-                }
-                image::ReadResult read = image::readImage(o.path);
-                if (!read.image) {
-                    if (differs.empty()) differs = "baked image unreadable: " + read.error;
-                    continue;
-                }
-                bake::RenderRequest request;
-                request.grid = {8, 8};
-                if (o.udim) {
-                    request.udimU = (o.udim - 1001) % 10;
-                    request.udimV = (o.udim - 1001) / 10;
-                }
-                for (auto [x, y] : {std::pair{0, 0}, {7, 0}, {3, 4}, {0, 7}, {7, 7}}) {
-                    eval::EvalPoint p;
-                    bake::samplePoint(request, x, y, 0, 0, p.uv[0], p.uv[1]);
-                    std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
-                    std::vector<float> got;
-                    for (int k = 0; k < read.image->channels; ++k) got.push_back(read.image->at(x, y, k));
-                    if (!same(got, want) && differs.empty())
-                        differs = o.path.filename().string() + " texel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                  ") holds " + show(got) + ", mxeval at uv (" + std::to_string(p.uv[0]) + ", " +
-                                  std::to_string(p.uv[1]) + ") gives " + show(want);
-                }
-                ++images;
-            }
-            if (differs.empty()) ++agree;
-            else failures.push_back({d.name, c.target.name(), differs});
-        }
-    }
-    MESSAGE(materials << " materials baked; " << agree << " outputs baked as mxeval gives them (" << images
-                      << " images checked at 5 texel centres each, the rest folded constants)");
-    CHECK(materials > 30);
-    judge(failures, kBakes, "evaluates and bakes");
+    MESSAGE(s.bakes.other << " materials baked; " << s.bakes.checked
+                          << " outputs baked as mxeval gives them (images at 5 texel centres, or folded constants)");
+    CHECK(s.bakes.other > 30);
+    judge(s.bakes.failures, kBakes, "evaluates and bakes");
 }
 
 TEST_CASE("agreement: a material baked with mxbake's defaults (8-bit PNG) lints clean and reads back through its baked document") {
-    // The float EXR bake of the sweep holds mxeval's values (the case above checks the graphs behind them);
-    // the default bake's document, evaluated with mxeval at every texel centre, must give them back within
-    // 8-bit quantization: half a step is 0.002 for data, and at most 0.0045 for sRGB-encoded colour in [0, 1].
-    constexpr float kQuantization = 0.005f;
     const Sweep& s = sweep();
-    std::vector<Outcome> failures;
-    std::size_t materials = 0, images = 0, index = 0;
-    for (const DocumentSweep& d : s.documents) {
-        for (const Compiled& c : d.targets) {
-            if (c.target.kind != Kind::Material || !c.why.empty()) continue;
-            bake::BakeResult r = bakeMaterial(*d.document, c.target.path, setup().scratch / ("p" + std::to_string(index++)), std::nullopt);
-            if (r.status != bake::BakeResult::Status::Ok || !r.document) {
-                failures.push_back({d.name, c.target.name(), "bakes to EXR but not with the defaults: " + errorsOf(r.diagnostics)});
-                continue;
-            }
-            if (std::string errors = lintErrors(*r.document); !errors.empty())
-                failures.push_back({d.name, c.target.name(), "its baked document does not lint clean: " + errors});
-            LoadResult baked = loadDocument(*r.document, setup().searchPath);
-            if (!baked.document || hasErrors(baked.diagnostics)) {
-                failures.push_back({d.name, c.target.name(), "its baked document does not load: " + errorsOf(baked.diagnostics)});
-                continue;
-            }
-            ++materials;
-            std::string differs;
-            for (const bake::BakedOutput& o : r.outputs) {
-                if (o.folded) continue;
-                auto exr = std::find_if(c.baked.begin(), c.baked.end(), [&](const bake::BakedOutput& e) {
-                    return e.input == o.input && e.material == o.material && e.udim == o.udim;
-                });
-                if (exr == c.baked.end() || exr->folded) {
-                    differs = o.input + ": baked to an image with the defaults, but not to EXR";
-                    break;
-                }
-                // The baked document's image node reading this file (its name with the tile substituted).
-                const Element* reader = nullptr;
-                for (const Element* node : baked.document->root.childElements("image"))
-                    for (const Element* in : node->childElements("input")) {
-                        SubstitutionContext tile;
-                        if (o.udim) tile.udim = o.udim;
-                        if (in->name() == "file" && substituteFilename(in->attribute("value"), tile).text == o.path.filename().string())
-                            reader = node;
-                    }
-                image::ReadResult want = image::readImage(exr->path);
-                if (!reader || !want.image) {
-                    differs = o.input + ": " + (reader ? "the EXR bake is unreadable" : "no image node of the baked document reads " + o.path.filename().string());
-                    break;
-                }
-                Target node{Kind::Node, std::string(reader->name()), std::string(reader->type()), ""};
-                eval::CompileResult compiled = compileTarget(*baked.document, node);
-                if (!compiled.program) {
-                    differs = o.input + ": the baked document's " + node.path + " does not compile: " + errorsOf(compiled.diagnostics);
-                    break;
-                }
-                bake::RenderRequest request;
-                request.grid = {8, 8};
-                if (o.udim) {
-                    request.udimU = (o.udim - 1001) % 10;
-                    request.udimV = (o.udim - 1001) / 10;
-                }
-                for (int texel = 0; texel < 64; ++texel) {
-                    const int x = texel % 8, y = texel / 8;
-                    eval::EvalPoint p;
-                    bake::samplePoint(request, x, y, 0, 0, p.uv[0], p.uv[1]);
-                    std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
-                    for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));
-                    bool near = got.size() == expected.size();
-                    for (std::size_t k = 0; near && k < got.size(); ++k) near = std::fabs(got[k] - expected[k]) <= kQuantization;
-                    if (!near && differs.empty())
-                        differs = o.input + " (" + o.path.filename().string() + ") reads back " + show(got) + " at texel (" +
-                                  std::to_string(x) + ", " + std::to_string(y) + "), baked as " + show(expected);
-                }
-                ++images;
-            }
-            if (!differs.empty()) failures.push_back({d.name, c.target.name(), differs});
-        }
-    }
-    MESSAGE(materials << " materials baked with the defaults; " << images << " of their images read back through the baked document");
-    CHECK(materials > 30);
-    judge(failures, kRoundTrips, "baked document reads back");
+    MESSAGE(s.roundTrips.other << " materials baked with the defaults; " << s.roundTrips.checked
+                               << " of their images read back through the baked document");
+    CHECK(s.roundTrips.other > 30);
+    judge(s.roundTrips.failures, kRoundTrips, "baked document reads back");
 }
