@@ -10,7 +10,10 @@
 //    lint-clean document stays lint clean;
 //  * bake = eval: every material bakes, and every data-typed output bakes to an 8x8 float EXR whose texel
 //    centres hold what mxeval gives at the same uv (a folded constant: mxeval's value). A material's images
-//    are not compared themselves: its shader inputs connect to graph outputs and nodes compared here.
+//    are not compared with mxeval themselves: its shader inputs connect to graph outputs and nodes compared
+//    here;
+//  * a material baked with mxbake's defaults (8-bit PNG) has a baked document that lints clean and, read
+//    back with mxeval, gives the float bake's values within 8-bit quantization.
 //
 // Each check names the failing document, element and reason. The failures understood but not fixed yet are
 // listed below with their reason; an entry that no longer fails is reported too, so the list only shrinks.
@@ -351,7 +354,7 @@ bake::BakeResult bakeMaterial(const Document& doc, const std::string& material, 
     return bake::bake(doc, setup().libraries, options);
 }
 
-// One checked outcome: failed (with why) or not.
+// One failure: the document, the element (or "*" for the document as a whole) and why.
 struct Outcome {
     std::string document, element, why;
 };
