@@ -69,7 +69,9 @@ const char* const kCustomShader =
 const char* const kUpgrade =
     "a document older than 1.39: MaterialX upgrades it on reading (Document::upgradeVersion), mxkit does not; mxlint "
     "only notes spec/legacy-version";
-const char* const kLama = "bxdf/lama is not embedded yet (and the 1.38 document is not upgraded)";
+const char* const kLama = "bxdf/lama is not embedded yet";
+const char* const kLegacyLama =
+    "bxdf/lama is not embedded yet; the document is 1.38, so mxlint only notes spec/legacy-version and it counts as clean";
 const char* const kNprlib = "nprlib is not embedded yet";
 const char* const kUsd = "ND_UsdUVTexture_23 has a nodedef but no cpu implementation yet";
 const char* const kMultiOutput =
@@ -100,8 +102,8 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/stdlib/upgrade/syntax_1_37.mtlx", "atan2", kCompiles | kBakes, kUpgrade},
         {"TestSuite/stdlib/upgrade/syntax_1_38.mtlx", "*", kCompiles | kBakes, kUpgrade},
 
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLegacyLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLegacyLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_add.mtlx", "*", kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_conductor.mtlx", "*", kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_dielectric.mtlx", "*", kBakes, kLama},
