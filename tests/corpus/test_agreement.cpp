@@ -69,11 +69,13 @@ const char* const kCustomShader =
 const char* const kUpgrade =
     "a document older than 1.39: MaterialX upgrades it on reading (Document::upgradeVersion), mxkit does not; mxlint "
     "only notes spec/legacy-version";
-const char* const kLama = "bxdf/lama is not embedded yet";
+const char* const kLama =
+    "the material's shader takes a closure (BSDF/EDF) from Lama nodes: closures are not data, so there is no image to "
+    "bake; MaterialX's baker cannot either (it copies such an input unbaked, naming a node its baked document lacks)";
 const char* const kLegacyLama =
     "bxdf/lama is not embedded yet; the document is 1.38, so mxlint only notes spec/legacy-version and it counts as clean";
-const char* const kNprlib = "nprlib is not embedded yet";
-const char* const kUsd = "ND_UsdUVTexture_23 has a nodedef but no cpu implementation yet";
+const char* const kVworld =
+    "the compiler takes any defaultgeomprop ending in \"world\" for P/N/T/Bworld: nprlib's Vworld geompropdef is never looked up";
 const char* const kMultiOutput =
     "mxbake cannot bake one output of a multi-output node: BakeOptions names an element, not an output";
 const char* const kTexelSize =
@@ -86,7 +88,6 @@ const char* const kClipped =
 const char* const kMaterialNode =
     "a material node of the document's own nodedef (a material nodegraph) names no shader for mxbake to bake: the "
     "baked document keeps a node nothing defines";
-const char* const kSpaces = "'0.5 0.5': the evaluator rejects spaces between components, MaterialX (and mxlint) accept them";
 
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
@@ -104,27 +105,23 @@ const std::vector<ExpectedFailure>& expectedFailures() {
 
         {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLegacyLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLegacyLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_add.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_conductor.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_dielectric.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_diffuse.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_emission.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_layer.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_mix.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_sheen.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kBakes, kLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kBakes, kLama},
-        {"TestSuite/nprlib/edge_brighten.mtlx", "edge_brighten/out", kBakes, kNprlib},
-        {"TestSuite/nprlib/gooch_shade.mtlx", "*", kBakes, kNprlib},
-        {"TestSuite/nprlib/starfield.mtlx", "starfield/out", kBakes, kNprlib},
-        {"TestSuite/nprlib/toon_shade.mtlx", "*", kBakes,
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_add.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_conductor.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_dielectric.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_diffuse.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_emission.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_layer.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_mix.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_sheen.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/nprlib/edge_brighten.mtlx", "edge_brighten/out", kCompiles | kBakes, kVworld},
+        {"TestSuite/nprlib/toon_shade.mtlx", "*", kCompiles | kBakes | kFlattens,
          "the document's nodedef has namespace=\"npr_test\": <npr_test:toon_shade> is not matched to it yet"},
 
-        {"TestSuite/pbrlib/bsdf/blackbody.mtlx", "*", kCompiles | kBakes, "blackbody has no cpu implementation yet"},
-        {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "multioutput_test2/out", kCompiles | kBakes,
-         "artistic_ior has no cpu implementation yet"},
-        {"TestSuite/pbrlib/surfaceshader/usd_normal_map.mtlx", "*", kCompiles | kBakes, kUsd},
-        {"TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx", "*", kCompiles | kBakes, kUsd},
+        {"TestSuite/pbrlib/surfaceshader/usd_normal_map.mtlx", "N_texture_normal", kBakes, kMultiOutput},
+        {"TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx", "texture_base_color", kBakes, kMultiOutput},
+        {"TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx", "texture_roughness", kBakes, kMultiOutput},
         {"TestSuite/stdlib/structs/struct_texcoord.mtlx", "*", kCompiles | kBakes, kSourceCode},
         {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kCompiles | kBakes, kSourceCode},
 
@@ -134,17 +131,10 @@ const std::vector<ExpectedFailure>& expectedFailures() {
          "an output or interface input connected to another nodegraph's output is compiled as a <nodegraph> node"},
         {"TestSuite/stdlib/organization/organization.mtlx", "dot_filename/out", kCompiles | kBakes,
          "a <dot type=\"filename\"> feeding an image's file is not followed: filename outputs are not data"},
-        {"TestSuite/stdlib/units/tiledimage_unit.mtlx", "*", kCompiles | kBakes, kSpaces},
         {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
          "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},
 
-        {"TestSuite/stdlib/texture/udim.mtlx", "image_color", kFlattens,
-         "a relative <UDIM> filename with '..' (as mxflatten writes it) is not rebased: its tiles are looked for "
-         "relative to the working directory"},
 
-        {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kFlattens,
-         "mxflatten drops typedef texcoord_struct, used only as another typedef's member type: unused definitions "
-         "are judged without counting the types kept typedefs use"},
 
         {"TestSuite/stdlib/convolution/heighttonormal.mtlx", "NG_heighttonormal/vec_out", kBakes, kTexelSize},
         {"TestSuite/stdlib/color_management/color3_vec3_cm_test.mtlx", "height_to_normal_cm/out", kBakes, kTexelSize},

@@ -91,6 +91,25 @@ TEST_CASE("flatten: definitions used through inheritance and from inside a used 
     CHECK(text.find("an unused node") == std::string::npos);
 }
 
+TEST_CASE("flatten: a typedef used only as a kept struct's member type is kept, through nested structs") {
+    TempTree tree;
+    fs::path in = tree.write("m.mtlx", mtlx(
+        "  <typedef name=\"inner_struct\"><member name=\"x\" type=\"float\" /></typedef>\n"
+        "  <typedef name=\"middle_struct\"><member name=\"i\" type=\"inner_struct\" /></typedef>\n"
+        "  <typedef name=\"outer_struct\"><member name=\"m\" type=\"middle_struct\" /></typedef>\n"
+        "  <typedef name=\"lonely_struct\"><member name=\"x\" type=\"float\" /></typedef>\n"
+        "  <nodedef name=\"ND_take\" node=\"take\"><input name=\"s\" type=\"outer_struct\" /><output name=\"out\" type=\"float\" /></nodedef>\n"
+        "  <implementation name=\"IM_take\" nodedef=\"ND_take\" function=\"f\" />\n"
+        "  <take name=\"t\" type=\"float\" />\n"));
+    FlattenResult r = flatten(in);
+    INFO(errorsOf(r.diagnostics));
+    REQUIRE(r.document);
+    const Element& root = r.document->root;
+    for (const char* kept : {"outer_struct", "middle_struct", "inner_struct", "ND_take"})
+        CHECK_MESSAGE(root.findChild(kept), kept);
+    CHECK_FALSE(root.findChild("lonely_struct"));
+}
+
 TEST_CASE("flatten: fileprefix is folded into each filename and removed - --paths relative and absolute") {
     TempTree tree;
     tree.write("src/textures/wood.png", "png");

@@ -87,6 +87,14 @@ std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& librarie
     std::set<std::string> types;
     for (const Element* top : document.root.childElements())
         if (!top->is("typedef")) collectTypes(*top, types);
+    // A kept struct keeps the types of its members, and theirs in turn (a struct of structs).
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const Element* top : document.root.childElements())
+            if (top->is("typedef") && types.count(std::string(top->name())))
+                for (const Element* member : top->childElements())
+                    if (!member->type().empty()) grew = types.insert(std::string(member->type())).second || grew;
+    }
     sweep([&](const Element& e) { return !e.isElement() || !e.is("typedef") || types.count(std::string(e.name())); });
     return removed;
 }
