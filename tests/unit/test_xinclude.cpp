@@ -237,12 +237,12 @@ TEST_CASE("a syntax error in an included file is reported there, with where it w
     CHECK(r.document->root.findChild("ND_a"));
 }
 
-TEST_CASE("an included root's colorspace and namespace go to its children that lack them") {
+TEST_CASE("an included root's colorspace, namespace, fileprefix and geomprefix go to its children that lack them") {
     TempTree t;
-    t.write("a.mtlx", mtlx(include("b.mtlx"), " colorspace=\"acescg\""));
+    t.write("a.mtlx", mtlx(include("b.mtlx"), " colorspace=\"acescg\" fileprefix=\"top/\""));
     t.write("b.mtlx", mtlx("  <!-- a comment -->\n" + nodedef("ND_plain") +
-                               "  <nodedef name=\"ND_own\" node=\"n\" colorspace=\"srgb_texture\"/>\n",
-                           " colorspace=\"lin_rec709\" namespace=\"ns\""));
+                               "  <nodedef name=\"ND_own\" node=\"n\" colorspace=\"srgb_texture\" fileprefix=\"own/\"/>\n",
+                           " colorspace=\"lin_rec709\" namespace=\"ns\" fileprefix=\"maps/\" geomprefix=\"/b\""));
     LoadResult r = loadDocument(t / "a.mtlx", SearchPath());
     REQUIRE(r.document);
     CHECK(r.diagnostics.empty());
@@ -255,8 +255,13 @@ TEST_CASE("an included root's colorspace and namespace go to its children that l
     REQUIRE(own);
     CHECK(plain->attribute("colorspace") == "lin_rec709");
     CHECK(plain->attribute("namespace") == "ns");
+    CHECK(plain->attribute("fileprefix") == "maps/");
+    CHECK(plain->attribute("geomprefix") == "/b");
     CHECK(own->attribute("colorspace") == "srgb_texture");
     CHECK(own->attribute("namespace") == "ns");
+    CHECK(own->attribute("fileprefix") == "own/");
+    CHECK(root.attribute("fileprefix") == "top/");
+    CHECK_FALSE(root.hasAttribute("geomprefix"));
     REQUIRE(!root.children.empty());
     CHECK(root.children.front().isComment());
     CHECK(root.children.front().attributes.empty());

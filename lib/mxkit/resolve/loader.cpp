@@ -17,9 +17,6 @@ bool isIncludeElement(const Element& element, std::string_view xincludePrefix) {
 
 namespace {
 
-// Root-level attributes whose meaning is hierarchical, and so pass to the children of an included root.
-constexpr const char* kHierarchicalAttributes[] = {"colorspace", "namespace"};
-
 class Expander {
 public:
     Expander(const SearchPath& searchPath, const LoadOptions& options, LoadResult& result)
@@ -63,6 +60,11 @@ std::vector<Element> Expander::include(const Element& inc, const Document& from,
     }
     std::filesystem::path here = std::filesystem::path(from.path()).parent_path();
     std::optional<std::filesystem::path> found = searchPath_.find(href, &here);
+    if (options_.dropInclude)
+        if (std::optional<DroppedInclude> dropped = options_.dropInclude(href, found)) {
+            report(Severity::Note, dropped->code.c_str(), std::move(dropped->message), inc.location);
+            return {};
+        }
     if (!found) {
         report(Severity::Error, "xinclude/unresolved",
                "cannot find included file '" + href + "' (looked beside " +
@@ -113,7 +115,7 @@ std::vector<Element> Expander::include(const Element& inc, const Document& from,
     chain.pop_back();
 
     std::vector<Element> children = std::move(included.root.children);
-    for (const char* attr : kHierarchicalAttributes) {
+    for (const char* attr : kIncludedRootAttributes) {
         const Attribute* rootAttr = included.root.findAttribute(attr);
         if (!rootAttr) continue;
         for (Element& child : children)

@@ -2,7 +2,9 @@
 // Loading a document with its XIncludes expanded.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <string>
 
 #include "mxkit/io/reader.h"
 #include "mxkit/model/document.h"
@@ -10,15 +12,33 @@
 
 namespace mxkit {
 
+// An include that LoadOptions::dropInclude drops: the note that says so.
+struct DroppedInclude {
+    std::string code;
+    std::string message;
+};
+
 struct LoadOptions {
     ReadLimits limits;
     std::size_t maxIncludeDepth = 64;
+    // Asked for every include before it is read (`resolved` is where the search path found it, if it did):
+    // an answer drops the include with that note instead of expanding it. mxflatten drops the includes of
+    // core library files this way, since every MaterialX application loads those itself.
+    std::function<std::optional<DroppedInclude>(std::string_view href,
+                                                const std::optional<std::filesystem::path>& resolved)>
+        dropInclude;
 };
+
+// The attributes an included document's root hands to the top-level elements it brings in, unless an
+// element has its own: MaterialX's Document::importLibrary does the same, and so an included root's
+// colorspace, namespace, fileprefix and geomprefix mean for its elements what they meant in their own file.
+// (What an element then inherits from its ancestors is semantics/inheritance.h's to answer.)
+inline constexpr const char* kIncludedRootAttributes[] = {"colorspace", "namespace", "fileprefix", "geomprefix"};
 
 // A document after XInclude expansion. Each <xi:include> is replaced by the children of the included
 // document's root, recursively; every element keeps the location (and so the file) it was read from, and
-// the included root's hierarchical attributes (colorspace, namespace) are given to its children that lack
-// them, as the specification asks. A file included a second time is skipped with a note.
+// gets the included root's kIncludedRootAttributes it lacks. A file included a second time is skipped with
+// a note.
 struct LoadResult {
     std::optional<Document> document;      // absent only when the top file itself could not be read
     Diagnostics diagnostics;               // every problem, including those in included files
