@@ -90,3 +90,19 @@ TEST_CASE("indexDocument: the document's namespace qualifies names, node categor
     CHECK(legacy.outputs[0].name == "out");
     CHECK(legacy.type == "vector3");
 }
+
+TEST_CASE("indexDocument: an element's own namespace qualifies it, before the root's") {
+    // The shape an XInclude of a namespaced document leaves: its elements carry the included root's namespace.
+    Document doc = read(
+        "<nodedef name=\"ND_a\" node=\"a\" namespace=\"inc\"><output name=\"out\" type=\"float\"/></nodedef>"
+        "<nodegraph name=\"NG_a\" nodedef=\"ND_a\" namespace=\"inc\"/>"
+        "<nodedef name=\"ND_b\" node=\"b\"><output name=\"out\" type=\"float\"/></nodedef>",
+        " namespace=\"top\"");
+    auto index = indexDocument(doc);
+    REQUIRE(index->entries.size() == 3);
+    CHECK(index->entries[0].name == "inc:ND_a");
+    CHECK(index->entries[0].nodedef->node == "inc:a");
+    CHECK(index->entries[1].implementation->nodedef == "inc:ND_a");
+    CHECK(index->entries[2].name == "top:ND_b");
+    CHECK(index->entries[2].nodedef->node == "top:b");
+}

@@ -15,7 +15,9 @@ const Element* LibraryLookup::nodedefFor(const Element& node, std::string& why) 
 }
 
 std::optional<Implementation> LibraryLookup::implementationFor(const Element& nodedef, std::string_view target) const {
-    const ImplementationDef* impl = definitions_.implementationFor(nodedef.name(), target);
+    DocumentDefinitions::Found record = definitions_.record(nodedef);
+    const ImplementationDef* impl =
+        definitions_.implementationFor(record ? std::string_view(record.nodedef->name) : nodedef.name(), target);
     if (!impl) return std::nullopt;
     Implementation out;
     out.element = impl->element;

@@ -2,8 +2,27 @@
 
 namespace mxkit {
 
-DocumentDefinitions::DocumentDefinitions(const Document& document, const LibrarySet& libraries) : libraries_(libraries) {
+DocumentDefinitions::DocumentDefinitions(const Document& document, const LibrarySet& libraries)
+    : libraries_(libraries), rootNamespace_(document.root.attribute("namespace")) {
     own_.addDocument(document);
+}
+
+DocumentDefinitions::Found DocumentDefinitions::record(const Element& nodedef) const {
+    std::string_view name = nodedef.name();
+    auto same = [&](std::string_view candidate) -> Found {
+        Found found = nodeDef(candidate);
+        return found && found.nodedef->element == &nodedef ? found : Found{};
+    };
+    if (Found found = same(name)) return found;
+    if (name.find(':') != std::string_view::npos) return {};
+    // Qualified as document_index.cpp qualifies it: by the element's own namespace, else its file root's.
+    std::string_view ns = nodedef.attribute("namespace");
+    if (ns.empty()) {
+        const LibraryFile* file = libraries_.fileOf(&nodedef);
+        ns = file && file->document ? file->document->root.attribute("namespace") : std::string_view(rootNamespace_);
+    }
+    if (ns.empty()) return {};
+    return same(std::string(ns) + ":" + std::string(name));
 }
 
 DocumentDefinitions::Found DocumentDefinitions::nodeDef(std::string_view name) const {

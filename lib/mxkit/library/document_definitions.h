@@ -22,6 +22,9 @@ public:
     // The nodedef of a node instance (its nodedef= attribute, else by signature); `why` says what failed.
     Found nodedefFor(const Element& node, std::string& why) const;
     Found nodeDef(std::string_view name) const;
+    // The record of a nodedef element of the document or the libraries: its name is the qualified one,
+    // which a namespace (the element's own, or its file's root's) makes differ from the name attribute.
+    Found record(const Element& nodedef) const;
     // The implementation of a nodedef for a target, among the document's own, then the libraries'.
     const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const;
     // A top-level element by name, the document's own first.
@@ -33,6 +36,7 @@ public:
 private:
     LibrarySet own_;
     const LibrarySet& libraries_;
+    std::string rootNamespace_;  // the document's
 };
 
 }  // namespace mxkit

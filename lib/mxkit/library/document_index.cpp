@@ -54,10 +54,14 @@ TypeDef typeDefOf(const Element& element, std::string name) {
 
 std::shared_ptr<const DocumentIndex> indexDocument(const Document& document) {
     auto index = std::make_shared<DocumentIndex>();
-    const std::string ns(document.root.attribute("namespace"));
+    const std::string rootNamespace(document.root.attribute("namespace"));
     index->entries.reserve(document.root.children.size());
     for (const Element& element : document.root.children) {
         if (!element.isElement() || isIncludeElement(element, document.xincludePrefix)) continue;
+        // The namespace in force at the element (MaterialX's getQualifiedName): its own, else the root's. An
+        // element an XInclude brought in carries its file's root namespace itself (resolve/loader.h).
+        const Attribute* own = element.findAttribute("namespace");
+        const std::string& ns = own ? own->value : rootNamespace;
         DocumentIndex::Entry entry;
         entry.element = &element;
         std::string_view name = element.name();

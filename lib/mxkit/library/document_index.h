@@ -5,8 +5,9 @@
 // A linter run builds one library set per library folder it meets, each holding the embedded libraries
 // again. Building the NodeDef and ImplementationDef records anew for each set was most of what a set cost
 // (about 4,000 instructions an element, nearly all of it allocation); a set now only files pointers to
-// these records in its own indexes. The records depend on the document alone (its own namespace qualifies
-// its names; an including file's does not pass into it), so one index serves every set.
+// these records in its own indexes. The records depend on the document alone (the namespace in force at
+// an element, its own or its document root's, qualifies its names; an including file's does not pass into
+// a library file it includes), so one index serves every set.
 
 #include <deque>
 #include <memory>

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mxkit/semantics/inheritance.h"
+
 namespace mxkit::lint {
 
 std::string elementPath(const std::vector<const Element*>& ancestry) {
@@ -56,7 +58,7 @@ void Findings::addAt(SourceLocation where, std::string message, std::string elem
 }
 
 Definitions::Definitions(const LibrarySet& libraries, const Document* document)
-    : libraries_(&libraries), types_(&libraries.types()) {
+    : libraries_(&libraries), document_(document), types_(&libraries.types()) {
     if (document) own_.addBorrowedDocument(*document);
     for (const TypeDef& t : own_.typeDefs()) types_.add(t);
 }
@@ -74,17 +76,18 @@ const std::vector<const NodeDef*>& Definitions::nodeDefsFor(std::string_view cat
     all = own_.nodeDefsFor(category);
     for (const NodeDef* n : libraries_->nodeDefsFor(category))
         if (!own_.nodeDef(n->name)) all.push_back(n);
-    // "ns:node" is also defined by a nodedef with namespace="ns" of its own (not from its file's root).
-    if (std::size_t colon = category.find(':'); all.empty() && colon != std::string_view::npos) {
-        std::string_view ns = category.substr(0, colon), bare = category.substr(colon + 1);
-        for (const NodeDef* n : nodeDefsFor(bare))
-            if (n->element && n->element->attribute("namespace") == ns) all.push_back(n);
-    }
+    // (A nodedef's own namespace= qualifies its node when definitions are indexed: library/document_index.cpp.)
     return all;
 }
 
 const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
-    if (graph.hasAttribute("nodedef")) return nodeDef(graph.attribute("nodedef"));
+    if (std::string_view written = graph.attribute("nodedef"); !written.empty()) {
+        // The name as the graph means it: qualified by the namespace in force at it, as definitions are
+        // indexed (a nodedef brought in by a namespaced XInclude is "ns:ND_x").
+        if (document_)
+            if (const NodeDef* n = nodeDef(qualifiedName({&document_->root, &graph}, written))) return n;
+        return nodeDef(written);
+    }
     // The order of elements("implementation"): the document's, then the libraries' it does not shadow. The
     // cheap nodegraph= test comes first: building that list for every graph dominated linting libraries.
     if (!graphImplementations_) {

@@ -112,6 +112,7 @@ private:
     NodeDefResolution resolveUncached(const Element& node) const;
 
     const LibrarySet* libraries_;
+    const Document* document_;
     LibrarySet own_;  // indexes the document in place: a Definitions lives shorter than its document
     TypeTable types_;
     // Several rules ask the same questions of every node; the answers do not change while a file is linted.
