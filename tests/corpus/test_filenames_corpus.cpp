@@ -7,7 +7,7 @@
 #include <map>
 
 #include "corpus.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
 #include "mxkit/resolve/loader.h"
 
 using namespace mxkit;

@@ -8,6 +8,7 @@
 
 #include "mxkit/bake/report.h"
 #include "mxkit/eval/colorspace.h"
+#include "mxkit/model/value.h"
 
 using namespace mxkit;
 using namespace mxkit::bake;
@@ -211,4 +212,34 @@ TEST_CASE("bake document: the JSON report lists images with path, size and time,
     }
     CHECK(images == 2);
     CHECK(folded == 2);
+}
+
+TEST_CASE("bake document: a colour value tagged srgb_texture folds to its working-space value, and the baked input states no other space") {
+    Scratch scratch;
+    // The document shape that baked 0.5: a tagged value upstream, and a shader input tagged as well.
+    Document doc = document(R"(
+  <constant name="tagged" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5" colorspace="srgb_texture" /></constant>
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" nodename="tagged" colorspace="srgb_texture" />
+  </standard_surface>
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>
+)",
+                            (scratch.root / "mat.mtlx").string());
+    doc.root.setAttribute("colorspace", "lin_rec709");
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.document);
+    ReadResult back = readDocumentFromFile(*r.document);
+    REQUIRE(back.document);
+    CHECK(back.document->root.attribute("colorspace") == "lin_rec709");
+    const Element* shader = back.document->root.findChild("SR");
+    REQUIRE(shader);
+    const Element* base = inputOf(*shader, "base_color");
+    REQUIRE(base);
+    std::optional<Value> value = parseValue("color3", base->attribute("value")).value;
+    REQUIRE(value);
+    CHECK(value->floats[0] == doctest::Approx(0.214041).epsilon(1e-4));
+    CHECK_FALSE(base->hasAttribute("colorspace"));
 }

@@ -1,11 +1,14 @@
 #include <doctest/doctest.h>
 
+#include "element_path.h"
+
 #include <chrono>
 #include <fstream>
 #include <string>
 
 #include "mxkit/io/reader.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
+#include "mxkit/semantics/inheritance.h"
 
 using namespace mxkit;
 
@@ -17,16 +20,7 @@ Document parse(const std::string& text) {
     return std::move(*r.document);
 }
 
-// The path from the root through the children named by `names`, in order.
-ElementPath pathTo(const Document& doc, std::initializer_list<const char*> names) {
-    ElementPath path{&doc.root};
-    for (const char* n : names) {
-        const Element* next = path.back()->findChild(n);
-        REQUIRE_MESSAGE(next, "no child named " << n);
-        path.push_back(next);
-    }
-    return path;
-}
+using mxkit_test::pathTo;
 
 std::string resolved(const Document& doc, std::initializer_list<const char*> names,
                      const std::map<std::string, std::string>& interfaceTokens = {}) {
@@ -66,7 +60,7 @@ TEST_CASE("fileprefix: the nearest wins, from the input up to the document root,
   <image name="top" type="color3"><input name="file" type="filename" value="d.png"/></image>
   <image name="typed" type="color3"><input name="file" type="string" value="e.png"/></image>
 </materialx>)");
-    CHECK(effectiveFilePrefix(pathTo(doc, {"g", "n", "own"})) == "input-");
+    CHECK(activeFilePrefix(pathTo(doc, {"g", "n", "own"})) == "input-");
     CHECK(resolved(doc, {"g", "n", "own"}) == "input-a.png");
     CHECK(resolved(doc, {"g", "n", "inherits"}) == "node_b.png");
     CHECK(resolved(doc, {"g", "m", "file"}) == "graph/c.png");

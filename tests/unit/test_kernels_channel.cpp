@@ -36,7 +36,7 @@ TEST_CASE("channel: convert between colorN and vectorN") {
 
 TEST_CASE("channel: convert integer -> boolean is true for any non-zero value") {
     // Ports alone cannot tell this from integer -> float: prepare() reads the output type.
-    auto r = run("mx_convert", {scalars({0, 1, -3, 42})}, {1}, 4, nullptr, {{"in", "integer", false, {}, {}, {}}}, {"boolean"});
+    auto r = run("mx_convert", {scalars({0, 1, -3, 42})}, {1}, 4, nullptr, {{"in", "integer", false, {}, {}, {}, {}}}, {"boolean"});
     checkNear(r.lane(0), {0});
     checkNear(r.lane(1), {1});
     checkNear(r.lane(2), {1});
@@ -71,8 +71,8 @@ TEST_CASE("channel: extract a component or a matrix row") {
 }
 
 TEST_CASE("channel: extract with a constant index decoded by prepare()") {
-    std::vector<mxkit::eval::PrepareContext::Input> prepare = {{"in", "color3", false, {}, "", ""},
-                                                               {"index", "integer", true, {2}, "", ""}};
+    std::vector<mxkit::eval::PrepareContext::Input> prepare = {{"in", "color3", false, {}, "", "", {}},
+                                                               {"index", "integer", true, {2}, "", "", {}}};
     // the index port holds 0 but the prepared constant 2 is what counts: (7, 8, 9)[2] = 9
     checkNear(run("mx_extract", {{7, 8, 9}, {0}}, {1}, 1, nullptr, prepare).lane(0), {9});
     // matrix33 row 2 of [1 2 3; 4 5 6; 7 8 9] = (7, 8, 9)

@@ -60,10 +60,10 @@ TEST_CASE("conditional: switch with a constant which decided by prepare()") {
     std::vector<mxkit::eval::PrepareContext::Input> prepare;
     for (int k = 1; k <= 10; ++k) {
         inputs.push_back({static_cast<float>(k), -static_cast<float>(k)});
-        prepare.push_back({"in" + std::to_string(k), "vector2", false, {}, "", ""});
+        prepare.push_back({"in" + std::to_string(k), "vector2", false, {}, "", "", {}});
     }
     inputs.push_back({0});
-    prepare.push_back({"which", "float", true, {0}, "", ""});
+    prepare.push_back({"which", "float", true, {0}, "", "", {}});
     const float whiches[] = {2.7f, -1, 10, 9.5f};
     const float picked[] = {3, 1, 0, 10};
     for (int t = 0; t < 4; ++t) {

@@ -172,8 +172,8 @@ TEST_CASE("math: transformpoint/vector/normal in mxkit's single space") {
     REQUIRE((k->prepare != nullptr));
     mxkit::Diagnostics diagnostics;
     mxkit::eval::PrepareContext context;
-    context.inputs = {{"in", "vector3", false, {}, "", ""}, {"fromspace", "string", true, {}, "camera", ""},
-                      {"tospace", "string", true, {}, "world", ""}};
+    context.inputs = {{"in", "vector3", false, {}, "", "", {}}, {"fromspace", "string", true, {}, "camera", "", {}},
+                      {"tospace", "string", true, {}, "world", "", {}}};
     context.diagnostics = &diagnostics;
     k->prepare(context);
     REQUIRE(diagnostics.size() == 1);

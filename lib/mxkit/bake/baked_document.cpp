@@ -14,10 +14,12 @@ std::string uniqueName(const std::string& wanted, std::set<std::string>& taken) 
     return name;
 }
 
-// Attributes of a node or input that say where a value comes from; a baked input drops them.
+// Attributes of a node or input that say where a value comes from, or how to read it; a baked input drops
+// them. Its colour space is the baked one's: a folded constant holds a working-space value (the document's
+// colorspace), a baked image states its own on the image's file input.
 bool isConnectionAttribute(const std::string& name) {
     return name == "nodename" || name == "nodegraph" || name == "output" || name == "interfacename" ||
-           name == "value" || name == "channels";
+           name == "value" || name == "channels" || name == "colorspace";
 }
 
 }  // namespace

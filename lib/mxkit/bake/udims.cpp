@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
-#include <filesystem>
 #include <set>
 
 #include "mxkit/model/value.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
 
 namespace mxkit::bake {
 
@@ -42,28 +41,18 @@ void collectUdimSets(const Element& element, std::set<int>& out) {
                         out.insert(n);
 }
 
-// Every filename value holding <UDIM>, with the path of elements it inherits fileprefix through.
-void collectUdimFiles(const Element& element, ElementPath& path, std::vector<std::string>& out) {
+// The tiles that the document's tiled filenames have on disk, read as every tool reads them
+// (semantics/file_reference.h): the tiles a bake covers are the ones lint saw and the image kernel samples.
+void collectFileTiles(const Element& element, ElementPath& path, const std::string& documentFile,
+                      const SearchPath& searchPath, std::set<int>& out) {
     path.push_back(&element);
     if ((element.is("input") || element.is("token")) && element.type() == "filename") {
-        SubstitutionResult r = resolveFilenameValue(path);
-        if (r.text.find("<UDIM>") != std::string::npos) out.push_back(r.text);
+        FileReference ref = resolveFileReference(path, searchPath, {}, documentFile);
+        for (const FileTile& tile : ref.tiles) out.insert(tile.udim);
     }
     for (const Element& child : element.children)
-        if (child.isElement()) collectUdimFiles(child, path, out);
+        if (child.isElement()) collectFileTiles(child, path, documentFile, searchPath, out);
     path.pop_back();
-}
-
-// A folder found as filenames are (absolute, else beside the document, else through the search path).
-std::optional<std::filesystem::path> locateFolder(const std::filesystem::path& folder, const std::string& documentFile,
-                                                  const SearchPath& searchPath) {
-    std::error_code ec;
-    if (folder.is_absolute()) return std::filesystem::is_directory(folder, ec) ? std::optional(folder) : std::nullopt;
-    std::vector<std::filesystem::path> candidates{std::filesystem::path(documentFile).parent_path() / folder};
-    for (const SearchPathEntry& e : searchPath.entries()) candidates.push_back(e.directory / folder);
-    for (const std::filesystem::path& c : candidates)
-        if (std::filesystem::is_directory(c.empty() ? "." : c, ec)) return c.empty() ? std::filesystem::path(".") : c;
-    return std::nullopt;
 }
 
 }  // namespace
@@ -92,31 +81,8 @@ UdimPlan autoUdims(const Document& document, const SearchPath& searchPath) {
     collectUdimSets(document.root, numbers);
     if (!numbers.empty()) return {sorted(numbers), "udimset"};
 
-    std::vector<std::string> files;
     ElementPath path;
-    collectUdimFiles(document.root, path, files);
-    for (const std::string& file : files) {
-        // The folder the <UDIM> file lives in: located like any file, with the token's folder part.
-        std::filesystem::path pattern(file);
-        std::string name = pattern.filename().string();
-        std::size_t at = name.find("<UDIM>");
-        if (at == std::string::npos) continue;  // <UDIM> in a folder name: not scanned
-        std::string before = name.substr(0, at), after = name.substr(at + 6);
-        std::filesystem::path folder = pattern.parent_path();
-        std::optional<std::filesystem::path> located = locateFolder(folder, document.path(), searchPath);
-        if (!located) continue;
-        std::error_code ec;
-        for (const auto& entry : std::filesystem::directory_iterator(*located, ec)) {
-            std::string candidate = entry.path().filename().string();
-            if (candidate.size() != before.size() + 4 + after.size()) continue;
-            if (candidate.compare(0, before.size(), before) != 0 ||
-                candidate.compare(before.size() + 4, after.size(), after) != 0)
-                continue;
-            std::string digits = candidate.substr(before.size(), 4);
-            int n = 0;
-            if (std::from_chars(digits.data(), digits.data() + 4, n).ec == std::errc() && udimTile(n)) numbers.insert(n);
-        }
-    }
+    collectFileTiles(document.root, path, document.path(), searchPath, numbers);
     if (!numbers.empty()) return {sorted(numbers), "files on disk"};
     return {{*udimTile(1001)}, "default"};
 }

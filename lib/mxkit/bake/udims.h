@@ -4,7 +4,7 @@
 // UDIM tile 1001 + i + 10 j covers u in [i, i+1), v in [j, j+1) (i in 0..9). `--udims auto` takes, in order:
 // the document's udimset (a <geomprop name="udimset" type="stringarray"> inside a <geominfo>, the name the
 // specification reserves for it; the union over every geominfo), else the tiles that the document's
-// <UDIM> filenames have on disk, else 1001 alone.
+// <UDIM> and <UVTILE> filenames have on disk (semantics/file_reference.h), else 1001 alone.
 
 #include <optional>
 #include <string>

@@ -8,8 +8,10 @@
 #include <set>
 #include <unordered_map>
 
+#include "mxkit/eval/colorspace.h"
 #include "mxkit/model/value.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
+#include "mxkit/semantics/inheritance.h"
 
 namespace mxkit::eval {
 
@@ -82,6 +84,7 @@ struct Binding {
     std::string text;
     std::string type;
     std::string colorspace;  // of a filename value: the colour space its image is in
+    SourceLocation location;  // of a filename value: where it was written, for messages about its file
 };
 
 // One instance of a graph being compiled: the document root, a compound nodegraph, or a functional
@@ -189,6 +192,12 @@ private:
 
     std::optional<Binding> valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
                                         const Scope& scope);
+    // The file a filename value names, located (semantics/file_reference.h), with the colour space in force;
+    // empty, with a warning at the value, when no file is found: never a name left for the working folder.
+    std::string locatedFile(const Element& holder, const ElementPath& path, const Scope& scope, std::string& colorspace);
+    // A colour value tagged with (or inheriting) a colour space other than the document's is converted to
+    // the document's, as MaterialX's shader generators do for color3 and color4 values.
+    void toWorkingSpace(std::vector<float>& value, int components, const Element& holder, const ElementPath& path);
     // `owner` is the node holding `port` (null for graph outputs and graph inputs): it is part of the
     // element path that fileprefix, tokens and colorspace inherit through.
     std::optional<Binding> connection(const Element& port, const Scope& scope, const std::string& type,
@@ -241,34 +250,8 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
         Binding b;
         b.type = type;
         if (type == "filename" && !text.empty()) {
-            // The colour space in force: the nearest colorspace attribute on the input or its ancestors.
-            for (auto it = path.rbegin(); it != path.rend(); ++it)
-                if (std::string_view cs = (*it)->attribute("colorspace"); !cs.empty()) {
-                    b.colorspace = std::string(cs);
-                    break;
-                }
-            SubstitutionResult resolved = resolveFilenameValue(path, scope.tokens);
-            b.text = resolved.text;
-            const std::string& file = holder.location.path().empty() ? scope.documentFile : holder.location.path();
-            // A filename with <UDIM> or other geometry tokens cannot be found as it is; the image kernel
-            // substitutes them per tile, so it receives the name rebased on the folder that holds the tiles.
-            std::string probe = resolved.text;
-            if (hasGeometryToken(probe)) {
-                SubstitutionContext tile;
-                tile.udim = 1001;
-                tile.uvTile = std::make_pair(1, 1);
-                probe = substituteFilename(probe, tile).text;
-            }
-            const SearchPath empty;
-            if (auto found = locateFile(probe, file, options_.searchPath ? *options_.searchPath : empty)) {
-                std::string located = found->string();
-                if (probe == resolved.text) {
-                    b.text = located;
-                } else if (located.size() >= probe.size() &&
-                           located.compare(located.size() - probe.size(), probe.size(), probe) == 0) {
-                    b.text = located.substr(0, located.size() - probe.size()) + resolved.text;
-                }
-            }
+            b.text = locatedFile(holder, path, scope, b.colorspace);
+            b.location = holder.location;
         } else {
             b.text = std::string(text);
         }
@@ -286,10 +269,57 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
     }
     std::vector<float> floats = parsed.value->floats;
     for (int i : parsed.value->integers) floats.push_back(static_cast<float>(i));
+    if (type == "color3" || type == "color4") toWorkingSpace(floats, comps, holder, path);
     Binding b;
     b.type = type;
     b.reg = constantRegister(type, floats);
     return b;
+}
+
+std::string Compiler::locatedFile(const Element& holder, const ElementPath& path, const Scope& scope,
+                                  std::string& colorspace) {
+    const SearchPath none;
+    FileReference ref = resolveFileReference(path, options_.searchPath ? *options_.searchPath : none, scope.tokens,
+                                             scope.documentFile);
+    colorspace = ref.colorspace;
+    auto warn = [&](std::string message) {
+        result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/image", std::move(message), holder.location, {}});
+    };
+    switch (ref.kind) {
+        case FileReference::Kind::Empty: return {};
+        case FileReference::Kind::Uri:
+            warn("'" + ref.resolved + "' is not a local file; using the default value");
+            return {};
+        case FileReference::Kind::Open:
+            warn("file '" + ref.resolved + "' has tokens with no value (" +
+                 (ref.unresolved.empty() ? std::string("host or geometry tokens") : ref.unresolved.front()) +
+                 "); using the default value");
+            return {};
+        case FileReference::Kind::File:
+        case FileReference::Kind::Tiles: break;
+    }
+    if (ref.found()) return ref.located.string();
+    std::string folder = std::filesystem::path(ref.documentFile).parent_path().string();
+    warn(std::string(ref.kind == FileReference::Kind::Tiles ? "no tile (1001 to 1100) of image '" : "image '") +
+         ref.resolved + "' " + (ref.kind == FileReference::Kind::Tiles ? "exists" : "is not found") + " (looked beside '" +
+         (folder.empty() ? std::string(".") : folder) + "', then on the search path); using the default value");
+    return {};
+}
+
+void Compiler::toWorkingSpace(std::vector<float>& value, int components, const Element& holder, const ElementPath& path) {
+    std::string_view source = activeColorSpace(path);
+    std::string_view working = doc_.root.attribute("colorspace");
+    if (source.empty() || working.empty() || source == working) return;
+    ColorTransformResult transform = colorTransform(source, working);
+    if (!transform) {
+        result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/colorspace",
+                                                 "the colour value is not converted to '" + std::string(working) +
+                                                     "': " + transform.error,
+                                                 holder.location, {}});
+        return;
+    }
+    if (transform.transform->isIdentity || static_cast<int>(value.size()) < components) return;
+    applyColorTransform(*transform.transform, value.data(), value.data(), components, 1, 1);
 }
 
 std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Element& nodeElement, const Element& port,
@@ -655,6 +685,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
             pi.constant = isConstant(b.reg);
             pi.text = b.text;
             pi.colorspace = b.colorspace;
+            pi.location = b.location;
             if (b.reg >= 0 && pi.constant) {
                 const RegisterInfo& r = program_.registers[static_cast<std::size_t>(b.reg)];
                 pi.value.assign(program_.constants.begin() + static_cast<std::ptrdiff_t>(r.constantOffset),

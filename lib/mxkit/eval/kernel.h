@@ -82,6 +82,8 @@ struct PrepareContext {
         std::string text;                 // the constant value, for string and filename inputs
         std::string colorspace;           // the colour space in force for the input (its own colorspace
                                           // attribute, else its node's, graph's or document's); may be empty
+        SourceLocation location;          // where a filename value was written (the user's input, when it
+                                          // reaches a library graph through its interface); may be unknown
     };
     std::vector<Input> inputs;           // in the nodedef's input order
     std::vector<std::string> outputTypes;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <system_error>
 
 #include "mxkit/eval/colorspace.h"
 #include "mxkit/image/image_io.h"
@@ -92,7 +90,7 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
         texture.images_.push_back(std::move(image));
     };
 
-    if (!hasGeometryToken(filename)) {
+    if (!isTilePattern(filename)) {
         ImageReadResult read = readImage(filename, options.layer);
         if (!read.image) {
             warn(diagnostics, where, "cannot read image '" + filename + "': " + read.error + "; using the default value");
@@ -102,28 +100,16 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
         return texture;
     }
 
-    // A UDIM set: every tile 1001..1100 that exists on disk.
+    // A UDIM set: the tiles that exist, as every tool sees them (resolve/filename.h).
     texture.tiled_ = true;
     std::vector<std::string> failures;
-    for (int i = 0; i < 100; ++i) {
-        SubstitutionContext tile;
-        tile.udim = 1001 + i;
-        tile.uvTile = std::make_pair(i % 10 + 1, i / 10 + 1);
-        SubstitutionResult name = substituteFilename(filename, tile);
-        if (!name.unresolved.empty()) {
-            warn(diagnostics, where, "image '" + filename + "': token " + name.unresolved.front() +
-                                         " has no value; using the default value");
-            texture.images_.clear();
-            return texture;
-        }
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(name.text, ec)) continue;
-        ImageReadResult read = readImage(name.text, options.layer);
+    for (const FileTile& tile : existingTiles(filename)) {
+        ImageReadResult read = readImage(tile.file.string(), options.layer);
         if (!read.image) {
-            failures.push_back("cannot read image '" + name.text + "': " + read.error);
+            failures.push_back("cannot read image '" + tile.file.string() + "': " + read.error);
             continue;
         }
-        texture.tileIndex_[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(texture.images_.size());
+        texture.tileIndex_[static_cast<std::size_t>(tile.udim - 1001)] = static_cast<std::int16_t>(texture.images_.size());
         add(std::move(*read.image));
     }
     for (const std::string& f : failures) warn(diagnostics, where, f + "; its tile gets the default value");

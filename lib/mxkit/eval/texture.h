@@ -61,9 +61,9 @@ struct TextureOptions {
 // fallback), one image, or the UDIM tiles 1001..1100 of a name holding <UDIM> or <UVTILE>.
 class Texture {
 public:
-    // Loads `filename` (already resolved by the compiler). Problems (an unreadable file, an unknown layer,
-    // no tile of a UDIM set, an unknown colour space) are warnings at `where`; the texture is then empty
-    // or, for a colour space problem, unconverted.
+    // Loads `filename`, as the compiler located it (semantics/file_reference.h: absolute). Problems (an
+    // unreadable file, an unknown layer, no tile of a UDIM set, an unknown colour space) are warnings at
+    // `where`; the texture is then empty or, for a colour space problem, unconverted.
     static Texture load(const std::string& filename, const TextureOptions& options, const SourceLocation& where,
                         Diagnostics* diagnostics);
 

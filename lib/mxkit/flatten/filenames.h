@@ -1,7 +1,7 @@
 #pragma once
 // Filename values while a document is flattened. First every value is made absolute (rebaseFilenames):
-// fileprefix folded in, [tokens] with a known value substituted, and the result located from the file that
-// holds it — so values keep meaning the same file wherever their element moves (inlined, flattened,
+// resolved and located as every tool reads it (semantics/file_reference.h: fileprefix folded in, [tokens]
+// with a known value substituted, located from the file that holds it) — so values keep meaning the same file wherever their element moves (inlined, flattened,
 // packaged). Then writeFilenames puts them in the form the output asks for.
 
 #include <filesystem>
@@ -13,26 +13,14 @@
 
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/document.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
 #include "mxkit/resolve/search_path.h"
 
 namespace mxkit {
 
-// A filename value is "located" when it names something on disk: the file itself, or for a pattern with
-// <UDIM> or <UVTILE>, a folder holding at least one of its tiles.
-bool isTilePattern(std::string_view filename);
-
-// The absolute, lexically normal path a filename value names, found as locateFile does (absolute, beside
-// `documentFile`, then the search path); for a tile pattern the folder searched is the one that holds tiles.
-// When it is found nowhere: nothing, and `expected` is set to where it would be beside the document.
-std::optional<std::filesystem::path> locateReference(std::string_view filename, const std::string& documentFile,
-                                                     const SearchPath& searchPath, std::filesystem::path* expected = nullptr);
-
-// The files a located reference stands for: the file itself, or every tile of a pattern, sorted.
+// The files a located reference stands for: the file itself, or every tile of a pattern that exists
+// (resolve/filename.h, existingTiles).
 std::vector<std::filesystem::path> filesOfReference(const std::filesystem::path& reference);
-
-// Whether a value is something other than a local path (a URI such as https://... or cmsscheme:...).
-bool isUriValue(std::string_view value);
 
 // Rebases one value held by the last element of `path` (fileprefix, tokens, location); the caller stores
 // it. A value not found becomes absolute beside its document and gets a warning in `diagnostics`. A value

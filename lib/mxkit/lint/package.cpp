@@ -9,7 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "mxkit/io/reader.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
+#include "mxkit/semantics/inheritance.h"
 
 namespace fs = std::filesystem;
 
@@ -62,7 +63,7 @@ void collectReferences(const Element& parent, ElementPath& path, std::vector<Pac
             if (!resolved.text.empty()) out.push_back({&child, "value", resolved.text});
         }
         if (child.is("implementation") && !child.attribute("file").empty()) {
-            std::string prefix = effectiveFilePrefix(path);
+            std::string prefix(activeFilePrefix(path));
             out.push_back({&child, "file", prefix + std::string(child.attribute("file"))});
         }
         collectReferences(child, path, out);

@@ -113,4 +113,10 @@ std::filesystem::path canonicalPath(const std::filesystem::path& path) {
     return canonical;
 }
 
+std::filesystem::path absoluteNormal(const std::filesystem::path& path) {
+    std::error_code ec;
+    std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    return (ec ? path : absolute).lexically_normal();
+}
+
 }  // namespace mxkit

@@ -14,4 +14,8 @@ namespace mxkit {
 // calls, a third of its run time). Links are taken not to change while a process runs.
 std::filesystem::path canonicalPath(const std::filesystem::path& path);
 
+// The absolute, lexically normal spelling of a path, links left as they are (the path itself when the
+// working folder cannot be read): how a located file is named to the user and in written documents.
+std::filesystem::path absoluteNormal(const std::filesystem::path& path);
+
 }  // namespace mxkit

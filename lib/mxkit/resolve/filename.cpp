@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <system_error>
 
 namespace mxkit {
 
@@ -131,12 +132,6 @@ bool isUri(std::string_view s) {
 
 int udimOfTile(int u, int v) { return 1001 + u + 10 * v; }
 
-std::string effectiveFilePrefix(const ElementPath& path) {
-    for (auto it = path.rbegin(); it != path.rend(); ++it)
-        if (const Attribute* a = (*it)->findAttribute("fileprefix")) return a->value;
-    return {};
-}
-
 std::map<std::string, std::string> visibleTokens(const ElementPath& path,
                                                  const std::map<std::string, std::string>& interfaceTokens) {
     std::map<std::string, std::string> tokens;
@@ -172,22 +167,24 @@ bool hasGeometryToken(std::string_view filename) { return hasToken(filename, '<'
 bool hasInterfaceToken(std::string_view filename) { return hasToken(filename, '['); }
 bool hasHostToken(std::string_view filename) { return hasToken(filename, '{'); }
 
-SubstitutionResult resolveFilenameValue(const ElementPath& path,
-                                        const std::map<std::string, std::string>& interfaceTokens) {
-    if (path.empty()) return {};
-    const Element& input = *path.back();
-    std::string value(input.attribute("value"));
-    if (input.type() != "filename") return {value, {}};
+bool isUriReference(std::string_view filename) { return isUri(filename); }
 
-    SubstitutionContext context;
-    context.tokens = visibleTokens(path, interfaceTokens);
-    // Only the interface tokens are known here; geometry and host tokens stay for a later stage, so they
-    // are not "unresolved" in this result's sense.
-    SubstitutionResult substituted = substituteFilename(effectiveFilePrefix(path) + value, context);
-    SubstitutionResult result{std::move(substituted.text), {}};
-    for (std::string& token : substituted.unresolved)
-        if (token.front() == '[') result.unresolved.push_back(std::move(token));
-    return result;
+bool isTilePattern(std::string_view filename) {
+    return filename.find("<UDIM>") != std::string_view::npos || filename.find("<UVTILE>") != std::string_view::npos;
+}
+
+std::vector<FileTile> existingTiles(std::string_view pattern) {
+    std::vector<FileTile> tiles;
+    if (!isTilePattern(pattern)) return tiles;
+    for (int i = 0; i < 100; ++i) {
+        SubstitutionContext tile;
+        tile.udim = udimOfTile(i % 10, i / 10);
+        tile.uvTile = std::make_pair(i % 10 + 1, i / 10 + 1);
+        std::filesystem::path file = substituteFilename(pattern, tile).text;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(file, ec)) tiles.push_back({*tile.udim, std::move(file)});
+    }
+    return tiles;
 }
 
 std::optional<std::filesystem::path> locateFile(std::string_view filename, const std::string& documentFile,

@@ -20,9 +20,6 @@ namespace mxkit {
 // through. Elements of the model have no parent pointers, so walkers carry this.
 using ElementPath = std::vector<const Element*>;
 
-// The fileprefix in force for the last element of `path`: the nearest one on it or its ancestors.
-std::string effectiveFilePrefix(const ElementPath& path);
-
 // Token values visible from the last element of `path`: <token> children of that element and of each
 // ancestor, the nearest winning. Values given in `interfaceTokens` (for instance by the instance node of a
 // nodegraph's nodedef) are used for names no element on the path declares.
@@ -60,12 +57,24 @@ bool hasGeometryToken(std::string_view filename);   // <...>
 bool hasInterfaceToken(std::string_view filename);  // [...]
 bool hasHostToken(std::string_view filename);       // {...}
 
-// The value of a filename input as the specification resolves it, short of geometry and host tokens: the
-// effective fileprefix prepended, [interfacetoken]s substituted. `path` ends at the input element. Only an
-// input whose type is exactly "filename" is resolved; any other gives its value unchanged. `unresolved`
-// lists only [interfacetoken]s, since geometry and host tokens are expected to remain at this stage.
-SubstitutionResult resolveFilenameValue(const ElementPath& path,
-                                        const std::map<std::string, std::string>& interfaceTokens = {});
+// Whether a value names something other than a local file: a URI ("https://...", "cmsscheme:..."). A
+// one-letter scheme is a drive letter on Windows only.
+bool isUriReference(std::string_view filename);
+
+// Whether a filename holds <UDIM> or <UVTILE>, and so names a set of tiles.
+bool isTilePattern(std::string_view filename);
+
+// One tile of a tiled filename that exists on disk.
+struct FileTile {
+    int udim = 1001;
+    std::filesystem::path file;
+};
+
+// The tiles of a pattern with <UDIM> or <UVTILE> that exist as files, in UDIM order: UDIMs 1001 to 1100,
+// u and v tiles 0 to 9, whose <UVTILE> names are u1_v1 to u10_v10 (the range the evaluator samples). The
+// pattern is taken as spelled, so callers give it located (absolute): a relative one would be looked for
+// in the working directory.
+std::vector<FileTile> existingTiles(std::string_view pattern);
 
 // A resolved filename located on disk: absolute as it is, else relative to the directory of the document
 // holding the value (`documentFile`), else through the search path. Returns nothing when no file exists,

@@ -114,4 +114,15 @@ std::optional<std::filesystem::path> SearchPath::find(const std::filesystem::pat
     return std::nullopt;
 }
 
+std::vector<std::filesystem::path> SearchPath::candidates(const std::filesystem::path& reference,
+                                                         const std::filesystem::path* relativeTo) const {
+    if (reference.empty()) return {};
+    if (reference.is_absolute()) return {reference};
+    std::vector<std::filesystem::path> all;
+    if (relativeTo) all.push_back((*relativeTo / reference).lexically_normal());
+    for (const auto* group : {&paths_, &environment_, &libraries_})
+        for (const SearchPathEntry& entry : *group) all.push_back((entry.directory / reference).lexically_normal());
+    return all;
+}
+
 }  // namespace mxkit

@@ -33,6 +33,12 @@ public:
     std::optional<std::filesystem::path> find(const std::filesystem::path& reference,
                                               const std::filesystem::path* relativeTo = nullptr) const;
 
+    // The places find() tries for `reference`, in its order: the reference itself when it is absolute, else
+    // beside `relativeTo` (when given), then below each entry. For callers that look for something other
+    // than one file there (the folder holding a UDIM set's tiles).
+    std::vector<std::filesystem::path> candidates(const std::filesystem::path& reference,
+                                                  const std::filesystem::path* relativeTo = nullptr) const;
+
     // The separator of MATERIALX_SEARCH_PATH on this platform: ':' on POSIX, ';' on Windows.
     static char environmentSeparator();
 

@@ -48,7 +48,9 @@ Texture loadFileInput(const PrepareContext& context, bool colorManaged) {
         options.sourceColorspace = file->colorspace;
         options.targetColorspace = context.workingColorspace;
     }
-    return Texture::load(file->text, options, context.location, context.diagnostics);
+    // Problems with the file are the value's: reported where it was written, not in the library's graph.
+    return Texture::load(file->text, options, file->location.known() ? file->location : context.location,
+                         context.diagnostics);
 }
 
 template <class Enum, class Parse>
