@@ -21,6 +21,12 @@ run "mxlint agrees: only the unqualified node is unknown" mxlint "$NS"
 expect_rc 1
 expect_out "namespace-include.mtlx:27:3: error: .*\[spec/unknown-node\]"
 expect_no_out "by_category|by_nodedef|own_namespace"
+run "mxflatten keeps the namespaced definitions the nodes use" mxflatten "$NS" -o "$WORK/ns_flat.mtlx"
+expect_rc 0
+run "the flattened namespaced document gives the same values" mxeval "$WORK/ns_flat.mtlx" by_category
+expect_out "^1.5$"
+run "the flattened document's own namespace" mxeval "$WORK/ns_flat.mtlx" own_namespace
+expect_out "^6$"
 
 # ---- images to read: baked from constants (float EXR, no colour transform) ----
 mkdir -p "$WORK/src"

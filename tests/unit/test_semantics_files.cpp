@@ -138,7 +138,7 @@ TEST_CASE("file reference: beside the document first, then the search path in it
     CHECK(resolveFileReference(pathTo(doc, {"farther", "file"}), sp).located == t / "second/farther.png");
 }
 
-TEST_CASE("file reference: the tiles of a UDIM set that exist, without tile 1001; <UVTILE> names the same tiles") {
+TEST_CASE("file reference: the tiles of a UDIM set that exist, without tile 1001, and <UVTILE> names the same tiles") {
     TempTree t;
     touch(t, "doc/tex/c.1002.png");
     touch(t, "doc/tex/c.1011.png");

@@ -33,6 +33,7 @@ public:
     void use(const NodeDef& nodedef) {
         for (const NodeDef* nd : defs_.own().inheritChain(nodedef)) {
             if (!usedNodeDefs.insert(nd->name).second) continue;
+            usedNodeDefNames.insert(std::string(nd->element->name()));
             for (const ImplementationDef* impl : defs_.own().implementationsOf(nd->name)) {
                 usedImplementations.insert(impl->element);
                 if (impl->kind == ImplementationDef::Kind::NodeGraph) scan(*impl->element);
@@ -40,7 +41,8 @@ public:
         }
     }
 
-    std::set<std::string> usedNodeDefs;
+    std::set<std::string> usedNodeDefs;      // qualified, as the index names them ("ns:ND_x")
+    std::set<std::string> usedNodeDefNames;  // as written in their name attribute
     std::set<const Element*> usedImplementations;  // elements of the own set's copy
 
 private:
@@ -64,7 +66,8 @@ std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& librarie
 
     auto keep = [&](const Element& e) {
         if (!isDefinition(e)) return true;
-        if (e.is("nodedef")) return usage.usedNodeDefs.count(std::string(e.name())) != 0;
+        // By the name as written, as implementations are: a namespace qualifies the names the scan saw.
+        if (e.is("nodedef")) return usage.usedNodeDefNames.count(std::string(e.name())) != 0;
         if (e.is("typedef")) return true;  // decided below, once the other definitions are settled
         return usedImplementationNames.count(std::string(e.name())) != 0;
     };
