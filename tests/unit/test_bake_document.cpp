@@ -16,7 +16,14 @@ using namespace bakeharness;
 
 namespace {
 
-const char* kMaterial = R"(
+// The material every bake here bakes: M over the shader SR.
+const std::string kMaterialM = R"(
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>
+)";
+
+const std::string kMaterial = R"(
   <nodegraph name="NG">
     <texcoord name="uv" type="vector2" />
     <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
@@ -35,10 +42,7 @@ const char* kMaterial = R"(
     <input name="specular_roughness" type="float" nodename="rough" />
     <input name="coat" type="float" value="0.3" />
   </standard_surface>
-  <surfacematerial name="M" type="material">
-    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
-  </surfacematerial>
-)";
+)" + kMaterialM;
 
 BakeResult bakeMaterial(const Document& doc, const fs::path& folder, BakeOptions options = {}) {
     options.output = folder;
@@ -221,11 +225,7 @@ TEST_CASE("bake document: a colour value tagged srgb_texture folds to its workin
   <constant name="tagged" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5" colorspace="srgb_texture" /></constant>
   <standard_surface name="SR" type="surfaceshader">
     <input name="base_color" type="color3" nodename="tagged" colorspace="srgb_texture" />
-  </standard_surface>
-  <surfacematerial name="M" type="material">
-    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
-  </surfacematerial>
-)",
+  </standard_surface>)" + kMaterialM,
                             (scratch.root / "mat.mtlx").string());
     doc.root.setAttribute("colorspace", "lin_rec709");
     BakeResult r = bakeMaterial(doc, scratch.root / "out");
@@ -242,4 +242,31 @@ TEST_CASE("bake document: a colour value tagged srgb_texture folds to its workin
     REQUIRE(value);
     CHECK(value->floats[0] == doctest::Approx(0.214041).epsilon(1e-4));
     CHECK_FALSE(base->hasAttribute("colorspace"));
+}
+
+TEST_CASE("bake document: a colour value the source reads unconverted stays unconverted under the stated working space") {
+    Scratch scratch;
+    // No colorspace on the root: MaterialX converts nothing, so the tagged value is used as written; the
+    // baked document states lin_rec709, under which the tag would convert it.
+    Document doc = document(R"(
+  <constant name="grey" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5" /></constant>
+  <standard_surface name="SR" type="surfaceshader" colorspace="srgb_texture">
+    <input name="base_color" type="color3" nodename="grey" />
+    <input name="specular_color" type="color3" value="0.5, 0.5, 0.5" />
+  </standard_surface>)" + kMaterialM,
+                            (scratch.root / "mat.mtlx").string());
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.document);
+    ReadResult back = readDocumentFromFile(*r.document);
+    REQUIRE(back.document);
+    const Element& root = back.document->root;
+    CHECK(root.attribute("colorspace") == "lin_rec709");
+    const Element* shader = root.findChild("SR");
+    REQUIRE(shader);
+    CHECK(shader->attribute("colorspace") == "srgb_texture");
+    // Both inputs hold values the source used as they are: each says it is in the working space.
+    CHECK(inputOf(*shader, "specular_color")->attribute("colorspace") == "lin_rec709");
+    CHECK(inputOf(*shader, "base_color")->attribute("value") == "0.5, 0.5, 0.5");
+    CHECK(inputOf(*shader, "base_color")->attribute("colorspace") == "lin_rec709");
 }

@@ -2,6 +2,9 @@
 
 #include <set>
 
+#include "mxkit/eval/colorspace.h"
+#include "mxkit/semantics/inheritance.h"
+
 namespace mxkit::bake {
 
 namespace {
@@ -45,6 +48,12 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                 if (b.name == in->name()) baked = &b;
             if (!baked) {
                 Element copy = *in;
+                // A colour value the source reads unconverted (its document states no colour space, so
+                // none is converted) stays unconverted under the working space the baked document states.
+                std::string_view space = activeColorSpace({&source.root, s.shader, in});
+                if (source.root.attribute("colorspace").empty() && !space.empty() && space != workingColorspace &&
+                    eval::isColorManagedType(in->type()) && in->hasAttribute("value"))
+                    copy.setAttribute("colorspace", workingColorspace);
                 shader.addChild(std::move(copy));
                 continue;
             }
@@ -54,6 +63,10 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
             input.setAttribute("type", baked->type);
             if (baked->kind == BakedInput::Kind::Constant) {
                 input.setAttribute("value", baked->value);
+                // A working-space value: said so where the shader node states another space for its inputs.
+                if (eval::isColorManagedType(baked->type) && !workingColorspace.empty() &&
+                    !shader.attribute("colorspace").empty() && shader.attribute("colorspace") != workingColorspace)
+                    input.setAttribute("colorspace", workingColorspace);
             } else {
                 Element image = makeElement("image", uniqueName(std::string(s.shader->name()) + "_" + baked->name, taken));
                 image.setAttribute("type", baked->type);

@@ -44,7 +44,6 @@ Diagnostic makeError(std::string code, std::string message, SourceLocation locat
 bool isShaderType(std::string_view type) {
     return type.size() > 6 && type.substr(type.size() - 6) == "shader";
 }
-bool isColorType(std::string_view type) { return type == "color3" || type == "color4"; }
 // Types an <image> node can return.
 bool isImageType(std::string_view type) {
     return type == "float" || type == "color3" || type == "color4" || type == "vector2" || type == "vector3" ||
@@ -333,7 +332,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     for (const Job& job : mine) {
         const Item& item = items[job.item];
         auto start = std::chrono::steady_clock::now();
-        const bool color = isColorType(item.type);
+        const bool color = eval::isColorManagedType(item.type);
         ImageSpecification spec;
         spec.width = options.width;
         spec.height = options.height;
@@ -411,7 +410,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
                 } else {
                     for (const Job& job : jobs)
                         if (&items[job.item] == &item) in.file = job.documentFile;
-                    if (isColorType(item.type)) in.colorspace = isIntegerDepth(depth) ? "srgb_texture" : working;
+                    if (eval::isColorManagedType(item.type)) in.colorspace = isIntegerDepth(depth) ? "srgb_texture" : working;
                 }
                 s.inputs.push_back(std::move(in));
             }

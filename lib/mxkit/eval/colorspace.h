@@ -60,6 +60,10 @@ struct ColorTransformResult {
     explicit operator bool() const { return transform.has_value(); }
 };
 
+// Whether values and images of a type are colour-managed: color3 and color4 only, as MaterialX's shader
+// generators convert nothing else (vectors and floats are data).
+inline bool isColorManagedType(std::string_view type) { return type == "color3" || type == "color4"; }
+
 // The transform from `source` to `target`. "none" or an empty name on either side means no colour
 // management: the identity.
 ColorTransformResult colorTransform(std::string_view source, std::string_view target);

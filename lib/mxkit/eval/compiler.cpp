@@ -269,7 +269,7 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
     }
     std::vector<float> floats = parsed.value->floats;
     for (int i : parsed.value->integers) floats.push_back(static_cast<float>(i));
-    if (type == "color3" || type == "color4") toWorkingSpace(floats, comps, holder, path);
+    if (isColorManagedType(type)) toWorkingSpace(floats, comps, holder, path);
     Binding b;
     b.type = type;
     b.reg = constantRegister(type, floats);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mxkit/eval/colorspace.h"
 #include "mxkit/eval/kernel.h"
 #include "mxkit/eval/texture.h"
 
@@ -34,7 +35,7 @@ void warn(const PrepareContext& context, std::string message) {
 }
 
 bool isColorType(const PrepareContext& context) {
-    return !context.outputTypes.empty() && (context.outputTypes[0] == "color3" || context.outputTypes[0] == "color4");
+    return !context.outputTypes.empty() && eval::isColorManagedType(context.outputTypes[0]);
 }
 
 // Loads the `file` input; colour management applies to colour outputs only, as MaterialX's shader
