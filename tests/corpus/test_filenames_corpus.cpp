@@ -1,6 +1,6 @@
 // Every filename input of the MaterialX test suite resolves (fileprefix, [tokens], <UDIM> = 1001) to a
 // file that exists exactly when the corpus holds it, looked up against the corpus root as MaterialX's own
-// test runner does.
+// test runner does, by the function every tool locates files with (semantics/file_reference.h).
 #include <doctest/doctest.h>
 
 #include <functional>
@@ -48,7 +48,11 @@ std::vector<ResolvedInput> resolveAll(const Document& doc, const SearchPath& sea
             ResolvedInput r{e.location.str(), {}, full.text, full.unresolved, {}};
             for (const Element* p : path)
                 if (p->category == "nodegraph") r.graph = std::string(p->name());
-            r.located = locateFile(full.text, e.location.path(), searchPath);
+            // Located as every tool locates it: a tile set by its tile 1001.
+            FileReference ref = resolveFileReference(path, searchPath, nodedefTokens(doc.root, path));
+            if (ref.kind == FileReference::Kind::File && ref.found()) r.located = ref.located;
+            for (const FileTile& tile : ref.tiles)
+                if (tile.udim == 1001) r.located = tile.file;
             found.push_back(std::move(r));
         }
         for (const Element& c : e.children)
