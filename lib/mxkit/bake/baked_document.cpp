@@ -2,6 +2,9 @@
 
 #include <set>
 
+#include "mxkit/eval/colorspace.h"
+#include "mxkit/semantics/inheritance.h"
+
 namespace mxkit::bake {
 
 namespace {
@@ -14,10 +17,12 @@ std::string uniqueName(const std::string& wanted, std::set<std::string>& taken) 
     return name;
 }
 
-// Attributes of a node or input that say where a value comes from; a baked input drops them.
+// Attributes of a node or input that say where a value comes from, or how to read it; a baked input drops
+// them. Its colour space is the baked one's: a folded constant holds a working-space value (the document's
+// colorspace), a baked image states its own on the image's file input.
 bool isConnectionAttribute(const std::string& name) {
     return name == "nodename" || name == "nodegraph" || name == "output" || name == "interfacename" ||
-           name == "value" || name == "channels";
+           name == "value" || name == "channels" || name == "colorspace";
 }
 
 }  // namespace
@@ -43,6 +48,12 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                 if (b.name == in->name()) baked = &b;
             if (!baked) {
                 Element copy = *in;
+                // A colour value the source reads unconverted (its document states no colour space, so
+                // none is converted) stays unconverted under the working space the baked document states.
+                std::string_view space = activeColorSpace({&source.root, s.shader, in});
+                if (source.root.attribute("colorspace").empty() && !space.empty() && space != workingColorspace &&
+                    eval::isColorManagedType(in->type()) && in->hasAttribute("value"))
+                    copy.setAttribute("colorspace", workingColorspace);
                 shader.addChild(std::move(copy));
                 continue;
             }
@@ -52,6 +63,10 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
             input.setAttribute("type", baked->type);
             if (baked->kind == BakedInput::Kind::Constant) {
                 input.setAttribute("value", baked->value);
+                // A working-space value: said so where the shader node states another space for its inputs.
+                if (eval::isColorManagedType(baked->type) && !workingColorspace.empty() &&
+                    !shader.attribute("colorspace").empty() && shader.attribute("colorspace") != workingColorspace)
+                    input.setAttribute("colorspace", workingColorspace);
             } else {
                 Element image = makeElement("image", uniqueName(std::string(s.shader->name()) + "_" + baked->name, taken));
                 image.setAttribute("type", baked->type);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mxkit/eval/colorspace.h"
 #include "mxkit/eval/kernel.h"
 #include "mxkit/eval/texture.h"
 
@@ -34,7 +35,7 @@ void warn(const PrepareContext& context, std::string message) {
 }
 
 bool isColorType(const PrepareContext& context) {
-    return !context.outputTypes.empty() && (context.outputTypes[0] == "color3" || context.outputTypes[0] == "color4");
+    return !context.outputTypes.empty() && eval::isColorManagedType(context.outputTypes[0]);
 }
 
 // Loads the `file` input; colour management applies to colour outputs only, as MaterialX's shader
@@ -48,7 +49,9 @@ Texture loadFileInput(const PrepareContext& context, bool colorManaged) {
         options.sourceColorspace = file->colorspace;
         options.targetColorspace = context.workingColorspace;
     }
-    return Texture::load(file->text, options, context.location, context.diagnostics);
+    // Problems with the file are the value's: reported where it was written, not in the library's graph.
+    return Texture::load(file->text, options, file->location.known() ? file->location : context.location,
+                         context.diagnostics);
 }
 
 template <class Enum, class Parse>
