@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
                  "  mxeval --test TESTFILE...         JSON test files (schemas/mxeval-tests.schema.json)",
                  "mxeval"};
     std::vector<std::string> positional, paths, libraries, sets;
-    std::string output, uv, position, normal;
+    std::string output, uv, position, normal, resolution, size;
     float frame = 1.0f, time = 0.0f;
     bool json = false, test = false, quiet = false, verbose = false, noColor = false, noDefaultLibraries = false;
     app.add_option("ARGS", positional, "FILE ELEMENT, or test files with --test");
@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
     app.add_option("--uv", uv, "Texture coordinate of the point (default 0.5,0.5)")->type_name("U,V");
     app.add_option("--position", position, "Position of the point (default (u, v, 0): a unit plane)")->type_name("X,Y,Z");
     app.add_option("--normal", normal, "Normal at the point (default 0,0,1)")->type_name("X,Y,Z");
+    app.add_option("--resolution", resolution, "Evaluate as a texel of an N x N bake: derivative and filtering nodes "
+                                               "step 1/N (default 1024, as mxbake)")->type_name("N");
+    app.add_option("--size", size, "Evaluate as a texel of a W x H bake")->type_name("WxH");
     app.add_option("--frame", frame, "Frame number (default 1)");
     app.add_option("--time", time, "Time in seconds (default 0)");
     app.add_option("--set", sets, "Override an input: NODE.INPUT=VALUE (repeatable)")->type_name("NODE.INPUT=VALUE")->allow_extra_args(false);
@@ -159,6 +162,22 @@ int main(int argc, char** argv) {
             return cli::kExitUsage;
         }
         point.normal = {v[0], v[1], v[2]};
+    }
+    if (!resolution.empty() && !size.empty()) {
+        fmt::print(stderr, "mxeval: error: give --resolution or --size, not both\n");
+        return cli::kExitUsage;
+    }
+    if (!resolution.empty()) {
+        int n = 0;
+        if (!cli::parseInt(resolution, n) || n <= 0) {
+            fmt::print(stderr, "mxeval: error: --resolution '{}' is not a positive whole number\n", resolution);
+            return cli::kExitUsage;
+        }
+        point.resolution = {n, n};
+    }
+    if (!size.empty() && !cli::parseImageSize(size, point.resolution[0], point.resolution[1])) {
+        fmt::print(stderr, "mxeval: error: --size '{}' is not WxH with positive whole numbers\n", size);
+        return cli::kExitUsage;
     }
     point.frame = frame;
     point.time = time;

@@ -63,4 +63,14 @@ bool parseInt(const std::string& text, int& out) {
     return ec == std::errc() && end == text.data() + text.size();
 }
 
+bool parseImageSize(const std::string& text, int& width, int& height) {
+    std::size_t x = text.find_first_of("xX");
+    int w = 0, h = 0;
+    if (x == std::string::npos || !parseInt(text.substr(0, x), w) || !parseInt(text.substr(x + 1), h) || w <= 0 || h <= 0)
+        return false;
+    width = w;
+    height = h;
+    return true;
+}
+
 }  // namespace mxkit::cli

@@ -39,4 +39,7 @@ int parse(CLI::App& app, int argc, char** argv);
 // A whole decimal number and nothing else ("8", "-1"; not "8x", " 8" or ""), for flags such as --threads.
 bool parseInt(const std::string& text, int& out);
 
+// "WxH" (or "WXH") with two positive whole numbers, for --size; the outputs are untouched when it fails.
+bool parseImageSize(const std::string& text, int& width, int& height);
+
 }  // namespace mxkit::cli

@@ -112,6 +112,13 @@ eval_case "--set without =" 2 "--set takes NODE.INPUT=VALUE" "$CASE/values.mtlx"
 eval_case "--set an unparsable value" 1 "error: .*banana" "$CASE/values.mtlx" fine --set fine.value=banana
 eval_case "--set an input of no node" 1 "error: .*ghost" "$CASE/values.mtlx" fine --set ghost.value=1
 eval_case "a non-numeric --frame" 2 "frame" "$CASE/values.mtlx" fine --frame soon
+for res in 0 -8 abc 8x8; do
+  eval_case "--resolution $res" 2 "--resolution '$res' is not a positive whole number" "$CASE/values.mtlx" fine --resolution "$res"
+done
+for size in 8 0x8 8x -4x4 axb; do
+  eval_case "--size $size" 2 "--size '$size' is not WxH with positive whole numbers" "$CASE/values.mtlx" fine --size "$size"
+done
+eval_case "--resolution and --size" 2 "give --resolution or --size, not both" "$CASE/values.mtlx" fine --resolution 8 --size 8x8
 eval_case "one argument" 2 "give FILE and ELEMENT" "$CASE/values.mtlx"
 eval_case "--test on a missing test file" 2 "error" --test "$CASE/none.json"
 

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "mxkit/eval/context.h"
 #include "mxkit/eval/runtime.h"
 
 namespace mxkit::bake {
@@ -50,8 +51,9 @@ struct BatchGeometry {
         g.tangent = tangent.data();
         g.bitangent = bitangent.data();
         g.geomcolor = geomcolor.data();
-        g.texelSize[0] = 1.0f / static_cast<float>(grid.width);
-        g.texelSize[1] = 1.0f / static_cast<float>(grid.height);
+        const std::array<float, 2> texel = eval::texelSizeOf(grid.width, grid.height);
+        g.texelSize[0] = texel[0];
+        g.texelSize[1] = texel[1];
         return g;
     }
 };

@@ -6,6 +6,10 @@
 
 namespace mxkit::eval {
 
+std::array<float, 2> texelSizeOf(int width, int height) {
+    return {1.0f / static_cast<float>(width), 1.0f / static_cast<float>(height)};
+}
+
 GeometryBatch GeometryBuffers::batch() const {
     GeometryBatch g;
     g.texcoord = texcoord.data();
@@ -16,6 +20,8 @@ GeometryBatch GeometryBuffers::batch() const {
     g.geomcolor = geomcolor.data();
     g.frame = frame;
     g.time = time;
+    g.texelSize[0] = texelSize[0];
+    g.texelSize[1] = texelSize[1];
     return g;
 }
 
@@ -42,6 +48,7 @@ int GeometryBuffers::fill(const EvalPoint* points, int count) {
     if (count > 0) {
         frame = points[0].frame;
         time = points[0].time;
+        texelSize = texelSizeOf(points[0].resolution[0], points[0].resolution[1]);
     }
     return count;
 }

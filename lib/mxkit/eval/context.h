@@ -21,16 +21,23 @@ struct EvalPoint {
     std::array<float, 4> geomcolor{1.0f, 1.0f, 1.0f, 1.0f};
     float frame = 1.0f;
     float time = 0.0f;
+    // The image the point is a texel centre of, width x height: derivative and filtering nodes
+    // (heighttonormal, bump, blur) step one texel, as a renderer's derivatives do. 1024 is mxbake's default.
+    std::array<int, 2> resolution{1024, 1024};
 };
+
+// The size of one texel in uv units in a width x height image: what GeometryBatch::texelSize holds.
+std::array<float, 2> texelSizeOf(int width, int height);
 
 // The values of every program output at one point: one vector of components per output.
 std::vector<std::vector<float>> evaluateAt(const Program& program, const EvalPoint& point);
 
-// Geometry for a batch of points sharing frame and time; arrays component-major, sized for kBatchSize.
+// Geometry for a batch of points sharing frame, time and resolution; arrays component-major, sized for kBatchSize.
 struct GeometryBuffers {
     std::vector<float> texcoord, position, normal, tangent, bitangent, geomcolor;
     GeometryBatch batch() const;
     float frame = 1.0f, time = 0.0f;
+    std::array<float, 2> texelSize = texelSizeOf(1024, 1024);
     // Lays out up to kBatchSize points; returns how many were taken.
     int fill(const EvalPoint* points, int count);
 };
