@@ -10,6 +10,7 @@
 
 #include "mxkit/model/value.h"
 #include "mxkit/resolve/filename.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::eval {
 
@@ -314,7 +315,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     present = true;
     auto checkType = [&](std::optional<Binding> b) -> std::optional<Binding> {
         if (b && !type.empty() && b->type != type) {
-            error("'" + std::string(port.name()) + "' is " + type + " but is connected to a " + b->type + " output",
+            error("'" + std::string(port.name()) + "' is " + type + " but is connected to " + withArticle(b->type) + " output",
                   port.location, "eval/type");
             return std::nullopt;
         }

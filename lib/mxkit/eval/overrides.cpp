@@ -1,6 +1,7 @@
 #include "mxkit/eval/overrides.h"
 
 #include "mxkit/model/value.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::eval {
 
@@ -44,7 +45,7 @@ std::optional<Diagnostic> applyInputOverride(Document& document, const InputOver
     std::string type(declared->type());
     ValueResult parsed = parseValue(type, override.value);
     if (!parsed)
-        return fail("'" + override.value + "' is not a " + type + " value for '" + override.node + "." + override.input +
+        return fail("'" + override.value + "' is not " + withArticle(type) + " value for '" + override.node + "." + override.input +
                         "': " + (parsed.error ? parsed.error->message : std::string()),
                     node->location);
     Element* input = nullptr;

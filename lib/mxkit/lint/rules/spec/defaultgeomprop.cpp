@@ -1,5 +1,6 @@
 // spec/defaultgeomprop: a defaultgeomprop that MaterialX cannot apply.
 #include "mxkit/lint/context.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::lint {
 namespace {
@@ -29,11 +30,11 @@ void check(const LintContext& context, Findings& findings) {
             findings.add(e, "defaultgeomprop '" + geomprop->value + "' names no geompropdef", &geomprop->location);
         } else if (type != "vector2" && type != "vector3" && type != "vector4" && type != "float" && type != "color3" &&
                    type != "color4" && type != "integer") {
-            findings.add(e, "defaultgeomprop on '" + name + "', a " + std::string(type) + ": geometric properties are numeric",
+            findings.add(e, "defaultgeomprop on '" + name + "', " + withArticle(type) + ": geometric properties are numeric",
                          &geomprop->location);
         } else if (def->type() != type) {
-            findings.add(e, "defaultgeomprop '" + geomprop->value + "' is a " + std::string(def->type()) + " but input '" + name +
-                                "' is a " + std::string(type), &geomprop->location);
+            findings.add(e, "defaultgeomprop '" + geomprop->value + "' is " + withArticle(def->type()) + " but input '" + name +
+                                "' is " + withArticle(type), &geomprop->location);
         }
     });
 }

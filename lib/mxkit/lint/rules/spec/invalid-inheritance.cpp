@@ -1,5 +1,6 @@
 // spec/invalid-inheritance: inherit naming nothing, or an element of another category.
 #include "mxkit/lint/context.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::lint {
 namespace {
@@ -13,8 +14,8 @@ void check(const LintContext& context, Findings& findings) {
             findings.add(e, "'" + std::string(e.name()) + "' inherits from '" + inherit->value + "', which does not exist",
                          &inherit->location);
         else if (base->category != e.category)
-            findings.add(e, "'" + std::string(e.name()) + "' (a " + e.category + ") inherits from '" + inherit->value +
-                                "', a " + base->category, &inherit->location);
+            findings.add(e, "'" + std::string(e.name()) + "' (" + withArticle(e.category) + ") inherits from '" + inherit->value +
+                                "', " + withArticle(base->category), &inherit->location);
     });
 }
 

@@ -1,5 +1,6 @@
 // spec/nodegraph-outputs: a functional nodegraph whose outputs differ from its nodedef's.
 #include "mxkit/lint/rules/spec/spec_graph.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::lint {
 namespace {
@@ -26,7 +27,7 @@ void check(const LintContext& context, Findings& findings) {
                 findings.add(graph, "nodegraph '" + std::string(graph.name()) + "' has no output '" + d.name + "' (" + d.type +
                                         ") that its nodedef " + nodedef->name + " declares");
             else if (o->type() != d.type)
-                findings.add(*o, "output '" + d.name + "' is a " + std::string(o->type()) + " but nodedef " + nodedef->name +
+                findings.add(*o, "output '" + d.name + "' is " + withArticle(o->type()) + " but nodedef " + nodedef->name +
                                      " declares it " + d.type);
         }
         for (const Element* o : outputs) {

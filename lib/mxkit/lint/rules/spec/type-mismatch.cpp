@@ -1,5 +1,6 @@
 // spec/type-mismatch: a connection between ports of different types.
 #include "mxkit/lint/rules/spec/spec_graph.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::lint {
 namespace {
@@ -62,7 +63,7 @@ void check(const LintContext& context, Findings& findings) {
         std::string connected = connectedType(context, nodes, port, what);
         if (connected.empty() || connected == type) return;
         findings.add(*port.element, std::string(port.element->category) + " '" + std::string(port.element->name()) +
-                                        "' is a " + std::string(type) + " but is connected to " + what + ", a " + connected);
+                                        "' is " + withArticle(type) + " but is connected to " + what + ", " + withArticle(connected));
     });
 }
 
