@@ -36,12 +36,13 @@ int main(int argc, char** argv) {
                  "is baked to the image file -o (its format from the extension). See docs/mxbake.md.\n"
                  "Exit codes: 0 baked, 1 something could not be baked, 2 bad usage.",
                  "mxbake"};
-    std::string file, element, output, resolution, size, format, depth, udims = "auto", samples = "1", threads = "0",
+    std::string file, element, elementOutput, output, resolution, size, format, depth, udims = "auto", samples = "1", threads = "0",
                                                                        nameTemplate, report, progress = "auto", shard;
     std::vector<std::string> paths;
     bool noFold = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
     app.add_option("ELEMENT", element, "A material, shader node, nodegraph output (graph/out) or node; default: every material");
+    app.add_option("--node-output", elementOutput, "The output of a multi-output node ELEMENT to bake")->type_name("NAME");
     app.add_option("-o,--output", output, "Image file (one node or output) or folder (materials)")->type_name("PATH");
     app.add_option("--resolution", resolution, "Square image size in texels (default 1024)")->type_name("N");
     app.add_option("--size", size, "Image size, WxH")->type_name("WxH");
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
 
     bake::BakeOptions options;
     options.element = element;
+    options.elementOutput = elementOutput;
     options.output = output;
     options.foldConstants = !noFold;
     options.nameTemplate = nameTemplate;
@@ -82,9 +84,7 @@ int main(int argc, char** argv) {
         options.width = options.height = n;
     }
     if (!size.empty()) {
-        std::size_t x = size.find_first_of("xX");
-        if (x == std::string::npos || !cli::parseInt(size.substr(0, x), options.width) || !cli::parseInt(size.substr(x + 1), options.height) ||
-            options.width <= 0 || options.height <= 0)
+        if (!cli::parseImageSize(size, options.width, options.height))
             return usageError("--size '" + size + "' is not WxH with positive whole numbers");
     }
     if (auto problem = bake::checkImageSize(options.width, options.height)) return usageError(*problem);

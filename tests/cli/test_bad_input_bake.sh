@@ -28,6 +28,7 @@ cat >"$CASE/cycle.mtlx" <<'XML'
 </materialx>
 XML
 printf 'an existing image that must survive' >"$CASE/existing.png"
+cp "$SOURCE/tests/data/bake/multioutput.mtlx" "$SOURCE/tests/data/bake/custom_shader.mtlx" "$CASE/"
 
 bake_bad() {  # NAME CODE PATTERN ARGS...: mxbake ARGS exits CODE with PATTERN, and changes nothing
   local name=$1 code=$2 pattern=$3 before
@@ -48,6 +49,13 @@ bake_bad "a graph cycle" 1 "cycle.mtlx:[36]:3: error: .*cycle" "$CASE/cycle.mtlx
 # A failed bake over an existing image: the image survives byte for byte.
 bake_bad "a failed bake over an existing image" 1 "cycle.mtlx:[36]:3: error" "$CASE/cycle.mtlx" a -o "$CASE/existing.png"
 [ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
+
+# --node-output: an output the node does not have, one without ELEMENT, one for a material.
+bake_bad "an output the node does not have" 1 "multioutput.mtlx:[0-9]+:3: error: 'parts' has no output 'nope'" \
+  "$CASE/multioutput.mtlx" parts --node-output nope -o "$CASE/out.exr"
+bake_bad "--node-output without ELEMENT" 2 "--node-output outy needs the ELEMENT" "$CASE/multioutput.mtlx" --node-output outy -o "$CASE/out"
+bake_bad "--node-output on a material" 2 "--node-output names an output of a node, but 'M_fixture' is a material bake" \
+  "$CASE/custom_shader.mtlx" M_fixture --node-output out -o "$CASE/out"
 
 for res in 0 -1 -512 abc 1e9 99999999999 2147483648 65537; do
   bake_bad "resolution $res" 2 "resolution|too large" "$CASE/good.mtlx" c --resolution "$res" -o "$CASE/out.png"

@@ -169,9 +169,94 @@ expect_rc 0
 [ -f "$WORK/studio/M_studio_brickwall_base_color.png" ] && ok || fail "the brick wall image is missing"
 run "the materials file includes its definitions, so it bakes on its own too" mxbake "$STUDIO" M_studio_brickwall -o "$WORK/studio2" --resolution 32 -q
 expect_rc 0
-run "a custom shader node is refused with its location" mxbake "$STUDIO" M_studio_red_plastic --library "$SOURCE/examples/libraries" -o "$WORK/studio3" --resolution 32
+run "a custom shader the document XIncludes bakes, its nodedef carried along" mxbake "$STUDIO" M_studio_red_plastic --library "$SOURCE/examples/libraries" -o "$WORK/studio3" --resolution 32
+expect_rc 0
+grep -q 'name="ND_studio_plastic_surfaceshader"' "$WORK/studio3/studiolib_mtls_M_studio_red_plastic_baked.mtlx" && ok || fail "the shader's nodedef is not in the baked document"
+grep -q 'name="ND_studio_brick' "$WORK/studio3/studiolib_mtls_M_studio_red_plastic_baked.mtlx" && fail "a nodedef the shader does not use was carried" || ok
+cat >"$WORK/plastic.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <studio_plastic name="SR_plastic" type="surfaceshader">
+    <input name="roughness" type="float" value="0.3" />
+  </studio_plastic>
+  <surfacematerial name="M_plastic" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR_plastic" />
+  </surfacematerial>
+</materialx>
+XML
+run "a custom shader only a --library defines is refused with its location" mxbake "$WORK/plastic.mtlx" --library "$SOURCE/examples/libraries" -o "$WORK/studio5" --resolution 32
 expect_rc 1
-expect_err "studiolib_mtls.mtlx:[0-9]+:[0-9]+: error: shader 'SR_red_plastic' uses nodedef 'ND_studio_plastic_surfaceshader', which is not a standard library definition"
+expect_err "plastic.mtlx:3:3: error: shader 'SR_plastic' uses nodedef 'ND_studio_plastic_surfaceshader' of a library that is not standard: .*XInclude its definitions"
+[ -e "$WORK/studio5" ] && [ -n "$(ls -A "$WORK/studio5")" ] && fail "a refused bake wrote files" || ok
+# texel_uv X Y W H: the uv of texel (X, Y)'s centre in a W x H image, as mxeval --uv takes it.
+texel_uv() { awk -v x="$1" -v y="$2" -v w="$3" -v h="$4" 'BEGIN { printf "%.6f,%.6f", (x + 0.5) / w, 1 - (y + 0.5) / h }'; }
+BAKEDATA="$SOURCE/tests/data/bake"
+# image_reader DOC TYPE IMAGE: writes DOC, whose node 'img' reads IMAGE (beside DOC) as TYPE.
+image_reader() {
+  printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <image name="img" type="%s"><input name="file" type="filename" value="%s" /></image>\n</materialx>\n' "$2" "$3" >"$1"
+}
+
+# A material on the document's own shader node: the baked document carries the shader's definitions (and
+# those its graph uses), lints clean on its own, and its images re-evaluate to the source graph's values.
+run "a material on the document's own shader bakes" mxbake "$BAKEDATA/custom_shader.mtlx" -o "$WORK/custom" --size 8x4 --format exr --depth float
+expect_rc 0
+CUSTOM="$WORK/custom/custom_shader_baked.mtlx"
+for name in ND_fixture_surface NG_fixture_surface ND_fixture_boost_color3 NG_fixture_boost_color3; do
+  grep -q "name=\"$name\"" "$CUSTOM" && ok || fail "$name is not in the baked document"
+done
+grep -q 'ND_fixture_unused_float\|NG_pattern' "$CUSTOM" && fail "the baked document carries what the shader does not need" || ok
+run "the baked document of a custom shader lints clean" mxlint "$CUSTOM"
+expect_rc 0
+for input in tint roughness; do
+  for xy in "0 0" "7 3" "4 1"; do
+    set -- $xy
+    uv=$(texel_uv "$1" "$2" 8 4)
+    run "original $input at $uv" mxeval "$BAKEDATA/custom_shader.mtlx" "NG_pattern/$input" --uv "$uv"
+    want=$out
+    run "baked $input at $uv" mxeval "$CUSTOM" "SR_fixture_$input" --uv "$uv"
+    expect_rc 0
+    close "$out" "$want" 0.00001 && ok || fail "baked $out, original $want"
+  done
+done
+
+# One output of a multi-output node: --node-output, as mxeval --output.
+run "a multi-output node needs --node-output" mxbake "$BAKEDATA/multioutput.mtlx" parts -o "$WORK/parts.exr" --resolution 8
+expect_rc 1
+expect_err "'parts' has 3 outputs \(outx, outy, outz\); name one: --node-output outx"
+run "bake one output of a multi-output node" mxbake "$BAKEDATA/multioutput.mtlx" parts --node-output outy -o "$WORK/parts_y.exr" --size 8x4 --depth float
+expect_rc 0
+image_reader "$WORK/read_parts.mtlx" float parts_y.exr
+for xy in "0 0" "5 2" "7 3"; do
+  set -- $xy
+  uv=$(texel_uv "$1" "$2" 8 4)
+  run "outy at $uv" mxeval "$BAKEDATA/multioutput.mtlx" parts --output outy --uv "$uv"
+  want=$out
+  run "baked outy at $uv" mxeval "$WORK/read_parts.mtlx" img --uv "$uv"
+  expect_rc 0
+  close "$out" "$want" 0.00001 && ok || fail "baked $out, mxeval $want"
+done
+
+# A derivative node (heighttonormal) depends on the texel size: mxeval --resolution N gives a bake at N's
+# texel centres, and at the default (1024) it does not.
+run "bake heighttonormal at 8x8" mxbake "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out -o "$WORK/normal.exr" --resolution 8 --depth float
+expect_rc 0
+image_reader "$WORK/read_normal.mtlx" vector3 normal.exr
+differs=0
+for xy in "0 0" "3 5" "7 7"; do
+  set -- $xy
+  uv=$(texel_uv "$1" "$2" 8 8)
+  run "baked normal at $uv" mxeval "$WORK/read_normal.mtlx" img --uv "$uv"
+  baked=$out
+  run "mxeval --resolution 8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --resolution 8
+  expect_rc 0
+  close "$out" "$baked" 0.00001 && ok || fail "mxeval $out, baked $baked"
+  run "mxeval --size 8x8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --size 8x8
+  close "$out" "$baked" 0.00001 && ok || fail "mxeval --size $out, baked $baked"
+  run "mxeval at the default resolution at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv"
+  close "$out" "$baked" 0.001 || differs=1
+done
+[ "$differs" = 1 ] && ok || fail "heighttonormal gives the same at 1024 as at 8: the resolution is not exercised"
+
 run "--library that is not a folder" mxbake "$STUDIO" --library "$WORK/nowhere" -o "$WORK/studio4"
 expect_rc 2
 finish

@@ -162,24 +162,50 @@ TEST_CASE("bake document: --no-fold-constants bakes uniform inputs to images") {
     CHECK(std::abs(rough.at(0, 0, 0) - 0.4f) <= 0.6f / 255.0f);
 }
 
-TEST_CASE("bake document: a shader with a custom nodedef is an error, and nothing is written") {
+TEST_CASE("bake document: a shader whose nodedef only a non-standard library has is an error, and nothing is written") {
     Scratch scratch;
+    LibraryRootOptions roots;
+    roots.extraRoots.push_back(fs::path(MXKIT_TEST_DATA).parent_path().parent_path() / "examples/libraries");
+    const LibrarySet studio = loadLibraries(roots);
     Document doc = document(std::string(R"(
-  <nodedef name="ND_my_surface" node="my_surface">
-    <input name="tint" type="color3" value="1, 1, 1" />
-    <output name="out" type="surfaceshader" />
-  </nodedef>
-  <my_surface name="SR_custom" type="surfaceshader">
-    <input name="tint" type="color3" nodegraph="NG" output="base_color" />
-  </my_surface>
-  <surfacematerial name="M_custom" type="material">
-    <input name="surfaceshader" type="surfaceshader" nodename="SR_custom" />
+  <studio_plastic name="SR_plastic" type="surfaceshader">
+    <input name="color" type="color3" nodegraph="NG" output="base_color" />
+  </studio_plastic>
+  <surfacematerial name="M_plastic" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR_plastic" />
   </surfacematerial>)") + kMaterial, (scratch.root / "mat.mtlx").string());
-    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    BakeOptions options;
+    options.output = scratch.root / "out";
+    options.width = options.height = 4;
+    BakeResult r = bake::bake(doc, studio, options);
     CHECK(r.status == BakeResult::Status::Failed);
-    CHECK(messages(r).find("not a standard library definition") != std::string::npos);
-    CHECK(messages(r).find("mat.mtlx:8:3: error: shader 'SR_custom'") != std::string::npos);  // the shader node's line
+    CHECK(messages(r).find("mat.mtlx:4:3: error: shader 'SR_plastic' uses nodedef 'ND_studio_plastic_surfaceshader' of a "
+                           "library that is not standard") != std::string::npos);  // the shader node's line
+    CHECK(messages(r).find("XInclude its definitions") != std::string::npos);
     CHECK((!fs::exists(scratch.root / "out") || scratch.files(scratch.root / "out").empty()));
+}
+
+TEST_CASE("bake document: a varying integer cannot be baked, and the message says so in English") {
+    Scratch scratch;
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <ifgreater name="step" type="integer">
+      <input name="value1" type="float" nodename="u" />
+      <input name="value2" type="float" value="0.5" />
+      <input name="in1" type="integer" value="1" />
+      <input name="in2" type="integer" value="2" />
+    </ifgreater>
+    <output name="out" type="integer" nodename="step" />
+  </nodegraph>)", (scratch.root / "int.mtlx").string());
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = scratch.root / "int.png";
+    options.width = options.height = 4;
+    BakeResult r = bake::bake(doc, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(messages(r).find("'g/out' varies over the surface, but an integer cannot be stored in an image") != std::string::npos);
 }
 
 TEST_CASE("bake document: the JSON report lists images with path, size and time, and folded inputs with their value") {

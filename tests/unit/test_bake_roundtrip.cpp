@@ -9,6 +9,7 @@
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
+#include "mxkit/library/document_definitions.h"
 
 using namespace mxkit;
 using namespace mxkit::bake;
@@ -76,22 +77,27 @@ float largestDifference(const eval::Program& baked, const eval::Program& origina
     return worst;
 }
 
-// Bakes kMaterial with `options`, reads the baked document back from its file and checks every image input
-// against the source graph within `tolerance`; returns how many inputs were images.
-int checkRoundTrip(BakeOptions options, float tolerance) {
-    Scratch scratch;
-    Document source = document(kMaterial, (scratch.root / "mat.mtlx").string());
-    options.output = scratch.root / "out";
+// Bakes the materials of `source` into `folder` at kWidth x kHeight and reads the baked document back from
+// its file.
+Document bakeAndReadBack(const Document& source, const fs::path& folder, BakeOptions options) {
+    options.output = folder;
     options.width = kWidth;
     options.height = kHeight;
     options.threads = 1;
     BakeResult r = bake::bake(source, standardLibraries(), options);
     REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
     REQUIRE(r.document);
-
     ReadResult read = readDocumentFromFile(*r.document);
     REQUIRE(read.document);
-    const Document& baked = *read.document;
+    return std::move(*read.document);
+}
+
+// Bakes kMaterial with `options`, reads the baked document back from its file and checks every image input
+// against the source graph within `tolerance`; returns how many inputs were images.
+int checkRoundTrip(BakeOptions options, float tolerance) {
+    Scratch scratch;
+    Document source = document(kMaterial, (scratch.root / "mat.mtlx").string());
+    const Document baked = bakeAndReadBack(source, scratch.root / "out", options);
     const Element* shader = nullptr;
     for (const Element& e : baked.root.children)
         if (e.category == "standard_surface") shader = &e;
@@ -137,4 +143,121 @@ TEST_CASE("bake round trip: an 8-bit sRGB PNG bake re-evaluates within one code 
     // brightest colour of kMaterial): within 1/255 after decoding. Data (the float and vector3) is not
     // encoded: half a code value.
     CHECK(checkRoundTrip(options, 1.0f / 255.0f) == 3);
+}
+
+namespace {
+
+fs::path dataFile(const std::string& name) { return fs::path(MXKIT_TEST_DATA) / "bake" / name; }
+
+Document readFixture(const std::string& name) {
+    ReadResult read = readDocumentFromFile(dataFile(name));
+    REQUIRE(read.document);
+    return std::move(*read.document);
+}
+
+}  // namespace
+
+TEST_CASE("bake round trip: a shader of the document's own bakes, and the baked document carries what it needs") {
+    Scratch scratch;
+    const Document source = readFixture("custom_shader.mtlx");
+    BakeOptions options;
+    options.format = ImageFormat::Exr;
+    options.depth = BitDepth::Float;
+    const Document baked = bakeAndReadBack(source, scratch.root / "out", options);
+    // The shader's nodedef and graph, and the helper node its graph uses; not what nothing uses, nor the
+    // pattern graph that was baked.
+    for (const char* name : {"ND_fixture_surface", "NG_fixture_surface", "ND_fixture_boost_color3", "NG_fixture_boost_color3"})
+        CHECK_MESSAGE(baked.root.findChild(name), name);
+    for (const char* name : {"ND_fixture_unused_float", "NG_fixture_unused_float", "NG_pattern"})
+        CHECK_MESSAGE(!baked.root.findChild(name), name);
+    // The baked document resolves its shader on its own, against the standard libraries only.
+    const Element* shader = baked.root.findChild("SR_fixture");
+    REQUIRE(shader);
+    std::string why;
+    DocumentDefinitions definitions(baked, standardLibraries());
+    DocumentDefinitions::Found found = definitions.nodedefFor(*shader, why);
+    REQUIRE_MESSAGE(found, why);
+    CHECK(found.set == &definitions.own());
+    CHECK(definitions.implementationFor(found.nodedef->name, ""));
+
+    int images = 0;
+    for (const Element* in : shader->childElements("input")) {
+        const std::string input(in->name());
+        if (input == "coat") {
+            CHECK(in->attribute("value") == "0.25");
+            continue;
+        }
+        REQUIRE_MESSAGE(in->hasAttribute("nodename"), input);
+        ++images;
+        const eval::Program original = compileOrFail(source, "NG_pattern/" + input, standardLibraries());
+        const eval::Program readBack = compileOrFail(baked, std::string(in->attribute("nodename")), standardLibraries());
+        const float worst = largestDifference(readBack, original);
+        INFO(input << ": largest difference " << worst);
+        CHECK(worst <= 1e-5f);
+    }
+    CHECK(images == 2);
+}
+
+TEST_CASE("bake round trip: one output of a multi-output node, named by elementOutput") {
+    Scratch scratch;
+    const Document source = readFixture("multioutput.mtlx");
+    BakeOptions options;
+    options.element = "parts";
+    options.output = scratch.root / "y.exr";
+    options.width = kWidth;
+    options.height = kHeight;
+    options.threads = 1;
+    options.depth = BitDepth::Float;
+
+    BakeResult all = bake::bake(source, standardLibraries(), options);
+    CHECK(all.status == BakeResult::Status::Failed);
+    CHECK(messages(all).find("'parts' has 3 outputs (outx, outy, outz); name one: --node-output outx") != std::string::npos);
+
+    options.elementOutput = "outy";
+    BakeResult r = bake::bake(source, standardLibraries(), options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    const Image image = readImage(options.output);
+    REQUIRE(image.channels == 1);
+    eval::LibraryLookup lookup(source, standardLibraries());
+    eval::CompileResult compiled = eval::compile(source, "parts", "outy", lookup);
+    REQUIRE(compiled.program);
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            eval::EvalPoint p;
+            p.uv = {(static_cast<float>(x) + 0.5f) / kWidth, 1.0f - (static_cast<float>(y) + 0.5f) / kHeight};
+            CHECK(image.at(x, y, 0) == doctest::Approx(eval::evaluateAt(*compiled.program, p).at(0).at(0)).epsilon(1e-6));
+        }
+}
+
+TEST_CASE("bake round trip: a derivative node equals evaluation at the bake's resolution, not at another") {
+    Scratch scratch;
+    const Document source = readFixture("heighttonormal.mtlx");
+    constexpr int kSide = 8;
+    BakeOptions options;
+    options.element = "NG_bumps/out";
+    options.output = scratch.root / "normal.exr";
+    options.width = options.height = kSide;
+    options.threads = 1;
+    options.depth = BitDepth::Float;
+    BakeResult r = bake::bake(source, standardLibraries(), options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    const Image image = readImage(options.output);
+    REQUIRE(image.channels == 3);
+    const eval::Program program = compileOrFail(source, "NG_bumps/out", standardLibraries());
+
+    float atBakeResolution = 0.0f, atDefault = 0.0f;
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) {
+            eval::EvalPoint p;
+            p.uv = {(static_cast<float>(x) + 0.5f) / kSide, 1.0f - (static_cast<float>(y) + 0.5f) / kSide};
+            const std::vector<float> fine = eval::evaluateAt(program, p).at(0);  // 1024, the default
+            p.resolution = {kSide, kSide};
+            const std::vector<float> coarse = eval::evaluateAt(program, p).at(0);
+            for (int c = 0; c < 3; ++c) {
+                atBakeResolution = std::max(atBakeResolution, std::fabs(image.at(x, y, c) - coarse[c]));
+                atDefault = std::max(atDefault, std::fabs(image.at(x, y, c) - fine[c]));
+            }
+        }
+    CHECK(atBakeResolution <= 1e-5f);
+    CHECK(atDefault > 1e-2f);  // the step matters: the test would pass by accident otherwise
 }

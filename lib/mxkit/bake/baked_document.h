@@ -2,7 +2,8 @@
 // The document that goes with a material bake: the same materials and shader nodes, each baked input
 // reading its image through a standard <image> node (a relative file path, "<UDIM>" for tiled images, the
 // image's colorspace on colour images), folded inputs holding their constant, every other input as it was.
-// It uses nothing but the standard libraries: no nodegraphs, no custom nodes, no XIncludes.
+// It uses nothing but the standard libraries (no nodegraphs, no custom nodes, no XIncludes), except for
+// the definitions of the document's own shader nodes, which the baker adds afterwards (baker.cpp).
 
 #include <string>
 #include <vector>

@@ -16,7 +16,12 @@
 #include "mxkit/bake/udims.h"
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/library_lookup.h"
+#include "mxkit/flatten/filenames.h"
+#include "mxkit/flatten/inline_includes.h"
+#include "mxkit/flatten/unused_definitions.h"
 #include "mxkit/io/writer.h"
+#include "mxkit/library/document_definitions.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::bake {
 
@@ -63,6 +68,7 @@ std::string formatConstant(const std::vector<float>& value, std::string_view typ
 // One program to bake: a shader input connected to a graph, or the single element of a node bake.
 struct Item {
     std::string material, input, type;
+    std::string output;               // a single bake's output of a multi-output node
     const Element* shader = nullptr;  // null for a single bake
     SourceLocation location;
     std::optional<eval::Program> program;
@@ -87,6 +93,30 @@ std::optional<std::pair<std::string, std::string>> connectionOf(const Element& i
     if (std::string_view node = input.attribute("nodename"); !node.empty())
         return std::pair{std::string(node), std::string(input.attribute("output"))};
     return std::nullopt;
+}
+
+// The source's own definitions that the baked shader nodes need, put in front of the baked document: every
+// definition of the source (XIncludes expanded, core library files left out) is copied in, its filenames
+// made relative to the baked document, and flatten's dropUnusedDefinitions removes again what no baked
+// node uses (it follows nodedef inheritance and, transitively, the nodegraphs implementing them).
+void carryDefinitions(const Document& source, Document& baked, const LibrarySet& libraries, const std::filesystem::path& folder,
+                      Diagnostics& diagnostics, const SearchPath& searchPath) {
+    Document definitions;
+    definitions.file = source.file;
+    definitions.root = makeElement("materialx");
+    for (const Element* e : source.root.childElements()) {
+        // A core library file the source XIncluded is loaded by every reader anyway (as mxflatten drops
+        // such includes); a TestSuite folder named pbrlib/ holds no core library, so ask the library roots.
+        const std::string& file = e->location.path();
+        if (isDefinitionElement(*e) && (file.empty() || !isCoreInclude(file, std::filesystem::path(file), searchPath)))
+            definitions.root.addChild(*e);
+    }
+    rebaseFilenames(definitions, searchPath, diagnostics);
+    std::error_code ec;
+    writeFilenames(definitions, PathStyle::Relative, std::filesystem::absolute(folder, ec));
+    baked.root.children.insert(baked.root.children.begin(), std::make_move_iterator(definitions.root.children.begin()),
+                               std::make_move_iterator(definitions.root.children.end()));
+    dropUnusedDefinitions(baked, libraries);
 }
 
 // After a failure nothing was renamed into place: the report must not list images as written.
@@ -117,6 +147,8 @@ std::optional<std::string> checkBakeOptions(const BakeOptions& o) {
     if (o.shardCount < 1 || o.shardIndex < 0 || o.shardIndex >= o.shardCount)
         return fmt::format("--shard {}/{} is not I/N with 0 <= I < N", o.shardIndex, o.shardCount);
     if (o.output.empty()) return std::string("no output: give -o PATH");
+    if (!o.elementOutput.empty() && o.element.empty())
+        return fmt::format("--node-output {} needs the ELEMENT whose output it is", o.elementOutput);
     if (o.format && o.depth && !formatSupports(*o.format, *o.depth))
         return fmt::format("{} images cannot hold --depth {}", extensionOf(*o.format), bitDepthName(*o.depth));
     if (o.udims)
@@ -156,6 +188,11 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     } else {
         const Element* top = document.root.findChild(options.element.substr(0, options.element.find('/')));
         if (!top) return usage(fmt::format("{}: no element '{}' in the document", document.path(), options.element));
+        const bool group = options.element.find('/') == std::string::npos &&
+                           (top->type() == "material" || isShaderType(top->type()));
+        if (group && !options.elementOutput.empty())
+            return usage(fmt::format("--node-output names an output of a node, but '{}' is a {} bake", options.element,
+                                     top->type() == "material" ? "material" : "shader"));
         if (options.element.find('/') == std::string::npos && top->type() == "material") {
             materials.push_back(top);
         } else if (options.element.find('/') == std::string::npos && isShaderType(top->type())) {
@@ -163,6 +200,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         } else {
             single = true;
             Item item;
+            item.output = options.elementOutput;
             item.material = options.element;
             item.location = top->location;
             items.push_back(std::move(item));
@@ -181,20 +219,26 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             shaders.emplace_back(std::string(m->name()), shader);
         }
 
-    // The baked document relies only on the standard libraries: a shader whose nodedef is the document's
-    // own, a studio library's (--library) or unknown cannot be carried over.
+    // The baked document relies on the standard libraries and carries the document's own definitions that
+    // its shaders need (carryDefinitions); a shader whose nodedef only a studio library (--library) has, or
+    // none, cannot be carried over.
+    DocumentDefinitions definitions(document, libraries);
+    bool ownShaders = false;
     std::set<const Element*> rejected;
     for (const auto& [name, shader] : shaders) {
         std::string why;
-        const Element* nodedef = lookup.nodedefFor(*shader, why);
-        if (!nodedef) {
+        DocumentDefinitions::Found found = definitions.nodedefFor(*shader, why);
+        if (!found) {
             fail(makeError("bake/no-nodedef", fmt::format("shader '{}': {}", shader->name(), why), shader->location));
             rejected.insert(shader);
-        } else if (!isInCoreLibrary(libraries, nodedef)) {
+        } else if (found.set == &definitions.own()) {
+            ownShaders = true;
+        } else if (!isInCoreLibrary(libraries, found.nodedef->element)) {
             fail(makeError("bake/custom-shader",
-                           fmt::format("shader '{}' uses nodedef '{}', which is not a standard library definition: the baked "
-                                       "document could not be read without this document's definitions",
-                                       shader->name(), nodedef->name()),
+                           fmt::format("shader '{}' uses nodedef '{}' of a library that is not standard: the baked document "
+                                       "could not be read without that library; XInclude its definitions in the document "
+                                       "to carry them into the baked document",
+                                       shader->name(), found.nodedef->name),
                            shader->location));
             rejected.insert(shader);
         }
@@ -224,6 +268,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             output = connection->second;
         } else {
             path = options.element;
+            output = item.output;
         }
         eval::CompileResult compiled = eval::compile(document, path, output, lookup, compileOptions);
         for (Diagnostic& d : compiled.diagnostics) {
@@ -232,8 +277,14 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
         if (!compiled.program) continue;
         if (compiled.program->outputs.size() != 1) {
-            fail(makeError("bake/outputs", fmt::format("'{}' has {} outputs; name one ('graph/out', or a node's output)", path,
-                                                       compiled.program->outputs.size()),
+            std::string names;
+            for (const eval::ProgramOutput& o : compiled.program->outputs) names += (names.empty() ? "" : ", ") + o.name;
+            const Element* top = document.root.findChild(path);
+            const bool graph = top && top->is("nodegraph");
+            fail(makeError("bake/outputs",
+                           fmt::format("'{}' has {} outputs ({}); name one: {}", path, compiled.program->outputs.size(), names,
+                                       graph ? fmt::format("'{}/{}'", path, compiled.program->outputs[0].name)
+                                             : fmt::format("--node-output {}", compiled.program->outputs[0].name)),
                            item.location));
             continue;
         }
@@ -241,7 +292,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         item.constant = compiled.program->constantValue(0);
         item.folded = options.foldConstants && !item.constant.empty();
         if (!item.folded && !isImageType(item.type)) {
-            fail(makeError("bake/type", fmt::format("'{}' varies over the surface, but a {} cannot be stored in an image", path, item.type),
+            fail(makeError("bake/type", fmt::format("'{}' varies over the surface, but {} cannot be stored in an image", path, withArticle(item.type)),
                            item.location));
             continue;
         }
@@ -418,6 +469,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             baked.push_back(std::move(s));
         }
         Document bakedDocument = makeBakedDocument(document, materials, baked, working);
+        if (ownShaders) carryDefinitions(document, bakedDocument, libraries, options.output, result.diagnostics, searchPath);
         std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
         if (!options.element.empty()) stem += "_" + options.element;
         std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");

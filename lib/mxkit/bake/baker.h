@@ -24,6 +24,7 @@ namespace mxkit::bake {
 
 struct BakeOptions {
     std::string element;             // material, shader node, "graph/out", node; empty: every material
+    std::string elementOutput;       // the output of a multi-output node `element` (mxbake --node-output)
     std::filesystem::path output;    // the image file (one node or output) or the folder (materials)
     int width = 1024, height = 1024;
     std::optional<ImageFormat> format;  // none: from -o's extension for one image, else png

@@ -6,13 +6,13 @@
 
 namespace mxkit {
 
-namespace {
-
-bool isDefinition(const Element& e) {
+bool isDefinitionElement(const Element& e) {
     if (!e.isElement()) return false;
     return e.is("nodedef") || e.is("implementation") || e.is("typedef") ||
            (e.is("nodegraph") && e.hasAttribute("nodedef"));
 }
+
+namespace {
 
 class UsageScan {
 public:
@@ -57,13 +57,13 @@ void collectTypes(const Element& e, std::set<std::string>& types) {
 std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& libraries) {
     UsageScan usage(document, libraries);
     for (const Element* top : document.root.childElements())
-        if (!isDefinition(*top)) usage.visit(*top);
+        if (!isDefinitionElement(*top)) usage.visit(*top);
     // Implementations are matched by name: the scan saw the own set's copies.
     std::set<std::string> usedImplementationNames;
     for (const Element* e : usage.usedImplementations) usedImplementationNames.insert(std::string(e->name()));
 
     auto keep = [&](const Element& e) {
-        if (!isDefinition(e)) return true;
+        if (!isDefinitionElement(e)) return true;
         if (e.is("nodedef")) return usage.usedNodeDefs.count(std::string(e.name())) != 0;
         if (e.is("typedef")) return true;  // decided below, once the other definitions are settled
         return usedImplementationNames.count(std::string(e.name())) != 0;

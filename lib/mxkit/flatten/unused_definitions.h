@@ -11,6 +11,10 @@
 
 namespace mxkit {
 
+// Whether a top-level element is a definition that dropUnusedDefinitions weighs: a nodedef, an
+// implementation, a typedef, or a nodegraph implementing a nodedef.
+bool isDefinitionElement(const Element& element);
+
 // Returns the number of top-level definitions removed. A comment standing right before a removed
 // definition (its description) goes with it.
 std::size_t dropUnusedDefinitions(Document& document, const LibrarySet& libraries);
