@@ -10,6 +10,7 @@
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/library/document_definitions.h"
+#include "mxkit/resolve/loader.h"
 
 using namespace mxkit;
 using namespace mxkit::bake;
@@ -179,6 +180,14 @@ TEST_CASE("bake round trip: a shader of the document's own bakes, and the baked 
     REQUIRE_MESSAGE(found, why);
     CHECK(found.set == &definitions.own());
     CHECK(definitions.implementationFor(found.nodedef->name, ""));
+    // The nodedef's filename default names the same file from the baked document's folder.
+    const Element* label = baked.root.findChild("ND_fixture_surface")->findChild("label");
+    REQUIRE(label);
+    const fs::path labelFile = scratch.root / "out" / std::string(label->attribute("value"));
+    CHECK(fs::path(std::string(label->attribute("value"))).is_relative());
+    CHECK(fs::exists(labelFile));
+    std::error_code ec;
+    CHECK(fs::equivalent(labelFile, dataFile("textures/label.png"), ec));
 
     int images = 0;
     for (const Element* in : shader->childElements("input")) {
@@ -260,4 +269,26 @@ TEST_CASE("bake round trip: a derivative node equals evaluation at the bake's re
         }
     CHECK(atBakeResolution <= 1e-5f);
     CHECK(atDefault > 1e-2f);  // the step matters: the test would pass by accident otherwise
+}
+
+TEST_CASE("bake round trip: definitions a document XIncludes from a core library are not carried") {
+    Scratch scratch;
+    SearchPath searchPath;
+    for (const fs::path& root : standardLibraries().roots()) searchPath.addLibraryRoot(root);
+    // The custom shader's graph uses stdlib's multiply, which the document now holds a copy of.
+    ReadResult read = readDocumentFromString(
+        "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+        "  <xi:include href=\"stdlib/stdlib_defs.mtlx\" />\n  <xi:include href=\"" +
+            dataFile("custom_shader.mtlx").generic_string() + "\" />\n</materialx>\n",
+        (scratch.root / "core.mtlx").string());
+    REQUIRE(read.document);
+    LoadResult loaded = expandIncludes(std::move(*read.document), searchPath);
+    REQUIRE_FALSE(hasErrors(loaded.diagnostics));
+    REQUIRE(loaded.document->root.findChild("ND_multiply_color3FA"));
+    BakeOptions options;
+    options.searchPath = &searchPath;
+    const Document baked = bakeAndReadBack(*loaded.document, scratch.root / "out", options);
+    CHECK(baked.root.findChild("ND_fixture_surface"));
+    CHECK(baked.root.findChild("NG_fixture_boost_color3"));
+    CHECK_FALSE(baked.root.findChild("ND_multiply_color3FA"));
 }
