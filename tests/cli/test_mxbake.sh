@@ -218,6 +218,14 @@ for input in tint roughness; do
     close "$out" "$want" 0.00001 && ok || fail "baked $out, original $want"
   done
 done
+# In a folder named like a core library (as MaterialX's TestSuite/pbrlib/), given relatively: the document's
+# own definitions are still its own and carried.
+mkdir -p "$WORK/rel/pbrlib" && cp -r "$BAKEDATA/custom_shader.mtlx" "$BAKEDATA/textures" "$WORK/rel/pbrlib/"
+current="a custom shader in a folder named pbrlib, given relatively"
+(cd "$WORK/rel" && ASAN_OPTIONS="$MXBAKE_ASAN_OPTIONS" "$BIN/mxbake" pbrlib/custom_shader.mtlx -o out --resolution 4 -q) </dev/null >"$WORK/stdout" 2>"$WORK/stderr"
+rc=$?
+expect_rc 0
+grep -q 'name="ND_fixture_surface"' "$WORK/rel/out/custom_shader_baked.mtlx" && ok || fail "the shader's nodedef was taken for a core library's"
 
 # One output of a multi-output node: --node-output, as mxeval --output.
 run "a multi-output node needs --node-output" mxbake "$BAKEDATA/multioutput.mtlx" parts -o "$WORK/parts.exr" --resolution 8

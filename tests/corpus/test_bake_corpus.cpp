@@ -135,6 +135,12 @@ TEST_CASE("bake corpus: a custom shader defined in the document keeps its nodede
     CHECK(baked.root.findChild("NG_network_surface"));
     CHECK(baked.root.findChild("N_surfaceshader"));
     CHECK(baked.root.findChild("N_surfacematerial"));
+    // The shader's filename (found on the search path at the corpus root) names the same image from the
+    // baked document's folder.
+    const Element* file = baked.root.findChild("N_surfaceshader")->findChild("base_color_filename");
+    REQUIRE(file);
     std::error_code ec;
+    CHECK_MESSAGE(fs::equivalent(folder / std::string(file->attribute("value")), corpus.root / "resources/Images/grid.png", ec),
+                  file->attribute("value"));
     fs::remove_all(folder, ec);
 }

@@ -180,22 +180,21 @@ TEST_CASE("bake round trip: a shader of the document's own bakes, and the baked 
     REQUIRE_MESSAGE(found, why);
     CHECK(found.set == &definitions.own());
     CHECK(definitions.implementationFor(found.nodedef->name, ""));
-    // The nodedef's filename default names the same file from the baked document's folder.
-    const Element* label = baked.root.findChild("ND_fixture_surface")->findChild("label");
-    REQUIRE(label);
-    const fs::path labelFile = scratch.root / "out" / std::string(label->attribute("value"));
-    CHECK(fs::path(std::string(label->attribute("value"))).is_relative());
-    CHECK(fs::exists(labelFile));
-    std::error_code ec;
-    CHECK(fs::equivalent(labelFile, dataFile("textures/label.png"), ec));
+    // The nodedef's filename default and the shader's filename value name the same file from the baked
+    // document's folder.
+    for (const Element* label : {baked.root.findChild("ND_fixture_surface")->findChild("label"), shader->findChild("label")}) {
+        REQUIRE(label);
+        const std::string value(label->attribute("value"));
+        CHECK(fs::path(value).is_relative());
+        std::error_code ec;
+        CHECK_MESSAGE(fs::equivalent(scratch.root / "out" / value, dataFile("textures/label.png"), ec), value);
+    }
 
     int images = 0;
     for (const Element* in : shader->childElements("input")) {
         const std::string input(in->name());
-        if (input == "coat") {
-            CHECK(in->attribute("value") == "0.25");
-            continue;
-        }
+        if (input == "coat") CHECK(in->attribute("value") == "0.25");
+        if (input == "coat" || input == "label") continue;
         REQUIRE_MESSAGE(in->hasAttribute("nodename"), input);
         ++images;
         const eval::Program original = compileOrFail(source, "NG_pattern/" + input, standardLibraries());

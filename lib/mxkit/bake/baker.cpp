@@ -95,27 +95,39 @@ std::optional<std::pair<std::string, std::string>> connectionOf(const Element& i
     return std::nullopt;
 }
 
-// The source's own definitions that the baked shader nodes need, put in front of the baked document: every
-// definition of the source (XIncludes expanded, core library files left out) is copied in, its filenames
-// made relative to the baked document, and flatten's dropUnusedDefinitions removes again what no baked
-// node uses (it follows nodedef inheritance and, transitively, the nodegraphs implementing them).
-void carryDefinitions(const Document& source, Document& baked, const LibrarySet& libraries, const std::filesystem::path& folder,
-                      Diagnostics& diagnostics, const SearchPath& searchPath) {
-    Document definitions;
-    definitions.file = source.file;
-    definitions.root = makeElement("materialx");
+// What the baked document takes over from the source, with every filename value made absolute by flatten's
+// rebaseFilenames (fileprefix folded, each value located from the file its element came from), so that it
+// names the same file from the baked document's folder: the shader nodes and materials, and, when a shader
+// is the document's own, every definition of the source (XIncludes expanded, core library files left out).
+Document takenFromSource(const Document& source, const std::vector<const Element*>& elements, bool definitions,
+                         const SearchPath& searchPath, Diagnostics& diagnostics) {
+    Document taken;
+    taken.file = source.file;
+    taken.root = makeElement("materialx");
+    for (const Attribute& a : source.root.attributes) taken.root.setAttribute(a.name, a.value);
     for (const Element* e : source.root.childElements()) {
         // A core library file the source XIncluded is loaded by every reader anyway (as mxflatten drops
-        // such includes); a TestSuite folder named pbrlib/ holds no core library, so ask the library roots.
-        const std::string& file = e->location.path();
-        if (isDefinitionElement(*e) && (file.empty() || !isCoreInclude(file, std::filesystem::path(file), searchPath)))
-            definitions.root.addChild(*e);
+        // such includes). Only the library roots tell: a TestSuite folder named pbrlib/ holds none, so the
+        // path is made absolute, not taken as written.
+        if (!definitions || !isDefinitionElement(*e)) continue;
+        std::error_code ec;
+        const std::filesystem::path file = std::filesystem::absolute(e->location.path(), ec);
+        if (e->location.path().empty() || !isCoreInclude(file.string(), file, searchPath)) taken.root.addChild(*e);
     }
-    rebaseFilenames(definitions, searchPath, diagnostics);
-    std::error_code ec;
-    writeFilenames(definitions, PathStyle::Relative, std::filesystem::absolute(folder, ec));
-    baked.root.children.insert(baked.root.children.begin(), std::make_move_iterator(definitions.root.children.begin()),
-                               std::make_move_iterator(definitions.root.children.end()));
+    for (const Element* e : elements) taken.root.addChild(*e);
+    rebaseFilenames(taken, searchPath, diagnostics);
+    return taken;
+}
+
+// The definitions of `taken` put in front of the baked document; flatten's dropUnusedDefinitions then
+// removes what no baked node uses (it follows nodedef inheritance and, transitively, the nodegraphs
+// implementing them).
+void carryDefinitions(Document& taken, Document& baked, const LibrarySet& libraries) {
+    std::vector<Element> definitions;
+    for (Element& e : taken.root.children)
+        if (isDefinitionElement(e)) definitions.push_back(std::move(e));
+    baked.root.children.insert(baked.root.children.begin(), std::make_move_iterator(definitions.begin()),
+                               std::make_move_iterator(definitions.end()));
     dropUnusedDefinitions(baked, libraries);
 }
 
@@ -220,7 +232,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
 
     // The baked document relies on the standard libraries and carries the document's own definitions that
-    // its shaders need (carryDefinitions); a shader whose nodedef only a studio library (--library) has, or
+    // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library (--library) has, or
     // none, cannot be carried over.
     DocumentDefinitions definitions(document, libraries);
     bool ownShaders = false;
@@ -446,11 +458,19 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     }
 
     if (result.status == BakeResult::Status::Ok && !single) {
-        std::vector<BakedShader> baked;
+        std::vector<const Element*> copies;
         std::set<const Element*> seen;
+        for (const auto& [name, shader] : shaders)
+            if (seen.insert(shader).second) copies.push_back(shader);
+        copies.insert(copies.end(), materials.begin(), materials.end());
+        Document taken = takenFromSource(document, copies, ownShaders, searchPath, result.diagnostics);
+        std::vector<const Element*> takenMaterials;
+        for (const Element* m : materials) takenMaterials.push_back(taken.root.findChild(m->name()));
+        std::vector<BakedShader> baked;
+        seen.clear();
         for (const auto& [name, shader] : shaders) {
             if (!seen.insert(shader).second) continue;
-            BakedShader s{shader, {}};
+            BakedShader s{taken.root.findChild(shader->name()), {}};
             for (const Item& item : items) {
                 if (item.shader != shader) continue;
                 BakedInput in;
@@ -468,8 +488,10 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             }
             baked.push_back(std::move(s));
         }
-        Document bakedDocument = makeBakedDocument(document, materials, baked, working);
-        if (ownShaders) carryDefinitions(document, bakedDocument, libraries, options.output, result.diagnostics, searchPath);
+        Document bakedDocument = makeBakedDocument(document, takenMaterials, baked, working);
+        if (ownShaders) carryDefinitions(taken, bakedDocument, libraries);
+        std::error_code absoluteError;
+        writeFilenames(bakedDocument, PathStyle::Relative, std::filesystem::absolute(options.output, absoluteError));
         std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
         if (!options.element.empty()) stem += "_" + options.element;
         std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
