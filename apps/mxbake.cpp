@@ -36,8 +36,9 @@ int main(int argc, char** argv) {
                  "is baked to the image file -o (its format from the extension). See docs/mxbake.md.\n"
                  "Exit codes: 0 baked, 1 something could not be baked, 2 bad usage.",
                  "mxbake"};
-    std::string file, element, elementOutput, output, resolution, size, format, depth, udims = "auto", samples = "1", threads = "0",
-                                                                       nameTemplate, report, progress = "auto", shard;
+    std::string file, element, elementOutput, output, resolution, size, format, depth, udims = "auto", samples = "1",
+                                                                                     threads = "0", nameTemplate, report,
+                                                                                     progress = "auto", shard;
     std::vector<std::string> paths;
     bool noFold = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();

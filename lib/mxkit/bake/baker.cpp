@@ -232,8 +232,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
 
     // The baked document relies on the standard libraries and carries the document's own definitions that
-    // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library (--library) has, or
-    // none, cannot be carried over.
+    // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library
+    // (--library) has, or that has none, cannot be carried over.
     DocumentDefinitions definitions(document, libraries);
     bool ownShaders = false;
     std::set<const Element*> rejected;
@@ -304,7 +304,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         item.constant = compiled.program->constantValue(0);
         item.folded = options.foldConstants && !item.constant.empty();
         if (!item.folded && !isImageType(item.type)) {
-            fail(makeError("bake/type", fmt::format("'{}' varies over the surface, but {} cannot be stored in an image", path, withArticle(item.type)),
+            fail(makeError("bake/type",
+                           fmt::format("'{}' varies over the surface, but {} cannot be stored in an image", path, withArticle(item.type)),
                            item.location));
             continue;
         }
