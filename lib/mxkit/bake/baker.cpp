@@ -16,7 +16,12 @@
 #include "mxkit/bake/udims.h"
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/library_lookup.h"
+#include "mxkit/flatten/filenames.h"
+#include "mxkit/flatten/inline_includes.h"
+#include "mxkit/flatten/unused_definitions.h"
 #include "mxkit/io/writer.h"
+#include "mxkit/library/document_definitions.h"
+#include "mxkit/model/wording.h"
 
 namespace mxkit::bake {
 
@@ -62,6 +67,7 @@ std::string formatConstant(const std::vector<float>& value, std::string_view typ
 // One program to bake: a shader input connected to a graph, or the single element of a node bake.
 struct Item {
     std::string material, input, type;
+    std::string output;               // a single bake's output of a multi-output node
     const Element* shader = nullptr;  // null for a single bake
     SourceLocation location;
     std::optional<eval::Program> program;
@@ -86,6 +92,42 @@ std::optional<std::pair<std::string, std::string>> connectionOf(const Element& i
     if (std::string_view node = input.attribute("nodename"); !node.empty())
         return std::pair{std::string(node), std::string(input.attribute("output"))};
     return std::nullopt;
+}
+
+// What the baked document takes over from the source, with every filename value made absolute by flatten's
+// rebaseFilenames (fileprefix folded, each value located from the file its element came from), so that it
+// names the same file from the baked document's folder: the shader nodes and materials, and, when a shader
+// is the document's own, every definition of the source (XIncludes expanded, core library files left out).
+Document takenFromSource(const Document& source, const std::vector<const Element*>& elements, bool definitions,
+                         const SearchPath& searchPath, Diagnostics& diagnostics) {
+    Document taken;
+    taken.file = source.file;
+    taken.root = makeElement("materialx");
+    for (const Attribute& a : source.root.attributes) taken.root.setAttribute(a.name, a.value);
+    for (const Element* e : source.root.childElements()) {
+        // A core library file the source XIncluded is loaded by every reader anyway (as mxflatten drops
+        // such includes). Only the library roots tell: a TestSuite folder named pbrlib/ holds none, so the
+        // path is made absolute, not taken as written.
+        if (!definitions || !isDefinitionElement(*e)) continue;
+        std::error_code ec;
+        const std::filesystem::path file = std::filesystem::absolute(e->location.path(), ec);
+        if (e->location.path().empty() || !isCoreInclude(file.string(), file, searchPath)) taken.root.addChild(*e);
+    }
+    for (const Element* e : elements) taken.root.addChild(*e);
+    rebaseFilenames(taken, searchPath, diagnostics);
+    return taken;
+}
+
+// The definitions of `taken` put in front of the baked document; flatten's dropUnusedDefinitions then
+// removes what no baked node uses (it follows nodedef inheritance and, transitively, the nodegraphs
+// implementing them).
+void carryDefinitions(Document& taken, Document& baked, const LibrarySet& libraries) {
+    std::vector<Element> definitions;
+    for (Element& e : taken.root.children)
+        if (isDefinitionElement(e)) definitions.push_back(std::move(e));
+    baked.root.children.insert(baked.root.children.begin(), std::make_move_iterator(definitions.begin()),
+                               std::make_move_iterator(definitions.end()));
+    dropUnusedDefinitions(baked, libraries);
 }
 
 // After a failure nothing was renamed into place: the report must not list images as written.
@@ -116,6 +158,8 @@ std::optional<std::string> checkBakeOptions(const BakeOptions& o) {
     if (o.shardCount < 1 || o.shardIndex < 0 || o.shardIndex >= o.shardCount)
         return fmt::format("--shard {}/{} is not I/N with 0 <= I < N", o.shardIndex, o.shardCount);
     if (o.output.empty()) return std::string("no output: give -o PATH");
+    if (!o.elementOutput.empty() && o.element.empty())
+        return fmt::format("--node-output {} needs the ELEMENT whose output it is", o.elementOutput);
     if (o.format && o.depth && !formatSupports(*o.format, *o.depth))
         return fmt::format("{} images cannot hold --depth {}", extensionOf(*o.format), bitDepthName(*o.depth));
     if (o.udims)
@@ -155,6 +199,11 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     } else {
         const Element* top = document.root.findChild(options.element.substr(0, options.element.find('/')));
         if (!top) return usage(fmt::format("{}: no element '{}' in the document", document.path(), options.element));
+        const bool group = options.element.find('/') == std::string::npos &&
+                           (top->type() == "material" || isShaderType(top->type()));
+        if (group && !options.elementOutput.empty())
+            return usage(fmt::format("--node-output names an output of a node, but '{}' is a {} bake", options.element,
+                                     top->type() == "material" ? "material" : "shader"));
         if (options.element.find('/') == std::string::npos && top->type() == "material") {
             materials.push_back(top);
         } else if (options.element.find('/') == std::string::npos && isShaderType(top->type())) {
@@ -162,6 +211,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         } else {
             single = true;
             Item item;
+            item.output = options.elementOutput;
             item.material = options.element;
             item.location = top->location;
             items.push_back(std::move(item));
@@ -180,20 +230,26 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             shaders.emplace_back(std::string(m->name()), shader);
         }
 
-    // The baked document relies only on the standard libraries: a shader whose nodedef is the document's
-    // own, a studio library's (--library) or unknown cannot be carried over.
+    // The baked document relies on the standard libraries and carries the document's own definitions that
+    // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library
+    // (--library) has, or that has none, cannot be carried over.
+    DocumentDefinitions definitions(document, libraries);
+    bool ownShaders = false;
     std::set<const Element*> rejected;
     for (const auto& [name, shader] : shaders) {
         std::string why;
-        const Element* nodedef = lookup.nodedefFor(*shader, why);
-        if (!nodedef) {
+        DocumentDefinitions::Found found = definitions.nodedefFor(*shader, why);
+        if (!found) {
             fail(makeError("bake/no-nodedef", fmt::format("shader '{}': {}", shader->name(), why), shader->location));
             rejected.insert(shader);
-        } else if (!isInCoreLibrary(libraries, nodedef)) {
+        } else if (found.set == &definitions.own()) {
+            ownShaders = true;
+        } else if (!isInCoreLibrary(libraries, found.nodedef->element)) {
             fail(makeError("bake/custom-shader",
-                           fmt::format("shader '{}' uses nodedef '{}', which is not a standard library definition: the baked "
-                                       "document could not be read without this document's definitions",
-                                       shader->name(), nodedef->name()),
+                           fmt::format("shader '{}' uses nodedef '{}' of a library that is not standard: the baked document "
+                                       "could not be read without that library; XInclude its definitions in the document "
+                                       "to carry them into the baked document",
+                                       shader->name(), found.nodedef->name),
                            shader->location));
             rejected.insert(shader);
         }
@@ -223,6 +279,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             output = connection->second;
         } else {
             path = options.element;
+            output = item.output;
         }
         eval::CompileResult compiled = eval::compile(document, path, output, lookup, compileOptions);
         for (Diagnostic& d : compiled.diagnostics) {
@@ -231,8 +288,14 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
         if (!compiled.program) continue;
         if (compiled.program->outputs.size() != 1) {
-            fail(makeError("bake/outputs", fmt::format("'{}' has {} outputs; name one ('graph/out', or a node's output)", path,
-                                                       compiled.program->outputs.size()),
+            std::string names;
+            for (const eval::ProgramOutput& o : compiled.program->outputs) names += (names.empty() ? "" : ", ") + o.name;
+            const Element* top = document.root.findChild(path);
+            const bool graph = top && top->is("nodegraph");
+            fail(makeError("bake/outputs",
+                           fmt::format("'{}' has {} outputs ({}); name one: {}", path, compiled.program->outputs.size(), names,
+                                       graph ? fmt::format("'{}/{}'", path, compiled.program->outputs[0].name)
+                                             : fmt::format("--node-output {}", compiled.program->outputs[0].name)),
                            item.location));
             continue;
         }
@@ -240,7 +303,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         item.constant = compiled.program->constantValue(0);
         item.folded = options.foldConstants && !item.constant.empty();
         if (!item.folded && !isImageType(item.type)) {
-            fail(makeError("bake/type", fmt::format("'{}' varies over the surface, but a {} cannot be stored in an image", path, item.type),
+            fail(makeError("bake/type",
+                           fmt::format("'{}' varies over the surface, but {} cannot be stored in an image", path, withArticle(item.type)),
                            item.location));
             continue;
         }
@@ -394,11 +458,19 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     }
 
     if (result.status == BakeResult::Status::Ok && !single) {
-        std::vector<BakedShader> baked;
+        std::vector<const Element*> copies;
         std::set<const Element*> seen;
+        for (const auto& [name, shader] : shaders)
+            if (seen.insert(shader).second) copies.push_back(shader);
+        copies.insert(copies.end(), materials.begin(), materials.end());
+        Document taken = takenFromSource(document, copies, ownShaders, searchPath, result.diagnostics);
+        std::vector<const Element*> takenMaterials;
+        for (const Element* m : materials) takenMaterials.push_back(taken.root.findChild(m->name()));
+        std::vector<BakedShader> baked;
+        seen.clear();
         for (const auto& [name, shader] : shaders) {
             if (!seen.insert(shader).second) continue;
-            BakedShader s{shader, {}};
+            BakedShader s{taken.root.findChild(shader->name()), {}};
             for (const Item& item : items) {
                 if (item.shader != shader) continue;
                 BakedInput in;
@@ -416,7 +488,10 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             }
             baked.push_back(std::move(s));
         }
-        Document bakedDocument = makeBakedDocument(document, materials, baked, working);
+        Document bakedDocument = makeBakedDocument(document, takenMaterials, baked, working);
+        if (ownShaders) carryDefinitions(taken, bakedDocument, libraries);
+        std::error_code absoluteError;
+        writeFilenames(bakedDocument, PathStyle::Relative, std::filesystem::absolute(options.output, absoluteError));
         std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
         if (!options.element.empty()) stem += "_" + options.element;
         std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
