@@ -63,9 +63,6 @@ struct ExpectedFailure {
     const char* reason;
 };
 
-const char* const kCustomShader =
-    "mxbake refuses a shader whose nodedef is the document's own: the baked document could not be read without it "
-    "(MaterialX's baker writes such a document anyway, naming a category it does not define)";
 const char* const kUpgrade =
     "a document older than 1.39: MaterialX upgrades it on reading (Document::upgradeVersion), mxkit does not; mxlint "
     "only notes spec/legacy-version";
@@ -76,10 +73,6 @@ const char* const kLegacyLama =
     "bxdf/lama is not embedded yet; the document is 1.38, so mxlint only notes spec/legacy-version and it counts as clean";
 const char* const kVworld =
     "the compiler takes any defaultgeomprop ending in \"world\" for P/N/T/Bworld: nprlib's Vworld geompropdef is never looked up";
-const char* const kMultiOutput =
-    "mxbake cannot bake one output of a multi-output node: BakeOptions names an element, not an output";
-const char* const kTexelSize =
-    "a derivative (heighttonormal): mxbake steps one texel (1/8 at 8x8), mxeval 1/1024, so they agree only at 1024";
 const char* const kSourceCode =
     "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
 const char* const kClipped =
@@ -91,13 +84,6 @@ const char* const kMaterialNode =
 
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
-        {"TestSuite/libraries/metal/brass_wire_mesh.mtlx", "Brass_Wire_Mesh", kCompiles | kBakes, kCustomShader},
-        {"TestSuite/pbrlib/bsdf/varying_ior.mtlx", "varying_ior_test1_mtrl", kCompiles | kBakes, kCustomShader},
-        {"TestSuite/pbrlib/bsdf/varying_ior.mtlx", "varying_ior_test2_mtrl", kCompiles | kBakes, kCustomShader},
-        {"TestSuite/pbrlib/surfaceshader/chiang_hair_surfaceshader.mtlx", "simple_hair_default", kCompiles | kBakes, kCustomShader},
-        {"TestSuite/pbrlib/surfaceshader/network_surfaceshader.mtlx", "N_surfacematerial", kCompiles | kBakes, kCustomShader},
-        {"TestSuite/pbrlib/surfaceshader/sheen.mtlx", "M_sheen", kCompiles | kBakes, kCustomShader},
-        {"TestSuite/stdlib/definition/definition_using_definitions.mtlx", "material_layered", kCompiles | kBakes, kCustomShader},
 
         {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "*", kCompiles | kBakes, kUpgrade},
         {"TestSuite/stdlib/upgrade/syntax_1_37.mtlx", "atan2", kCompiles | kBakes, kUpgrade},
@@ -116,12 +102,7 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/nprlib/edge_brighten.mtlx", "edge_brighten/out", kCompiles | kBakes, kVworld},
-        {"TestSuite/nprlib/toon_shade.mtlx", "*", kCompiles | kBakes | kFlattens,
-         "the document's nodedef has namespace=\"npr_test\": <npr_test:toon_shade> is not matched to it yet"},
 
-        {"TestSuite/pbrlib/surfaceshader/usd_normal_map.mtlx", "N_texture_normal", kBakes, kMultiOutput},
-        {"TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx", "texture_base_color", kBakes, kMultiOutput},
-        {"TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx", "texture_roughness", kBakes, kMultiOutput},
         {"TestSuite/stdlib/structs/struct_texcoord.mtlx", "*", kCompiles | kBakes, kSourceCode},
         {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kCompiles | kBakes, kSourceCode},
 
@@ -136,10 +117,15 @@ const std::vector<ExpectedFailure>& expectedFailures() {
 
 
 
-        {"TestSuite/stdlib/convolution/heighttonormal.mtlx", "NG_heighttonormal/vec_out", kBakes, kTexelSize},
-        {"TestSuite/stdlib/color_management/color3_vec3_cm_test.mtlx", "height_to_normal_cm/out", kBakes, kTexelSize},
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d.id", kBakes,
+         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d.id", kBakes,
+         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d.id", kBakes,
+         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/definition/definition_using_definitions.mtlx", "material_layered", kRoundTrips, kClipped},
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
          "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
 
@@ -158,17 +144,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake_surfaceshader", kRoundTrips, kClipped},
         {"TestSuite/stdlib/procedural/flake.mtlx", "test_flake2d", kRoundTrips, kClipped},
         {"TestSuite/stdlib/procedural/flake.mtlx", "test_flake3d", kRoundTrips, kClipped},
-        {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "color4split1", kBakes, kMultiOutput},
-        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/color_management/native_color_management.mtlx", "separate2_1", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/color_management/native_color_management.mtlx", "separate3_1", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/color_management/ocio_color_management.mtlx", "separate2_1", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/color_management/ocio_color_management.mtlx", "separate3_1", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/geometric/streams.mtlx", "separate", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/geometric/streams.mtlx", "separate2", kBakes, kMultiOutput},
-        {"TestSuite/stdlib/nodegraphs/nodegraph_nodegraph.mtlx", "upstream_graph_instance", kBakes, kMultiOutput},
     };
     return list;
 }
@@ -519,6 +494,7 @@ void checkBakes(const DocumentSweep& d, Tally& t) {
                            c.target.type.rfind("vector", 0) == 0;
         bake::BakeOptions options;
         options.element = c.target.path;
+        options.elementOutput = c.target.output;
         // <UDIM> in the name: a document with a udimset bakes one image per tile.
         options.output = scratchPath("out").replace_extension(".<UDIM>.exr");
         options.width = options.height = 8;
@@ -550,6 +526,7 @@ void checkBakes(const DocumentSweep& d, Tally& t) {
             const bake::RenderRequest grid = texelGrid(o.udim);
             for (auto [x, y] : {std::pair{0, 0}, {7, 0}, {3, 4}, {0, 7}, {7, 7}}) {
                 eval::EvalPoint p;
+                p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
                 bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
                 std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
                 std::vector<float> got;
@@ -620,6 +597,7 @@ void checkRoundTrip(const DocumentSweep& d, Tally& t) {
             for (int texel = 0; texel < 64; ++texel) {
                 const int x = texel % 8, y = texel / 8;
                 eval::EvalPoint p;
+                p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
                 bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
                 std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
                 for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));
