@@ -372,12 +372,12 @@ TEST_CASE("isNonNodeCategory: definitions, ports and document structure are not 
                           "shaderref", "bindinput", "bindparam", "bindtoken", "override", "materialinherit",
                           "xi:include", "xinclude:include"}) {
         INFO(std::string(c));
-        CHECK(lint::spec::isNonNodeCategory(c));
+        CHECK(mxkit::isNonNodeCategory(c));
     }
     for (const char* c : {"add", "image", "constant", "surfacematerial", "standard_surface", "inputs", "outputs",
                           "looks", "", "include", "studio:tint", "nodedefs", "propertysetassignx"}) {
         INFO(std::string(c));
-        CHECK_FALSE(lint::spec::isNonNodeCategory(c));
+        CHECK_FALSE(mxkit::isNonNodeCategory(c));
     }
 }
 

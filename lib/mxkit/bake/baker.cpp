@@ -41,9 +41,6 @@ Diagnostic makeError(std::string code, std::string message, SourceLocation locat
     return d;
 }
 
-bool isShaderType(std::string_view type) {
-    return type.size() > 6 && type.substr(type.size() - 6) == "shader";
-}
 bool isColorType(std::string_view type) { return type == "color3" || type == "color4"; }
 // Types an <image> node can return.
 bool isImageType(std::string_view type) {
@@ -168,18 +165,22 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             items.push_back(std::move(item));
         }
     }
-    for (const Element* m : materials)
-        for (const Element* in : m->childElements("input")) {
-            if (!isShaderType(in->type()) || in->attribute("nodename").empty()) continue;
-            const Element* shader = document.root.findChild(in->attribute("nodename"));
-            if (!shader) {
-                fail(makeError("bake/no-shader", fmt::format("material '{}' names shader '{}', which does not exist", m->name(),
-                                                             in->attribute("nodename")),
-                               in->location));
+    for (const Element* m : materials) {
+        std::vector<const Element*> unresolved;
+        for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved)) {
+            if (s.graph != &document.root) {
+                fail(makeError("bake/nested-shader",
+                               fmt::format("material '{}' uses shader '{}' inside nodegraph '{}', which mxbake cannot bake yet",
+                                           m->name(), s.shader->name(), s.graph->name()),
+                               s.input->location));
                 continue;
             }
-            shaders.emplace_back(std::string(m->name()), shader);
+            shaders.emplace_back(std::string(m->name()), s.shader);
         }
+        for (const Element* in : unresolved)
+            fail(makeError("bake/no-shader", fmt::format("material '{}': its input '{}' names no shader node", m->name(), in->name()),
+                           in->location));
+    }
 
     // The baked document relies only on the standard libraries: a shader whose nodedef is the document's
     // own, a studio library's (--library) or unknown cannot be carried over.

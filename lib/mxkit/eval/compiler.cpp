@@ -10,6 +10,7 @@
 
 #include "mxkit/model/value.h"
 #include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/connections.h"
 
 namespace mxkit::eval {
 
@@ -218,6 +219,7 @@ private:
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
     std::uintptr_t stackLimit_ = 0;
     std::map<const Element*, std::unordered_map<std::string_view, const Element*>> childIndex_;
+    GraphNodes nodes_;
 };
 
 std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types) {
@@ -320,90 +322,109 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         }
         return b;
     };
-    if (std::string_view nodename = port.attribute("nodename"); !nodename.empty()) {
-        const Element* node = childNamed(*scope.container, nodename);
-        if (!node) {
-            error("'" + std::string(port.name()) + "' connects to '" + std::string(nodename) + "', which is not a node in " +
-                      (scope.prefix.empty() ? std::string("the document") : "'" + scope.prefix.substr(0, scope.prefix.size() - 1) + "'"),
-                  port.location, "eval/connection");
-            return std::nullopt;
-        }
-        std::optional<NodeResult> r = compileNode(*node, scope, depth + 1);
-        if (!r) return std::nullopt;
-        return checkType(pickOutput(*r, *node, port, scope.prefix));
-    }
-    if (std::string_view graphName = port.attribute("nodegraph"); !graphName.empty()) {
-        const Element* graph = childNamed(doc_.root, graphName);
-        if (!graph || !graph->is("nodegraph")) {
-            error("'" + std::string(port.name()) + "' connects to nodegraph '" + std::string(graphName) + "', which does not exist",
-                  port.location, "eval/connection");
-            return std::nullopt;
-        }
-        std::vector<const Element*> outs = graph->childElements("output");
-        std::string_view wanted = port.attribute("output");
-        const Element* out = nullptr;
-        for (const Element* o : outs)
-            if (wanted.empty() ? outs.size() == 1 : o->name() == wanted) out = o;
-        if (!out) {
-            error("nodegraph '" + std::string(graphName) + "' has no output " +
-                      (wanted.empty() ? std::string("(it has several: name one)") : "'" + std::string(wanted) + "'"),
-                  port.location, "eval/connection");
-            return std::nullopt;
-        }
+    auto scopeName = [&] {
+        return scope.prefix.empty() ? std::string("the document") : "'" + scope.prefix.substr(0, scope.prefix.size() - 1) + "'";
+    };
+    // A top-level nodegraph, evaluated as a compound graph of the document.
+    auto graphScope = [&](const Element& graph) -> const Scope& {
         Scope& g = newScope();
-        g.container = graph;
-        g.path = {&doc_.root, graph};
+        g.container = &graph;
+        g.path = {&doc_.root, &graph};
         g.parent = &scopes_.front();
-        g.prefix = std::string(graphName) + "/";
-        g.documentFile = graph->location.path();
-        return checkType(compileGraphOutput(*out, g, depth + 1));
-    }
-    if (std::string_view iface = port.attribute("interfacename"); !iface.empty()) {
-        if (scope.functional) {
-            std::string key(iface);
-            if (auto it = scope.interface.find(key); it != scope.interface.end()) return checkType(it->second);
-            const Element* ndInput = scope.nodedef->findChild(iface);
-            if (!ndInput || !ndInput->is("input")) {
-                error("interfacename '" + key + "' names no input of nodedef '" + std::string(scope.nodedef->name()) + "'",
+        g.prefix = std::string(graph.name()) + "/";
+        g.documentFile = graph.location.path();
+        return g;
+    };
+    Connection c = connectionOf(port, *scope.container, doc_.root, nodes_);
+    switch (c.kind) {
+        case Connection::Kind::Missing: {
+            std::string name(c.name), what = c.attribute;
+            if (what == "nodename")
+                error("'" + std::string(port.name()) + "' connects to '" + name + "', which is not a node in " + scopeName(),
                       port.location, "eval/connection");
+            else if (what == "nodegraph")
+                error("'" + std::string(port.name()) + "' connects to nodegraph '" + name + "', which does not exist",
+                      port.location, "eval/connection");
+            else if (c.nodeGraph)
+                error("nodegraph '" + std::string(c.nodeGraph->name()) + "' has no output" + (name.empty() ? "" : " '" + name + "'"),
+                      port.location, "eval/connection");
+            else
+                error("'" + std::string(port.name()) + "' connects to output '" + name + "', which is not an output of " +
+                          scopeName() + " or of the document",
+                      port.location, "eval/connection");
+            return std::nullopt;
+        }
+        case Connection::Kind::Node: {
+            std::optional<NodeResult> r = compileNode(*c.node, scope, depth + 1);
+            if (!r) return std::nullopt;
+            return checkType(pickOutput(*r, *c.node, port, scope.prefix));
+        }
+        case Connection::Kind::GraphOutput:
+            return checkType(compileGraphOutput(*c.output, graphScope(*c.nodeGraph), depth + 1));
+        case Connection::Kind::DocumentOutput: {
+            // An output of this graph is read in this scope; one of the document in the document's.
+            bool own = false;
+            for (const Element& o : scope.container->children) own = own || &o == c.output;
+            return checkType(compileGraphOutput(*c.output, own ? scope : scopes_.front(), depth + 1));
+        }
+        case Connection::Kind::Interface: break;
+        case Connection::Kind::None:
+            if (!port.hasAttribute("value")) {
+                present = false;
                 return std::nullopt;
             }
-            const Element* instanceInput = nullptr;
-            if (scope.instance)
-                for (const Element* c : scope.instance->childElements("input"))
-                    if (c->name() == iface) instanceInput = c;
-            const Element& owner = scope.instance ? *scope.instance : *scope.container;
-            std::optional<Binding> b = bindInput(*ndInput, instanceInput, *scope.instanceScope, owner, depth + 1);
-            if (!b) return std::nullopt;
-            scope.interface[key] = *b;
-            return checkType(b);
-        }
-        const Element* graphInput = childNamed(*scope.container, iface);
-        if (!graphInput || (!graphInput->is("input") && !graphInput->is("token"))) {
-            error("interfacename '" + std::string(iface) + "' names no input of '" +
-                      (scope.prefix.empty() ? std::string("the document") : scope.prefix.substr(0, scope.prefix.size() - 1)) + "'",
+            ElementPath path = scope.path;
+            if (owner) path.push_back(owner);
+            path.push_back(&port);
+            return checkType(valueBinding(type.empty() ? std::string(port.type()) : type, port, path, scope));
+    }
+
+    std::string_view iface = c.interfaceName;
+    if (scope.functional) {
+        std::string key(iface);
+        if (auto it = scope.interface.find(key); it != scope.interface.end()) return checkType(it->second);
+        const Element* ndInput = scope.nodedef->findChild(iface);
+        if (!ndInput || !ndInput->is("input")) {
+            error("interfacename '" + key + "' names no input of nodedef '" + std::string(scope.nodedef->name()) + "'",
                   port.location, "eval/connection");
             return std::nullopt;
         }
-        // A compound graph's input connects outward, or holds a value; a value is read in the graph's own
-        // scope, where the graph's fileprefix and tokens apply.
-        if (!graphInput->hasAttribute("nodename") && !graphInput->hasAttribute("nodegraph") &&
-            !graphInput->hasAttribute("interfacename") && graphInput->hasAttribute("value")) {
-            ElementPath path = scope.path;
-            path.push_back(graphInput);
-            return checkType(valueBinding(type.empty() ? std::string(graphInput->type()) : type, *graphInput, path, scope));
-        }
+        const Element* instanceInput = nullptr;
+        if (scope.instance)
+            for (const Element* in : scope.instance->childElements("input"))
+                if (in->name() == iface) instanceInput = in;
+        const Element& instance = scope.instance ? *scope.instance : *scope.container;
+        std::optional<Binding> b = bindInput(*ndInput, instanceInput, *scope.instanceScope, instance, depth + 1);
+        if (!b) return std::nullopt;
+        scope.interface[key] = *b;
+        return checkType(b);
+    }
+    const Element* graphInput = childNamed(*scope.container, iface);
+    if (!graphInput || (!graphInput->is("input") && !graphInput->is("token"))) {
+        error("interfacename '" + std::string(iface) + "' names no input of " + scopeName(), port.location, "eval/connection");
+        return std::nullopt;
+    }
+    // A compound graph's input connects outward; else it holds a value, read in the graph's own scope
+    // (where the graph's fileprefix and tokens apply), or a defaultgeomprop; else it leaves the input that
+    // reads it to its own default.
+    const Scope& outer = scope.parent ? *scope.parent : scope;
+    if (connectionOf(*graphInput, *outer.container, doc_.root, nodes_).kind != Connection::Kind::None) {
         bool inner = false;
-        const Scope& outer = scope.parent ? *scope.parent : scope;
         std::optional<Binding> b = connection(*graphInput, outer, type, depth + 1, inner);
         if (inner || !b) return b;
         return checkType(b);
     }
-    if (port.hasAttribute("value")) {
-        ElementPath path = scope.path;
-        if (owner) path.push_back(owner);
-        path.push_back(&port);
-        return checkType(valueBinding(type.empty() ? std::string(port.type()) : type, port, path, scope));
+    std::string inputType = type.empty() ? std::string(graphInput->type()) : type;
+    PortDefault d = defaultOf(*graphInput);
+    switch (d.kind) {
+        case PortDefault::Kind::Value: {
+            ElementPath path = scope.path;
+            path.push_back(graphInput);
+            return checkType(valueBinding(inputType, *graphInput, path, scope));
+        }
+        case PortDefault::Kind::GeomProp:
+            return checkType(geometricDefault(std::string(d.text), inputType, graphInput->location, scope, depth));
+        case PortDefault::Kind::Nothing: break;
     }
     present = false;
     return std::nullopt;
@@ -414,41 +435,13 @@ std::optional<Binding> Compiler::geometricDefault(const std::string& geomprop, c
     auto known = geometricNodes_.find(geomprop);
     const Element* node = known == geometricNodes_.end() ? nullptr : known->second;
     if (!node) {
-        // The standard geometric properties, and custom ones declared by <geompropdef>.
-        std::string category, space, index;
-        if (geomprop == "UV0") { category = "texcoord"; index = "0"; }
-        else if (geomprop.size() > 1 && (geomprop.compare(1, std::string::npos, "object") == 0 ||
-                                         geomprop.compare(1, std::string::npos, "world") == 0)) {
-            static const std::map<char, std::string> kinds{{'P', "position"}, {'N', "normal"}, {'T', "tangent"}, {'B', "bitangent"}};
-            auto k = kinds.find(geomprop[0]);
-            if (k != kinds.end()) {
-                category = k->second;
-                space = geomprop.substr(1);
-            }
-        } else if (const Element* def = defs_.findGeomPropDef(geomprop)) {
-            category = std::string(def->attribute("geomprop"));
-            space = std::string(def->attribute("space"));
-            index = std::string(def->attribute("index"));
-        }
-        if (category.empty()) {
+        GeometricProperty property = geometricProperty(geomprop, defs_.findGeomPropDef(geomprop));
+        if (property.category.empty()) {
             error("unknown defaultgeomprop '" + geomprop + "'", where, "eval/geomprop");
             return std::nullopt;
         }
-        Element e = makeElement(category, "geomprop_" + geomprop);
-        e.setAttribute("type", type);
+        Element e = makeGeometricNode(property, type, "geomprop_" + geomprop);
         e.location = where;
-        if (!space.empty()) {
-            Element in = makeElement("input", "space");
-            in.setAttribute("type", "string");
-            in.setAttribute("value", space);
-            e.addChild(std::move(in));
-        }
-        if (!index.empty()) {
-            Element in = makeElement("input", "index");
-            in.setAttribute("type", "integer");
-            in.setAttribute("value", index);
-            e.addChild(std::move(in));
-        }
         synthetic_.push_back(std::move(e));
         node = &synthetic_.back();
         geometricNodes_[geomprop] = node;
@@ -466,12 +459,12 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
         std::optional<Binding> b = connection(*instance, scope, type, depth, present, &node);
         if (present) return b;
     }
-    if (ndInput.hasAttribute("value")) {
+    PortDefault d = defaultOf(ndInput);
+    if (d.kind == PortDefault::Kind::Value) {
         ElementPath path{&ndInput};
         return valueBinding(type, ndInput, path, scope);
     }
-    if (std::string_view geomprop = ndInput.attribute("defaultgeomprop"); !geomprop.empty())
-        return geometricDefault(std::string(geomprop), type, node.location, scope, depth);
+    if (d.kind == PortDefault::Kind::GeomProp) return geometricDefault(std::string(d.text), type, node.location, scope, depth);
     int comps = registerComponents(type);
     if (comps == 0) {
         Binding text;

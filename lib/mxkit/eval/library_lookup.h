@@ -1,9 +1,9 @@
 #pragma once
-// The DefinitionLookup the tools evaluate with: a document's own definitions first (as MaterialX, which
-// imports libraries without replacing what the document defines), then the loaded libraries.
+// The DefinitionLookup the tools evaluate with: the DefinitionLookup face of semantics/resolution.h (a
+// document's own definitions first, then the loaded libraries).
 
 #include "mxkit/eval/definitions.h"
-#include "mxkit/library/document_definitions.h"
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit::eval {
 

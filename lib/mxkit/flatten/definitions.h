@@ -1,15 +1,15 @@
 #pragma once
 // The definitions a document's nodes resolve against while it is flattened: its own (inlined ones
-// included) first, then the loaded libraries — the order eval::LibraryLookup uses, with the same
-// LibrarySet::resolveNodeDef underneath, so that flattening and evaluation agree on every node.
+// included) first, then the loaded libraries, resolved by semantics/resolution.h as eval and lint resolve
+// them, so that the tools agree on every node.
 
 #include <string>
 
-#include "mxkit/library/document_definitions.h"
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit {
 
-// The shared lookup (library/document_definitions.h), plus what flattening asks of a definition.
+// The shared lookup (semantics/resolution.h), plus what flattening asks of a definition.
 class FlattenDefinitions : public DocumentDefinitions {
 public:
     using DocumentDefinitions::DocumentDefinitions;

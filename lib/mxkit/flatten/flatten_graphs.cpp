@@ -5,17 +5,11 @@
 
 #include "mxkit/flatten/definitions.h"
 #include "mxkit/flatten/filenames.h"
+#include "mxkit/semantics/connections.h"
 
 namespace mxkit {
 
 namespace {
-
-// Elements that are never node instances, whatever attributes they carry.
-const std::set<std::string, std::less<>> kNotNodes = {
-    "input", "output", "token", "nodedef", "nodegraph", "implementation", "typedef", "geompropdef", "attributedef",
-    "targetdef", "unitdef", "unittypedef", "unit", "look", "lookgroup", "collection", "geominfo", "variantset",
-    "variant", "propertyset", "property", "materialassign", "visibility", "propertyassign", "propertysetassign",
-    "variantassign", "backdrop", "member", "geomprop", "comment", "xi:include"};
 
 // What an interface input of the graph, or a graph output, stands for once the graph is gone.
 struct Binding {
@@ -87,44 +81,13 @@ std::optional<std::string> GraphFlattener::geometricNode(const std::string& geom
     auto key = std::make_pair(geomprop, type);
     if (auto it = geometric_.find(key); it != geometric_.end()) return it->second;
     // The standard geometric properties, and custom ones declared by <geompropdef> (as the evaluator).
-    std::string category, space, index;
-    if (geomprop == "UV0") {
-        category = "texcoord";
-        index = "0";
-    } else if (geomprop.size() > 1 && (geomprop.compare(1, std::string::npos, "object") == 0 ||
-                                       geomprop.compare(1, std::string::npos, "world") == 0)) {
-        static const std::map<char, std::string> kinds{{'P', "position"}, {'N', "normal"}, {'T', "tangent"}, {'B', "bitangent"}};
-        if (auto k = kinds.find(geomprop[0]); k != kinds.end()) {
-            category = k->second;
-            space = geomprop.substr(1);
-        }
-    } else {
-        const Element* def = defs_.own().element(geomprop);
-        if (!def || !def->is("geompropdef")) def = nullptr;
-        if (def) {
-            category = std::string(def->attribute("geomprop"));
-            space = std::string(def->attribute("space"));
-            index = std::string(def->attribute("index"));
-        }
-    }
-    if (category.empty()) {
+    GeometricProperty property = geometricProperty(geomprop, defs_.element(geomprop));
+    if (property.category.empty()) {
         report(Severity::Error, "flatten/geomprop", "unknown defaultgeomprop '" + geomprop + "'", where);
         return std::nullopt;
     }
-    Element node = makeElement(category, uniqueName("geomprop_" + geomprop + (type == "vector2" || type == "vector3" ? "" : "_" + type)));
-    node.setAttribute("type", type);
-    if (!space.empty()) {
-        Element in = makeElement("input", "space");
-        in.setAttribute("type", "string");
-        in.setAttribute("value", space);
-        node.addChild(std::move(in));
-    }
-    if (!index.empty()) {
-        Element in = makeElement("input", "index");
-        in.setAttribute("type", "integer");
-        in.setAttribute("value", index);
-        node.addChild(std::move(in));
-    }
+    Element node = makeGeometricNode(
+        property, type, uniqueName("geomprop_" + geomprop + (type == "vector2" || type == "vector3" ? "" : "_" + type)));
     std::string name(node.name());
     geometric_[key] = name;
     added.push_back(std::move(node));
@@ -154,8 +117,9 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
         if (given) b = connectionOf(*given);
         if (b.kind == Binding::Kind::None && given && given->hasAttribute("value"))
             b = valueOf(std::string(given->attribute("value")), given->hasAttribute("colorspace") ? given : p.element);
-        if (b.kind == Binding::Kind::None && p.element->hasAttribute("value")) {
-            std::string value(p.element->attribute("value"));
+        PortDefault fallback = defaultOf(*p.element);
+        if (b.kind == Binding::Kind::None && fallback.kind == PortDefault::Kind::Value) {
+            std::string value(fallback.text);
             if (p.type == "filename" && !value.empty()) {
                 ElementPath path{p.element};
                 const std::string& file = p.element->location.path();
@@ -163,13 +127,12 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
             }
             b = valueOf(std::move(value), p.element);
         }
-        if (b.kind == Binding::Kind::None)
-            if (std::string_view geomprop = p.element->attribute("defaultgeomprop"); !geomprop.empty()) {
-                std::optional<std::string> node = geometricNode(std::string(geomprop), p.type, replacement, instance.location);
-                if (!node) return false;
-                b.kind = Binding::Kind::Connection;
-                b.attributes.push_back(Attribute{"nodename", *node, {}});
-            }
+        if (b.kind == Binding::Kind::None && fallback.kind == PortDefault::Kind::GeomProp) {
+            std::optional<std::string> node = geometricNode(std::string(fallback.text), p.type, replacement, instance.location);
+            if (!node) return false;
+            b.kind = Binding::Kind::Connection;
+            b.attributes.push_back(Attribute{"nodename", *node, {}});
+        }
         if (b.kind == Binding::Kind::None)
             if (std::optional<std::string> zero = zeroValue(p.type)) b = valueOf(*zero, nullptr);
         interface[p.name] = std::move(b);
@@ -179,7 +142,7 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
     std::map<std::string, std::string> renamed;
     std::vector<const Element*> inner;
     for (const Element* c : graph.childElements()) {
-        if (kNotNodes.count(c->category)) continue;
+        if (isNonNodeCategory(c->category)) continue;
         inner.push_back(c);
         renamed[std::string(c->name())] = uniqueName(instanceName + "_" + std::string(c->name()));
     }
@@ -248,7 +211,7 @@ void GraphFlattener::flattenContainer(Element& container, bool isRoot) {
 
     for (std::size_t i = 0; i < container.children.size();) {
         Element& node = container.children[i];
-        if (!node.isElement() || kNotNodes.count(node.category) || node.name().empty()) {
+        if (!node.isElement() || isNonNodeCategory(node.category) || node.name().empty()) {
             ++i;
             continue;
         }

@@ -162,7 +162,9 @@ public:
     // the first nodedef, in load order, for the instance's category whose output type equals the instance's
     // type ("multioutput" for several outputs), whose version fits (the instance's version= exactly, or
     // else an unversioned or isdefaultversion="true" nodedef) and that declares every input the instance
-    // sets, each with the instance's type. `target` restricts to nodedefs for that target (or for all).
+    // sets, each with the instance's type (its <token>s play no part). `target` restricts to nodedefs for
+    // that target (or for all). Of one set: the tools resolve through semantics/resolution.h, which puts a
+    // document's own definitions in front.
     NodeDefResolution resolveNodeDef(const Element& node, std::string_view target = {}) const;
 
     const ImplementationDef* implementation(std::string_view name) const;  // <implementation> or nodegraph

@@ -117,9 +117,11 @@ NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_vi
     const std::vector<const NodeDef*>& candidates = byCategory->second;
     std::string_view type = node.type();
     std::string_view version = node.attribute("version");
+    // Inputs only: an instance's <token>s are its own, for filename substitution (MaterialX's
+    // hasExactInputMatch looks at inputs alone).
     std::vector<const Element*> setInputs;
     for (const Element& child : node.children)
-        if (child.is("input") || child.is("token")) setInputs.push_back(&child);
+        if (child.isElement() && child.is("input")) setInputs.push_back(&child);
 
     std::size_t typeMatches = 0;
     for (const NodeDef* nd : candidates) {

@@ -55,9 +55,18 @@ void Findings::addAt(SourceLocation where, std::string message, std::string elem
     items_.push_back(std::move(f));
 }
 
+namespace {
+const Document& emptyDocument() {
+    static const Document empty;
+    return empty;
+}
+}  // namespace
+
 Definitions::Definitions(const LibrarySet& libraries, const Document* document)
-    : libraries_(&libraries), types_(&libraries.types()) {
-    if (document) own_.addBorrowedDocument(*document);
+    : definitions_(document ? *document : emptyDocument(), libraries, DocumentDefinitions::Borrow{}),
+      libraries_(&libraries),
+      own_(definitions_.own()),
+      types_(&libraries.types()) {
     for (const TypeDef& t : own_.typeDefs()) types_.add(t);
 }
 
@@ -106,47 +115,8 @@ const NodeDef* Definitions::nodeDef(std::string_view name) const {
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
     auto found = resolved_.find(&node);
-    if (found == resolved_.end()) found = resolved_.emplace(&node, resolveUncached(node)).first;
+    if (found == resolved_.end()) found = resolved_.emplace(&node, definitions_.resolve(node)).first;
     return found->second;
-}
-
-NodeDefResolution Definitions::resolveUncached(const Element& node) const {
-    // A node instance's tokens are its own (for filename substitution), not part of its signature, as
-    // MaterialX matches nodedefs on inputs only.
-    bool hasTokens = false;
-    for (const Element& c : node.children) hasTokens = hasTokens || (c.isElement() && c.is("token"));
-    if (hasTokens) {
-        Element withoutTokens = node;
-        withoutTokens.children.erase(std::remove_if(withoutTokens.children.begin(), withoutTokens.children.end(),
-                                                    [](const Element& c) { return c.isElement() && c.is("token"); }),
-                                     withoutTokens.children.end());
-        return resolveUncached(withoutTokens);
-    }
-    // An explicit nodedef= may name a library nodedef from a document that defines others.
-    if (node.hasAttribute("nodedef")) {
-        NodeDefResolution r;
-        if (const NodeDef* n = nodeDef(node.attribute("nodedef"))) {
-            r.nodedef = n;
-            r.via = NodeDefResolution::Via::Explicit;
-            return r;
-        }
-        return libraries_->resolveNodeDef(node);
-    }
-    NodeDefResolution own = own_.resolveNodeDef(node);
-    if (own.nodedef) return own;
-    NodeDefResolution library = libraries_->resolveNodeDef(node);
-    if (library.nodedef || node.category.find(':') == std::string::npos) return library;
-    // A namespaced category whose nodedef carries the namespace itself: match on the output type.
-    for (const NodeDef* n : nodeDefsFor(node.category)) {
-        std::vector<PortDef> outputs = allOutputs(*n);
-        std::string type = outputs.size() == 1 ? outputs[0].type : "multioutput";
-        if (type == node.type()) {
-            library.nodedef = n;
-            library.via = NodeDefResolution::Via::Signature;
-            return library;
-        }
-    }
-    return library;
 }
 
 const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const {

@@ -15,6 +15,7 @@
 
 #include "mxkit/library/library.h"
 #include "mxkit/lint/rule.h"
+#include "mxkit/semantics/resolution.h"
 #include "mxkit/model/types.h"
 #include "mxkit/resolve/loader.h"
 #include "mxkit/resolve/search_path.h"
@@ -88,12 +89,13 @@ private:
     std::vector<Finding> items_;
 };
 
-// A document's own definitions in front of the libraries': how names resolve for the linted file.
+// A document's own definitions in front of the libraries': how names resolve for the linted file. Nodes
+// resolve as every tool resolves them (semantics/resolution.h); the answers are kept while the file is linted.
 class Definitions {
 public:
     Definitions(const LibrarySet& libraries, const Document* document);
-    const LibrarySet& libraries() const { return *libraries_; }
-    const LibrarySet& own() const { return own_; }
+    const LibrarySet& libraries() const { return definitions_.libraries(); }
+    const LibrarySet& own() const { return definitions_.own(); }
     const TypeTable& types() const { return types_; }
     bool knownType(std::string_view type) const;
     // Nodedefs for a node category, the document's first.
@@ -109,10 +111,10 @@ public:
     const std::vector<const Element*>& elements(std::string_view category) const;
 
 private:
-    NodeDefResolution resolveUncached(const Element& node) const;
-
+    // Indexes the document in place: a Definitions lives shorter than its document.
+    DocumentDefinitions definitions_;
     const LibrarySet* libraries_;
-    LibrarySet own_;  // indexes the document in place: a Definitions lives shorter than its document
+    const LibrarySet& own_;
     TypeTable types_;
     // Several rules ask the same questions of every node; the answers do not change while a file is linted.
     mutable std::unordered_map<const Element*, NodeDefResolution> resolved_;

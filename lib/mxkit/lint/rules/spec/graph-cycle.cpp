@@ -12,6 +12,7 @@ using namespace spec;
 // that feeds nothing is found too. Each cycle is reported once, at the node where the search closed it.
 struct CycleFinder {
     const Element& graph;
+    const Element& root;
     NodeIndex& nodes;
     Findings& findings;
     std::map<const Element*, int> state;  // 0 new, 1 on the stack, 2 done
@@ -20,11 +21,13 @@ struct CycleFinder {
     void visit(const Element& node) {
         state[&node] = 1;
         stack.push_back(&node);
-        for (const Element* input : node.childElements("input")) {
-            std::string_view upstream = input->attribute("nodename");
-            if (upstream.empty()) continue;
-            const Element* next = nodes.find(graph, upstream);
-            if (!next) continue;
+        for (const Element& port : node.children) {
+            if (!port.isElement() || !port.is("input")) continue;
+            const Element* input = &port;
+            // Only a connection to a node of the same graph can close a cycle in it.
+            Connection c = connectionOf(port, graph, root, nodes);
+            if (c.kind != Connection::Kind::Node) continue;
+            const Element* next = c.node;
             int s = state[next];
             if (s == 0) {
                 visit(*next);
@@ -46,17 +49,18 @@ struct CycleFinder {
     }
 };
 
-void checkGraph(const Element& graph, NodeIndex& nodes, Findings& findings) {
-    CycleFinder finder{graph, nodes, findings, {}, {}};
+void checkGraph(const Element& graph, const Element& root, NodeIndex& nodes, Findings& findings) {
+    CycleFinder finder{graph, root, nodes, findings, {}, {}};
     for (const Element& child : graph.children)
         if (isNode(child) && finder.state[&child] == 0) finder.visit(child);
 }
 
 void check(const LintContext& context, Findings& findings) {
     NodeIndex& nodes = context.shared<NodeIndex>();
-    checkGraph(context.document->root, nodes, findings);
+    const Element& root = context.document->root;
+    checkGraph(root, root, nodes, findings);
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
-        if (e.is("nodegraph")) checkGraph(e, nodes, findings);
+        if (e.is("nodegraph")) checkGraph(e, root, nodes, findings);
     });
 }
 

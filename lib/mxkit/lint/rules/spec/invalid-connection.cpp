@@ -6,46 +6,43 @@ namespace {
 
 using namespace spec;
 
+std::string graphName(const Element& graph) {
+    return graph.is("materialx") ? std::string("the document") : "'" + std::string(graph.name()) + "'";
+}
+
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
-    NodeIndex& nodes = context.shared<NodeIndex>();
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
-        std::string_view nodename = e.attribute("nodename"), nodegraph = e.attribute("nodegraph");
-        std::string_view output = e.attribute("output"), interfacename = e.attribute("interfacename");
         auto at = [&](const char* attribute) { return &e.findAttribute(attribute)->location; };
-        if (!nodename.empty()) {
-            const Element* node = nodes.find(*port.graph, nodename);
-            if (!node && !findNodeGraph(context, nodename)) {
-                findings.add(e, "nodename '" + std::string(nodename) + "' names no node in " +
-                                    (port.graph->category == "materialx" ? std::string("the document")
-                                                                         : "'" + std::string(port.graph->name()) + "'"),
-                             at("nodename"));
-                return;
-            }
-            if (node && !output.empty()) {
-                std::vector<PortDef> outputs = nodeOutputs(context, *node);
-                bool found = outputs.empty();  // an unresolved nodedef is reported by spec/node-signature
-                for (const PortDef& o : outputs) found = found || o.name == output;
-                if (!found)
-                    findings.add(e, "output '" + std::string(output) + "' is not an output of node '" + std::string(nodename) + "'",
-                                 at("output"));
-            }
-        } else if (!nodegraph.empty()) {
-            const Element* graph = findNodeGraph(context, nodegraph);
-            if (!graph) {
-                findings.add(e, "nodegraph '" + std::string(nodegraph) + "' names no nodegraph", at("nodegraph"));
-                return;
-            }
-            if (!output.empty() && !findChildOf(*graph, "output", output))
-                findings.add(e, "output '" + std::string(output) + "' is not an output of nodegraph '" + std::string(nodegraph) + "'",
+        Connection c = connectionOf(context, port);
+        if (c.kind == Connection::Kind::Missing) {
+            std::string name(c.name);
+            if (c.attribute == std::string_view("nodename")) {
+                // A nodename naming a nodegraph is accepted, as MaterialX's validation accepts it.
+                if (!findNodeGraph(context, c.name))
+                    findings.add(e, "nodename '" + name + "' names no node in " + graphName(*port.graph), at("nodename"));
+            } else if (c.attribute == std::string_view("nodegraph")) {
+                findings.add(e, "nodegraph '" + name + "' names no nodegraph", at("nodegraph"));
+            } else if (c.nodeGraph) {
+                findings.add(e, "output '" + name + "' is not an output of nodegraph '" + std::string(c.nodeGraph->name()) + "'",
                              at("output"));
-        } else if (!output.empty() && port.owner != port.graph) {
-            // An output of the enclosing graph, else of the document.
-            if (!findChildOf(*port.graph, "output", output) && !findChildOf(context.document->root, "output", output))
-                findings.add(e, "output '" + std::string(output) + "' names no output of the enclosing graph or the document",
+            } else {
+                findings.add(e, "output '" + name + "' names no output of the enclosing graph or the document", at("output"));
+            }
+            return;
+        }
+        if (c.kind == Connection::Kind::Node && !c.outputName.empty()) {
+            std::vector<PortDef> outputs = nodeOutputs(context, *c.node);
+            bool found = outputs.empty();  // an unresolved nodedef is reported by spec/node-signature
+            for (const PortDef& o : outputs) found = found || o.name == c.outputName;
+            if (!found)
+                findings.add(e, "output '" + std::string(c.outputName) + "' is not an output of node '" +
+                                    std::string(c.node->name()) + "'",
                              at("output"));
         }
+        // Reported even beside another connection attribute (that is spec/input-binding's finding).
+        std::string_view interfacename = e.attribute("interfacename");
         if (!interfacename.empty() && port.owner != port.graph) {
             Interface i = interfaceOf(context, *port.graph);
             if (interfaceInputType(context, i, interfacename).empty()) {

@@ -22,6 +22,18 @@ void check(const LintContext& context, Findings& findings) {
             if (!outputs.empty() && node.type() != expected)
                 findings.add(node, "node '" + std::string(node.name()) + "' is typed " + std::string(node.type()) + " but its nodedef " +
                                        resolved.nodedef->name + " outputs " + expected);
+            // A nodedef found by signature has the inputs' types already; one named by nodedef= must have
+            // them too (MaterialX: "Node interface error"). An undeclared input is spec/unknown-input's.
+            if (resolved.via == NodeDefResolution::Via::Explicit) {
+                const std::vector<PortDef>& declared = definitions.allInputs(*resolved.nodedef);
+                for (const Element& input : node.children) {
+                    if (!input.isElement() || !input.is("input") || input.type().empty()) continue;
+                    auto d = std::find_if(declared.begin(), declared.end(), [&](const PortDef& p) { return p.name == input.name(); });
+                    if (d != declared.end() && d->type != input.type())
+                        findings.add(input, "input '" + std::string(input.name()) + "' is a " + std::string(input.type()) +
+                                                " but nodedef " + resolved.nodedef->name + " declares it " + d->type);
+                }
+            }
             return;
         }
         if (node.hasAttribute("nodedef")) {
@@ -47,9 +59,11 @@ const RuleRegistration registration{{
     "No nodedef of the node's category matches its type and inputs",
     "Reports a node instance for whose category nodedefs exist but none matches: none has the node's output "
     "type (\"multioutput\" for several outputs), none declares its inputs with the types it gives them, or "
-    "the nodedef named by its nodedef attribute does not exist or outputs another type.",
+    "the nodedef named by its nodedef attribute does not exist, outputs another type or declares one of "
+    "the node's inputs with another type.",
     "The node resolves to no definition, so no renderer can evaluate it. MaterialX rejects it (\"Node "
-    "interface doesn't support this output type\", \"Node type does not match output port type\").",
+    "interface doesn't support this output type\", \"Node type does not match output port type\", \"Node "
+    "interface error\").",
     R"xml(<multiply name="m" type="string">
   <input name="in1" type="float" value="2"/>
 </multiply>)xml",

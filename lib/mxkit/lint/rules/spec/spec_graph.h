@@ -1,8 +1,7 @@
 #pragma once
-// What the spec/ rules share: which elements are nodes, the graph a port belongs to, and how connection
-// attributes (nodename, nodegraph, output, interfacename) resolve, following MaterialX's rules.
+// What the spec/ rules share: which elements are nodes, the graph a port belongs to, and the interface an
+// interfacename resolves against. What a port is connected to is semantics/connections.h's answer.
 
-#include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
@@ -10,67 +9,15 @@
 #include <vector>
 
 #include "mxkit/lint/context.h"
+#include "mxkit/semantics/connections.h"
 
 namespace mxkit::lint::spec {
 
-// Whether `c` is one of `names`.
-inline bool oneOf(std::string_view c, std::initializer_list<std::string_view> names) {
-    for (std::string_view n : names)
-        if (c == n) return true;
-    return false;
-}
+inline bool isNode(const Element& e) { return isNodeElement(e); }
+inline bool isGraph(const Element& e) { return isGraphElement(e); }
 
-// Categories that are never node instances, at a document's top level or inside a nodegraph. Rules ask
-// this for every element they walk, several times per element and file: a switch on the length compares
-// a category with the few names of its length only.
-inline bool isNonNodeCategory(std::string_view c) {
-    bool listed = false;
-    switch (c.size()) {
-        case 4: listed = oneOf(c, {"unit", "look"}); break;
-        case 5: listed = oneOf(c, {"input", "token"}); break;
-        case 6: listed = oneOf(c, {"output", "member"}); break;
-        case 7:
-            listed = oneOf(c, {"nodedef", "typedef", "unitdef", "variant", "comment", "generic", "newline"});
-            break;
-        case 8: listed = oneOf(c, {"property", "geominfo", "geomprop", "backdrop", "material", "override"}); break;
-        case 9:
-            listed = oneOf(c, {"parameter", "nodegraph", "targetdef", "lookgroup", "shaderref", "bindinput",
-                            "bindparam", "bindtoken"});
-            break;
-        case 10: listed = oneOf(c, {"visibility", "variantset", "collection"}); break;
-        case 11: listed = oneOf(c, {"unittypedef", "geompropdef", "propertyset"}); break;
-        case 12: listed = oneOf(c, {"attributedef"}); break;
-        case 13: listed = oneOf(c, {"variantassign"}); break;
-        case 14: listed = oneOf(c, {"implementation", "materialassign", "propertyassign"}); break;
-        case 15: listed = oneOf(c, {"materialinherit"}); break;
-        case 17: listed = oneOf(c, {"propertysetassign"}); break;
-        default: break;
-    }
-    if (listed) return true;
-    // An XInclude, whatever its prefix ("xi:include").
-    std::size_t colon = c.find(':');
-    return colon != std::string_view::npos && c.substr(colon) == ":include";
-}
-
-inline bool isNode(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
-inline bool isGraph(const Element& e) { return e.is("nodegraph") || e.is("materialx"); }
-
-// The nodes of each graph by name, built on first use: rules look nodes up once per connection, and a
-// linear search per connection would make large graphs quadratic.
-class NodeIndex {
-public:
-    const Element* find(const Element& graph, std::string_view name) {
-        auto [it, inserted] = graphs_.try_emplace(&graph);
-        if (inserted)
-            for (const Element& c : graph.children)
-                if (isNode(c)) it->second.emplace(c.name(), &c);
-        auto found = it->second.find(name);
-        return found == it->second.end() ? nullptr : found->second;
-    }
-
-private:
-    std::unordered_map<const Element*, std::unordered_map<std::string_view, const Element*>> graphs_;
-};
+// The nodes of each graph by name (semantics/connections.h), shared by the rules of a file.
+using NodeIndex = GraphNodes;
 
 inline const Element* findChildOf(const Element& parent, std::string_view category, std::string_view name) {
     for (const Element& c : parent.children)
@@ -108,6 +55,12 @@ void forEachPort(const Document& document, Visit&& visit) {
         }
         visit(Port{&e, owner, graph});
     });
+}
+
+// What a port of the linted document is connected to (semantics/connections.h).
+inline Connection connectionOf(const LintContext& context, const Port& port) {
+    return mxkit::connectionOf(*port.element, *port.graph, context.document->root, context.shared<NodeIndex>(),
+                               &context.definitions->libraries());
 }
 
 // The document's top-level nodegraph of that name, else a library's.

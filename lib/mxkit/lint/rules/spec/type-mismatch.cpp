@@ -8,58 +8,55 @@ using namespace spec;
 
 // The type the connection delivers, or empty when it cannot be told (unresolved names are
 // spec/invalid-connection's, multi-output nodes without output= are spec/multioutput's).
-std::string connectedType(const LintContext& context, NodeIndex& nodes, const Port& port, std::string& what) {
-    const Element& e = *port.element;
-    std::string_view nodename = e.attribute("nodename"), nodegraph = e.attribute("nodegraph");
-    std::string_view output = e.attribute("output"), interfacename = e.attribute("interfacename");
-    if (!nodename.empty()) {
-        const Element* node = nodes.find(*port.graph, nodename);
-        if (!node) return {};
-        if (output.empty()) {
-            what = "node '" + std::string(nodename) + "'";
-            return node->type() == "multioutput" ? std::string() : std::string(node->type());
-        }
-        for (const PortDef& o : nodeOutputs(context, *node))
-            if (o.name == output) {
-                what = "output '" + std::string(output) + "' of node '" + std::string(nodename) + "'";
-                return o.type;
+std::string connectedType(const LintContext& context, const Port& port, std::string& what) {
+    Connection c = connectionOf(context, port);
+    switch (c.kind) {
+        case Connection::Kind::Node: {
+            std::string nodename(c.node->name());
+            if (c.outputName.empty()) {
+                what = "node '" + nodename + "'";
+                return c.node->type() == "multioutput" ? std::string() : std::string(c.node->type());
             }
-        return {};
-    }
-    if (!nodegraph.empty()) {
-        const Element* graph = findNodeGraph(context, nodegraph);
-        if (!graph) return {};
-        std::vector<const Element*> outputs = graph->childElements("output");
-        const Element* o = output.empty() ? (outputs.size() == 1 ? outputs[0] : nullptr) : findChildOf(*graph, "output", output);
-        if (!o) return {};
-        what = "output '" + std::string(o->name()) + "' of nodegraph '" + std::string(nodegraph) + "'";
-        return std::string(o->type());
-    }
-    if (!interfacename.empty() && port.owner != port.graph) {
-        Interface i = interfaceOf(context, *port.graph);
-        std::string type = interfaceInputType(context, i, interfacename);
-        if (type == "?") return {};
-        what = "interface input '" + std::string(interfacename) + "'";
-        return type;
-    }
-    if (!output.empty() && port.owner != port.graph) {
-        const Element* o = findChildOf(*port.graph, "output", output);
-        if (!o) o = findChildOf(context.document->root, "output", output);
-        if (!o) return {};
-        what = "output '" + std::string(output) + "'";
-        return std::string(o->type());
+            for (const PortDef& o : nodeOutputs(context, *c.node))
+                if (o.name == c.outputName) {
+                    what = "output '" + std::string(c.outputName) + "' of node '" + nodename + "'";
+                    return o.type;
+                }
+            return {};
+        }
+        case Connection::Kind::GraphOutput:
+            // Without output= MaterialX takes the graph's first output but does not check its type.
+            if (c.outputName.empty()) {
+                int outputs = 0;
+                for (const Element& o : c.nodeGraph->children) outputs += o.isElement() && o.is("output");
+                if (outputs != 1) return {};
+            }
+            what = "output '" + std::string(c.output->name()) + "' of nodegraph '" + std::string(c.nodeGraph->name()) + "'";
+            return std::string(c.output->type());
+        case Connection::Kind::Interface: {
+            if (port.owner == port.graph) return {};
+            Interface i = interfaceOf(context, *port.graph);
+            std::string type = interfaceInputType(context, i, c.interfaceName);
+            if (type == "?") return {};
+            what = "interface input '" + std::string(c.interfaceName) + "'";
+            return type;
+        }
+        case Connection::Kind::DocumentOutput:
+            what = "output '" + std::string(c.outputName) + "'";
+            return std::string(c.output->type());
+        case Connection::Kind::None:
+        case Connection::Kind::Missing: return {};
     }
     return {};
 }
 
 void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
-    NodeIndex& nodes = context.shared<NodeIndex>();
     forEachPort(*context.document, [&](const Port& port) {
         std::string_view type = port.element->type();
         if (type.empty()) return;
         std::string what;
-        std::string connected = connectedType(context, nodes, port, what);
+        std::string connected = connectedType(context, port, what);
         if (connected.empty() || connected == type) return;
         findings.add(*port.element, std::string(port.element->category) + " '" + std::string(port.element->name()) +
                                         "' is a " + std::string(type) + " but is connected to " + what + ", a " + connected);

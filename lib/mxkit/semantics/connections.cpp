@@ -1,0 +1,174 @@
+#include "mxkit/semantics/connections.h"
+
+#include <initializer_list>
+
+namespace mxkit {
+namespace {
+
+bool oneOf(std::string_view c, std::initializer_list<std::string_view> names) {
+    for (std::string_view n : names)
+        if (c == n) return true;
+    return false;
+}
+
+const Element* childOutput(const Element& parent, std::string_view name) {
+    for (const Element& c : parent.children)
+        if (c.isElement() && c.is("output") && c.name() == name) return &c;
+    return nullptr;
+}
+
+}  // namespace
+
+bool isNonNodeCategory(std::string_view c) {
+    bool listed = false;
+    switch (c.size()) {
+        case 4: listed = oneOf(c, {"unit", "look"}); break;
+        case 5: listed = oneOf(c, {"input", "token"}); break;
+        case 6: listed = oneOf(c, {"output", "member"}); break;
+        case 7:
+            listed = oneOf(c, {"nodedef", "typedef", "unitdef", "variant", "comment", "generic", "newline"});
+            break;
+        case 8: listed = oneOf(c, {"property", "geominfo", "geomprop", "backdrop", "material", "override"}); break;
+        case 9:
+            listed = oneOf(c, {"parameter", "nodegraph", "targetdef", "lookgroup", "shaderref", "bindinput",
+                            "bindparam", "bindtoken"});
+            break;
+        case 10: listed = oneOf(c, {"visibility", "variantset", "collection"}); break;
+        case 11: listed = oneOf(c, {"unittypedef", "geompropdef", "propertyset"}); break;
+        case 12: listed = oneOf(c, {"attributedef"}); break;
+        case 13: listed = oneOf(c, {"variantassign"}); break;
+        case 14: listed = oneOf(c, {"implementation", "materialassign", "propertyassign"}); break;
+        case 15: listed = oneOf(c, {"materialinherit"}); break;
+        case 17: listed = oneOf(c, {"propertysetassign"}); break;
+        default: break;
+    }
+    if (listed) return true;
+    // An XInclude, whatever its prefix ("xi:include").
+    std::size_t colon = c.find(':');
+    return colon != std::string_view::npos && c.substr(colon) == ":include";
+}
+
+const Element* GraphNodes::find(const Element& graph, std::string_view name) const {
+    auto [it, inserted] = graphs_.try_emplace(&graph);
+    if (inserted)
+        for (const Element& c : graph.children)
+            if (isNodeElement(c)) it->second.emplace(c.name(), &c);
+    auto found = it->second.find(name);
+    return found == it->second.end() ? nullptr : found->second;
+}
+
+Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
+                        const LibrarySet* libraries) {
+    Connection c;
+    c.outputName = port.attribute("output");
+    auto missing = [&](const char* attribute, std::string_view name) {
+        c.kind = Connection::Kind::Missing;
+        c.attribute = attribute;
+        c.name = name;
+        return c;
+    };
+    if (std::string_view nodename = port.attribute("nodename"); !nodename.empty()) {
+        c.node = nodes.find(graph, nodename);
+        if (!c.node) return missing("nodename", nodename);
+        c.kind = Connection::Kind::Node;
+        return c;
+    }
+    if (std::string_view graphName = port.attribute("nodegraph"); !graphName.empty()) {
+        const Element* named = nullptr;
+        for (const Element& e : root.children)
+            if (e.isElement() && e.is("nodegraph") && e.name() == graphName) named = &e;
+        if (!named && libraries) named = libraries->nodeGraph(graphName);
+        if (!named) return missing("nodegraph", graphName);
+        c.nodeGraph = named;
+        if (c.outputName.empty()) {
+            for (const Element& o : named->children)
+                if (o.isElement() && o.is("output")) {
+                    c.output = &o;
+                    break;
+                }
+        } else {
+            c.output = childOutput(*named, c.outputName);
+        }
+        if (!c.output) return missing("output", c.outputName);
+        c.kind = Connection::Kind::GraphOutput;
+        return c;
+    }
+    if (std::string_view iface = port.attribute("interfacename"); !iface.empty()) {
+        c.kind = Connection::Kind::Interface;
+        c.interfaceName = iface;
+        return c;
+    }
+    // An output alone names an output of the enclosing graph or the document; on a graph's own output it
+    // is no connection.
+    if (!c.outputName.empty() && &port != childOutput(graph, port.name())) {
+        c.output = childOutput(graph, c.outputName);
+        if (!c.output && &graph != &root) c.output = childOutput(root, c.outputName);
+        if (!c.output) return missing("output", c.outputName);
+        c.kind = Connection::Kind::DocumentOutput;
+        return c;
+    }
+    return c;
+}
+
+const Element* compoundInterfaceInput(const Element& graph, std::string_view name) {
+    for (const Element& c : graph.children)
+        if (c.isElement() && (c.is("input") || c.is("token")) && c.name() == name) return &c;
+    return nullptr;
+}
+
+PortDefault defaultOf(const Element& port) {
+    PortDefault d;
+    if (port.hasAttribute("value")) {
+        d.kind = PortDefault::Kind::Value;
+        d.text = port.attribute("value");
+    } else if (std::string_view geomprop = port.attribute("defaultgeomprop"); !geomprop.empty()) {
+        d.kind = PortDefault::Kind::GeomProp;
+        d.text = geomprop;
+    }
+    return d;
+}
+
+GeometricProperty geometricProperty(std::string_view name, const Element* geompropdef) {
+    GeometricProperty p;
+    if (name == "UV0") {
+        p.category = "texcoord";
+        p.index = "0";
+        return p;
+    }
+    if (name.size() > 1 && (name.substr(1) == "object" || name.substr(1) == "world")) {
+        switch (name[0]) {
+            case 'P': p.category = "position"; break;
+            case 'N': p.category = "normal"; break;
+            case 'T': p.category = "tangent"; break;
+            case 'B': p.category = "bitangent"; break;
+            default: break;
+        }
+        if (!p.category.empty()) {
+            p.space = std::string(name.substr(1));
+            return p;
+        }
+    }
+    if (geompropdef && geompropdef->is("geompropdef")) {
+        p.category = std::string(geompropdef->attribute("geomprop"));
+        p.space = std::string(geompropdef->attribute("space"));
+        p.index = std::string(geompropdef->attribute("index"));
+    }
+    return p;
+}
+
+Element makeGeometricNode(const GeometricProperty& property, std::string_view type, std::string name) {
+    Element node = makeElement(property.category, std::move(name));
+    node.setAttribute("type", type);
+    auto set = [&](const char* input, const char* inputType, const std::string& value) {
+        if (value.empty()) return;
+        Element in = makeElement("input", input);
+        in.setAttribute("type", inputType);
+        in.setAttribute("value", value);
+        node.addChild(std::move(in));
+    };
+    set("space", "string", property.space);
+    set("index", "integer", property.index);
+    return node;
+}
+
+}  // namespace mxkit

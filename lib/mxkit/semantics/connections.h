@@ -1,0 +1,90 @@
+#pragma once
+// What a port is connected to, and what an unconnected port falls back to: the one reading of nodename,
+// nodegraph, output, interfacename, value and defaultgeomprop that lint, eval, flatten and bake take
+// (docs/semantics.md, "What a port is connected to").
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+#include "mxkit/library/library.h"
+#include "mxkit/model/element.h"
+
+namespace mxkit {
+
+// Categories that are never node instances, at a document's top level or inside a nodegraph. Asked for every
+// element a lint rule walks, several times per element and file: a switch on the length compares a category
+// with the few names of its length only.
+bool isNonNodeCategory(std::string_view category);
+inline bool isNodeElement(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
+inline bool isGraphElement(const Element& e) { return e.is("nodegraph") || e.is("materialx"); }
+
+// The nodes of each graph by name, built on first use: tools look nodes up once per connection, and a
+// linear search per connection would make large graphs quadratic.
+class GraphNodes {
+public:
+    // The node child of `graph` with that name, or null (an input or output of that name is no node).
+    const Element* find(const Element& graph, std::string_view name) const;
+
+private:
+    mutable std::unordered_map<const Element*, std::unordered_map<std::string_view, const Element*>> graphs_;
+};
+
+// What a port (an input or output) names.
+struct Connection {
+    enum class Kind {
+        None,            // no connection attribute: the port holds a value, or falls back to a default
+        Node,            // nodename: a node of the port's graph; outputName picks one of its outputs
+        GraphOutput,     // nodegraph: an output of a top-level nodegraph (output=, else its first output)
+        DocumentOutput,  // output= alone: an output of the enclosing graph, else of the document
+        Interface,       // interfacename: an input of the enclosing graph's interface (interfaceInput())
+        Missing,         // names something that is not there; `attribute` says which of the attributes
+    };
+    Kind kind = Kind::None;
+    const Element* node = nullptr;       // Node
+    const Element* nodeGraph = nullptr;  // GraphOutput: the nodegraph named
+    const Element* output = nullptr;     // GraphOutput, DocumentOutput: the output connected to
+    std::string_view outputName;         // the output= attribute, empty when absent
+    std::string_view interfaceName;      // Interface
+    const char* attribute = nullptr;     // Missing: "nodename", "nodegraph" or "output"
+    std::string_view name;               // Missing: the name that names nothing
+};
+
+// What `port` names, as MaterialX's Input::getConnectedNode/getConnectedOutput read it. `graph` is where
+// nodename and output resolve: for a node's input, the graph holding the node; for a graph's output, the
+// graph itself; for a compound nodegraph's own input, the graph around that nodegraph. `root` is the
+// document root, where nodegraph= names resolve, and then among `libraries` when given (MaterialX imports
+// libraries into the document, so a library's nodegraph is one of the document's). Checked in MaterialX's
+// order: nodename, nodegraph, interfacename, output.
+Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
+                        const LibrarySet* libraries = nullptr);
+
+// The input or token of a compound nodegraph's (or the document's) own interface that an interfacename
+// names; null when there is none. (A functional nodegraph's interface is its nodedef's inputs.)
+const Element* compoundInterfaceInput(const Element& graph, std::string_view name);
+
+// What a port with no connection takes: its value; else its defaultgeomprop (a geometric node of that
+// property); else nothing of its own. For a nodedef's input "nothing" is the type's zero. For a compound
+// nodegraph's interface input "nothing" means the input connected to it keeps its own nodedef default, as
+// MaterialX's code generator gives an unset interface input the value of the input it feeds.
+struct PortDefault {
+    enum class Kind { Value, GeomProp, Nothing };
+    Kind kind = Kind::Nothing;
+    std::string_view text;  // the value, or the geometric property's name
+};
+PortDefault defaultOf(const Element& port);
+
+// The node a geometric property stands for: "UV0" is <texcoord index="0">, "Pobject" <position
+// space="object">, "Nworld" <normal space="world"> (P, N, T, B with object or world), and a custom name
+// the <geompropdef> of that name (`geompropdef`, null when there is none). An empty category when the
+// name is none of these.
+struct GeometricProperty {
+    std::string category;
+    std::string space;  // empty when the node has no space input to set
+    std::string index;  // likewise for index
+};
+GeometricProperty geometricProperty(std::string_view name, const Element* geompropdef);
+// The node of `property` of `type`, named `name`, its space and index set as inputs.
+Element makeGeometricNode(const GeometricProperty& property, std::string_view type, std::string name);
+
+}  // namespace mxkit

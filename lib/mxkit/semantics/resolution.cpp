@@ -1,0 +1,109 @@
+#include "mxkit/semantics/resolution.h"
+
+#include <algorithm>
+
+#include "mxkit/semantics/connections.h"
+
+namespace mxkit {
+
+NodeDefResolution resolveNodeDef(const LibrarySet& own, const LibrarySet& libraries, const Element& node,
+                                 std::string_view target) {
+    if (node.hasAttribute("nodedef")) {
+        // An explicit nodedef= may name a library nodedef from a document that defines others.
+        if (const NodeDef* n = own.nodeDef(node.attribute("nodedef"))) {
+            NodeDefResolution r;
+            r.nodedef = n;
+            r.via = NodeDefResolution::Via::Explicit;
+            return r;
+        }
+        return libraries.resolveNodeDef(node, target);
+    }
+    NodeDefResolution ownMatch = own.resolveNodeDef(node, target);
+    if (ownMatch.nodedef) return ownMatch;
+    NodeDefResolution library = libraries.resolveNodeDef(node, target);
+    std::size_t colon = node.category.find(':');
+    if (library.nodedef || colon == std::string::npos) return library;
+    // "ns:node" is also defined by a nodedef with namespace="ns" of its own (not from its file's root),
+    // whose node= is the bare name: it matches on the output type.
+    std::string_view category(node.category);
+    std::string_view ns = category.substr(0, colon), bare = category.substr(colon + 1);
+    for (const LibrarySet* set : {&own, &libraries})
+        for (const NodeDef* n : set->nodeDefsFor(bare)) {
+            if (!n->element || n->element->attribute("namespace") != ns) continue;
+            if (set->outputType(*n) != node.type()) continue;
+            library.nodedef = n;
+            library.via = NodeDefResolution::Via::Signature;
+            return library;
+        }
+    return library;
+}
+
+DocumentDefinitions::DocumentDefinitions(const Document& document, const LibrarySet& libraries)
+    : libraries_(&libraries) {
+    own_.addDocument(document);
+}
+
+DocumentDefinitions::DocumentDefinitions(const Document& document, const LibrarySet& libraries, Borrow)
+    : libraries_(&libraries) {
+    own_.addBorrowedDocument(document);
+}
+
+DocumentDefinitions::Found DocumentDefinitions::nodeDef(std::string_view name) const {
+    if (const NodeDef* nd = own_.nodeDef(name)) return {nd, &own_};
+    if (const NodeDef* nd = libraries_->nodeDef(name)) return {nd, libraries_};
+    return {};
+}
+
+DocumentDefinitions::Found DocumentDefinitions::nodedefFor(const Element& node, std::string& why) const {
+    NodeDefResolution r = resolve(node);
+    if (!r.nodedef) {
+        why = r.message;
+        return {};
+    }
+    return {r.nodedef, own_.nodeDef(r.nodedef->name) == r.nodedef ? &own_ : libraries_};
+}
+
+const ImplementationDef* DocumentDefinitions::implementationFor(std::string_view nodedefName, std::string_view target) const {
+    if (const ImplementationDef* impl = own_.implementationFor(nodedefName, target)) return impl;
+    return libraries_->implementationFor(nodedefName, target);
+}
+
+const Element* DocumentDefinitions::element(std::string_view name) const {
+    if (const Element* e = own_.element(name)) return e;
+    return libraries_->element(name);
+}
+
+bool isShaderType(std::string_view type) {
+    return type.size() > 6 && type.substr(type.size() - 6) == "shader";
+}
+
+std::vector<MaterialShader> materialShaders(const Element& material, const Element& root,
+                                            std::vector<const Element*>* unresolved) {
+    std::vector<MaterialShader> shaders;
+    GraphNodes nodes;
+    for (const Element& input : material.children) {
+        if (!input.isElement() || !input.is("input") || !isShaderType(input.type())) continue;
+        Connection c = connectionOf(input, root, root, nodes);
+        MaterialShader found{&input, nullptr, &root};
+        if (c.kind == Connection::Kind::Node) {
+            found.shader = c.node;
+        } else if (c.kind == Connection::Kind::GraphOutput || c.kind == Connection::Kind::DocumentOutput) {
+            // The node behind the output, in the output's own graph.
+            const Element& graph = c.kind == Connection::Kind::GraphOutput ? *c.nodeGraph : root;
+            Connection behind = connectionOf(*c.output, graph, root, nodes);
+            if (behind.kind == Connection::Kind::Node) {
+                found.shader = behind.node;
+                found.graph = &graph;
+            }
+        }
+        if (!found.shader) {
+            if (c.kind != Connection::Kind::None && unresolved) unresolved->push_back(&input);
+            continue;
+        }
+        bool seen = std::any_of(shaders.begin(), shaders.end(), [&](const MaterialShader& s) { return s.shader == found.shader; });
+        if (!seen) shaders.push_back(found);
+    }
+    return shaders;
+}
+
+}  // namespace mxkit

@@ -1,0 +1,76 @@
+#pragma once
+// Which nodedef a node resolves to, how that nodedef is implemented for a target, and which shader nodes a
+// material uses: the one answer lint, eval, flatten and bake all take (docs/semantics.md).
+//
+// A document's own definitions come first, then the loaded libraries' — MaterialX's order, since it imports
+// libraries without replacing what a document defines.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mxkit/library/library.h"
+
+namespace mxkit {
+
+// The nodedef of a node instance, as MaterialX's Node::getNodeDef finds it: the nodedef= attribute when
+// present (the document's own, else the libraries'); else the first nodedef of the category (the
+// document's, then the libraries') whose output type, version and target fit and that declares every
+// <input> the instance sets with the instance's type. The instance's <token>s are its own, for filename
+// substitution, and play no part. A namespaced category ("ns:node") also matches a nodedef that carries
+// namespace="ns" itself. `own` may be empty.
+NodeDefResolution resolveNodeDef(const LibrarySet& own, const LibrarySet& libraries, const Element& node,
+                                 std::string_view target = {});
+
+// A document's definitions in front of the libraries', for the tools that resolve its nodes.
+class DocumentDefinitions {
+public:
+    // Indexes a copy of `document`'s definitions.
+    DocumentDefinitions(const Document& document, const LibrarySet& libraries);
+    // Indexes `document` in place: the caller keeps it alive and unchanged while this lives (the linter).
+    struct Borrow {};
+    DocumentDefinitions(const Document& document, const LibrarySet& libraries, Borrow);
+
+    struct Found {
+        const NodeDef* nodedef = nullptr;
+        const LibrarySet* set = nullptr;  // the set that holds it: own() or libraries()
+        explicit operator bool() const { return nodedef != nullptr; }
+    };
+    // The nodedef of a node instance (resolveNodeDef); `why` says what failed.
+    Found nodedefFor(const Element& node, std::string& why) const;
+    NodeDefResolution resolve(const Element& node, std::string_view target = {}) const {
+        return resolveNodeDef(own_, *libraries_, node, target);
+    }
+    Found nodeDef(std::string_view name) const;
+    // The implementation of a nodedef for a target (LibrarySet::implementationFor), among the document's
+    // own, then the libraries'.
+    const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const;
+    // A top-level element by name, the document's own first.
+    const Element* element(std::string_view name) const;
+
+    const LibrarySet& own() const { return own_; }
+    const LibrarySet& libraries() const { return *libraries_; }
+
+private:
+    LibrarySet own_;
+    const LibrarySet* libraries_;
+};
+
+// A shader node a material uses: the node and the graph holding it (the document root, or the nodegraph
+// whose output the material's input connects to), with the material input that reaches it.
+struct MaterialShader {
+    const Element* input = nullptr;
+    const Element* shader = nullptr;
+    const Element* graph = nullptr;
+};
+// The shader nodes of a material node (surfacematerial, volumematerial, ...), as MaterialX's
+// getShaderNodes gives them: for each of its shader-typed inputs, in order, the node it is connected to
+// (by nodename in the material's graph, or through a nodegraph's output to the node behind it), each node
+// once. `root` is the document root holding the material. An input that names nothing is left out here
+// (spec/invalid-connection reports it); `unresolved` receives it when given.
+std::vector<MaterialShader> materialShaders(const Element& material, const Element& root,
+                                            std::vector<const Element*>* unresolved = nullptr);
+// Whether a type is a shader type (surfaceshader, volumeshader, displacementshader, lightshader, ...).
+bool isShaderType(std::string_view type);
+
+}  // namespace mxkit
