@@ -11,6 +11,12 @@
 #include <sstream>
 #include <string>
 
+#include <array>
+#include <vector>
+
+#include "mxkit/eval/compiler.h"
+#include "mxkit/eval/context.h"
+#include "mxkit/eval/library_lookup.h"
 #include "mxkit/flatten/flatten.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/io/writer.h"
@@ -73,6 +79,21 @@ inline std::string flattenToFile(const fs::path& file, const fs::path& out, cons
     std::optional<mxkit::Diagnostic> failed = mxkit::writeFlattened(std::move(*r.document), out, style);
     REQUIRE_FALSE(failed);
     return readText(out);
+}
+
+// The values of an element of `doc` at one point, evaluated with `libraries`; fails the test when it does not
+// compile.
+inline std::vector<std::vector<float>> evaluate(const mxkit::Document& doc, const std::string& path,
+                                                const mxkit::LibrarySet& libraries, const std::array<float, 2>& uv) {
+    mxkit::eval::LibraryLookup lookup(doc, libraries);
+    mxkit::eval::CompileResult compiled = mxkit::eval::compile(doc, path, "", lookup);
+    std::string why;
+    for (const mxkit::Diagnostic& d : compiled.diagnostics) why += mxkit::formatDiagnostic(d) + "\n";
+    INFO(path << ": " << why);
+    REQUIRE(compiled.program);
+    mxkit::eval::EvalPoint point;
+    point.uv = uv;
+    return mxkit::eval::evaluateAt(*compiled.program, point);
 }
 
 }  // namespace flattentest

@@ -66,19 +66,6 @@ const std::string kDocument = mtlx(
     "  <studio_tint name=\"top\" type=\"color3\"><input name=\"in\" type=\"color3\" nodegraph=\"G\" output=\"c\" /></studio_tint>\n"
     "  <output name=\"topout\" type=\"color3\" nodename=\"top\" />\n");
 
-std::vector<std::vector<float>> evaluate(const Document& doc, const std::string& path, const LibrarySet& libraries,
-                                         const std::array<float, 2>& uv) {
-    eval::LibraryLookup lookup(doc, libraries);
-    eval::CompileResult compiled = eval::compile(doc, path, "", lookup);
-    std::string why;
-    for (const Diagnostic& d : compiled.diagnostics) why += formatDiagnostic(d) + "\n";
-    INFO(path << ": " << why);
-    REQUIRE(compiled.program);
-    eval::EvalPoint point;
-    point.uv = uv;
-    return eval::evaluateAt(*compiled.program, point);
-}
-
 // Every listed output of the flattened document evaluates as the original does, at several points; the
 // flattened one with the core (embedded) libraries only.
 void checkSameEvaluation(const fs::path& original, const std::vector<fs::path>& paths, const Document& flattened,

@@ -1,7 +1,7 @@
 #pragma once
 // What the compiler needs to know of node definitions: which nodedef a node instance uses, and how that
-// nodedef is implemented for a target. The library layer answers these for the loaded libraries together
-// with the document's own definitions (library_lookup.h over semantics/resolution.h); tests can answer them directly.
+// nodedef is implemented for a target. library_lookup.h answers these for the loaded libraries together
+// with the document's own definitions (through semantics/resolution.h); tests can answer them directly.
 
 #include <optional>
 #include <string>

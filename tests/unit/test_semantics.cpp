@@ -1,0 +1,373 @@
+// The semantic layer: which nodedef a node resolves to, what a port is connected to, what an unconnected
+// port falls back to, and a material's shaders (docs/semantics.md).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "mxkit/eval/compiler.h"
+#include "mxkit/eval/context.h"
+#include "mxkit/eval/library_lookup.h"
+#include "mxkit/io/reader.h"
+#include "mxkit/lint/context.h"
+#include "mxkit/semantics/connections.h"
+#include "mxkit/semantics/resolution.h"
+
+#include "../resolution_agreement.h"
+#include "flatten_helpers.h"
+
+using namespace mxkit;
+
+namespace {
+
+const LibrarySet& libraries() { return flattentest::embedded(); }
+
+Document parse(const std::string& body) {
+    ReadResult r = readDocumentFromString("<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n" + body + "</materialx>\n",
+                                          "semantics.mtlx");
+    REQUIRE(r.document);
+    return std::move(*r.document);
+}
+
+const Element& child(const Element& parent, std::string_view name) {
+    const Element* e = parent.findChild(name);
+    REQUIRE_MESSAGE(e, "no element " << name);
+    return *e;
+}
+
+std::vector<std::vector<float>> evaluate(const Document& doc, const std::string& path, std::array<float, 2> uv = {0.25f, 0.75f}) {
+    return flattentest::evaluate(doc, path, libraries(), uv);
+}
+
+}  // namespace
+
+TEST_CASE("resolveNodeDef: a node's tokens play no part, for lint and eval alike") {
+    Document doc = parse(R"(
+  <constant name="c" type="float">
+    <input name="value" type="float" value="0.5"/>
+    <token name="name" type="string" value="wood"/>
+  </constant>
+)");
+    const Element& node = child(doc.root, "c");
+    LibrarySet own;
+    NodeDefResolution r = resolveNodeDef(own, libraries(), node);
+    REQUIRE(r.nodedef);
+    CHECK(r.nodedef->name == "ND_constant_float");
+    CHECK(r.via == NodeDefResolution::Via::Signature);
+
+    lint::Definitions lintDefinitions(libraries(), &doc);
+    REQUIRE(lintDefinitions.resolveNodeDef(node).nodedef);
+    eval::LibraryLookup lookup(doc, libraries());
+    std::string why;
+    const Element* evalNodedef = lookup.nodedefFor(node, why);
+    INFO(why);
+    REQUIRE(evalNodedef);
+    CHECK(evalNodedef == lintDefinitions.resolveNodeDef(node).nodedef->element);
+    CHECK(evaluate(doc, "c") == std::vector<std::vector<float>>{{0.5f}});
+}
+
+TEST_CASE("resolveNodeDef: explicit nodedef=, the document's own definitions first, and what fails") {
+    Document doc = parse(R"(
+  <nodedef name="ND_constant_float" node="constant">
+    <input name="value" type="float" value="7"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <nodedef name="ND_mine" node="mine"><output name="out" type="float"/></nodedef>
+  <constant name="ownFirst" type="float"/>
+  <multiply name="explicit" type="float" nodedef="ND_multiply_float"/>
+  <multiply name="missing" type="float" nodedef="ND_nosuch"/>
+  <multiply name="wrongType" type="string"/>
+  <mine name="m" type="float"/>
+)");
+    DocumentDefinitions definitions(doc, libraries());
+    std::string why;
+    DocumentDefinitions::Found own = definitions.nodedefFor(child(doc.root, "ownFirst"), why);
+    REQUIRE(own);
+    CHECK(own.set == &definitions.own());
+    CHECK(own.nodedef->element->findChild("value")->attribute("value") == "7");
+
+    NodeDefResolution explicitly = definitions.resolve(child(doc.root, "explicit"));
+    REQUIRE(explicitly.nodedef);
+    CHECK(explicitly.nodedef->name == "ND_multiply_float");
+    CHECK(explicitly.via == NodeDefResolution::Via::Explicit);
+    CHECK(definitions.nodedefFor(child(doc.root, "explicit"), why).set == &definitions.libraries());
+
+    CHECK_FALSE(definitions.nodedefFor(child(doc.root, "missing"), why));
+    CHECK(why.find("ND_nosuch") != std::string::npos);
+    CHECK_FALSE(definitions.resolve(child(doc.root, "wrongType")).nodedef);
+    CHECK(definitions.resolve(child(doc.root, "m")).nodedef->name == "ND_mine");
+}
+
+TEST_CASE("resolveNodeDef: a namespaced category matches a nodedef carrying that namespace") {
+    Document doc = parse(R"(
+  <nodedef name="ND_tint" node="tint" namespace="studio"><output name="out" type="color3"/></nodedef>
+  <studio:tint name="t" type="color3"/>
+  <studio:tint name="wrong" type="float"/>
+)");
+    DocumentDefinitions definitions(doc, libraries());
+    NodeDefResolution r = definitions.resolve(child(doc.root, "t"));
+    REQUIRE(r.nodedef);
+    CHECK(r.nodedef->element->attribute("namespace") == "studio");
+    CHECK_FALSE(definitions.resolve(child(doc.root, "wrong")).nodedef);
+}
+
+TEST_CASE("connectionOf: each kind of connection") {
+    Document doc = parse(R"(
+  <nodegraph name="G">
+    <input name="gin" type="float" value="1"/>
+    <constant name="k" type="float"/>
+    <separate2 name="split" type="multioutput"/>
+    <multiply name="m" type="float">
+      <input name="in1" type="float" nodename="k"/>
+      <input name="in2" type="float" nodename="split" output="outy"/>
+    </multiply>
+    <add name="a" type="float">
+      <input name="in1" type="float" interfacename="gin"/>
+      <input name="in2" type="float" output="o"/>
+    </add>
+    <add name="broken" type="float">
+      <input name="in1" type="float" nodename="nosuch"/>
+      <input name="in2" type="float" nodename="gin"/>
+    </add>
+    <output name="o" type="float" nodename="m"/>
+    <output name="o2" type="float" nodename="a"/>
+  </nodegraph>
+  <add name="top" type="float">
+    <input name="in1" type="float" nodegraph="G" output="o2"/>
+    <input name="in2" type="float" nodegraph="G"/>
+  </add>
+  <add name="top2" type="float">
+    <input name="in1" type="float" nodegraph="NoGraph"/>
+    <input name="in2" type="float" nodegraph="G" output="nosuch"/>
+  </add>
+  <add name="top3" type="float">
+    <input name="in1" type="float" value="2"/>
+    <input name="in2" type="float" output="docout"/>
+  </add>
+  <output name="docout" type="float" nodename="top"/>
+)");
+    const Element& root = doc.root;
+    const Element& g = child(root, "G");
+    GraphNodes nodes;
+    auto of = [&](const Element& graph, std::string_view node, std::string_view input) {
+        return connectionOf(child(child(graph, node), input), graph, root, nodes);
+    };
+    using Kind = Connection::Kind;
+
+    Connection c = of(g, "m", "in1");
+    CHECK(c.kind == Kind::Node);
+    CHECK(c.node == &child(g, "k"));
+    CHECK(c.outputName.empty());
+    c = of(g, "m", "in2");
+    CHECK(c.kind == Kind::Node);
+    CHECK(c.node == &child(g, "split"));
+    CHECK(c.outputName == "outy");
+
+    c = of(g, "a", "in1");
+    CHECK(c.kind == Kind::Interface);
+    CHECK(c.interfaceName == "gin");
+    CHECK(compoundInterfaceInput(g, "gin") == &child(g, "gin"));
+    CHECK(compoundInterfaceInput(g, "k") == nullptr);
+    c = of(g, "a", "in2");
+    CHECK(c.kind == Kind::DocumentOutput);
+    CHECK(c.output == &child(g, "o"));
+
+    c = of(g, "broken", "in1");
+    CHECK(c.kind == Kind::Missing);
+    CHECK(std::string_view(c.attribute) == "nodename");
+    CHECK(c.name == "nosuch");
+    // An interface input is no node.
+    CHECK(of(g, "broken", "in2").kind == Kind::Missing);
+
+    c = of(root, "top", "in1");
+    CHECK(c.kind == Kind::GraphOutput);
+    CHECK(c.nodeGraph == &g);
+    CHECK(c.output == &child(g, "o2"));
+    // Without output=, the graph's first output, as MaterialX's Input::getConnectedOutput.
+    c = of(root, "top", "in2");
+    CHECK(c.kind == Kind::GraphOutput);
+    CHECK(c.output == &child(g, "o"));
+
+    c = of(root, "top2", "in1");
+    CHECK(c.kind == Kind::Missing);
+    CHECK(std::string_view(c.attribute) == "nodegraph");
+    c = of(root, "top2", "in2");
+    CHECK(c.kind == Kind::Missing);
+    CHECK(std::string_view(c.attribute) == "output");
+    CHECK(c.nodeGraph == &g);
+
+    CHECK(of(root, "top3", "in1").kind == Kind::None);
+    c = of(root, "top3", "in2");
+    CHECK(c.kind == Kind::DocumentOutput);
+    CHECK(c.output == &child(root, "docout"));
+    // A graph's own output is connected by its nodename, not by its name.
+    c = connectionOf(child(g, "o"), g, root, nodes);
+    CHECK(c.kind == Kind::Node);
+    CHECK(c.node == &child(g, "m"));
+}
+
+TEST_CASE("connectionOf: a library's nodegraph is one of the document's when the libraries are given") {
+    const Element* libraryGraph = nullptr;
+    for (const Element* e : libraries().elements("nodegraph"))
+        if (e->childElements("output").size() == 1) {
+            libraryGraph = e;
+            break;
+        }
+    REQUIRE(libraryGraph);
+    Document doc = parse("  <add name=\"a\" type=\"float\"><input name=\"in1\" type=\"float\" nodegraph=\"" +
+                         std::string(libraryGraph->name()) + "\"/></add>\n");
+    GraphNodes nodes;
+    const Element& port = child(child(doc.root, "a"), "in1");
+    CHECK(connectionOf(port, doc.root, doc.root, nodes).kind == Connection::Kind::Missing);
+    Connection c = connectionOf(port, doc.root, doc.root, nodes, &libraries());
+    CHECK(c.kind == Connection::Kind::GraphOutput);
+    CHECK(c.nodeGraph == libraryGraph);
+}
+
+TEST_CASE("defaultOf and geometricProperty: what an unconnected port falls back to") {
+    Document doc = parse(R"(
+  <nodedef name="ND_d" node="d">
+    <input name="v" type="float" value="0.5" defaultgeomprop="UV0"/>
+    <input name="g" type="vector2" defaultgeomprop="UV0"/>
+    <input name="n" type="float"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <geompropdef name="uv1" type="vector2" geomprop="texcoord" index="1"/>
+)");
+    const Element& nd = child(doc.root, "ND_d");
+    PortDefault d = defaultOf(child(nd, "v"));
+    CHECK(d.kind == PortDefault::Kind::Value);  // a value comes before a defaultgeomprop
+    CHECK(d.text == "0.5");
+    d = defaultOf(child(nd, "g"));
+    CHECK(d.kind == PortDefault::Kind::GeomProp);
+    CHECK(d.text == "UV0");
+    CHECK(defaultOf(child(nd, "n")).kind == PortDefault::Kind::Nothing);
+
+    GeometricProperty p = geometricProperty("UV0", nullptr);
+    CHECK(p.category == "texcoord");
+    CHECK(p.index == "0");
+    p = geometricProperty("Nworld", nullptr);
+    CHECK(p.category == "normal");
+    CHECK(p.space == "world");
+    p = geometricProperty("Bobject", nullptr);
+    CHECK(p.category == "bitangent");
+    CHECK(p.space == "object");
+    p = geometricProperty("uv1", &child(doc.root, "uv1"));
+    CHECK(p.category == "texcoord");
+    CHECK(p.index == "1");
+    CHECK(geometricProperty("Xworld", nullptr).category.empty());
+    CHECK(geometricProperty("uv1", nullptr).category.empty());
+
+    Element node = makeGeometricNode(geometricProperty("Pobject", nullptr), "vector3", "pos");
+    CHECK(node.category == "position");
+    CHECK(node.type() == "vector3");
+    REQUIRE(node.findChild("space"));
+    CHECK(node.findChild("space")->attribute("value") == "object");
+    CHECK_FALSE(node.findChild("index"));
+}
+
+// defaultgeomprop.mtlx of MaterialX's test suite: "'checkerboard1/out' has no output".
+TEST_CASE("compiler: a compound nodegraph input with only a defaultgeomprop reads that geometric property") {
+    Document doc = parse(R"(
+  <nodegraph name="G">
+    <input name="texcoord" type="vector2" defaultgeomprop="UV0"/>
+    <input name="scale" type="vector2" value="2, 3"/>
+    <multiply name="m" type="vector2">
+      <input name="in1" type="vector2" interfacename="texcoord"/>
+      <input name="in2" type="vector2" interfacename="scale"/>
+    </multiply>
+    <output name="out" type="vector2" nodename="m"/>
+  </nodegraph>
+)");
+    std::vector<std::vector<float>> v = evaluate(doc, "G/out", {0.25f, 0.75f});
+    REQUIRE(v.size() == 1);
+    REQUIRE(v[0].size() == 2);
+    CHECK(v[0][0] == doctest::Approx(0.5f));
+    CHECK(v[0][1] == doctest::Approx(2.25f));
+}
+
+TEST_CASE("compiler: a compound nodegraph input with no value leaves the input reading it to its nodedef default") {
+    // ND_image_color3's texcoord defaults to UV0, multiply's in2 to 1: an interface input with nothing of
+    // its own gives way to those.
+    Document doc = parse(R"(
+  <nodegraph name="G">
+    <input name="factor" type="float"/>
+    <input name="uv" type="vector2"/>
+    <multiply name="m" type="float">
+      <input name="in1" type="float" value="0.5"/>
+      <input name="in2" type="float" interfacename="factor"/>
+    </multiply>
+    <extract name="e" type="float">
+      <input name="in" type="vector2" interfacename="uv"/>
+      <input name="index" type="integer" value="1"/>
+    </extract>
+    <output name="out" type="float" nodename="m"/>
+    <output name="v" type="float" nodename="e"/>
+  </nodegraph>
+)");
+    CHECK(evaluate(doc, "G/out") == std::vector<std::vector<float>>{{0.5f}});
+    // extract's "in" has no defaultgeomprop: its default is zero.
+    CHECK(evaluate(doc, "G/v") == std::vector<std::vector<float>>{{0.0f}});
+}
+
+TEST_CASE("compiler: an input with output= alone reads the document's output of that name") {
+    Document doc = parse(R"(
+  <constant name="k" type="float"><input name="value" type="float" value="0.25"/></constant>
+  <output name="kout" type="float" nodename="k"/>
+  <add name="a" type="float">
+    <input name="in1" type="float" output="kout"/>
+    <input name="in2" type="float" value="1"/>
+  </add>
+  <add name="bad" type="float"><input name="in1" type="float" output="nosuch"/></add>
+)");
+    CHECK(evaluate(doc, "a") == std::vector<std::vector<float>>{{1.25f}});
+    eval::LibraryLookup lookup(doc, libraries());
+    eval::CompileResult bad = eval::compile(doc, "bad", "", lookup);
+    CHECK_FALSE(bad.program);
+    REQUIRE_FALSE(bad.diagnostics.empty());
+    CHECK(bad.diagnostics.front().code == "eval/connection");
+    CHECK(bad.diagnostics.front().message.find("nosuch") != std::string::npos);
+}
+
+TEST_CASE("materialShaders: through nodename and nodegraph outputs, each shader once") {
+    Document doc = parse(R"(
+  <standard_surface name="s1" type="surfaceshader"/>
+  <nodegraph name="G">
+    <standard_surface name="inner" type="surfaceshader"/>
+    <output name="o" type="surfaceshader" nodename="inner"/>
+  </nodegraph>
+  <surfacematerial name="m1" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="s1"/>
+    <input name="backsurfaceshader" type="surfaceshader" nodename="s1"/>
+    <input name="displacementshader" type="displacementshader" nodename="nosuch"/>
+  </surfacematerial>
+  <surfacematerial name="m2" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodegraph="G" output="o"/>
+  </surfacematerial>
+)");
+    std::vector<const Element*> unresolved;
+    std::vector<MaterialShader> shaders = materialShaders(child(doc.root, "m1"), doc.root, &unresolved);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(doc.root, "s1"));
+    CHECK(shaders[0].graph == &doc.root);
+    CHECK(shaders[0].input == &child(child(doc.root, "m1"), "surfaceshader"));
+    REQUIRE(unresolved.size() == 1);
+    CHECK(unresolved[0]->name() == "displacementshader");
+
+    shaders = materialShaders(child(doc.root, "m2"), doc.root);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(child(doc.root, "G"), "inner"));
+    CHECK(shaders[0].graph == &child(doc.root, "G"));
+}
+
+TEST_CASE("lint, eval and flatten resolve every node of tests/data to the same nodedef") {
+    SearchPath searchPath;
+    for (const std::filesystem::path& root : libraries().roots()) searchPath.addLibraryRoot(root);
+    test::AgreementCount count;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(MXKIT_TEST_DATA))
+        if (entry.is_regular_file() && entry.path().extension() == ".mtlx")
+            test::checkResolutionAgreement(entry.path(), searchPath, libraries(), count);
+    MESSAGE(count.documents << " documents, " << count.nodes << " nodes, " << count.resolved << " resolved");
+    CHECK(count.documents > 50);
+    CHECK(count.resolved > 400);
+    for (const std::string& d : count.disagreements) FAIL_CHECK(d);
+}
