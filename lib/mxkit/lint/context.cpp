@@ -64,10 +64,8 @@ const Document& emptyDocument() {
 
 Definitions::Definitions(const LibrarySet& libraries, const Document* document)
     : definitions_(document ? *document : emptyDocument(), libraries, DocumentDefinitions::Borrow{}),
-      libraries_(&libraries),
-      own_(definitions_.own()),
       types_(&libraries.types()) {
-    for (const TypeDef& t : own_.typeDefs()) types_.add(t);
+    for (const TypeDef& t : own().typeDefs()) types_.add(t);
 }
 
 bool Definitions::knownType(std::string_view type) const {
@@ -80,9 +78,9 @@ const std::vector<const NodeDef*>& Definitions::nodeDefsFor(std::string_view cat
     auto found = nodeDefsFor_.find(category);
     if (found != nodeDefsFor_.end()) return found->second;
     std::vector<const NodeDef*>& all = nodeDefsFor_[std::string(category)];
-    all = own_.nodeDefsFor(category);
-    for (const NodeDef* n : libraries_->nodeDefsFor(category))
-        if (!own_.nodeDef(n->name)) all.push_back(n);
+    all = own().nodeDefsFor(category);
+    for (const NodeDef* n : libraries().nodeDefsFor(category))
+        if (!own().nodeDef(n->name)) all.push_back(n);
     // "ns:node" is also defined by a nodedef with namespace="ns" of its own (not from its file's root).
     if (std::size_t colon = category.find(':'); all.empty() && colon != std::string_view::npos) {
         std::string_view ns = category.substr(0, colon), bare = category.substr(colon + 1);
@@ -109,8 +107,8 @@ const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
 }
 
 const NodeDef* Definitions::nodeDef(std::string_view name) const {
-    if (const NodeDef* n = own_.nodeDef(name)) return n;
-    return libraries_->nodeDef(name);
+    if (const NodeDef* n = own().nodeDef(name)) return n;
+    return libraries().nodeDef(name);
 }
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
@@ -123,46 +121,46 @@ const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const
     auto found = allInputs_.find(&nodedef);
     if (found != allInputs_.end()) return found->second;
     std::vector<PortDef>& inputs = allInputs_[&nodedef];
-    if (own_.nodeDef(nodedef.name) != &nodedef) {
-        inputs = libraries_->allInputs(nodedef);
+    if (own().nodeDef(nodedef.name) != &nodedef) {
+        inputs = libraries().allInputs(nodedef);
         return inputs;
     }
-    inputs = own_.allInputs(nodedef);
+    inputs = own().allInputs(nodedef);
     // A document's nodedef may inherit from a library's.
-    std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+    std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
     const NodeDef* last = chain.empty() ? &nodedef : chain.back();
     if (!last->inherit.empty())
-        if (const NodeDef* base = libraries_->nodeDef(last->inherit))
-            for (const PortDef& p : libraries_->allInputs(*base))
+        if (const NodeDef* base = libraries().nodeDef(last->inherit))
+            for (const PortDef& p : libraries().allInputs(*base))
                 if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
                     inputs.push_back(p);
     return inputs;
 }
 
 std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const {
-    if (own_.nodeDef(nodedef.name) == &nodedef) {
-        std::vector<PortDef> outputs = own_.allOutputs(nodedef);
-        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+    if (own().nodeDef(nodedef.name) == &nodedef) {
+        std::vector<PortDef> outputs = own().allOutputs(nodedef);
+        std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
         const NodeDef* last = chain.empty() ? &nodedef : chain.back();
         if (outputs.empty() && !last->inherit.empty())
-            if (const NodeDef* base = libraries_->nodeDef(last->inherit)) return libraries_->allOutputs(*base);
+            if (const NodeDef* base = libraries().nodeDef(last->inherit)) return libraries().allOutputs(*base);
         return outputs;
     }
-    return libraries_->allOutputs(nodedef);
+    return libraries().allOutputs(nodedef);
 }
 
 const Element* Definitions::element(std::string_view name) const {
-    if (const Element* e = own_.element(name)) return e;
-    return libraries_->element(name);
+    if (const Element* e = own().element(name)) return e;
+    return libraries().element(name);
 }
 
 const std::vector<const Element*>& Definitions::elements(std::string_view category) const {
     auto found = elements_.find(category);
     if (found != elements_.end()) return found->second;
     std::vector<const Element*>& all = elements_[std::string(category)];
-    all = own_.elements(category);
-    for (const Element* e : libraries_->elements(category))
-        if (!own_.element(e->name())) all.push_back(e);
+    all = own().elements(category);
+    for (const Element* e : libraries().elements(category))
+        if (!own().element(e->name())) all.push_back(e);
     return all;
 }
 

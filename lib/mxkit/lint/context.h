@@ -15,10 +15,10 @@
 
 #include "mxkit/library/library.h"
 #include "mxkit/lint/rule.h"
-#include "mxkit/semantics/resolution.h"
 #include "mxkit/model/types.h"
 #include "mxkit/resolve/loader.h"
 #include "mxkit/resolve/search_path.h"
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit::lint {
 
@@ -113,8 +113,6 @@ public:
 private:
     // Indexes the document in place: a Definitions lives shorter than its document.
     DocumentDefinitions definitions_;
-    const LibrarySet* libraries_;
-    const LibrarySet& own_;
     TypeTable types_;
     // Several rules ask the same questions of every node; the answers do not change while a file is linted.
     mutable std::unordered_map<const Element*, NodeDefResolution> resolved_;

@@ -57,26 +57,41 @@ const Element* GraphNodes::find(const Element& graph, std::string_view name) con
     return found == it->second.end() ? nullptr : found->second;
 }
 
+const Element* GraphNodes::nodeGraph(const Element& root, std::string_view name) const {
+    auto [it, inserted] = nodeGraphs_.try_emplace(&root);
+    if (inserted)
+        for (const Element& c : root.children)
+            if (c.isElement() && c.is("nodegraph")) it->second.emplace(c.name(), &c);
+    auto found = it->second.find(name);
+    return found == it->second.end() ? nullptr : found->second;
+}
+
 Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
                         const LibrarySet* libraries) {
+    // The four attributes in one pass over the port's: lint asks this of every port, in several rules.
+    std::string_view nodename, graphName, iface;
     Connection c;
-    c.outputName = port.attribute("output");
+    for (const Attribute& a : port.attributes) {
+        std::string_view n = a.name;
+        if (n.size() == 6 && n == "output") c.outputName = a.value;
+        else if (n.size() == 8 && n == "nodename") nodename = a.value;
+        else if (n.size() == 9 && n == "nodegraph") graphName = a.value;
+        else if (n.size() == 13 && n == "interfacename") iface = a.value;
+    }
     auto missing = [&](const char* attribute, std::string_view name) {
         c.kind = Connection::Kind::Missing;
         c.attribute = attribute;
         c.name = name;
         return c;
     };
-    if (std::string_view nodename = port.attribute("nodename"); !nodename.empty()) {
+    if (!nodename.empty()) {
         c.node = nodes.find(graph, nodename);
         if (!c.node) return missing("nodename", nodename);
         c.kind = Connection::Kind::Node;
         return c;
     }
-    if (std::string_view graphName = port.attribute("nodegraph"); !graphName.empty()) {
-        const Element* named = nullptr;
-        for (const Element& e : root.children)
-            if (e.isElement() && e.is("nodegraph") && e.name() == graphName) named = &e;
+    if (!graphName.empty()) {
+        const Element* named = nodes.nodeGraph(root, graphName);
         if (!named && libraries) named = libraries->nodeGraph(graphName);
         if (!named) return missing("nodegraph", graphName);
         c.nodeGraph = named;
@@ -93,7 +108,7 @@ Connection connectionOf(const Element& port, const Element& graph, const Element
         c.kind = Connection::Kind::GraphOutput;
         return c;
     }
-    if (std::string_view iface = port.attribute("interfacename"); !iface.empty()) {
+    if (!iface.empty()) {
         c.kind = Connection::Kind::Interface;
         c.interfaceName = iface;
         return c;

@@ -25,9 +25,13 @@ class GraphNodes {
 public:
     // The node child of `graph` with that name, or null (an input or output of that name is no node).
     const Element* find(const Element& graph, std::string_view name) const;
+    // The <nodegraph> child of `root` with that name, or null.
+    const Element* nodeGraph(const Element& root, std::string_view name) const;
 
 private:
-    mutable std::unordered_map<const Element*, std::unordered_map<std::string_view, const Element*>> graphs_;
+    using ByName = std::unordered_map<std::string_view, const Element*>;
+    mutable std::unordered_map<const Element*, ByName> graphs_;
+    mutable std::unordered_map<const Element*, ByName> nodeGraphs_;
 };
 
 // What a port (an input or output) names.
