@@ -212,3 +212,28 @@ TEST_CASE("bake document: the JSON report lists images with path, size and time,
     CHECK(images == 2);
     CHECK(folded == 2);
 }
+
+TEST_CASE("bake document: shader inputs connected through a document output or a nodegraph's first output bake") {
+    Scratch scratch;
+    Document doc = document(R"(
+  <constant name="grey" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5" /></constant>
+  <output name="greyout" type="color3" nodename="grey" />
+  <nodegraph name="NG">
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <output name="rough" type="float" nodename="u" />
+  </nodegraph>
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" output="greyout" />
+    <input name="specular_roughness" type="float" nodegraph="NG" />
+  </standard_surface>
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>)", (scratch.root / "mat.mtlx").string());
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    std::vector<std::string> baked;
+    for (const BakedOutput& o : r.outputs) baked.push_back(o.input);
+    std::sort(baked.begin(), baked.end());
+    CHECK(baked == std::vector<std::string>{"base_color", "specular_roughness"});
+}

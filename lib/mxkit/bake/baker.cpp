@@ -17,6 +17,8 @@
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/io/writer.h"
+#include "mxkit/semantics/connections.h"
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit::bake {
 
@@ -74,16 +76,18 @@ struct Job {
     std::string documentFile;  // the file as the baked document names it ("<UDIM>" where tiled)
 };
 
-// What the connection of a shader input asks to compile: (element path, output); nothing when unconnected.
-std::optional<std::pair<std::string, std::string>> connectionOf(const Element& input) {
-    if (std::string_view graph = input.attribute("nodegraph"); !graph.empty()) {
-        std::string_view out = input.attribute("output");
-        if (out.empty()) return std::pair{std::string(graph), std::string()};
-        return std::pair{std::string(graph) + "/" + std::string(out), std::string()};
+// What the connection of a top-level shader's input asks to compile: (element path, output); nothing when
+// it is not connected to a node, a nodegraph output or a document output (semantics/connections.h).
+std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& root,
+                                                                 const GraphNodes& nodes) {
+    Connection c = connectionOf(input, root, root, nodes);
+    switch (c.kind) {
+        case Connection::Kind::Node: return std::pair{std::string(c.node->name()), std::string(c.outputName)};
+        case Connection::Kind::GraphOutput:
+            return std::pair{std::string(c.nodeGraph->name()) + "/" + std::string(c.output->name()), std::string()};
+        case Connection::Kind::DocumentOutput: return std::pair{std::string(c.output->name()), std::string()};
+        default: return std::nullopt;
     }
-    if (std::string_view node = input.attribute("nodename"); !node.empty())
-        return std::pair{std::string(node), std::string(input.attribute("output"))};
-    return std::nullopt;
 }
 
 // After a failure nothing was renamed into place: the report must not list images as written.
@@ -201,11 +205,12 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
     }
     std::set<const Element*> collected;
+    GraphNodes nodes;
     for (const auto& [name, shader] : shaders) {
         // A shader shared by several materials is baked once, named after the first of them.
         if (rejected.count(shader) || !collected.insert(shader).second) continue;
         for (const Element* in : shader->childElements("input")) {
-            if (!connectionOf(*in)) continue;
+            if (!compileTarget(*in, document.root, nodes)) continue;
             Item item;
             item.material = name;
             item.input = std::string(in->name());
@@ -220,7 +225,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     for (Item& item : items) {
         std::string path, output;
         if (item.shader) {
-            auto connection = connectionOf(*item.shader->findChild(item.input));
+            auto connection = compileTarget(*item.shader->findChild(item.input), document.root, nodes);
             path = connection->first;
             output = connection->second;
         } else {
