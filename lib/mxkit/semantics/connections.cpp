@@ -1,15 +1,7 @@
 #include "mxkit/semantics/connections.h"
 
-#include <initializer_list>
-
 namespace mxkit {
 namespace {
-
-bool oneOf(std::string_view c, std::initializer_list<std::string_view> names) {
-    for (std::string_view n : names)
-        if (c == n) return true;
-    return false;
-}
 
 const Element* childOutput(const Element& parent, std::string_view name) {
     for (const Element& c : parent.children)
@@ -18,35 +10,6 @@ const Element* childOutput(const Element& parent, std::string_view name) {
 }
 
 }  // namespace
-
-bool isNonNodeCategory(std::string_view c) {
-    bool listed = false;
-    switch (c.size()) {
-        case 4: listed = oneOf(c, {"unit", "look"}); break;
-        case 5: listed = oneOf(c, {"input", "token"}); break;
-        case 6: listed = oneOf(c, {"output", "member"}); break;
-        case 7:
-            listed = oneOf(c, {"nodedef", "typedef", "unitdef", "variant", "comment", "generic", "newline"});
-            break;
-        case 8: listed = oneOf(c, {"property", "geominfo", "geomprop", "backdrop", "material", "override"}); break;
-        case 9:
-            listed = oneOf(c, {"parameter", "nodegraph", "targetdef", "lookgroup", "shaderref", "bindinput",
-                            "bindparam", "bindtoken"});
-            break;
-        case 10: listed = oneOf(c, {"visibility", "variantset", "collection"}); break;
-        case 11: listed = oneOf(c, {"unittypedef", "geompropdef", "propertyset"}); break;
-        case 12: listed = oneOf(c, {"attributedef"}); break;
-        case 13: listed = oneOf(c, {"variantassign"}); break;
-        case 14: listed = oneOf(c, {"implementation", "materialassign", "propertyassign"}); break;
-        case 15: listed = oneOf(c, {"materialinherit"}); break;
-        case 17: listed = oneOf(c, {"propertysetassign"}); break;
-        default: break;
-    }
-    if (listed) return true;
-    // An XInclude, whatever its prefix ("xi:include").
-    std::size_t colon = c.find(':');
-    return colon != std::string_view::npos && c.substr(colon) == ":include";
-}
 
 const Element* GraphNodes::find(const Element& graph, std::string_view name) const {
     auto [it, inserted] = graphs_.try_emplace(&graph);
