@@ -102,6 +102,10 @@ public:
     const std::vector<const NodeDef*>& nodeDefsFor(std::string_view category) const;
     const NodeDef* nodeDef(std::string_view name) const;
     NodeDefResolution resolveNodeDef(const Element& node) const;
+    // The implementation of a nodedef for a target (DocumentDefinitions::implementationFor).
+    const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const {
+        return definitions_.implementationFor(nodedefName, target);
+    }
     // The nodedef a nodegraph implements: its nodedef attribute, else an <implementation nodegraph=...>.
     const NodeDef* nodeDefOfGraph(const Element& graph) const;
     const std::vector<PortDef>& allInputs(const NodeDef& nodedef) const;

@@ -15,10 +15,9 @@
 
 namespace mxkit::lint::coverage {
 
-// The implementation of a nodedef for a target, the linted document's own first.
+// The implementation of a nodedef for a target, the linted document's own first (as eval finds it).
 inline const ImplementationDef* implementationFor(const Definitions& definitions, const std::string& nodedef, const std::string& target) {
-    if (const ImplementationDef* i = definitions.own().implementationFor(nodedef, target)) return i;
-    return definitions.libraries().implementationFor(nodedef, target);
+    return definitions.implementationFor(nodedef, target);
 }
 
 // Whether a nodedef has an implementation for the target, or a nodegraph whose nodes all have one. The
