@@ -93,9 +93,8 @@ inline std::string interfaceInputType(const LintContext& context, const Interfac
         return {};
     }
     if (i.graph)
-        for (const Element& c : i.graph->children)
-            if (c.isElement() && (c.is("input") || c.is("token")) && c.name() == name)
-                return std::string(c.type().empty() ? "?" : c.type());
+        if (const Element* input = compoundInterfaceInput(*i.graph, name))
+            return std::string(input->type().empty() ? "?" : input->type());
     return {};
 }
 
