@@ -237,3 +237,47 @@ TEST_CASE("bake document: shader inputs connected through a document output or a
     std::sort(baked.begin(), baked.end());
     CHECK(baked == std::vector<std::string>{"base_color", "specular_roughness"});
 }
+
+// surfacematerial_with_graph.mtlx of MaterialX's test suite: shaders inside nodegraphs, reached through the
+// graphs' outputs.
+TEST_CASE("bake document: a shader inside a nodegraph bakes, and the baked material names it at the top level") {
+    Scratch scratch;
+    Document doc = document(R"(
+  <nodegraph name="NG">
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <standard_surface name="SR" type="surfaceshader">
+      <input name="specular_roughness" type="float" nodename="u" />
+      <input name="base" type="float" value="0.5" />
+    </standard_surface>
+    <output name="out" type="surfaceshader" nodename="SR" />
+  </nodegraph>
+  <standard_surface name="SR" type="surfaceshader" />
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodegraph="NG" output="out" />
+  </surfacematerial>
+  <surfacematerial name="M_top" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>)", (scratch.root / "mat.mtlx").string());
+    BakeResult r = bakeMaterial(doc, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.outputs.size() == 1);
+    CHECK(r.outputs[0].material == "M");
+    CHECK(r.outputs[0].input == "specular_roughness");
+    REQUIRE(r.document);
+    ReadResult baked = readDocumentFromFile(*r.document);
+    REQUIRE(baked.document);
+    const Element* material = baked.document->root.findChild("M");
+    REQUIRE(material);
+    const Element* input = material->findChild("surfaceshader");
+    REQUIRE(input);
+    CHECK_FALSE(input->hasAttribute("nodegraph"));
+    // The nested shader takes another name than the top-level SR, which keeps its own.
+    std::string nested(input->attribute("nodename"));
+    CHECK(nested != "SR");
+    const Element* shader = baked.document->root.findChild(nested);
+    REQUIRE(shader);
+    CHECK(shader->findChild("base")->attribute("value") == "0.5");
+    CHECK(shader->findChild("specular_roughness")->hasAttribute("nodename"));
+    CHECK(baked.document->root.findChild("M_top")->findChild("surfaceshader")->attribute("nodename") == "SR");
+}

@@ -107,28 +107,19 @@ TEST_CASE("bake failures: bad options are usage errors") {
     CHECK(scratch.files(scratch.root).empty());
 }
 
-TEST_CASE("bake failures: a material whose shader sits inside a nodegraph, or names none, says so and writes nothing") {
+TEST_CASE("bake failures: a material whose shader input names no node says so and writes nothing") {
     Scratch scratch;
     Document doc = document(R"(
-  <nodegraph name="NG">
-    <standard_surface name="inner" type="surfaceshader" />
-    <output name="o" type="surfaceshader" nodename="inner" />
-  </nodegraph>
-  <surfacematerial name="M" type="material">
-    <input name="surfaceshader" type="surfaceshader" nodegraph="NG" output="o" />
-  </surfacematerial>
   <surfacematerial name="M2" type="material">
     <input name="surfaceshader" type="surfaceshader" nodename="nosuch" />
-  </surfacematerial>)", (scratch.root / "nested.mtlx").string());
+  </surfacematerial>)", (scratch.root / "noshader.mtlx").string());
     BakeOptions options;
     options.output = scratch.root / "out";
     options.width = options.height = 8;
     BakeResult r = bake::bake(doc, standardLibraries(), options);
     CHECK(r.status == BakeResult::Status::Failed);
     INFO(messages(r));
-    CHECK(messages(r).find("nested.mtlx:9:5: error: material 'M' uses shader 'inner' inside nodegraph 'NG'") != std::string::npos);
-    CHECK(messages(r).find("[bake/nested-shader]") != std::string::npos);
-    CHECK(messages(r).find("nested.mtlx:12:5: error: material 'M2': its input 'surfaceshader' names no shader node") !=
+    CHECK(messages(r).find("noshader.mtlx:5:5: error: material 'M2': its input 'surfaceshader' names no shader node [bake/no-shader]") !=
           std::string::npos);
     CHECK(scratch.files(scratch.root).empty());
 }

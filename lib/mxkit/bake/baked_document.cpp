@@ -1,6 +1,9 @@
 #include "mxkit/bake/baked_document.h"
 
+#include <map>
 #include <set>
+
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit::bake {
 
@@ -33,10 +36,28 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
     std::set<std::string> taken;
     for (const BakedShader& s : shaders) taken.insert(std::string(s.shader->name()));
     for (const Element* m : materials) taken.insert(std::string(m->name()));
+    // Every shader goes to the top level: the source's top-level shaders keep their names, and one from a
+    // nodegraph keeps its own unless another shader has it.
+    std::map<const Element*, std::string> names;
+    std::set<std::string> named;
+    auto topLevel = [&](const Element* e) {
+        for (const Element& c : source.root.children)
+            if (&c == e) return true;
+        return false;
+    };
+    for (bool top : {true, false})
+        for (const BakedShader& s : shaders) {
+            if (topLevel(s.shader) != top) continue;
+            std::string name(s.shader->name());
+            if (!named.insert(name).second) named.insert(name = uniqueName(name, taken));
+            names[s.shader] = name;
+        }
 
     for (const BakedShader& s : shaders) {
+        const std::string& shaderName = names[s.shader];
         Element shader = makeElement(s.shader->category);
         for (const Attribute& a : s.shader->attributes) shader.setAttribute(a.name, a.value);
+        shader.setAttribute("name", shaderName);
         for (const Element* in : s.shader->childElements("input")) {
             const BakedInput* baked = nullptr;
             for (const BakedInput& b : s.inputs)
@@ -53,7 +74,7 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
             if (baked->kind == BakedInput::Kind::Constant) {
                 input.setAttribute("value", baked->value);
             } else {
-                Element image = makeElement("image", uniqueName(std::string(s.shader->name()) + "_" + baked->name, taken));
+                Element image = makeElement("image", uniqueName(shaderName + "_" + baked->name, taken));
                 image.setAttribute("type", baked->type);
                 Element file = makeElement("input", "file");
                 file.setAttribute("type", "filename");
@@ -70,7 +91,18 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
     for (const Element* m : materials) {
         Element material = makeElement(m->category);
         for (const Attribute& a : m->attributes) material.setAttribute(a.name, a.value);
-        for (const Element* in : m->childElements("input")) material.addChild(*in);
+        // Each input reaches its shader by name now, wherever the source reached it from.
+        std::map<const Element*, const Element*> shaderOf;
+        for (const MaterialShader& ms : materialShaders(*m, source.root)) shaderOf[ms.input] = ms.shader;
+        for (const Element* in : m->childElements("input")) {
+            Element copy = *in;
+            auto found = shaderOf.find(in);
+            if (found != shaderOf.end() && names.count(found->second)) {
+                for (const char* a : {"nodename", "nodegraph", "output"}) copy.removeAttribute(a);
+                copy.setAttribute("nodename", names[found->second]);
+            }
+            material.addChild(std::move(copy));
+        }
         doc.root.addChild(std::move(material));
     }
     return doc;

@@ -63,6 +63,7 @@ std::string formatConstant(const std::vector<float>& value, std::string_view typ
 struct Item {
     std::string material, input, type;
     const Element* shader = nullptr;  // null for a single bake
+    const Element* graph = nullptr;   // the graph holding the shader
     SourceLocation location;
     std::optional<eval::Program> program;
     bool folded = false;
@@ -76,19 +77,32 @@ struct Job {
     std::string documentFile;  // the file as the baked document names it ("<UDIM>" where tiled)
 };
 
-// What the connection of a top-level shader's input asks to compile: (element path, output); nothing when
-// it is not connected to a node, a nodegraph output or a document output (semantics/connections.h).
-std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& root,
-                                                                 const GraphNodes& nodes) {
-    Connection c = connectionOf(input, root, root, nodes);
+// What the connection of an input of a shader in `graph` (the document root, or a top-level nodegraph)
+// asks to compile: (element path, output); nothing when it is not connected to a node, a nodegraph output or
+// an output of the document or the graph (semantics/connections.h).
+std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& graph,
+                                                                 const Element& root, const GraphNodes& nodes) {
+    std::string prefix = &graph == &root ? std::string() : std::string(graph.name()) + "/";
+    Connection c = connectionOf(input, graph, root, nodes);
     switch (c.kind) {
-        case Connection::Kind::Node: return std::pair{std::string(c.node->name()), std::string(c.outputName)};
+        case Connection::Kind::Node: return std::pair{prefix + std::string(c.node->name()), std::string(c.outputName)};
         case Connection::Kind::GraphOutput:
             return std::pair{std::string(c.nodeGraph->name()) + "/" + std::string(c.output->name()), std::string()};
-        case Connection::Kind::DocumentOutput: return std::pair{std::string(c.output->name()), std::string()};
+        case Connection::Kind::DocumentOutput: {
+            bool inGraph = false;
+            for (const Element& o : graph.children) inGraph = inGraph || &o == c.output;
+            return std::pair{(inGraph ? prefix : std::string()) + std::string(c.output->name()), std::string()};
+        }
         default: return std::nullopt;
     }
 }
+
+// A shader to bake: the material it is baked for ($MATERIAL), the node, and the graph holding it.
+struct Shader {
+    std::string material;
+    const Element* shader = nullptr;
+    const Element* graph = nullptr;
+};
 
 // After a failure nothing was renamed into place: the report must not list images as written.
 void dropWrittenImages(BakeResult& result) {
@@ -147,7 +161,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
 
     // What to bake: materials (each with its shaders), one shader, or one node or graph output.
     std::vector<const Element*> materials;
-    std::vector<std::pair<std::string, const Element*>> shaders;  // (name for $MATERIAL, shader node)
+    std::vector<Shader> shaders;
     std::vector<Item> items;
     bool single = false;
     if (options.element.empty()) {
@@ -160,7 +174,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         if (options.element.find('/') == std::string::npos && top->type() == "material") {
             materials.push_back(top);
         } else if (options.element.find('/') == std::string::npos && isShaderType(top->type())) {
-            shaders.emplace_back(std::string(top->name()), top);
+            shaders.push_back(Shader{std::string(top->name()), top, &document.root});
         } else {
             single = true;
             Item item;
@@ -171,16 +185,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     }
     for (const Element* m : materials) {
         std::vector<const Element*> unresolved;
-        for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved)) {
-            if (s.graph != &document.root) {
-                fail(makeError("bake/nested-shader",
-                               fmt::format("material '{}' uses shader '{}' inside nodegraph '{}', which mxbake cannot bake yet",
-                                           m->name(), s.shader->name(), s.graph->name()),
-                               s.input->location));
-                continue;
-            }
-            shaders.emplace_back(std::string(m->name()), s.shader);
-        }
+        for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved))
+            shaders.push_back(Shader{std::string(m->name()), s.shader, s.graph});
         for (const Element* in : unresolved)
             fail(makeError("bake/no-shader", fmt::format("material '{}': its input '{}' names no shader node", m->name(), in->name()),
                            in->location));
@@ -189,7 +195,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     // The baked document relies only on the standard libraries: a shader whose nodedef is the document's
     // own, a studio library's (--library) or unknown cannot be carried over.
     std::set<const Element*> rejected;
-    for (const auto& [name, shader] : shaders) {
+    for (const auto& [name, shader, graph] : shaders) {
         std::string why;
         const Element* nodedef = lookup.nodedefFor(*shader, why);
         if (!nodedef) {
@@ -206,16 +212,17 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     }
     std::set<const Element*> collected;
     GraphNodes nodes;
-    for (const auto& [name, shader] : shaders) {
+    for (const auto& [name, shader, graph] : shaders) {
         // A shader shared by several materials is baked once, named after the first of them.
         if (rejected.count(shader) || !collected.insert(shader).second) continue;
         for (const Element* in : shader->childElements("input")) {
-            if (!compileTarget(*in, document.root, nodes)) continue;
+            if (!compileTarget(*in, *graph, document.root, nodes)) continue;
             Item item;
             item.material = name;
             item.input = std::string(in->name());
             item.type = std::string(in->type());
             item.shader = shader;
+            item.graph = graph;
             item.location = in->location;
             items.push_back(std::move(item));
         }
@@ -225,7 +232,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     for (Item& item : items) {
         std::string path, output;
         if (item.shader) {
-            auto connection = compileTarget(*item.shader->findChild(item.input), document.root, nodes);
+            auto connection = compileTarget(*item.shader->findChild(item.input), *item.graph, document.root, nodes);
             path = connection->first;
             output = connection->second;
         } else {
@@ -403,7 +410,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     if (result.status == BakeResult::Status::Ok && !single) {
         std::vector<BakedShader> baked;
         std::set<const Element*> seen;
-        for (const auto& [name, shader] : shaders) {
+        for (const auto& [name, shader, graph] : shaders) {
             if (!seen.insert(shader).second) continue;
             BakedShader s{shader, {}};
             for (const Item& item : items) {
