@@ -71,8 +71,6 @@ const char* const kLama =
     "bake; MaterialX's baker cannot either (it copies such an input unbaked, naming a node its baked document lacks)";
 const char* const kLegacyLama =
     "bxdf/lama is not embedded yet; the document is 1.38, so mxlint only notes spec/legacy-version and it counts as clean";
-const char* const kVworld =
-    "the compiler takes any defaultgeomprop ending in \"world\" for P/N/T/Bworld: nprlib's Vworld geompropdef is never looked up";
 const char* const kSourceCode =
     "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
 const char* const kClipped =
@@ -101,13 +99,10 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sheen.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
-        {"TestSuite/nprlib/edge_brighten.mtlx", "edge_brighten/out", kCompiles | kBakes, kVworld},
 
         {"TestSuite/stdlib/structs/struct_texcoord.mtlx", "*", kCompiles | kBakes, kSourceCode},
         {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kCompiles | kBakes, kSourceCode},
 
-        {"TestSuite/stdlib/defaultgeomprop/defaultgeomprop.mtlx", "*", kCompiles | kBakes,
-         "a compound nodegraph's input with only a defaultgeomprop binds nothing: 'checkerboard1/out' has no output"},
         {"TestSuite/stdlib/nodegraphs/cascade_nodegraphs.mtlx", "*", kCompiles | kBakes,
          "an output or interface input connected to another nodegraph's output is compiled as a <nodegraph> node"},
         {"TestSuite/stdlib/organization/organization.mtlx", "dot_filename/out", kCompiles | kBakes,
@@ -129,12 +124,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
          "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
 
-        {"TestSuite/pbrlib/multioutput/multioutput.mtlx", "multioutput_test5", kRoundTrips,
-         "mxbake does not follow a shader input's output= to a top-level <output>: nothing is baked, and the baked "
-         "document keeps output= naming an output it does not hold"},
-        {"TestSuite/pbrlib/surfaceshader/surfacematerial_with_graph.mtlx", "*", kRoundTrips,
-         "mxbake does not follow a material's shader from a nodegraph output: nothing is baked, and the baked "
-         "document keeps nodegraph= naming a graph it does not hold"},
         {"TestSuite/stdlib/definition/surfacematerial_definition.mtlx", "*", kRoundTrips, kMaterialNode},
         {"TestSuite/stdlib/materials/material_node_discovery.mtlx", "*", kRoundTrips, kMaterialNode},
         {"TestSuite/stdlib/nodegraphs/top_level_input.mtlx", "surfacematerial", kRoundTrips,

@@ -106,3 +106,20 @@ TEST_CASE("bake failures: bad options are usage errors") {
     CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
     CHECK(scratch.files(scratch.root).empty());
 }
+
+TEST_CASE("bake failures: a material whose shader input names no node says so and writes nothing") {
+    Scratch scratch;
+    Document doc = document(R"(
+  <surfacematerial name="M2" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="nosuch" />
+  </surfacematerial>)", (scratch.root / "noshader.mtlx").string());
+    BakeOptions options;
+    options.output = scratch.root / "out";
+    options.width = options.height = 8;
+    BakeResult r = bake::bake(doc, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    INFO(messages(r));
+    CHECK(messages(r).find("noshader.mtlx:5:5: error: material 'M2': its input 'surfaceshader' names no shader node [bake/no-shader]") !=
+          std::string::npos);
+    CHECK(scratch.files(scratch.root).empty());
+}

@@ -9,7 +9,7 @@
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
-#include "mxkit/library/document_definitions.h"
+#include "mxkit/semantics/resolution.h"
 #include "mxkit/resolve/loader.h"
 
 using namespace mxkit;

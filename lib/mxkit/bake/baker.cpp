@@ -20,8 +20,9 @@
 #include "mxkit/flatten/inline_includes.h"
 #include "mxkit/flatten/unused_definitions.h"
 #include "mxkit/io/writer.h"
-#include "mxkit/library/document_definitions.h"
 #include "mxkit/model/wording.h"
+#include "mxkit/semantics/connections.h"
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit::bake {
 
@@ -46,9 +47,6 @@ Diagnostic makeError(std::string code, std::string message, SourceLocation locat
     return d;
 }
 
-bool isShaderType(std::string_view type) {
-    return type.size() > 6 && type.substr(type.size() - 6) == "shader";
-}
 // Types an <image> node can return.
 bool isImageType(std::string_view type) {
     return type == "float" || type == "color3" || type == "color4" || type == "vector2" || type == "vector3" ||
@@ -69,6 +67,7 @@ struct Item {
     std::string material, input, type;
     std::string output;               // a single bake's output of a multi-output node
     const Element* shader = nullptr;  // null for a single bake
+    const Element* graph = nullptr;   // the graph holding the shader
     SourceLocation location;
     std::optional<eval::Program> program;
     bool folded = false;
@@ -82,17 +81,32 @@ struct Job {
     std::string documentFile;  // the file as the baked document names it ("<UDIM>" where tiled)
 };
 
-// What the connection of a shader input asks to compile: (element path, output); nothing when unconnected.
-std::optional<std::pair<std::string, std::string>> connectionOf(const Element& input) {
-    if (std::string_view graph = input.attribute("nodegraph"); !graph.empty()) {
-        std::string_view out = input.attribute("output");
-        if (out.empty()) return std::pair{std::string(graph), std::string()};
-        return std::pair{std::string(graph) + "/" + std::string(out), std::string()};
+// What the connection of an input of a shader in `graph` (the document root, or a top-level nodegraph)
+// asks to compile: (element path, output); nothing when it is not connected to a node, a nodegraph output or
+// an output of the document or the graph (semantics/connections.h).
+std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& graph,
+                                                                 const Element& root, const GraphNodes& nodes) {
+    std::string prefix = &graph == &root ? std::string() : std::string(graph.name()) + "/";
+    Connection c = connectionOf(input, graph, root, nodes);
+    switch (c.kind) {
+        case Connection::Kind::Node: return std::pair{prefix + std::string(c.node->name()), std::string(c.outputName)};
+        case Connection::Kind::GraphOutput:
+            return std::pair{std::string(c.nodeGraph->name()) + "/" + std::string(c.output->name()), std::string()};
+        case Connection::Kind::DocumentOutput: {
+            bool inGraph = false;
+            for (const Element& o : graph.children) inGraph = inGraph || &o == c.output;
+            return std::pair{(inGraph ? prefix : std::string()) + std::string(c.output->name()), std::string()};
+        }
+        default: return std::nullopt;
     }
-    if (std::string_view node = input.attribute("nodename"); !node.empty())
-        return std::pair{std::string(node), std::string(input.attribute("output"))};
-    return std::nullopt;
 }
+
+// A shader to bake: the material it is baked for ($MATERIAL), the node, and the graph holding it.
+struct Shader {
+    std::string material;
+    const Element* shader = nullptr;
+    const Element* graph = nullptr;
+};
 
 // What the baked document takes over from the source, with every filename value made absolute by flatten's
 // rebaseFilenames (fileprefix folded, each value located from the file its element came from), so that it
@@ -189,7 +203,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
 
     // What to bake: materials (each with its shaders), one shader, or one node or graph output.
     std::vector<const Element*> materials;
-    std::vector<std::pair<std::string, const Element*>> shaders;  // (name for $MATERIAL, shader node)
+    std::vector<Shader> shaders;
     std::vector<Item> items;
     bool single = false;
     if (options.element.empty()) {
@@ -207,7 +221,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         if (options.element.find('/') == std::string::npos && top->type() == "material") {
             materials.push_back(top);
         } else if (options.element.find('/') == std::string::npos && isShaderType(top->type())) {
-            shaders.emplace_back(std::string(top->name()), top);
+            shaders.push_back(Shader{std::string(top->name()), top, &document.root});
         } else {
             single = true;
             Item item;
@@ -217,18 +231,14 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             items.push_back(std::move(item));
         }
     }
-    for (const Element* m : materials)
-        for (const Element* in : m->childElements("input")) {
-            if (!isShaderType(in->type()) || in->attribute("nodename").empty()) continue;
-            const Element* shader = document.root.findChild(in->attribute("nodename"));
-            if (!shader) {
-                fail(makeError("bake/no-shader", fmt::format("material '{}' names shader '{}', which does not exist", m->name(),
-                                                             in->attribute("nodename")),
-                               in->location));
-                continue;
-            }
-            shaders.emplace_back(std::string(m->name()), shader);
-        }
+    for (const Element* m : materials) {
+        std::vector<const Element*> unresolved;
+        for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved))
+            shaders.push_back(Shader{std::string(m->name()), s.shader, s.graph});
+        for (const Element* in : unresolved)
+            fail(makeError("bake/no-shader", fmt::format("material '{}': its input '{}' names no shader node", m->name(), in->name()),
+                           in->location));
+    }
 
     // The baked document relies on the standard libraries and carries the document's own definitions that
     // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library
@@ -236,7 +246,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     DocumentDefinitions definitions(document, libraries);
     bool ownShaders = false;
     std::set<const Element*> rejected;
-    for (const auto& [name, shader] : shaders) {
+    for (const auto& [name, shader, graph] : shaders) {
         std::string why;
         DocumentDefinitions::Found found = definitions.nodedefFor(*shader, why);
         if (!found) {
@@ -255,16 +265,18 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
     }
     std::set<const Element*> collected;
-    for (const auto& [name, shader] : shaders) {
+    GraphNodes nodes;
+    for (const auto& [name, shader, graph] : shaders) {
         // A shader shared by several materials is baked once, named after the first of them.
         if (rejected.count(shader) || !collected.insert(shader).second) continue;
         for (const Element* in : shader->childElements("input")) {
-            if (!connectionOf(*in)) continue;
+            if (!compileTarget(*in, *graph, document.root, nodes)) continue;
             Item item;
             item.material = name;
             item.input = std::string(in->name());
             item.type = std::string(in->type());
             item.shader = shader;
+            item.graph = graph;
             item.location = in->location;
             items.push_back(std::move(item));
         }
@@ -274,7 +286,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     for (Item& item : items) {
         std::string path, output;
         if (item.shader) {
-            auto connection = connectionOf(*item.shader->findChild(item.input));
+            auto connection = compileTarget(*item.shader->findChild(item.input), *item.graph, document.root, nodes);
             path = connection->first;
             output = connection->second;
         } else {
@@ -460,17 +472,22 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     if (result.status == BakeResult::Status::Ok && !single) {
         std::vector<const Element*> copies;
         std::set<const Element*> seen;
-        for (const auto& [name, shader] : shaders)
-            if (seen.insert(shader).second) copies.push_back(shader);
+        // Shaders inside a nodegraph are taken with their graph, so that the copied materials still reach
+        // them (materialShaders on the copy); makeBakedDocument moves them to the top level.
+        for (const auto& [name, shader, graph] : shaders) {
+            const Element* copy = graph == &document.root ? shader : graph;
+            if (seen.insert(copy).second) copies.push_back(copy);
+        }
         copies.insert(copies.end(), materials.begin(), materials.end());
         Document taken = takenFromSource(document, copies, ownShaders, searchPath, result.diagnostics);
         std::vector<const Element*> takenMaterials;
         for (const Element* m : materials) takenMaterials.push_back(taken.root.findChild(m->name()));
         std::vector<BakedShader> baked;
         seen.clear();
-        for (const auto& [name, shader] : shaders) {
+        for (const auto& [name, shader, graph] : shaders) {
             if (!seen.insert(shader).second) continue;
-            BakedShader s{taken.root.findChild(shader->name()), {}};
+            const Element* holder = graph == &document.root ? &taken.root : taken.root.findChild(graph->name());
+            BakedShader s{holder ? holder->findChild(shader->name()) : nullptr, {}};
             for (const Item& item : items) {
                 if (item.shader != shader) continue;
                 BakedInput in;
@@ -488,7 +505,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             }
             baked.push_back(std::move(s));
         }
-        Document bakedDocument = makeBakedDocument(document, takenMaterials, baked, working);
+        Document bakedDocument = makeBakedDocument(taken, takenMaterials, baked, working);
         if (ownShaders) carryDefinitions(taken, bakedDocument, libraries);
         std::error_code absoluteError;
         writeFilenames(bakedDocument, PathStyle::Relative, std::filesystem::absolute(options.output, absoluteError));

@@ -57,10 +57,17 @@ void Findings::addAt(SourceLocation where, std::string message, std::string elem
     items_.push_back(std::move(f));
 }
 
+namespace {
+const Document& emptyDocument() {
+    static const Document empty;
+    return empty;
+}
+}  // namespace
+
 Definitions::Definitions(const LibrarySet& libraries, const Document* document)
-    : libraries_(&libraries), document_(document), types_(&libraries.types()) {
-    if (document) own_.addBorrowedDocument(*document);
-    for (const TypeDef& t : own_.typeDefs()) types_.add(t);
+    : definitions_(document ? *document : emptyDocument(), libraries, DocumentDefinitions::Borrow{}),
+      document_(document), types_(&libraries.types()) {
+    for (const TypeDef& t : own().typeDefs()) types_.add(t);
 }
 
 bool Definitions::knownType(std::string_view type) const {
@@ -73,9 +80,9 @@ const std::vector<const NodeDef*>& Definitions::nodeDefsFor(std::string_view cat
     auto found = nodeDefsFor_.find(category);
     if (found != nodeDefsFor_.end()) return found->second;
     std::vector<const NodeDef*>& all = nodeDefsFor_[std::string(category)];
-    all = own_.nodeDefsFor(category);
-    for (const NodeDef* n : libraries_->nodeDefsFor(category))
-        if (!own_.nodeDef(n->name)) all.push_back(n);
+    all = own().nodeDefsFor(category);
+    for (const NodeDef* n : libraries().nodeDefsFor(category))
+        if (!own().nodeDef(n->name)) all.push_back(n);
     // (A nodedef's own namespace= qualifies its node when definitions are indexed: library/document_index.cpp.)
     return all;
 }
@@ -103,99 +110,60 @@ const NodeDef* Definitions::nodeDefOfGraph(const Element& graph) const {
 }
 
 const NodeDef* Definitions::nodeDef(std::string_view name) const {
-    if (const NodeDef* n = own_.nodeDef(name)) return n;
-    return libraries_->nodeDef(name);
+    if (const NodeDef* n = own().nodeDef(name)) return n;
+    return libraries().nodeDef(name);
 }
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
     auto found = resolved_.find(&node);
-    if (found == resolved_.end()) found = resolved_.emplace(&node, resolveUncached(node)).first;
+    if (found == resolved_.end()) found = resolved_.emplace(&node, definitions_.resolve(node)).first;
     return found->second;
-}
-
-NodeDefResolution Definitions::resolveUncached(const Element& node) const {
-    // A node instance's tokens are its own (for filename substitution), not part of its signature, as
-    // MaterialX matches nodedefs on inputs only.
-    bool hasTokens = false;
-    for (const Element& c : node.children) hasTokens = hasTokens || (c.isElement() && c.is("token"));
-    if (hasTokens) {
-        Element withoutTokens = node;
-        withoutTokens.children.erase(std::remove_if(withoutTokens.children.begin(), withoutTokens.children.end(),
-                                                    [](const Element& c) { return c.isElement() && c.is("token"); }),
-                                     withoutTokens.children.end());
-        return resolveUncached(withoutTokens);
-    }
-    // An explicit nodedef= may name a library nodedef from a document that defines others.
-    if (node.hasAttribute("nodedef")) {
-        NodeDefResolution r;
-        if (const NodeDef* n = nodeDef(node.attribute("nodedef"))) {
-            r.nodedef = n;
-            r.via = NodeDefResolution::Via::Explicit;
-            return r;
-        }
-        return libraries_->resolveNodeDef(node);
-    }
-    NodeDefResolution own = own_.resolveNodeDef(node);
-    if (own.nodedef) return own;
-    NodeDefResolution library = libraries_->resolveNodeDef(node);
-    if (library.nodedef || node.category.find(':') == std::string::npos) return library;
-    // A namespaced category whose nodedef carries the namespace itself: match on the output type.
-    for (const NodeDef* n : nodeDefsFor(node.category)) {
-        std::vector<PortDef> outputs = allOutputs(*n);
-        std::string type = outputs.size() == 1 ? outputs[0].type : "multioutput";
-        if (type == node.type()) {
-            library.nodedef = n;
-            library.via = NodeDefResolution::Via::Signature;
-            return library;
-        }
-    }
-    return library;
 }
 
 const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const {
     auto found = allInputs_.find(&nodedef);
     if (found != allInputs_.end()) return found->second;
     std::vector<PortDef>& inputs = allInputs_[&nodedef];
-    if (own_.nodeDef(nodedef.name) != &nodedef) {
-        inputs = libraries_->allInputs(nodedef);
+    if (own().nodeDef(nodedef.name) != &nodedef) {
+        inputs = libraries().allInputs(nodedef);
         return inputs;
     }
-    inputs = own_.allInputs(nodedef);
+    inputs = own().allInputs(nodedef);
     // A document's nodedef may inherit from a library's.
-    std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+    std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
     const NodeDef* last = chain.empty() ? &nodedef : chain.back();
     if (!last->inherit.empty())
-        if (const NodeDef* base = libraries_->nodeDef(last->inherit))
-            for (const PortDef& p : libraries_->allInputs(*base))
+        if (const NodeDef* base = libraries().nodeDef(last->inherit))
+            for (const PortDef& p : libraries().allInputs(*base))
                 if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
                     inputs.push_back(p);
     return inputs;
 }
 
 std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const {
-    if (own_.nodeDef(nodedef.name) == &nodedef) {
-        std::vector<PortDef> outputs = own_.allOutputs(nodedef);
-        std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+    if (own().nodeDef(nodedef.name) == &nodedef) {
+        std::vector<PortDef> outputs = own().allOutputs(nodedef);
+        std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
         const NodeDef* last = chain.empty() ? &nodedef : chain.back();
         if (outputs.empty() && !last->inherit.empty())
-            if (const NodeDef* base = libraries_->nodeDef(last->inherit)) return libraries_->allOutputs(*base);
+            if (const NodeDef* base = libraries().nodeDef(last->inherit)) return libraries().allOutputs(*base);
         return outputs;
     }
-    return libraries_->allOutputs(nodedef);
+    return libraries().allOutputs(nodedef);
 }
 
 const Element* Definitions::element(std::string_view name) const {
-    if (const Element* e = own_.element(name)) return e;
-    return libraries_->element(name);
+    if (const Element* e = own().element(name)) return e;
+    return libraries().element(name);
 }
 
 const std::vector<const Element*>& Definitions::elements(std::string_view category) const {
     auto found = elements_.find(category);
     if (found != elements_.end()) return found->second;
     std::vector<const Element*>& all = elements_[std::string(category)];
-    all = own_.elements(category);
-    for (const Element* e : libraries_->elements(category))
-        if (!own_.element(e->name())) all.push_back(e);
+    all = own().elements(category);
+    for (const Element* e : libraries().elements(category))
+        if (!own().element(e->name())) all.push_back(e);
     return all;
 }
 

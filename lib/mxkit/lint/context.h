@@ -18,6 +18,7 @@
 #include "mxkit/model/types.h"
 #include "mxkit/resolve/loader.h"
 #include "mxkit/resolve/search_path.h"
+#include "mxkit/semantics/resolution.h"
 
 namespace mxkit::lint {
 
@@ -88,18 +89,23 @@ private:
     std::vector<Finding> items_;
 };
 
-// A document's own definitions in front of the libraries': how names resolve for the linted file.
+// A document's own definitions in front of the libraries': how names resolve for the linted file. Nodes
+// resolve as every tool resolves them (semantics/resolution.h); the answers are kept while the file is linted.
 class Definitions {
 public:
     Definitions(const LibrarySet& libraries, const Document* document);
-    const LibrarySet& libraries() const { return *libraries_; }
-    const LibrarySet& own() const { return own_; }
+    const LibrarySet& libraries() const { return definitions_.libraries(); }
+    const LibrarySet& own() const { return definitions_.own(); }
     const TypeTable& types() const { return types_; }
     bool knownType(std::string_view type) const;
     // Nodedefs for a node category, the document's first.
     const std::vector<const NodeDef*>& nodeDefsFor(std::string_view category) const;
     const NodeDef* nodeDef(std::string_view name) const;
     NodeDefResolution resolveNodeDef(const Element& node) const;
+    // The implementation of a nodedef for a target (DocumentDefinitions::implementationFor).
+    const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const {
+        return definitions_.implementationFor(nodedefName, target);
+    }
     // The nodedef a nodegraph implements: its nodedef attribute, else an <implementation nodegraph=...>.
     const NodeDef* nodeDefOfGraph(const Element& graph) const;
     const std::vector<PortDef>& allInputs(const NodeDef& nodedef) const;
@@ -109,11 +115,9 @@ public:
     const std::vector<const Element*>& elements(std::string_view category) const;
 
 private:
-    NodeDefResolution resolveUncached(const Element& node) const;
-
-    const LibrarySet* libraries_;
-    const Document* document_;
-    LibrarySet own_;  // indexes the document in place: a Definitions lives shorter than its document
+    // Indexes the document in place: a Definitions lives shorter than its document.
+    DocumentDefinitions definitions_;
+    const Document* document_;  // null when the file could not be read
     TypeTable types_;
     // Several rules ask the same questions of every node; the answers do not change while a file is linted.
     mutable std::unordered_map<const Element*, NodeDefResolution> resolved_;
