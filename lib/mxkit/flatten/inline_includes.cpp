@@ -5,6 +5,7 @@
 #include "mxkit/library/core_libraries.h"
 #include "mxkit/resolve/canonical_path.h"
 #include "mxkit/resolve/loader.h"
+#include "mxkit/semantics/upgrade.h"
 
 namespace mxkit {
 
@@ -76,6 +77,7 @@ std::vector<Element> Inliner::include(const Element& inc, const Document& from, 
     }
     if (!read.document) return {};
     Document& included = *read.document;
+    upgradeDocument(included);
     chain.push_back(canonical);
     expand(included.root, included, chain);
     chain.pop_back();
@@ -130,6 +132,7 @@ InlineResult inlineIncludes(const fs::path& file, const SearchPath& searchPath, 
     result.diagnostics = std::move(read.diagnostics);
     if (!read.document) return result;
     result.document = std::move(read.document);
+    upgradeDocument(*result.document);  // a flattened legacy document is written as 1.39
     Inliner inliner(searchPath, options, result);
     fs::path top = canonicalPath(file);
     inliner.seen.insert(top);

@@ -137,8 +137,11 @@ struct LintContext {
     const SearchPath* searchPath = nullptr;
     const LintConfig* config = nullptr;
     std::vector<std::string> targets;   // --target and the configuration's targets
-    // The document is older than MaterialX 1.39: MaterialX upgrades it on reading (renamed nodes, inputs,
-    // colour spaces), so the rules that check it against the 1.39 definitions skip it (spec/legacy-version).
+    // The version the file was written in, when it is older than 1.39 and was upgraded on reading
+    // (semantics/upgrade.h): every rule then sees the 1.39 document MaterialX reads (spec/legacy-version).
+    std::string upgradedFrom;
+    // The document is older than 1.39 in a version no upgrade starts from (before 1.22, 1.27 - 1.33): the
+    // rules that check it against the 1.39 definitions skip it (spec/legacy-version).
     bool legacy = false;
     // The name paths of the elements of `document` and `raw`.
     const ElementPaths* paths = nullptr;

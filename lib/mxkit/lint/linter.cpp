@@ -14,6 +14,7 @@
 #include "mxkit/io/reader.h"
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/resolve/canonical_path.h"
+#include "mxkit/semantics/upgrade.h"
 
 namespace fs = std::filesystem;
 
@@ -462,9 +463,14 @@ FileLint Linter::lintFile(const fs::path& file) {
     // A file of a library is in its library set already (as read, immutable): linted from there when
     // expanding includes would not change it, instead of being read a second time.
     std::optional<SharedRead> shared = sharedLibraryRead(file, options_.load.limits);
-    if (shared && shared->document && hasIncludes(*shared->document)) shared.reset();
+    // A legacy file is linted upgraded, as MaterialX reads it; a library's shared read is the file as written.
+    if (shared && shared->document &&
+        (hasIncludes(*shared->document) || isLegacyVersion(shared->document->version())))
+        shared.reset();
     ReadResult read;
     if (!shared) read = readDocumentFromFile(file, options_.load.limits);
+    UpgradeResult upgrade;
+    if (read.document) upgrade = upgradeDocument(*read.document);
     if (shared) {
         loaded.diagnostics = shared->diagnostics;
         loaded.files.push_back(shared->document ? fs::path(shared->document->path()) : file);
@@ -493,12 +499,8 @@ FileLint Linter::lintFile(const fs::path& file) {
     if (context.document) paths.addRoot(context.document->root);
     if (context.raw && context.raw != context.document) paths.addRoot(context.raw->root);
     context.paths = &paths;
-    if (context.document) {
-        std::string_view version = context.document->version();
-        int major = 0, minor = 0;
-        if (std::sscanf(std::string(version).c_str(), "%d.%d", &major, &minor) == 2)
-            context.legacy = major < 1 || (major == 1 && minor < 39);
-    }
+    if (upgrade.status == UpgradeStatus::Upgraded) context.upgradedFrom = upgrade.fromVersion;
+    context.legacy = upgrade.status == UpgradeStatus::Unsupported;
     std::optional<Definitions> definitions;
     if (context.document) {
         definitions.emplace(*context.libraries, context.document);

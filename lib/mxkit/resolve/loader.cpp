@@ -1,6 +1,7 @@
 #include "mxkit/resolve/loader.h"
 
 #include "mxkit/resolve/canonical_path.h"
+#include "mxkit/semantics/upgrade.h"
 
 #include <algorithm>
 #include <set>
@@ -106,6 +107,7 @@ std::vector<Element> Expander::include(const Element& inc, const Document& from,
     }
     if (!read.document) return {};
     Document& included = *read.document;
+    upgradeDocument(included);  // each file from its own version, as MaterialX reads an included one
     for (Diagnostic& d : included.leniencies) result_.document->leniencies.push_back(d);
 
     chain.push_back({canonical, inc.location});
@@ -176,6 +178,7 @@ LoadResult loadDocument(const std::filesystem::path& path, const SearchPath& sea
         result.diagnostics = std::move(read.diagnostics);
         return result;
     }
+    upgradeDocument(*read.document);
     LoadResult result = expandIncludes(std::move(*read.document), searchPath, options);
     result.diagnostics.insert(result.diagnostics.begin(), read.diagnostics.begin(), read.diagnostics.end());
     return result;

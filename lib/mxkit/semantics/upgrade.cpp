@@ -17,6 +17,11 @@ std::optional<std::pair<int, int>> parseVersion(std::string_view version) {
     return std::nullopt;
 }
 
+bool isLegacyVersion(std::string_view version) {
+    std::optional<std::pair<int, int>> parsed = parseVersion(version);
+    return parsed && *parsed < std::make_pair(1, 39);
+}
+
 namespace {
 
 // ---- The model as the steps see it ---------------------------------------------------------------------
@@ -1027,8 +1032,8 @@ UpgradeResult upgradeDocument(Document& document) {
     Attribute* version = document.root.findAttribute("version");
     if (!version) return result;
     result.fromVersion = version->value;
+    if (!isLegacyVersion(version->value)) return result;
     std::optional<std::pair<int, int>> parsed = parseVersion(version->value);
-    if (!parsed || *parsed >= std::make_pair(1, 39)) return result;
     int minor = parsed->second;
     bool startsChain = parsed->first == 1 && std::any_of(std::begin(kSteps), std::end(kSteps),
                                                           [&](const Step& s) { return s.fromMinor == minor; });

@@ -20,6 +20,9 @@ inline constexpr std::string_view kCurrentVersion = "1.39";
 // "1.38" -> {1, 38}; nothing when the text is no "major.minor".
 std::optional<std::pair<int, int>> parseVersion(std::string_view version);
 
+// Older than 1.39 (a version that parses and is below it).
+bool isLegacyVersion(std::string_view version);
+
 enum class UpgradeStatus {
     Current,      // 1.39 or newer, or no version attribute (MaterialX takes such a document as current)
     Upgraded,     // was older, is now 1.39
