@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs, paths, libraries, selectLists, ignoreLists, targets;
     std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile, threadsText = "0";
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
-    bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false, fix = false;
+    bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false, fix = false, diff = false;
     app.add_option("PATH", inputs, "Files and folders to lint (folders are searched recursively for *.mtlx)");
     app.add_option("--format", format, "Report format: text, json, sarif, github (markdown: with --list-rules)")
         ->check(CLI::IsMember({"text", "json", "sarif", "github", "markdown"}));
@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
     app.add_option("--explain", explain, "Explain a rule: what, why, example, fix")->type_name("RULE");
     app.add_option("--baseline", baselineFile, "Hide the findings recorded in FILE (see --write-baseline)")->type_name("FILE");
     app.add_option("--write-baseline", writeBaselineFile, "Record the current findings in FILE and exit 0")->type_name("FILE");
-    app.add_flag("--fix", fix, "Apply the safe fixes in place (renames of misnamed definitions, with their references), then report what remains");
+    app.add_flag("--fix", fix, "Apply the safe fixes in place (renames of misnamed definitions, with their references; a legacy document rewritten as 1.39), then report what remains");
+    app.add_flag("--diff", diff, "Print what --fix would change, as a unified diff, and write nothing (exit 1 when there is a change)");
     app.add_flag("--warnings-as-errors", warningsAsErrors, "Treat warning-level findings as errors");
     app.add_option("--threads", threadsText, "Lint N files at once (default 0: one per core); the report is the same")->type_name("N");
     app.add_flag("-q,--quiet", quiet, "Print nothing but error-level findings");
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
     if (format == "markdown" && !listRulesFlag) return usageError("--format markdown is only for --list-rules");
     if (noConfig && !configFile.empty()) return usageError("--config and --no-config contradict each other");
     if (fix && !writeBaselineFile.empty()) return usageError("--fix and --write-baseline contradict each other");
+    if (diff && !writeBaselineFile.empty()) return usageError("--diff and --write-baseline contradict each other");
     int threads = 0;
     if (!cli::parseInt(threadsText, threads) || threads < 0)
         return usageError(fmt::format("--threads '{}' is not a whole number >= 0", threadsText));
@@ -279,22 +281,31 @@ int main(int argc, char** argv) {
     };
     lintAll();
     if (fatal) return couldNotRun(*fatal);
-    if (fix) {
+    if (fix || diff) {
         // Only what would be reported is fixed: baselined findings stay as they are.
         std::vector<Finding> fixable = report.findings;
         if (!baselineFile.empty()) {
             BaselineResult read = readBaseline(baselineFile);
             if (read.baseline) fixable = applyBaseline(*read.baseline, std::move(fixable));
         }
-        FixResult fixed = applyFixes(fixable);
+        FixOptions fixOptions;
+        fixOptions.write = !diff;
+        FixResult fixed = applyFixes(fixable, fixOptions);
         // What changed is printed unless -q; what could not be done always is.
         if (!quiet) {
             for (const std::string& line : fixed.renamed) fmt::print(stderr, "mxlint: {}\n", line);
+            for (const std::string& line : fixed.upgraded) fmt::print(stderr, "mxlint: {}\n", line);
             for (const std::string& line : fixed.written) fmt::print(stderr, "mxlint: {}\n", line);
         }
         for (const std::string& line : fixed.skipped) fmt::print(stderr, "mxlint: {}\n", line);
         for (const Diagnostic& d : fixed.errors) fmt::print(stderr, "mxlint: error: {}\n", d.message);
         if (!fixed.errors.empty()) return cli::kExitUsage;
+        if (diff) {
+            std::string text;
+            for (const FixResult::Change& c : fixed.changes) text += unifiedDiff(c.before, c.after, displayPath(c.file.string()));
+            if (!emit(outputFile, text)) return cli::kExitUsage;
+            return fixed.changes.empty() ? cli::kExitOk : cli::kExitFindings;
+        }
         // Report what remains: the files as they are now, read afresh.
         if (!fixed.written.empty()) {
             lintAll();

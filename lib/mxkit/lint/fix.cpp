@@ -1,6 +1,7 @@
 #include "mxkit/lint/fix.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <set>
@@ -14,6 +15,7 @@
 #include "mxkit/io/writer.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/resolve/canonical_path.h"
+#include "mxkit/semantics/upgrade.h"
 
 namespace fs = std::filesystem;
 
@@ -34,6 +36,14 @@ std::string categoryOfRule(const std::string& rule) {
     if (rule == "naming/implementation") return "implementation";
     if (rule == "naming/nodegraph") return "nodegraph";
     return {};
+}
+
+Diagnostic fixError(const char* code, std::string message) {
+    Diagnostic d;
+    d.severity = Severity::Error;
+    d.code = code;
+    d.message = std::move(message);
+    return d;
 }
 
 std::optional<std::string> readText(const fs::path& file) {
@@ -102,8 +112,14 @@ std::size_t renameInText(std::string& text, const std::vector<Rename>& definedHe
     return edits.size();
 }
 
-FixResult applyFixes(const std::vector<Finding>& findings) {
+FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& options) {
     FixResult result;
+    // Each file's text as it was and as the fixes leave it, written once every fix is worked out.
+    struct Edit {
+        std::string before, after;
+        std::size_t count = 0;
+    };
+    std::map<fs::path, Edit> edits;
     // The renames per scope: a library folder, or a single file outside any library.
     struct Scope {
         std::vector<fs::path> files;
@@ -164,48 +180,172 @@ FixResult applyFixes(const std::vector<Finding>& findings) {
         if (accepted.empty()) continue;
         // Every file's new text first, then the writes: a folder that cannot be written stops the scope
         // before any file of it changes, so that definitions and references never disagree.
-        std::vector<std::pair<fs::path, std::string>> pending;
-        std::vector<std::size_t> counts;
+        std::vector<std::pair<fs::path, Edit>> pending;
         bool failed = false;
         for (const fs::path& file : scope.files) {
             std::optional<std::string> text = readText(file);
             if (!text) {
-                Diagnostic d;
-                d.severity = Severity::Error;
-                d.code = "fix/unreadable";
-                d.message = fmt::format("cannot read '{}' to update its references; nothing in its library was changed", file.string());
-                result.errors.push_back(std::move(d));
+                result.errors.push_back(fixError(
+                    "fix/unreadable",
+                    fmt::format("cannot read '{}' to update its references; nothing in its library was changed", file.string())));
                 failed = true;
                 break;
             }
             auto here = acceptedIn.find(file);
+            std::string before = *text;
             std::size_t changes = renameInText(*text, here == acceptedIn.end() ? std::vector<Rename>{} : here->second, accepted);
             if (changes == 0) continue;
             if (::access(file.parent_path().c_str(), W_OK) != 0) {
-                Diagnostic d;
-                d.severity = Severity::Error;
-                d.code = "fix/unwritable";
-                d.message = fmt::format("cannot write in '{}'; nothing in its library was changed", file.parent_path().string());
-                result.errors.push_back(std::move(d));
+                result.errors.push_back(fixError(
+                    "fix/unwritable",
+                    fmt::format("cannot write in '{}'; nothing in its library was changed", file.parent_path().string())));
                 failed = true;
                 break;
             }
-            pending.emplace_back(file, std::move(*text));
-            counts.push_back(changes);
+            pending.emplace_back(file, Edit{std::move(before), std::move(*text), changes});
         }
         if (failed) {
             result.renamed.resize(renamedBefore);
             continue;
         }
-        for (std::size_t k = 0; k < pending.size(); ++k) {
-            if (auto error = writeFileAtomically(pending[k].first, pending[k].second)) {
-                result.errors.push_back(*error);
-                continue;
-            }
-            result.written.push_back(fmt::format("wrote {} ({} change(s))", displayPath(pending[k].first.string()), counts[k]));
+        for (auto& [file, edit] : pending) edits[file] = std::move(edit);
+    }
+
+    // Legacy documents: rewritten as the 1.39 document they upgrade to (after any rename in them).
+    std::set<fs::path> upgradeSeen;
+    for (const Finding& f : findings) {
+        if (f.diagnostic.code != "spec/legacy-version" || !f.diagnostic.location.file) continue;
+        fs::path file = canonicalPath(f.diagnostic.location.path());
+        if (!upgradeSeen.insert(file).second) continue;
+        auto edited = edits.find(file);
+        std::optional<std::string> text = edited != edits.end() ? edited->second.after : readText(file);
+        if (!text) {
+            result.errors.push_back(fixError("fix/unreadable", fmt::format("cannot read '{}' to upgrade it", file.string())));
+            continue;
         }
+        ReadResult read = readDocumentFromString(*text, file.string());
+        if (!read.document) continue;  // the lint reported why it does not read
+        UpgradeResult upgrade = upgradeDocument(*read.document);
+        if (upgrade.status != UpgradeStatus::Upgraded) {
+            result.skipped.push_back(fmt::format("{}: not upgraded: MaterialX has no upgrade from version {}",
+                                                 displayPath(file.string()), upgrade.fromVersion));
+            continue;
+        }
+        if (options.write && ::access(file.parent_path().c_str(), W_OK) != 0) {
+            result.errors.push_back(fixError("fix/unwritable", fmt::format("cannot write in '{}' to upgrade '{}'",
+                                                                         file.parent_path().string(),
+                                                                         file.filename().string())));
+            continue;
+        }
+        Edit& edit = edits[file];
+        if (edit.count == 0) edit.before = *text;
+        edit.after = writeDocumentToString(*read.document);
+        ++edit.count;
+        result.upgraded.push_back(fmt::format("{}: upgraded from MaterialX {} to {}", displayPath(file.string()),
+                                              upgrade.fromVersion, kCurrentVersion));
+    }
+
+    for (auto& [file, edit] : edits) {
+        result.changes.push_back({file, edit.before, edit.after});
+        if (!options.write) continue;
+        if (auto error = writeFileAtomically(file, edit.after)) {
+            result.errors.push_back(*error);
+            continue;
+        }
+        result.written.push_back(fmt::format("wrote {} ({} change(s))", displayPath(file.string()), edit.count));
     }
     return result;
+}
+
+std::string unifiedDiff(const std::string& before, const std::string& after, const std::string& label) {
+    if (before == after) return {};
+    auto lines = [](const std::string& text) {
+        std::vector<std::string_view> out;
+        std::string_view rest(text);
+        while (!rest.empty()) {
+            std::size_t end = rest.find('\n');
+            std::size_t take = end == std::string_view::npos ? rest.size() : end + 1;
+            out.push_back(rest.substr(0, take));
+            rest.remove_prefix(take);
+        }
+        return out;
+    };
+    std::vector<std::string_view> a = lines(before), b = lines(after);
+    // The common head and tail cost nothing; the middle is matched by longest common subsequence when it
+    // is small enough for the table, else it is shown as replaced whole.
+    std::size_t head = 0;
+    while (head < a.size() && head < b.size() && a[head] == b[head]) ++head;
+    std::size_t tail = 0;
+    while (tail < a.size() - head && tail < b.size() - head && a[a.size() - 1 - tail] == b[b.size() - 1 - tail]) ++tail;
+    std::size_t n = a.size() - head - tail, m = b.size() - head - tail;
+    // ops: ' ' same, '-' only in before, '+' only in after, over the whole texts.
+    std::vector<char> ops(head, ' ');
+    if (n * m <= std::size_t(16) * 1024 * 1024) {
+        std::vector<std::uint32_t> table((n + 1) * (m + 1), 0);
+        auto at = [&](std::size_t i, std::size_t j) -> std::uint32_t& { return table[i * (m + 1) + j]; };
+        for (std::size_t i = n; i-- > 0;)
+            for (std::size_t j = m; j-- > 0;)
+                at(i, j) = a[head + i] == b[head + j] ? at(i + 1, j + 1) + 1 : std::max(at(i + 1, j), at(i, j + 1));
+        std::size_t i = 0, j = 0;
+        while (i < n || j < m) {
+            if (i < n && j < m && a[head + i] == b[head + j]) {
+                ops.push_back(' ');
+                ++i, ++j;
+            } else if (i < n && (j == m || at(i + 1, j) >= at(i, j + 1))) {
+                ops.push_back('-');
+                ++i;
+            } else {
+                ops.push_back('+');
+                ++j;
+            }
+        }
+    } else {
+        ops.insert(ops.end(), n, '-');
+        ops.insert(ops.end(), m, '+');
+    }
+    ops.insert(ops.end(), tail, ' ');
+
+    std::string out = "--- " + label + "\n+++ " + label + " (fixed)\n";
+    constexpr std::size_t kContext = 3;
+    std::size_t k = 0;
+    while (k < ops.size()) {
+        if (ops[k] == ' ') {
+            ++k;
+            continue;
+        }
+        // A hunk: from kContext lines before this change to kContext after the last change within reach.
+        std::size_t start = k >= kContext ? k - kContext : 0, end = k;
+        while (end < ops.size()) {
+            std::size_t same = 0;
+            while (end + same < ops.size() && ops[end + same] == ' ') ++same;
+            if (end + same == ops.size() || same > 2 * kContext) {
+                end = std::min(ops.size(), end + std::min(same, kContext));
+                break;
+            }
+            end += same;
+            while (end < ops.size() && ops[end] != ' ') ++end;
+        }
+        // Line numbers of the hunk's first line in each text.
+        std::size_t lineA = 0, lineB = 0;
+        for (std::size_t q = 0; q < start; ++q) {
+            if (ops[q] != '+') ++lineA;
+            if (ops[q] != '-') ++lineB;
+        }
+        std::size_t countA = 0, countB = 0;
+        std::string body;
+        for (std::size_t q = start, ia = lineA, ib = lineB; q < end; ++q) {
+            std::string_view line = ops[q] == '+' ? b[ib] : a[ia];
+            if (ops[q] != '+') ++ia, ++countA;
+            if (ops[q] != '-') ++ib, ++countB;
+            body += ops[q];
+            body += line;
+            if (line.empty() || line.back() != '\n') body += "\n\\ No newline at end of file\n";
+        }
+        out += fmt::format("@@ -{},{} +{},{} @@\n", countA ? lineA + 1 : lineA, countA, countB ? lineB + 1 : lineB, countB);
+        out += body;
+        k = end;
+    }
+    return out;
 }
 
 }  // namespace mxkit::lint

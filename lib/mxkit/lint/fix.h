@@ -15,12 +15,30 @@ namespace mxkit::lint {
 
 struct FixResult {
     std::vector<std::string> renamed;   // "file:line:col: renamed nodedef ND_a to ND_b"
+    std::vector<std::string> upgraded;  // "FILE: upgraded from MaterialX 1.38 to 1.39"
     std::vector<std::string> skipped;   // renames not made, with the reason
     std::vector<std::string> written;   // "wrote FILE (N change(s))"
     std::vector<Diagnostic> errors;     // files that could not be read or written
+    // Every file the fixes change, with its text before and after (also when nothing is written).
+    struct Change {
+        std::filesystem::path file;
+        std::string before, after;
+    };
+    std::vector<Change> changes;
 };
 
-FixResult applyFixes(const std::vector<Finding>& findings);
+struct FixOptions {
+    bool write = true;  // false: work out the changes only (mxlint --diff)
+};
+
+// Besides the renames, a file with a spec/legacy-version finding is rewritten as the 1.39 document it
+// upgrades to (semantics/upgrade.h): the model written back, so its comments and the order of the elements
+// that survive the upgrade are kept, though its layout becomes the writer's.
+FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& options = {});
+
+// A unified diff (3 lines of context) from `before` to `after`, with `label` in its ---/+++ lines; empty
+// when the texts are the same.
+std::string unifiedDiff(const std::string& before, const std::string& after, const std::string& label);
 
 // The edit itself, on one file's text: attribute values of `name` (on elements of those categories that
 // `definedHere` maps) and of nodedef=, nodegraph= and inherit= equal to an old name become the new name.
