@@ -420,3 +420,23 @@ TEST_CASE("upgrade: upgraded elements keep the location of what they came from")
     CHECK(swizzle->location.column > 40);  // the channels attribute it was made from
     CHECK(d.root.findAttribute("version")->location.line == 2);
 }
+
+TEST_CASE("upgrade: a large graph of channels upgrades node for node") {
+    // Each channels attribute makes one node; names and placement are worked out without rescanning the
+    // graph (a 20,000-node document upgrades in well under a second; quadratic work took minutes).
+    constexpr int kNodes = 20000;
+    std::string body = "<constant name=\"k\" type=\"vector3\"><input name=\"value\" type=\"vector3\" value=\"1, 2, 3\"/></constant>\n";
+    for (int i = 0; i < kNodes; ++i)
+        body += "<add name=\"a" + std::to_string(i) + "\" type=\"float\"><input name=\"in1\" type=\"float\" nodename=\"k\" channels=\"z\"/></add>\n";
+    Document d = read(doc("1.38", body));
+    REQUIRE(upgradeDocument(d).status == UpgradeStatus::Upgraded);
+    std::vector<const Element*> children = d.root.childElements();
+    REQUIRE(children.size() == 2 * kNodes + 1);
+    // In order: k, then each add preceded by the extract made for it.
+    CHECK(children[1]->is("extract"));
+    CHECK(children[1]->name() == "swizzle");
+    CHECK(children[2]->name() == "a0");
+    CHECK(children[3]->name() == "swizzle2");
+    CHECK(children[2 * kNodes]->name() == "a" + std::to_string(kNodes - 1));
+    CHECK(children[2 * kNodes]->findChild("in1")->attribute("nodename") == children[2 * kNodes - 1]->name());
+}

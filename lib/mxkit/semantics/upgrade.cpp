@@ -1,8 +1,10 @@
 #include "mxkit/semantics/upgrade.h"
 
 #include <algorithm>
+#include <map>
 #include <cstdio>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -134,60 +136,90 @@ std::string nextName(const std::string& name) {
 }
 
 // Adding nodes to a graph while walking it: new nodes wait in `before`/`after` of the child being looked
-// at, and are placed beside it once it is done (so the new nodes sit next to the node they serve).
-struct GraphEdit {
+// at, and are placed beside it when the walk is over (so the new nodes sit next to the node they serve).
+// The graph's children stay where they are during a walk, and the names in use are kept in a set, so that
+// a legacy document with thousands of swizzles upgrades in linear time.
+class GraphEdit {
+public:
+    explicit GraphEdit(Element& graph) : graph(graph) { index(); }
+
     Element& graph;
     std::vector<Element> before, after;
     std::vector<std::string> removed;  // names of children to drop when the walk is over
 
-    bool taken(std::string_view name) const {
-        for (const Element& c : graph.children)
-            if (c.isElement() && c.name() == name) return true;
-        for (const std::vector<Element>* pending : {&before, &after})
-            for (const Element& c : *pending)
-                if (c.name() == name) return true;
-        return false;
-    }
-    std::string freshName(std::string base) const {
-        while (taken(base)) base = nextName(base);
-        return base;
+    // `base`, or the first of base2, base3, ... that no child has; the name is taken from then on.
+    std::string freshName(const std::string& base) {
+        // Names are only ever added: the search goes on from where the last one for this base ended.
+        auto last = lastFresh_.find(base);
+        std::string name = last != lastFresh_.end() ? last->second : base;
+        while (names_.count(name)) name = nextName(name);
+        names_.insert(name);
+        lastFresh_[base] = name;
+        return name;
     }
     Element& addBefore(std::string category, std::string_view name, std::string_view type, const SourceLocation& from) {
         Element node = made(std::move(category), name, from);
         if (!type.empty()) put(node, "type", type, from);
+        names_.insert(std::string(name));
         before.push_back(std::move(node));
         return before.back();
     }
-    // Walks the graph's children; `visit(child)` may add nodes and mark children removed.
+    // Walks the graph's children; `visit(child)` may change the child, add nodes and mark children removed.
     template <typename Visit>
     void walk(Visit&& visit) {
+        std::vector<std::pair<std::size_t, std::vector<Element>>> inserts;  // at child index, before it
         for (std::size_t i = 0; i < graph.children.size(); ++i) {
             if (!graph.children[i].isElement()) continue;
             visit(graph.children[i]);
-            auto at = graph.children.begin() + static_cast<std::ptrdiff_t>(i);
-            std::size_t nBefore = before.size();
-            graph.children.insert(at, std::make_move_iterator(before.begin()), std::make_move_iterator(before.end()));
-            i += nBefore;
-            graph.children.insert(graph.children.begin() + static_cast<std::ptrdiff_t>(i + 1),
-                                  std::make_move_iterator(after.begin()), std::make_move_iterator(after.end()));
-            i += after.size();
+            if (!before.empty()) inserts.emplace_back(i, std::move(before));
+            if (!after.empty()) inserts.emplace_back(i + 1, std::move(after));
             before.clear();
             after.clear();
         }
-        for (const std::string& name : removed) {
-            auto& c = graph.children;
-            c.erase(std::remove_if(c.begin(), c.end(), [&](const Element& e) { return e.isElement() && e.name() == name; }),
-                    c.end());
+        std::set<std::string_view> drop(removed.begin(), removed.end());
+        if (!inserts.empty() || !drop.empty()) {
+            std::vector<Element> children;
+            children.reserve(graph.children.size());
+            std::size_t next = 0;
+            for (std::size_t i = 0; i <= graph.children.size(); ++i) {
+                for (; next < inserts.size() && inserts[next].first == i; ++next)
+                    for (Element& e : inserts[next].second) children.push_back(std::move(e));
+                if (i == graph.children.size()) break;
+                Element& c = graph.children[i];
+                if (!(c.isElement() && drop.count(c.name()))) children.push_back(std::move(c));
+            }
+            graph.children = std::move(children);
         }
         removed.clear();
+        index();
     }
+    // The node of that name among the graph's children and the nodes waiting to be added.
     Element* node(std::string_view name) {
-        for (Element& c : graph.children)
-            if (isNode(c) && c.name() == name) return &c;
+        auto it = nodes_.find(name);
+        if (it != nodes_.end() && it->second < graph.children.size()) {
+            Element& c = graph.children[it->second];
+            if (c.name() == name) return &c;
+        }
         for (Element& c : before)
             if (c.name() == name) return &c;
         return nullptr;
     }
+
+private:
+    void index() {
+        names_.clear();
+        nodes_.clear();
+        lastFresh_.clear();
+        for (std::size_t i = 0; i < graph.children.size(); ++i) {
+            const Element& c = graph.children[i];
+            if (!c.isElement()) continue;
+            names_.insert(std::string(c.name()));
+            if (isNode(c)) nodes_.emplace(std::string(c.name()), i);
+        }
+    }
+    std::unordered_set<std::string> names_;
+    std::unordered_map<std::string, std::string> lastFresh_;
+    std::map<std::string, std::size_t, std::less<>> nodes_;
 };
 
 // Calls visit(element, parent) for every element below root, parents before children. visit may change
@@ -210,8 +242,9 @@ void forEachGraph(Element& root, Visit&& visit) {
 }
 
 // The node a port takes its value from, followed through a nodegraph output; null when it is not wired to
-// a node of the document (a value, an interface input, or a name that is not there).
-const Element* connectedNode(const Element& port, const Element& graph, const Element& root) {
+// a node of the document (a value, an interface input, or a name that is not there). `edit` is the port's
+// graph.
+const Element* connectedNode(const Element& port, GraphEdit& edit, const Element& root) {
     if (port.hasAttribute("nodegraph")) {
         const Element* ng = childOf(root, "nodegraph", port.attribute("nodegraph"));
         if (!ng) return nullptr;
@@ -222,13 +255,13 @@ const Element* connectedNode(const Element& port, const Element& graph, const El
                     out = &c;
                     break;
                 }
-        return out ? connectedNode(*out, *ng, root) : nullptr;
+        if (!out) return nullptr;
+        for (const Element& c : ng->children)
+            if (isNode(c) && c.name() == out->attribute("nodename")) return &c;
+        return nullptr;
     }
     std::string_view nodeName = port.attribute("nodename");
-    if (nodeName.empty()) return nullptr;
-    for (const Element& c : graph.children)
-        if (isNode(c) && c.name() == nodeName) return &c;
-    return nullptr;
+    return nodeName.empty() ? nullptr : edit.node(nodeName);
 }
 
 // Ports of `graph` wired to the node of that name: its nodes' inputs and its outputs.
@@ -312,6 +345,7 @@ void from1_26(Element& root) {
     // Categories renamed in place; an opgraph node reference (a parameter of type opgraphnode) becomes a
     // connection.
     forEachGraph(root, [&](Element& graph) {
+        GraphEdit edit(graph);  // for looking nodes up: nothing is added
         for (Element& child : graph.children) {
             if (child.is("opgraph")) child.category = "nodegraph";
             if (child.is("output")) {
@@ -328,7 +362,7 @@ void from1_26(Element& root) {
                 if (!p.is("parameter") || p.type() != "opgraphnode") continue;
                 p.category = "input";
                 renameAttribute(p, "value", "nodename");
-                const Element* node = connectedNode(p, graph, root);
+                const Element* node = connectedNode(p, edit, root);
                 put(p, "type", node && !node->type().empty() ? node->type() : "color3");
             }
         }
@@ -401,7 +435,7 @@ void from1_26(Element& root) {
         std::string joined;
         for (const std::string& u : udims) joined += (joined.empty() ? "" : ", ") + u;
         SourceLocation where = firstUdim->location;
-        GraphEdit names{root, {}, {}, {}};
+        GraphEdit names(root);
         Element info = made("geominfo", names.freshName("geominfo1"), where);
         Element prop = made("geomprop", "udimset", where);
         put(prop, "type", "stringarray", where);
@@ -587,10 +621,11 @@ void from1_37(Element& root) {
     });
 
     // Material elements become a shader node per shaderref and a surfacematerial node wired to them.
+    GraphEdit edit(root);  // for its names only: the materials are replaced here, not in a walk
     for (std::size_t i = 0; i < root.children.size(); ++i) {
         if (!root.children[i].is("material")) continue;
         Element mat = root.children[i];
-        GraphEdit edit{root, {}, {}, {}};
+        edit.before.clear();
         std::optional<Element> material;
         for (const Element& ref : mat.children) {
             if (!ref.is("shaderref")) continue;
@@ -630,7 +665,7 @@ void from1_37(Element& root) {
     }
 
     forEachGraph(root, [&](Element& graph) {
-        GraphEdit edit{graph, {}, {}, {}};
+        GraphEdit edit(graph);
         edit.walk([&](Element& node) {
             if (!isNode(node)) return;
             if (node.is("atan2")) {
@@ -675,7 +710,7 @@ void from1_37(Element& root) {
                     // BSDF's old name so that what was wired to it stays wired.
                     Element* base = input(node, "base");
                     if (base) {
-                        if (const Element* baseNode = connectedNode(*base, graph, root)) {
+                        if (const Element* baseNode = connectedNode(*base, edit, root)) {
                             std::string oldName(node.name());
                             std::string baseName(baseNode->name());
                             std::string topName = edit.freshName(oldName + "__layer_top");
@@ -699,7 +734,7 @@ void from1_37(Element& root) {
                 if (!in.is("input") || in.type() != "vector3") continue;
                 std::string_view out = in.attribute("output");
                 if (out != "ior" && out != "extinction") continue;
-                const Element* upstream = connectedNode(in, graph, root);
+                const Element* upstream = connectedNode(in, edit, root);
                 if (!upstream || !upstream->is("artistic_ior")) continue;
                 std::string upstreamName(upstream->name());
                 std::string outName(out);
@@ -724,7 +759,7 @@ void from1_37(Element& root) {
                 for (const Element& port : node.children)
                     if (port.isElement() && port.hasAttribute("interfacename"))
                         interfaceNames.insert(std::string(port.attribute("interfacename")));
-        GraphEdit edit{graph, {}, {}, {}};
+        GraphEdit edit(graph);
         for (const std::string& name : interfaceNames) {
             Element* clash = edit.node(name);
             if (!clash) continue;
@@ -784,12 +819,12 @@ std::vector<std::string> valueTokens(std::string_view value) {
 
 // A channels attribute on a port becomes a swizzle node in front of it (rewritten by swizzleToNodes).
 void channelsToSwizzle(Element& graph, Element& root) {
-    GraphEdit edit{graph, {}, {}, {}};
+    GraphEdit edit(graph);
     edit.walk([&](Element& child) {
         auto handle = [&](Element& port) {
             std::string channels(port.attribute("channels"));
             if (channels.empty()) return;
-            const Element* upstream = connectedNode(port, graph, root);
+            const Element* upstream = connectedNode(port, edit, root);
             std::string upstreamType(upstream ? upstream->type() : std::string_view());
             if (upstreamType.empty() || upstreamType == "multioutput") {
                 if (channels == "xx" || channels == "xxx" || channels == "xxxx") upstreamType = "float";
@@ -931,15 +966,15 @@ std::vector<std::string> upstreamNodes(GraphEdit& edit, const Element& start) {
 void from1_38(Element& root) {
     forEachGraph(root, [&](Element& graph) { channelsToSwizzle(graph, root); });
     forEachGraph(root, [&](Element& graph) {
-        GraphEdit edit{graph, {}, {}, {}};
+        GraphEdit edit(graph);
         edit.walk([&](Element& node) {
             if (!isNode(node)) return;
             if (node.is("layer")) {
                 // A thin_film_bsdf layered over a BSDF becomes the thin-film inputs of the BSDFs below it.
                 Element* topIn = input(node, "top");
                 Element* baseIn = input(node, "base");
-                const Element* top = topIn ? connectedNode(*topIn, graph, root) : nullptr;
-                const Element* base = baseIn ? connectedNode(*baseIn, graph, root) : nullptr;
+                const Element* top = topIn ? connectedNode(*topIn, edit, root) : nullptr;
+                const Element* base = baseIn ? connectedNode(*baseIn, edit, root) : nullptr;
                 if (!top || !base || !top->is("thin_film_bsdf")) return;
                 std::string topName(top->name()), baseName(base->name()), layerName(node.name());
                 for (const std::string& name : upstreamNodes(edit, node)) {
