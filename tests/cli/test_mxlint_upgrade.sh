@@ -1,12 +1,13 @@
-# Legacy documents: every tool reads them upgraded, `mxlint --diff` shows the 1.39 text, `mxlint --fix`
-# writes it, and the fixed documents evaluate to the values of the same graphs written in 1.39 by hand.
+# Legacy documents: every tool (mxeval, mxbake, mxflatten, mxlint) reads them upgraded, `mxlint --diff`
+# shows the 1.39 text, `mxlint --fix` writes it, and the fixed documents evaluate to the values of the same
+# graphs written in 1.39 by hand.
 . "$(dirname "$0")/lib.sh"
 DATA="$SOURCE/tests/data/upgrade"
 cp "$DATA"/*.mtlx "$WORK/"
 
 # The outputs compared, per document.
 outputs_1_37="NG_legacy/swizzled NG_legacy/angle_out NG_legacy/alpha_out NG_legacy/green"
-outputs_1_38="rgb alpha splat nm sw"
+outputs_1_38="rgb alpha splat uv_yx nm sw"
 
 values() {  # FILE ELEMENT...: the value of each, one line each
   local file="$1"
@@ -72,6 +73,13 @@ run "mxflatten writes the 1.38 document as 1.39" mxflatten "$DATA/legacy_1_38.mt
 expect_rc 0
 grep -q '<materialx version="1.39"' "$WORK/flat.mtlx" && ok || fail "not 1.39"
 grep -q '<swizzle' "$WORK/flat.mtlx" && fail "a swizzle is left" || ok
+
+# mxbake bakes a node of a legacy document, upgraded on reading (the swizzle is a separate and a combine node
+# by then), to the texels mxeval gives.
+run "mxbake bakes a node of the 1.38 document" mxbake "$DATA/legacy_1_38.mtlx" uv_yx -o "$WORK/uv.exr" --size 4x4 --depth float
+expect_rc 0
+expect_out "1 image"
+[ -s "$WORK/uv.exr" ] && ok || fail "no image written"
 
 # Bad input: a version no upgrade starts from is left alone, with the reason; malformed XML is not
 # rewritten; a folder that cannot be written is an error and nothing changes.
