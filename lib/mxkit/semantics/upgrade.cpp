@@ -595,8 +595,11 @@ constexpr BsdfRename kBsdfRenames[] = {
 };
 
 void from1_37(Element& root) {
-    // color2 is gone: vector2 takes its place, and channel letters r and a become x and y downstream.
+    // color2 is gone: vector2 takes its place, and channel letters r and a become x and y downstream of a
+    // node with a color2 port (as MaterialX decides it: by the ports, not by the node's own type).
+    auto remap = [](std::string s) { return replaceChars(replaceChars(std::move(s), 'a', 'y'), 'r', 'x'); };
     forEachGraph(root, [&](Element& graph) {
+        std::set<std::string, std::less<>> remapped;  // the nodes whose downstream channels are remapped
         for (Element& node : graph.children) {
             if (node.type() == "color2") put(node, "type", "vector2");
             if (!isNode(node)) continue;
@@ -607,13 +610,22 @@ void from1_37(Element& root) {
                     hadColor2 = true;
                 }
             if (!hadColor2) continue;
-            auto remap = [](std::string s) { return replaceChars(replaceChars(std::move(s), 'a', 'y'), 'r', 'x'); };
-            forEachDownstreamPort(graph, node.name(), [&](Element& port) {
-                if (port.hasAttribute("channels")) put(port, "channels", remap(std::string(port.attribute("channels"))));
-                if (port.hasAttribute("output")) put(port, "output", remap(std::string(port.attribute("output"))));
-            });
+            remapped.insert(std::string(node.name()));
             if (Element* channels = node.findChild("channels"); channels && channels->hasAttribute("value"))
                 put(*channels, "value", remap(std::string(channels->attribute("value"))));
+        }
+        if (remapped.empty()) return;
+        // One pass over the graph's ports for all of them (a port per node would make the step quadratic).
+        auto visit = [&](Element& port) {
+            if (!remapped.count(port.attribute("nodename")) || port.hasAttribute("nodegraph")) return;
+            if (port.hasAttribute("channels")) put(port, "channels", remap(std::string(port.attribute("channels"))));
+            if (port.hasAttribute("output")) put(port, "output", remap(std::string(port.attribute("output"))));
+        };
+        for (Element& c : graph.children) {
+            if (c.is("output")) visit(c);
+            if (isNode(c))
+                for (Element& port : c.children)
+                    if (port.is("input")) visit(port);
         }
     });
     forEachElement(root, [](Element& e, Element&) {
