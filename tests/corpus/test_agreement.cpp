@@ -63,14 +63,9 @@ struct ExpectedFailure {
     const char* reason;
 };
 
-const char* const kUpgrade =
-    "a document older than 1.39: MaterialX upgrades it on reading (Document::upgradeVersion), mxkit does not; mxlint "
-    "only notes spec/legacy-version";
 const char* const kLama =
     "the material's shader takes a closure (BSDF/EDF) from Lama nodes: closures are not data, so there is no image to "
     "bake; MaterialX's baker cannot either (it copies such an input unbaked, naming a node its baked document lacks)";
-const char* const kLegacyLama =
-    "bxdf/lama is not embedded yet; the document is 1.38, so mxlint only notes spec/legacy-version and it counts as clean";
 const char* const kSourceCode =
     "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
 const char* const kClipped =
@@ -83,12 +78,9 @@ const char* const kMaterialNode =
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
 
-        {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "*", kCompiles | kBakes, kUpgrade},
-        {"TestSuite/stdlib/upgrade/syntax_1_37.mtlx", "atan2", kCompiles | kBakes, kUpgrade},
-        {"TestSuite/stdlib/upgrade/syntax_1_38.mtlx", "*", kCompiles | kBakes, kUpgrade},
 
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLegacyLama},
-        {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLegacyLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLama},
+        {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_add.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_conductor.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_dielectric.mtlx", "*", kCompiles | kBakes, kLama},
@@ -113,6 +105,8 @@ const std::vector<ExpectedFailure>& expectedFailures() {
 
 
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
+         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "srfidval1", kBakes,
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
         {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d.id", kBakes,
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},

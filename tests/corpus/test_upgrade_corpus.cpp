@@ -16,7 +16,7 @@
 #include "mxkit/library/library.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/resolve/loader.h"
-#include "mxkit/semantics/upgrade.h"
+#include "mxkit/io/upgrade.h"
 
 using namespace mxkit;
 namespace fs = std::filesystem;

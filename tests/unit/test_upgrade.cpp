@@ -1,4 +1,4 @@
-// Upgrading legacy documents (semantics/upgrade.h): one before/after case per MaterialX version step.
+// Upgrading legacy documents (io/upgrade.h): one before/after case per MaterialX version step.
 
 #include <doctest/doctest.h>
 
@@ -7,7 +7,7 @@
 
 #include "mxkit/io/reader.h"
 #include "mxkit/io/writer.h"
-#include "mxkit/semantics/upgrade.h"
+#include "mxkit/io/upgrade.h"
 
 using namespace mxkit;
 

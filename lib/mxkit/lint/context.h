@@ -143,7 +143,7 @@ struct LintContext {
     const LintConfig* config = nullptr;
     std::vector<std::string> targets;   // --target and the configuration's targets
     // The version the file was written in, when it is older than 1.39 and was upgraded on reading
-    // (semantics/upgrade.h): every rule then sees the 1.39 document MaterialX reads (spec/legacy-version).
+    // (io/upgrade.h): every rule then sees the 1.39 document MaterialX reads (spec/legacy-version).
     std::string upgradedFrom;
     // The document is older than 1.39 in a version no upgrade starts from (before 1.22, 1.27 - 1.33): the
     // rules that check it against the 1.39 definitions skip it (spec/legacy-version).

@@ -15,7 +15,7 @@
 #include "mxkit/io/writer.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/resolve/canonical_path.h"
-#include "mxkit/semantics/upgrade.h"
+#include "mxkit/io/upgrade.h"
 
 namespace fs = std::filesystem;
 

@@ -32,7 +32,7 @@ struct FixOptions {
 };
 
 // Besides the renames, a file with a spec/legacy-version finding is rewritten as the 1.39 document it
-// upgrades to (semantics/upgrade.h): the model written back, so its comments and the order of the elements
+// upgrades to (io/upgrade.h): the model written back, so its comments and the order of the elements
 // that survive the upgrade are kept, though its layout becomes the writer's.
 FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& options = {});
 

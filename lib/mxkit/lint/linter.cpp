@@ -14,7 +14,7 @@
 #include "mxkit/io/reader.h"
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/resolve/canonical_path.h"
-#include "mxkit/semantics/upgrade.h"
+#include "mxkit/io/upgrade.h"
 
 namespace fs = std::filesystem;
 

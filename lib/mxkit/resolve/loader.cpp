@@ -1,7 +1,7 @@
 #include "mxkit/resolve/loader.h"
 
 #include "mxkit/resolve/canonical_path.h"
-#include "mxkit/semantics/upgrade.h"
+#include "mxkit/io/upgrade.h"
 
 #include <algorithm>
 #include <set>

@@ -1,4 +1,4 @@
-#include "mxkit/semantics/upgrade.h"
+#include "mxkit/io/upgrade.h"
 
 #include <algorithm>
 #include <map>
