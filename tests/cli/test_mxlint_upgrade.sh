@@ -107,4 +107,30 @@ if [ "$(id -u)" -ne 0 ]; then
   chmod u+w "$WORK/ro"
 fi
 
+# A studio library written for 1.38, loaded with --library: its files are read upgraded too, so its node
+# (whose graph uses the 1.38 swizzle, gone in 1.39) evaluates, and linting the library says it was upgraded.
+mkdir -p "$WORK/oldlib/oldlib"
+cat > "$WORK/oldlib/oldlib/oldlib_defs.mtlx" <<'MTLX'
+<?xml version="1.0"?>
+<materialx version="1.38">
+  <nodedef name="ND_oldlib_flip_color3" node="oldlib_flip">
+    <input name="in" type="color3" value="0.1, 0.2, 0.3" />
+    <output name="out" type="color3" />
+  </nodedef>
+  <nodegraph name="NG_oldlib_flip_color3" nodedef="ND_oldlib_flip_color3">
+    <swizzle name="bgr" type="color3">
+      <input name="in" type="color3" interfacename="in" />
+      <input name="channels" type="string" value="bgr" />
+    </swizzle>
+    <output name="out" type="color3" nodename="bgr" />
+  </nodegraph>
+</materialx>
+MTLX
+printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <oldlib_flip name="f" type="color3" />\n</materialx>\n' > "$WORK/useold.mtlx"
+run "a 1.38 --library is read upgraded: its node evaluates" mxeval --library "$WORK/oldlib" "$WORK/useold.mtlx" f
+expect_rc 0
+expect_out "0.3, 0.2, 0.1"
+run "linting a 1.38 library file says it is upgraded on reading" mxlint --no-config "$WORK/oldlib"
+expect_out "oldlib_defs.mtlx:2:[0-9]+: warning: .*\[spec/legacy-version\]"
+
 finish

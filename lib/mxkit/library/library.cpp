@@ -1,6 +1,8 @@
 // Loading library files into a LibrarySet and indexing their top-level elements (see library.h for the rules).
 #include "mxkit/library/library.h"
 
+#include "mxkit/io/upgrade.h"
+
 #include <algorithm>
 #include <future>
 #include <mutex>
@@ -43,6 +45,9 @@ LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits
     LibraryRead result;
     result.read.diagnostics = std::move(read.diagnostics);
     if (read.document) {
+        // A studio's 1.38 library means what MaterialX reads it as; each file from its own version.
+        UpgradeResult upgrade = upgradeDocument(*read.document);
+        if (upgrade.status == UpgradeStatus::Upgraded) result.read.upgradedFrom = upgrade.fromVersion;
         result.read.document = std::make_shared<const Document>(std::move(*read.document));
         result.index = indexDocument(*result.read.document);
     }

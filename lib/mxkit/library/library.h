@@ -249,6 +249,9 @@ private:
 struct SharedRead {
     std::shared_ptr<const Document> document;  // null when the file could not be read
     Diagnostics diagnostics;
+    // A legacy file is read upgraded to 1.39, as every document is (io/upgrade.h): the version it was
+    // written for, empty when it needed no upgrade.
+    std::string upgradedFrom;
 };
 // The cached read of `file` (spelled as the set spelled it) with these limits, while the file keeps its
 // size and modification time; nothing when no library set has read it. The linter lints a library's own

@@ -463,14 +463,13 @@ FileLint Linter::lintFile(const fs::path& file) {
     // A file of a library is in its library set already (as read, immutable): linted from there when
     // expanding includes would not change it, instead of being read a second time.
     std::optional<SharedRead> shared = sharedLibraryRead(file, options_.load.limits);
-    // A legacy file is linted upgraded, as MaterialX reads it; a library's shared read is the file as written.
-    if (shared && shared->document &&
-        (hasIncludes(*shared->document) || isLegacyVersion(shared->document->version())))
-        shared.reset();
+    if (shared && shared->document && hasIncludes(*shared->document)) shared.reset();
     ReadResult read;
     if (!shared) read = readDocumentFromFile(file, options_.load.limits);
+    // A legacy file is linted upgraded, as MaterialX reads it (a library's shared read is upgraded already).
     UpgradeResult upgrade;
     if (read.document) upgrade = upgradeDocument(*read.document);
+    if (shared && !shared->upgradedFrom.empty()) upgrade = {UpgradeStatus::Upgraded, shared->upgradedFrom};
     if (shared) {
         loaded.diagnostics = shared->diagnostics;
         loaded.files.push_back(shared->document ? fs::path(shared->document->path()) : file);
