@@ -42,6 +42,8 @@ printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <xi:include href="s
 printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <xi:include href="../includes_sub.mtlx"/>\n</materialx>\n' >"$CASE/sub/inc.mtlx"
 printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <xi:include href="missing/nowhere.mtlx"/>\n</materialx>\n' >"$CASE/missing_include.mtlx"
 printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <xi:include href="sub"/>\n</materialx>\n' >"$CASE/include_folder.mtlx"
+# nodegraph= without output= naming a nodegraph that has no output (mxlint crashed on it).
+printf '<?xml version="1.0"?>\n<materialx version="1.39">\n  <nodegraph name="g">\n    <constant name="c" type="float"/>\n  </nodegraph>\n  <add name="a" type="float">\n    <input name="in1" type="float" nodegraph="g"/>\n  </add>\n  <output name="o" type="float" nodename="a"/>\n</materialx>\n' >"$CASE/no_output.mtlx"
 BEFORE=$(snapshot "$CASE")
 
 # check_both NAME FILE ELEMENT RC PATTERN: mxlint FILE and mxeval FILE ELEMENT both exit RC with PATTERN
@@ -71,6 +73,7 @@ check_both "XInclude cycle" "$CASE/cycle_a.mtlx" x 1 "cycle_b.mtlx:3:3: error: i
 check_both "self-include" "$CASE/self_include.mtlx" x 1 "self_include.mtlx:3:3: error: the document includes itself.*\[xinclude/cycle\]"
 check_both "XInclude cycle through a subfolder and .." "$CASE/includes_sub.mtlx" x 1 "inc.mtlx:3:3: error: include cycle: .*\[xinclude/cycle\]"
 check_both "missing included file" "$CASE/missing_include.mtlx" x 1 "missing_include.mtlx:3:3: error: cannot find included file 'missing/nowhere.mtlx'.*\[xinclude/unresolved\]"
+check_both "nodegraph= naming a nodegraph with no output" "$CASE/no_output.mtlx" o 1 "no_output.mtlx:7:[0-9]+: error: nodegraph 'g' has no output"
 check_both "a folder included as a file" "$CASE/include_folder.mtlx" x 1 "include_folder.mtlx:3:3: error: .*sub.*"
 
 # Entity expansion: the DOCTYPE is ignored (the reader warns; mxlint's xml/doctype rule makes it an error),

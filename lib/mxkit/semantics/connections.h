@@ -89,7 +89,9 @@ struct Connection {
     std::string_view outputName;         // the output= attribute, empty when absent
     std::string_view interfaceName;      // Interface
     const char* attribute = nullptr;     // Missing: "nodename", "nodegraph" or "output"
-    std::string_view name;               // Missing: the name that names nothing
+    std::string_view name;               // Missing: the name that names nothing; empty (with attribute
+                                         // "output" and nodeGraph set) when nodegraph= without output=
+                                         // names a nodegraph that has no output at all
 };
 
 // What `port` names, as MaterialX's Input::getConnectedNode/getConnectedOutput read it. `graph` is where

@@ -14,7 +14,10 @@ void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
     forEachPort(*context.document, [&](const Port& port) {
         const Element& e = *port.element;
-        auto at = [&](const char* attribute) { return &e.findAttribute(attribute)->location; };
+        auto at = [&](const char* attribute) {
+            const Attribute* a = e.findAttribute(attribute);
+            return a ? &a->location : &e.location;
+        };
         Connection c = connectionOf(context, port);
         if (c.kind == Connection::Kind::Missing) {
             std::string name(c.name);
@@ -24,6 +27,9 @@ void check(const LintContext& context, Findings& findings) {
                     findings.add(e, "nodename '" + name + "' names no node in " + graphName(*port.graph), at("nodename"));
             } else if (c.attribute == std::string_view("nodegraph")) {
                 findings.add(e, "nodegraph '" + name + "' names no nodegraph", at("nodegraph"));
+            } else if (c.nodeGraph && name.empty()) {
+                // nodegraph= without output= takes the graph's first output, and this graph has none.
+                findings.add(e, "nodegraph '" + std::string(c.nodeGraph->name()) + "' has no output", at("nodegraph"));
             } else if (c.nodeGraph) {
                 findings.add(e, "output '" + name + "' is not an output of nodegraph '" + std::string(c.nodeGraph->name()) + "'",
                              at("output"));
