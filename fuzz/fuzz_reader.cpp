@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string_view text(reinterpret_cast<const char*>(data), size);
     mxkit::ReadResult read = mxkit::readDocumentFromString(text, "fuzz.mtlx");
     if (!read.document) return 0;
-    std::string written = mxkit::writeDocumentToString(*read.document);
+    std::string written = mxkit::writeDocumentToString(*read.document).text;
     mxkit::ReadResult again = mxkit::readDocumentFromString(written, "rewritten.mtlx");
     if (!again.document) {
         std::fprintf(stderr, "the writer's output does not read back:\n%s\n", written.c_str());

@@ -18,12 +18,12 @@ TEST_CASE("every corpus document reads, and round-trips through the writer") {
         ReadResult first = readDocumentFromFile(file);
         for (const Diagnostic& d : first.diagnostics) CHECK_MESSAGE(d.severity != Severity::Error, formatDiagnostic(d));
         REQUIRE(first.document);
-        std::string text = writeDocumentToString(*first.document);
+        std::string text = writeDocumentToString(*first.document).text;
         ReadResult second = readDocumentFromString(text, file.string() + " (rewritten)");
         REQUIRE(second.document);
         CHECK(first.document->root.sameContent(second.document->root));
         // Writing is stable: the rewritten document writes to the same text.
-        CHECK(writeDocumentToString(*second.document) == text);
+        CHECK(writeDocumentToString(*second.document).text == text);
         ++read;
     }
     MESSAGE("read and round-tripped " << read << " corpus documents");

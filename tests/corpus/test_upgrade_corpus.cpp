@@ -81,7 +81,7 @@ TEST_CASE("legacy corpus documents upgrade, lint clean, read back the same, and 
         if (loaded.document->version() != kCurrentVersion) failures.push_back(name + " was not upgraded");
 
         // Idempotent: the upgraded document written and read again is the same model, and stays 1.39.
-        Document reread = *readDocumentFromString(writeDocumentToString(*loaded.document), file.string()).document;
+        Document reread = *readDocumentFromString(writeDocumentToString(*loaded.document).text, file.string()).document;
         if (!reread.root.sameContent(loaded.document->root)) failures.push_back(name + " reads back differently");
         if (upgradeDocument(reread).status != UpgradeStatus::Current) failures.push_back(name + " upgrades twice");
 

@@ -87,7 +87,7 @@ TEST_CASE("flatten: definitions used through inheritance and from inside a used 
     for (const char* kept : {"ND_base", "ND_derived", "ND_inner", "NG_derived", "IM_inner", "mystruct", "d"})
         CHECK_MESSAGE(root.findChild(kept), kept);
     for (const char* dropped : {"ND_lonely", "IM_lonely", "unusedtype"}) CHECK_MESSAGE(!root.findChild(dropped), dropped);
-    std::string text = writeDocumentToString(*r.document);
+    std::string text = writeDocumentToString(*r.document).text;
     CHECK(text.find("an unused node") == std::string::npos);
 }
 

@@ -167,7 +167,7 @@ TEST_CASE("writer: escapes, keeps comments and order, and reads back equal") {
     ReadResult r = read("<materialx version=\"1.39\"><!-- keep --><nodegraph name=\"g\"><input name=\"s\" type=\"string\" "
                         "value=\"a &amp; b &quot;c&quot; &lt;d&gt;\"/></nodegraph></materialx>");
     REQUIRE(r.document);
-    std::string text = writeDocumentToString(*r.document);
+    std::string text = writeDocumentToString(*r.document).text;
     CHECK(text.find("<!-- keep -->") != std::string::npos);
     CHECK(text.find("value=\"a &amp; b &quot;c&quot; &lt;d&gt;\"") != std::string::npos);
     CHECK(text.find("  <nodegraph name=\"g\">\n    <input") != std::string::npos);
@@ -179,7 +179,7 @@ TEST_CASE("writer: escapes, keeps comments and order, and reads back equal") {
 TEST_CASE("writer: text content reads back unchanged") {
     ReadResult r = read("<materialx version=\"1.39\"><implementation name=\"i\">  some\n text  <x/></implementation></materialx>");
     REQUIRE(r.document);
-    ReadResult again = read(writeDocumentToString(*r.document));
+    ReadResult again = read(writeDocumentToString(*r.document).text);
     REQUIRE(again.document);
     CHECK(again.document->root.sameContent(r.document->root));
 }

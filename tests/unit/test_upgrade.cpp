@@ -41,11 +41,11 @@ void checkUpgrade(const std::string& version, const std::string& before, const s
     Document got = upgraded;
     sortAttributes(got.root);
     sortAttributes(expected.root);
-    INFO("upgraded:\n", writeDocumentToString(upgraded), "expected:\n", writeDocumentToString(expected));
+    INFO("upgraded:\n", writeDocumentToString(upgraded).text, "expected:\n", writeDocumentToString(expected).text);
     CHECK(got.root.sameContent(expected.root));
 
     // Written and read again, the upgraded document is what it was, and upgrading it again changes nothing.
-    Document reread = read(writeDocumentToString(upgraded));
+    Document reread = read(writeDocumentToString(upgraded).text);
     CHECK(reread.root.sameContent(upgraded.root));
     CHECK(upgradeDocument(reread).status == UpgradeStatus::Current);
     CHECK(reread.root.sameContent(upgraded.root));
@@ -283,6 +283,26 @@ TEST_CASE("upgrade 1.37: a material with a shaderref and bindinputs") {
                  R"(<nodedef name="ND_ex" node="ex"><input name="c" type="color3" value="0.18, 0.18, 0.18"/><output name="out" type="surfaceshader"/></nodedef>
                     <ex name="SR_ex" type="surfaceshader"><input name="c" type="color3" value="0.2, 0.2, 0.6"/></ex>
                     <surfacematerial name="M_ex" type="material"><input name="surfaceshader" type="surfaceshader" nodename="SR_ex"/></surfacematerial>)");
+}
+
+TEST_CASE("upgrade 1.37: a shaderref naming no shader is kept as written and reported") {
+    // No node= and no nodedef of that name: MaterialX would make a node with an empty category, which no
+    // file can hold. The second shaderref's name is taken by the first one's shader.
+    const std::string before = R"(<material name="m"><shaderref name="sr" node="ex"/><shaderref name="sr"/></material>)";
+    checkUpgrade("1.37", before,
+                 R"(<ex name="sr" type="surfaceshader"/><shaderref name="sr2"/>
+                    <surfacematerial name="m" type="material"><input name="surfaceshader" type="surfaceshader" nodename="sr"/></surfacematerial>)");
+    Document upgraded = read(doc("1.37", before));
+    UpgradeResult result = upgradeDocument(upgraded);
+    REQUIRE(result.diagnostics.size() == 1);
+    CHECK(result.diagnostics[0].location.line == 3);
+    CHECK(result.diagnostics[0].message.find("shaderref 'sr' names no shader") != std::string::npos);
+    CHECK(result.diagnostics[0].message.find("renamed 'sr2'") != std::string::npos);
+    CHECK_FALSE(writeDocumentToString(upgraded).error);
+
+    // Alone in its material, it still leaves a material (with no shader), as MaterialX does.
+    checkUpgrade("1.37", R"(<material name="m"><shaderref name="sr"/></material>)",
+                 R"(<shaderref name="sr"/><surfacematerial name="m" type="material"/>)");
 }
 
 TEST_CASE("upgrade 1.38: channels become swizzles, swizzles become extract, convert, combine and constant") {

@@ -512,7 +512,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
         if (!options.element.empty()) stem += "_" + options.element;
         std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
-        if (auto problem = pending.writeText(docPath, writeDocumentToString(bakedDocument))) fail(*problem);
+        DocumentText text = writeDocumentToString(bakedDocument);
+        if (text.error) fail(*text.error);
+        else if (auto problem = pending.writeText(docPath, text.text)) fail(*problem);
         else result.document = docPath;
     }
 

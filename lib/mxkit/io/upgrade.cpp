@@ -311,26 +311,26 @@ Element* shaderNodeDef(Element& root, const Element& shaderRef) {
 
 // ---- The steps, each from the version it is named after to the next ------------------------------------
 
-void from1_22(Element& root) {
+void from1_22(Element& root, Diagnostics&) {
     forEachElement(root, [](Element& e, Element&) {
         if (e.type() == "vector") put(e, "type", "vector3");
     });
 }
 
-void from1_23(Element& root) {
+void from1_23(Element& root, Diagnostics&) {
     forEachElement(root, [](Element& e, Element&) {
         if (e.is("shader")) renameAttribute(e, "shadername", "node");
         if (e.is("assign")) e.category = "materialassign";
     });
 }
 
-void from1_24(Element& root) {
+void from1_24(Element& root, Diagnostics&) {
     forEachElement(root, [](Element& e, Element&) {
         if (e.is("input")) renameAttribute(e, "graphname", "opgraph");
     });
 }
 
-void from1_25(Element& root) {
+void from1_25(Element& root, Diagnostics&) {
     forEachElement(root, [](Element& e, Element&) {
         if (!e.is("constant")) return;
         for (Element& c : e.children)
@@ -341,7 +341,7 @@ void from1_25(Element& root) {
     });
 }
 
-void from1_26(Element& root) {
+void from1_26(Element& root, Diagnostics&) {
     // Categories renamed in place; an opgraph node reference (a parameter of type opgraphnode) becomes a
     // connection.
     forEachGraph(root, [&](Element& graph) {
@@ -445,7 +445,7 @@ void from1_26(Element& root) {
     }
 }
 
-void from1_34(Element& root) {
+void from1_34(Element& root, Diagnostics&) {
     forEachElement(root, [](Element& e, Element&) {
         if (e.type() == "matrix") put(e, "type", "matrix44");
         if (e.hasAttribute("default") && !e.hasAttribute("value")) renameAttribute(e, "default", "value");
@@ -453,7 +453,7 @@ void from1_34(Element& root) {
     });
 }
 
-void from1_35(Element& root) {
+void from1_35(Element& root, Diagnostics&) {
     forEachElement(root, [](Element& e, Element&) {
         if (e.type() == "geomname" && e.attribute("value") == "*") put(e, "value", "/");
         if (e.type() == "filename" && e.hasAttribute("value"))
@@ -492,7 +492,7 @@ void from1_35(Element& root) {
     });
 }
 
-void from1_36(Element& root) {
+void from1_36(Element& root, Diagnostics&) {
     // A nodedef's type attribute becomes its output "out".
     for (Element& nd : root.children) {
         if (!nd.is("nodedef") || !nd.hasAttribute("type")) continue;
@@ -594,7 +594,7 @@ constexpr BsdfRename kBsdfRenames[] = {
     {"subsurface_brdf", "subsurface_bsdf", false},
 };
 
-void from1_37(Element& root) {
+void from1_37(Element& root, Diagnostics& notes) {
     // color2 is gone: vector2 takes its place, and channel letters r and a become x and y downstream of a
     // node with a color2 port (as MaterialX decides it: by the ports, not by the node's own type).
     auto remap = [](std::string s) { return replaceChars(replaceChars(std::move(s), 'a', 'y'), 'r', 'x'); };
@@ -644,6 +644,25 @@ void from1_37(Element& root) {
             const Element* nd = shaderNodeDef(root, ref);
             std::string type = nd ? nodeDefType(*nd) : "surfaceshader";
             std::string category(nd ? nd->attribute("node") : ref.attribute("node"));
+            if (!material) {
+                material = made("surfacematerial", mat.name(), mat.location);
+                put(*material, "type", "material", mat.location);
+            }
+            if (category.empty()) {
+                // MaterialX makes a node with no category of it, which no file can hold: the shaderref is
+                // kept as written (renamed if its name is taken), the material's shader input left unset
+                // (reported: the document is not fully upgraded).
+                Element& kept = edit.before.emplace_back(ref);
+                std::string name = edit.freshName(std::string(ref.name()));
+                put(kept, "name", name);
+                notes.push_back({Severity::Warning, "spec/legacy-version",
+                                 "shaderref '" + std::string(ref.name()) +
+                                     "' names no shader (no nodedef found, no node=): kept as it is, not upgraded" +
+                                     (name == ref.name() ? std::string() : " (renamed '" + name + "', its name is taken)"),
+                                 ref.location,
+                                 {}});
+                continue;
+            }
             Element& shader = edit.addBefore(category, edit.freshName(std::string(ref.name())), type, ref.location);
             for (const char* attr : {"nodedef", "target", "version"})
                 if (const Attribute* a = ref.findAttribute(attr)) put(shader, attr, a->value, a->location);
@@ -653,10 +672,6 @@ void from1_37(Element& root) {
                 Element port = made(as, bind.name(), bind.location);
                 copyContent(port, bind);
                 shader.addChild(std::move(port));
-            }
-            if (!material) {
-                material = made("surfacematerial", mat.name(), mat.location);
-                put(*material, "type", "material", mat.location);
             }
             if (!childOf(*material, "input", type)) {
                 Element& in = addInput(*material, type, type, ref.location);
@@ -975,7 +990,7 @@ std::vector<std::string> upstreamNodes(GraphEdit& edit, const Element& start) {
     return seen;
 }
 
-void from1_38(Element& root) {
+void from1_38(Element& root, Diagnostics&) {
     forEachGraph(root, [&](Element& graph) { channelsToSwizzle(graph, root); });
     forEachGraph(root, [&](Element& graph) {
         GraphEdit edit(graph);
@@ -1065,7 +1080,7 @@ void from1_38(Element& root) {
 struct Step {
     int fromMinor;
     int toMinor;
-    void (*apply)(Element& root);
+    void (*apply)(Element& root, Diagnostics& notes);
 };
 constexpr Step kSteps[] = {
     {22, 23, from1_22}, {23, 24, from1_23}, {24, 25, from1_24}, {25, 26, from1_25}, {26, 34, from1_26},
@@ -1090,7 +1105,7 @@ UpgradeResult upgradeDocument(Document& document) {
     }
     for (const Step& step : kSteps)
         if (step.fromMinor == minor) {
-            step.apply(document.root);
+            step.apply(document.root, result.diagnostics);
             minor = step.toMinor;
         }
     // The steps may have appended attributes to the root; find the version attribute again.

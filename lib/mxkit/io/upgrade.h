@@ -32,6 +32,7 @@ enum class UpgradeStatus {
 struct UpgradeResult {
     UpgradeStatus status = UpgradeStatus::Current;
     std::string fromVersion;  // the version attribute as written; empty when there was none
+    Diagnostics diagnostics;  // what could not be upgraded and was kept as written (warnings)
 };
 
 // Upgrades the document in place; a Current or Unsupported document is left exactly as it was.

@@ -114,10 +114,31 @@ void writeElement(std::string& out, const Element& root, int indent) {
 
 }  // namespace
 
-std::string writeDocumentToString(const Document& document, const WriteOptions& options) {
-    std::string out = "<?xml version=\"1.0\"?>\n";
-    writeElement(out, document.root, options.indent);
-    return out;
+// The first element (depth first) with no category, or null.
+const Element* uncategorised(const Element& root) {
+    std::vector<const Element*> stack{&root};
+    while (!stack.empty()) {
+        const Element* e = stack.back();
+        stack.pop_back();
+        if (e->kind == NodeKind::Element && e->category.empty()) return e;
+        for (const Element& c : e->children) stack.push_back(&c);
+    }
+    return nullptr;
+}
+
+DocumentText writeDocumentToString(const Document& document, const WriteOptions& options) {
+    DocumentText result;
+    if (const Element* bad = uncategorised(document.root)) {
+        std::string name(bad->name());
+        result.error = Diagnostic{Severity::Error, "io/write",
+                                  "cannot write the document: element" + (name.empty() ? "" : " '" + name + "'") +
+                                      " has no category, which XML cannot hold",
+                                  bad->location, {}};
+        return result;
+    }
+    result.text = "<?xml version=\"1.0\"?>\n";
+    writeElement(result.text, document.root, options.indent);
+    return result;
 }
 
 std::optional<Diagnostic> writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
@@ -164,7 +185,9 @@ std::optional<Diagnostic> writeFileAtomically(const std::filesystem::path& path,
 
 std::optional<Diagnostic> writeDocumentToFile(const Document& document, const std::filesystem::path& path,
                                               const WriteOptions& options) {
-    return writeFileAtomically(path, writeDocumentToString(document, options));
+    DocumentText text = writeDocumentToString(document, options);
+    if (text.error) return text.error;
+    return writeFileAtomically(path, text.text);
 }
 
 }  // namespace mxkit

@@ -237,12 +237,20 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
                                                                          file.filename().string())));
             continue;
         }
+        DocumentText upgraded = writeDocumentToString(*read.document);
+        if (upgraded.error) {
+            result.errors.push_back(*upgraded.error);
+            continue;
+        }
         Edit& edit = edits[file];
         if (edit.count == 0) edit.before = *text;
-        edit.after = writeDocumentToString(*read.document);
+        edit.after = std::move(upgraded.text);
         ++edit.count;
         result.upgraded.push_back(fmt::format("{}: upgraded from MaterialX {} to {}", displayPath(file.string()),
                                               upgrade.fromVersion, kCurrentVersion));
+        for (const Diagnostic& d : upgrade.diagnostics)
+            result.skipped.push_back(fmt::format("{}:{}:{}: {}", displayPath(file.string()), d.location.line,
+                                                 d.location.column, d.message));
     }
 
     for (auto& [file, edit] : edits) {

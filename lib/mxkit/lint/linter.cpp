@@ -469,7 +469,7 @@ FileLint Linter::lintFile(const fs::path& file) {
     // A legacy file is linted upgraded, as MaterialX reads it (a library's shared read is upgraded already).
     UpgradeResult upgrade;
     if (read.document) upgrade = upgradeDocument(*read.document);
-    if (shared && !shared->upgradedFrom.empty()) upgrade = {UpgradeStatus::Upgraded, shared->upgradedFrom};
+    if (shared && !shared->upgradedFrom.empty()) upgrade = {UpgradeStatus::Upgraded, shared->upgradedFrom, {}};
     if (shared) {
         loaded.diagnostics = shared->diagnostics;
         loaded.files.push_back(shared->document ? fs::path(shared->document->path()) : file);
@@ -485,6 +485,7 @@ FileLint Linter::lintFile(const fs::path& file) {
         loaded.diagnostics = read.diagnostics;
         loaded.files.push_back(file);
     }
+    loaded.diagnostics.insert(loaded.diagnostics.end(), upgrade.diagnostics.begin(), upgrade.diagnostics.end());
 
     context.file = file;
     context.loaded = &loaded;

@@ -1,10 +1,11 @@
 // spec/legacy-version: a document written for a MaterialX older than 1.39.
-#include "mxkit/lint/context.h"
+#include "mxkit/lint/rules/diagnostic_rules.h"
 
 namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
+    reportDiagnostics(context, findings, {"spec/legacy-version"});  // what the upgrade had to keep as written
     if (context.upgradedFrom.empty() && !context.legacy) return;
     const Element& root = context.raw ? context.raw->root : context.document->root;
     const Attribute* version = root.findAttribute("version");
