@@ -26,12 +26,8 @@ std::string connectedType(const LintContext& context, const Port& port, std::str
             return {};
         }
         case Connection::Kind::GraphOutput:
-            // Without output= MaterialX takes the graph's first output but does not check its type.
-            if (c.outputName.empty()) {
-                int outputs = 0;
-                for (const Element& o : c.nodeGraph->children) outputs += o.isElement() && o.is("output");
-                if (outputs != 1) return {};
-            }
+            // Without output= MaterialX takes the graph's first output (Input::getConnectedOutput), however
+            // many it has, and checks the type against it like any other.
             what = "output '" + std::string(c.output->name()) + "' of nodegraph '" + std::string(c.nodeGraph->name()) + "'";
             return std::string(c.output->type());
         case Connection::Kind::Interface: {
@@ -67,8 +63,9 @@ void check(const LintContext& context, Findings& findings) {
 const RuleRegistration registration{{
     "spec/type-mismatch", Severity::Error,
     "A connection joins ports of different types",
-    "Reports an input or output connected (nodename, nodegraph with output, interfacename, output) to "
-    "something of another type: a node of another output type, a nodegraph or node output of another type, "
+    "Reports an input or output connected (nodename, nodegraph, interfacename, output) to "
+    "something of another type: a node of another output type, a nodegraph or node output of another type "
+    "(a nodegraph named without output= delivers its first output), "
     "an interface input of another type.",
     "MaterialX has no implicit conversions: it rejects the document (\"Mismatched types in port "
     "connection\", \"Interface name refers to value element of a different type\"), and shader generation "
