@@ -9,6 +9,7 @@
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
+#include "mxkit/lint/linter.h"
 #include "mxkit/semantics/resolution.h"
 #include "mxkit/resolve/loader.h"
 
@@ -290,4 +291,89 @@ TEST_CASE("bake round trip: definitions a document XIncludes from a core library
     CHECK(baked.root.findChild("ND_fixture_surface"));
     CHECK(baked.root.findChild("NG_fixture_boost_color3"));
     CHECK_FALSE(baked.root.findChild("ND_multiply_color3FA"));
+}
+
+namespace {
+
+// Material M of the standard_surface 'ss' inside nodegraph G, with G's interface and ss's inputs.
+std::string graphShader(const std::string& interface, const std::string& inputs) {
+    return R"(
+  <nodegraph name="G">)" + interface + R"(
+    <standard_surface name="ss" type="surfaceshader">)" + inputs + R"(
+    </standard_surface>
+    <output name="out" type="surfaceshader" nodename="ss" />
+  </nodegraph>
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodegraph="G" output="out" />
+  </surfacematerial>
+)";
+}
+
+}  // namespace
+
+// A shader inside a nodegraph whose inputs read the graph's interface: at the baked document's top level
+// there is no interface, so each input takes what the interface input holds (its value, or the bake of what
+// it is connected to), or goes when it holds nothing. The baked document lints clean and evaluates as the
+// source does.
+TEST_CASE("bake round trip: a nodegraph shader's interface inputs become their values and bakes") {
+    Scratch scratch;
+    Document source = document(R"(
+  <texcoord name="uv" type="vector2" />
+  <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+)" + graphShader(R"(
+    <input name="col" type="color3" value="0.2, 0.4, 0.6" />
+    <input name="rough" type="float" nodename="u" />
+    <input name="metal" type="float" />)", R"(
+      <input name="base_color" type="color3" interfacename="col" />
+      <input name="specular_roughness" type="float" interfacename="rough" />
+      <input name="metalness" type="float" interfacename="metal" />)"),
+                               (scratch.root / "ng.mtlx").string());
+    source.root.setAttribute("colorspace", "lin_rec709");
+    BakeOptions options;
+    options.format = ImageFormat::Exr;
+    options.depth = BitDepth::Float;
+    const Document baked = bakeAndReadBack(source, scratch.root / "out", options);
+
+    const Element* shader = baked.root.findChild("ss");
+    REQUIRE(shader);
+    const Element* base = shader->findChild("base_color");
+    REQUIRE(base);
+    CHECK_FALSE(base->hasAttribute("interfacename"));
+    CHECK(base->attribute("value") == "0.2, 0.4, 0.6");
+    CHECK_FALSE(base->hasAttribute("colorspace"));  // the working space, as in the source
+    CHECK_FALSE(shader->findChild("metalness"));    // nothing there: the nodedef default applies, as before
+    const Element* rough = shader->findChild("specular_roughness");
+    REQUIRE(rough);
+    CHECK_FALSE(rough->hasAttribute("interfacename"));
+    REQUIRE(rough->hasAttribute("nodename"));
+    const eval::Program readBack = compileOrFail(baked, std::string(rough->attribute("nodename")), standardLibraries());
+    CHECK(largestDifference(readBack, compileOrFail(source, "u", standardLibraries())) <= 1e-5f);
+
+    lint::LintOptions lintOptions;
+    lintOptions.useConfig = false;
+    lintOptions.environmentSearchPath = false;
+    lint::Linter linter(lintOptions);
+    lint::FileLint result = linter.lintFile(baked.path());
+    REQUIRE_FALSE(result.fatal);
+    for (const lint::Finding& f : result.findings) {
+        INFO(formatDiagnostic(f.diagnostic));
+        CHECK(f.diagnostic.severity != Severity::Error);
+    }
+}
+
+TEST_CASE("bake round trip: a nodegraph shader input reading an interface input with only a defaultgeomprop is an error") {
+    Scratch scratch;
+    Document source = document(graphShader(R"(
+    <input name="n" type="vector3" defaultgeomprop="Nworld" />)", R"(
+      <input name="normal" type="vector3" interfacename="n" />)"),
+                               (scratch.root / "ng.mtlx").string());
+    BakeOptions options;
+    options.output = scratch.root / "out";
+    options.width = kWidth;
+    options.height = kHeight;
+    BakeResult r = bake::bake(source, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(messages(r).find("input 'normal' reads interface input 'n' of nodegraph 'G', which has only a defaultgeomprop") != std::string::npos);
+    CHECK_FALSE(r.document);
+    CHECK_FALSE(fs::exists(scratch.root / "out" / "ng_baked.mtlx"));
 }

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "mxkit/eval/colorspace.h"
+#include "mxkit/semantics/connections.h"
 #include "mxkit/semantics/inheritance.h"
 #include "mxkit/semantics/resolution.h"
 
@@ -68,12 +69,26 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                 if (b.name == in->name()) baked = &b;
             if (!baked) {
                 Element copy = *in;
-                // A colour value the source reads unconverted (its document states no colour space, so
-                // none is converted) stays unconverted under the working space the baked document states.
-                std::string_view space = activeColorSpace({&source.root, s.shader, in});
-                if (source.root.attribute("colorspace").empty() && !space.empty() && space != workingColorspace &&
-                    eval::isColorManagedType(in->type()) && in->hasAttribute("value"))
-                    copy.setAttribute("colorspace", workingColorspace);
+                ElementPath from{&source.root, s.shader, in};
+                std::string_view interfacename = in->attribute("interfacename");
+                if (s.graph && !interfacename.empty()) {
+                    // The shader leaves its graph: the input takes what the interface input holds (one that
+                    // is connected was baked); with nothing there, the input goes and its default applies.
+                    const Element* iface = compoundInterfaceInput(*s.graph, interfacename);
+                    if (!iface || !iface->hasAttribute("value")) continue;
+                    copy.removeAttribute("interfacename");
+                    copy.setAttribute("value", iface->attribute("value"));
+                    from = {&source.root, s.graph, iface};
+                }
+                std::string_view space = activeColorSpace(from);
+                if (eval::isColorManagedType(in->type()) && copy.hasAttribute("value") && !space.empty() &&
+                    space != workingColorspace) {
+                    // A colour value the source reads unconverted (its document states no colour space, so
+                    // none is converted) stays unconverted under the working space the baked document states;
+                    // an interface input's value keeps the space it had in its graph, inherited no longer.
+                    if (source.root.attribute("colorspace").empty()) copy.setAttribute("colorspace", workingColorspace);
+                    else if (from[1] == s.graph) copy.setAttribute("colorspace", space);
+                }
                 shader.addChild(std::move(copy));
                 continue;
             }

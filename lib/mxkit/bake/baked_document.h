@@ -1,7 +1,9 @@
 #pragma once
 // The document that goes with a material bake: the same materials and shader nodes, each baked input
 // reading its image through a standard <image> node (a relative file path, "<UDIM>" for tiled images, the
-// image's colorspace on colour images), folded inputs holding their constant, every other input as it was.
+// image's colorspace on colour images), folded inputs holding their constant, an input of a shader moved out
+// of its nodegraph that read the graph's interface holding the interface input's value (or nothing, so that
+// its nodedef default applies), every other input as it was.
 // It uses nothing but the standard libraries (no nodegraphs, no custom nodes, no XIncludes), except for
 // the definitions of the document's own shader nodes, which the baker adds afterwards (baker.cpp).
 
@@ -22,6 +24,7 @@ struct BakedInput {
 
 struct BakedShader {
     const Element* shader = nullptr;  // the source shader node
+    const Element* graph = nullptr;   // the source nodegraph holding it; null for a top-level shader
     std::vector<BakedInput> inputs;   // the inputs that were connected to graphs
 };
 

@@ -83,7 +83,9 @@ struct Job {
 
 // What the connection of an input of a shader in `graph` (the document root, or a top-level nodegraph)
 // asks to compile: (element path, output); nothing when it is not connected to a node, a nodegraph output or
-// an output of the document or the graph (semantics/connections.h).
+// an output of the document or the graph (semantics/connections.h). An input connected to the graph's
+// interface asks for what that interface input is connected to, at the document's level; an interface
+// input holding a value is taken over by makeBakedDocument.
 std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& graph,
                                                                  const Element& root, const GraphNodes& nodes) {
     std::string prefix = &graph == &root ? std::string() : std::string(graph.name()) + "/";
@@ -97,6 +99,11 @@ std::optional<std::pair<std::string, std::string>> compileTarget(const Element& 
             for (const Element& o : graph.children) inGraph = inGraph || &o == c.output;
             return std::pair{(inGraph ? prefix : std::string()) + std::string(c.output->name()), std::string()};
         }
+        case Connection::Kind::Interface:
+            if (&graph == &root) return std::nullopt;
+            if (const Element* iface = compoundInterfaceInput(graph, c.interfaceName))
+                return compileTarget(*iface, root, root, nodes);
+            return std::nullopt;
         default: return std::nullopt;
     }
 }
@@ -270,7 +277,21 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         // A shader shared by several materials is baked once, named after the first of them.
         if (rejected.count(shader) || !collected.insert(shader).second) continue;
         for (const Element* in : shader->childElements("input")) {
-            if (!compileTarget(*in, *graph, document.root, nodes)) continue;
+            if (!compileTarget(*in, *graph, document.root, nodes)) {
+                // An interface input with only a defaultgeomprop stands for a geometric node, which nothing
+                // here bakes; leaving it out would give the shader its nodedef default instead.
+                Connection c = connectionOf(*in, *graph, document.root, nodes);
+                const Element* iface = c.kind == Connection::Kind::Interface && graph != &document.root
+                                           ? compoundInterfaceInput(*graph, c.interfaceName)
+                                           : nullptr;
+                if (iface && defaultOf(*iface).kind == PortDefault::Kind::GeomProp)
+                    fail(makeError("bake/interface",
+                                   fmt::format("shader '{}': input '{}' reads interface input '{}' of nodegraph '{}', which "
+                                               "has only a defaultgeomprop: that cannot be baked yet; connect it to a node",
+                                               shader->name(), in->name(), iface->name(), graph->name()),
+                                   in->location));
+                continue;
+            }
             Item item;
             item.material = name;
             item.input = std::string(in->name());
@@ -487,7 +508,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         for (const auto& [name, shader, graph] : shaders) {
             if (!seen.insert(shader).second) continue;
             const Element* holder = graph == &document.root ? &taken.root : taken.root.findChild(graph->name());
-            BakedShader s{holder ? holder->findChild(shader->name()) : nullptr, {}};
+            BakedShader s{holder ? holder->findChild(shader->name()) : nullptr, graph == &document.root ? nullptr : holder, {}};
             for (const Item& item : items) {
                 if (item.shader != shader) continue;
                 BakedInput in;
