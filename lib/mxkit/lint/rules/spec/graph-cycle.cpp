@@ -1,5 +1,6 @@
 // spec/graph-cycle: nodes of a graph that feed themselves.
 #include <map>
+#include <set>
 
 #include "mxkit/lint/rules/spec/spec_graph.h"
 
@@ -9,7 +10,8 @@ namespace {
 using namespace spec;
 
 // Depth-first search over every node of the graph (not only those reachable from an output), so a cycle
-// that feeds nothing is found too. Each cycle is reported once, at the node where the search closed it.
+// that feeds nothing is found too. Each cycle is reported once, at the node where the search closed it (at
+// its first input to do so, when several of its inputs close the same cycle).
 struct CycleFinder {
     const Element& graph;
     const Element& root;
@@ -21,6 +23,7 @@ struct CycleFinder {
     void visit(const Element& node) {
         state[&node] = 1;
         stack.push_back(&node);
+        std::set<const Element*> closed;  // the nodes on the stack this node's inputs have led back to
         for (const Element& port : node.children) {
             if (!port.isElement() || !port.is("input")) continue;
             const Element* input = &port;
@@ -31,7 +34,7 @@ struct CycleFinder {
             int s = state[next];
             if (s == 0) {
                 visit(*next);
-            } else if (s == 1) {
+            } else if (s == 1 && closed.insert(next).second) {
                 std::string chain;
                 bool on = false;
                 for (const Element* e : stack) {
