@@ -95,10 +95,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/stdlib/structs/struct_texcoord.mtlx", "*", kCompiles | kBakes, kSourceCode},
         {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kCompiles | kBakes, kSourceCode},
 
-        {"TestSuite/stdlib/nodegraphs/cascade_nodegraphs.mtlx", "*", kCompiles | kBakes,
-         "an output or interface input connected to another nodegraph's output is compiled as a <nodegraph> node"},
-        {"TestSuite/stdlib/organization/organization.mtlx", "dot_filename/out", kCompiles | kBakes,
-         "a <dot type=\"filename\"> feeding an image's file is not followed: filename outputs are not data"},
         {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
          "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},
 

@@ -18,10 +18,9 @@ using namespace mxkit;
 namespace {
 
 // Nodedefs that have their implementation but cannot be evaluated yet. Each must still fail here, so that
-// the list cannot go stale.
-// - ND_UsdUVTexture (version 2.2) declares no inputs of its own: it inherits ND_UsdUVTexture_23's, and the
-//   compiler looks a nodegraph's interfacename up among the implemented nodedef's own inputs only.
-const std::set<std::string> kPending = {"ND_UsdUVTexture"};
+// the list cannot go stale. (ND_UsdUVTexture, version 2.2, which inherits all its inputs from
+// ND_UsdUVTexture_23, was one until the compiler took a nodedef's inherited inputs.)
+const std::set<std::string> kPending = {};
 
 // A document holding one instance of `nodedef`, named "n", with no inputs set.
 Document instanceOf(const LibrarySet& libraries, const NodeDef& nodedef) {

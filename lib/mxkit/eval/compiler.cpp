@@ -113,7 +113,15 @@ struct Scope {
 
 struct NodeResult {
     std::vector<std::string> names;  // nodedef output names, in order
-    std::vector<int> regs;
+    std::vector<int> regs;           // -1 for a string or filename output, whose text is in `texts`
+    std::vector<Binding> texts;      // as many as `names` when an output is text, else none
+    void add(const Binding& b) {
+        regs.push_back(b.reg);
+        if (b.reg < 0 || !texts.empty()) {
+            texts.resize(regs.size());
+            texts.back() = b;
+        }
+    }
 };
 
 class Compiler {
@@ -131,6 +139,17 @@ public:
                 if (child.isElement()) it->second.emplace(child.name(), &child);
         auto found = it->second.find(name);
         return found == it->second.end() ? nullptr : found->second;
+    }
+    // A nodedef's inputs with the inherited ones (DefinitionLookup::inputsOf), asked once per nodedef.
+    const std::vector<const Element*>& inputsOf(const Element& nodedef) {
+        auto [it, made] = nodedefInputs_.try_emplace(&nodedef);
+        if (made) it->second = defs_.inputsOf(nodedef);
+        return it->second;
+    }
+    const Element* inputOf(const Element& nodedef, std::string_view name) {
+        for (const Element* input : inputsOf(nodedef))
+            if (input->name() == name) return input;
+        return nullptr;
     }
     // The lowest stack address compileNode may reach (0: not known, no check).
     void limitStack(std::uintptr_t lowest) { stackLimit_ = lowest; }
@@ -190,6 +209,9 @@ private:
         b.type = program_.registers[static_cast<std::size_t>(reg)].type;
         return b;
     }
+    Binding outputBinding(const NodeResult& node, std::size_t i) const {
+        return node.regs[i] < 0 ? node.texts[i] : registerBinding(node.regs[i]);
+    }
     bool isConstant(int reg) const { return reg < 0 || program_.registers[static_cast<std::size_t>(reg)].constant; }
 
     std::optional<Binding> valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
@@ -229,6 +251,8 @@ private:
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
     std::uintptr_t stackLimit_ = 0;
     std::map<const Element*, std::unordered_map<std::string_view, const Element*>> childIndex_;
+    std::unordered_map<const Element*, std::vector<const Element*>> nodedefInputs_;
+    std::map<const Element*, const Scope*> graphScopes_;
     GraphNodes nodes_;
 };
 
@@ -329,7 +353,7 @@ std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Elemen
                                             const std::string& prefix) {
     std::string_view wanted = port.attribute("output");
     if (wanted.empty()) {
-        if (node.regs.size() == 1) return registerBinding(node.regs[0]);
+        if (node.regs.size() == 1) return outputBinding(node, 0);
         error("'" + std::string(port.name()) + "' connects to multi-output node '" + prefix + std::string(nodeElement.name()) +
                   "' without saying which output",
               port.location);
@@ -337,7 +361,7 @@ std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Elemen
     }
     for (std::size_t i = 0; i < node.names.size(); ++i)
         if (node.names[i] == wanted)
-            return registerBinding(node.regs[i]);
+            return outputBinding(node, i);
     error("node '" + prefix + std::string(nodeElement.name()) + "' has no output '" + std::string(wanted) + "'", port.location);
     return std::nullopt;
 }
@@ -356,15 +380,20 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     auto scopeName = [&] {
         return scope.prefix.empty() ? std::string("the document") : "'" + scope.prefix.substr(0, scope.prefix.size() - 1) + "'";
     };
-    // A top-level nodegraph, evaluated as a compound graph of the document.
+    // A top-level nodegraph, evaluated as a compound graph of the document: one scope per graph, so that
+    // each of its nodes compiles once however many ports read the graph, shifted as the reading scope is.
     auto graphScope = [&](const Element& graph) -> const Scope& {
-        Scope& g = newScope();
-        g.container = &graph;
-        g.path = {&doc_.root, &graph};
-        g.parent = &scopes_.front();
-        g.prefix = std::string(graph.name()) + "/";
-        g.documentFile = graph.location.path();
-        return g;
+        auto [it, made] = graphScopes_.try_emplace(&graph);
+        if (made) {
+            Scope& g = newScope();
+            g.container = &graph;
+            g.path = {&doc_.root, &graph};
+            g.parent = &scopes_.front();
+            g.prefix = std::string(graph.name()) + "/";
+            g.documentFile = graph.location.path();
+            it->second = &g;
+        }
+        return *shifted(it->second, scope.geometryVariant);
     };
     Connection c = connectionOf(port, *scope.container, doc_.root, nodes_);
     switch (c.kind) {
@@ -414,8 +443,8 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     if (scope.functional) {
         std::string key(iface);
         if (auto it = scope.interface.find(key); it != scope.interface.end()) return checkType(it->second);
-        const Element* ndInput = scope.nodedef->findChild(iface);
-        if (!ndInput || !ndInput->is("input")) {
+        const Element* ndInput = inputOf(*scope.nodedef, iface);
+        if (!ndInput) {
             error("interfacename '" + key + "' names no input of nodedef '" + std::string(scope.nodedef->name()) + "'",
                   port.location, "eval/connection");
             return std::nullopt;
@@ -599,7 +628,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
     std::vector<std::string> outTypes;
     std::vector<std::string> outNames = outputNames(*nodedef, outTypes);
     for (std::size_t i = 0; i < outTypes.size(); ++i) {
-        if (registerComponents(outTypes[i]) <= 0) {
+        if (registerComponents(outTypes[i]) < 0) {
             error("'" + path + "' outputs " + outTypes[i] + ", which mxkit does not evaluate (closures and shaders are not data)",
                   node.location, "eval/not-data");
             return std::nullopt;
@@ -614,7 +643,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
     }
 
     for (const Element* c : node.childElements("input")) {
-        if (!nodedef->findChild(c->name()))
+        if (!inputOf(*nodedef, c->name()))
             result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/unknown-input",
                 "input '" + std::string(c->name()) + "' of '" + path + "' is not on nodedef '" + std::string(nodedef->name()) +
                     "'; it is ignored",
@@ -632,7 +661,8 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
         // The graph binds the interface inputs it reads, when it reads them.
         std::optional<NodeResult> expanded = expandGraph(*impl->nodegraph, *nodedef, &node, scope, depth);
         if (!expanded) return std::nullopt;
-        result.regs = expanded->regs;
+        result.regs = std::move(expanded->regs);
+        result.texts = std::move(expanded->texts);
     } else {
         const KernelDefinition* kernel = findKernel(impl->function);
         if (!kernel) {
@@ -640,8 +670,31 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
                   impl->element ? impl->element->location : node.location, "eval/no-kernel");
             return std::nullopt;
         }
+        std::vector<const Element*> ndInputs = inputsOf(*nodedef);
+        bool text = false;
+        for (const std::string& t : outTypes) text = text || registerComponents(t) == 0;
+        if (text) {
+            // A string or filename is known when the graph is compiled or not at all: a node that passes
+            // one input on gives that input's text (located, with its colour space, for a filename).
+            const int passed = kernel->passedInput;
+            if (passed < 0 || passed >= static_cast<int>(ndInputs.size()) || outTypes.size() != 1) {
+                error("'" + path + "' outputs " + outTypes[0] + ", which mxkit evaluates only where a node passes one on (dot, constant)",
+                      node.location, "eval/not-data");
+                return std::nullopt;
+            }
+            const Element* ndInput = ndInputs[static_cast<std::size_t>(passed)];
+            std::optional<Binding> b = bindInput(*ndInput, instanceInput(ndInput), scope, node, depth);
+            if (!b) return std::nullopt;
+            if (b->reg >= 0) {
+                error("'" + path + "' outputs " + outTypes[0] + " but passes on " + withArticle(b->type), node.location, "eval/type");
+                return std::nullopt;
+            }
+            b->type = outTypes[0];
+            result.add(*b);
+            memo_[key] = result;
+            return result;
+        }
         // Bind every input of the nodedef, in its order.
-        std::vector<const Element*> ndInputs = nodedef->childElements("input");
         std::vector<Binding> bindings;
         for (const Element* ndInput : ndInputs) {
             std::optional<Binding> b = bindInput(*ndInput, instanceInput(ndInput), scope, node, depth);
@@ -738,7 +791,7 @@ std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Elem
         }
         std::optional<Binding> b = compileGraphOutput(*out, s, depth + 1);
         if (!b) return std::nullopt;
-        r.regs.push_back(b->reg);
+        r.add(*b);
     }
     return r;
 }
@@ -758,10 +811,15 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         return std::move(result_);
     }
 
+    const Element* target = top;
     auto addOutput = [&](const std::string& name, const Binding& b) {
+        if (b.reg < 0) {
+            error("output '" + name + "' is " + withArticle(b.type) + ": mxkit evaluates data outputs, which have a value per point",
+                  target->location, "eval/not-data");
+            return;
+        }
         program_.outputs.push_back(ProgramOutput{name, b.type, b.reg});
     };
-    const Element* target = top;
     const Scope* scope = &root;
     if (!second.empty()) {
         Scope& g = newScope();
@@ -781,6 +839,8 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
             g.functional = true;
             g.nodedef = nodedef;
             g.instanceScope = &root;
+        } else {
+            graphScopes_[top] = &g;
         }
         scope = &g;
         target = top->findChild(second);
@@ -800,6 +860,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         g.parent = &root;
         g.prefix = first + "/";
         g.documentFile = target->location.path();
+        graphScopes_[target] = &g;
         for (const Element* out : target->childElements("output")) {
             if (!output.empty() && out->name() != output) continue;
             std::optional<Binding> b = compileGraphOutput(*out, g, 0);
@@ -814,7 +875,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         if (r) {
             for (std::size_t i = 0; i < r->names.size(); ++i) {
                 if (!output.empty() && r->names[i] != output) continue;
-                addOutput(r->names[i], registerBinding(r->regs[i]));
+                addOutput(r->names[i], outputBinding(*r, i));
             }
         }
     }

@@ -111,6 +111,9 @@ struct KernelDefinition {
     // appends two more ports after the nodedef's inputs: that input's value one texel further in u
     // (GeometryBatch::texelSize), and one texel further in v, computed from the shifted geometry.
     int differentiatedInput = -1;
+    // The index of the input the kernel's one output copies (dot, constant), or -1. A string or filename
+    // output has no register for the kernel to write: the compiler gives the node that input's text.
+    int passedInput = -1;
 };
 
 // Every kernel mxkit knows, from libraries/*/cpu/*.cpp (each file registers its group with a static

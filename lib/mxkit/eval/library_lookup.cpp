@@ -14,6 +14,15 @@ const Element* LibraryLookup::nodedefFor(const Element& node, std::string& why) 
     return found ? found.nodedef->element : nullptr;
 }
 
+std::vector<const Element*> LibraryLookup::inputsOf(const Element& nodedef) const {
+    DocumentDefinitions::Found record = definitions_.record(nodedef);
+    if (!record) return DefinitionLookup::inputsOf(nodedef);
+    std::vector<const Element*> inputs;
+    for (const PortDef& port : record.set->allInputs(*record.nodedef))
+        if (port.element && port.element->is("input")) inputs.push_back(port.element);
+    return inputs;
+}
+
 std::optional<Implementation> LibraryLookup::implementationFor(const Element& nodedef, std::string_view target) const {
     DocumentDefinitions::Found record = definitions_.record(nodedef);
     const ImplementationDef* impl =

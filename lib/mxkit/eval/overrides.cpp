@@ -37,8 +37,10 @@ std::optional<Diagnostic> applyInputOverride(Document& document, const InputOver
     std::string why;
     const Element* nodedef = definitions.nodedefFor(*node, why);
     if (!nodedef) return fail("no nodedef for '" + override.node + "'" + (why.empty() ? "" : ": " + why), node->location);
-    const Element* declared = nodedef->findChild(override.input);
-    if (!declared || !declared->is("input"))
+    const Element* declared = nullptr;
+    for (const Element* input : definitions.inputsOf(*nodedef))
+        if (input->name() == override.input) declared = input;
+    if (!declared)
         return fail("nodedef '" + std::string(nodedef->name()) + "' of '" + override.node + "' has no input '" +
                         override.input + "'",
                     node->location);

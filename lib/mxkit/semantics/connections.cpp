@@ -49,9 +49,14 @@ Connection connectionOf(const Element& port, const Element& graph, const Element
     };
     if (!nodename.empty()) {
         c.node = nodes.find(graph, nodename);
-        if (!c.node) return missing("nodename", nodename);
-        c.kind = Connection::Kind::Node;
-        return c;
+        if (c.node) {
+            c.kind = Connection::Kind::Node;
+            return c;
+        }
+        // A nodename naming a top-level nodegraph names its output, as nodegraph= would: MaterialX's
+        // PortElement::validate accepts it, and its test suite writes it (cascade_nodegraphs.mtlx).
+        if (!nodes.nodeGraph(root, nodename)) return missing("nodename", nodename);
+        graphName = nodename;
     }
     if (!graphName.empty()) {
         const Element* named = nodes.nodeGraph(root, graphName);

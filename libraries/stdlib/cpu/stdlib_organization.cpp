@@ -5,8 +5,8 @@
 namespace mxkit::stdlib_cpu {
 namespace {
 
-// dot passes `in` through (the `note` string is documentation only). Its string, filename and shader
-// variants have no register and so nothing to copy.
+// dot passes `in` through (the `note` string is documentation only). Its string and filename variants
+// have no register: the compiler passes their text on (passedInput).
 void mx_dot(const KernelCall& call) {
     if (call.outputCount > 0 && call.inputCount > 0 && call.in(0).data) copyPort(call.in(0), call.out(), call.count);
 }
@@ -23,7 +23,7 @@ void mx_frame(const KernelCall& call) { fill(call, call.geometry ? call.geometry
 void mx_time(const KernelCall& call) { fill(call, call.geometry ? call.geometry->time : 0.0f); }
 
 const eval::KernelDefinition kKernels[] = {
-    {"mx_dot", mx_dot},
+    {"mx_dot", mx_dot, nullptr, false, -1, 0},
     {"mx_frame", mx_frame},
     {"mx_time", mx_time},
 };

@@ -384,7 +384,8 @@ void runFlake(const KernelCall& call) {
     }
 }
 
-// <constant>: the value, whatever its numeric type (strings have no register and need no kernel).
+// <constant>: the value, whatever its numeric type (a string or filename is passed on by the compiler:
+// passedInput).
 void constant(const KernelCall& call) {
     const InPort& value = call.in(0);
     const eval::OutPort& out = call.out();
@@ -396,7 +397,7 @@ void constant(const KernelCall& call) {
 }
 
 const eval::KernelDefinition kKernels[] = {
-    {"mx_constant", constant},
+    {"mx_constant", constant, nullptr, false, -1, 0},
     {"mx_ramplr", ramplr},
     {"mx_ramptb", ramptb},
     {"mx_splitlr", splitlr},
