@@ -61,6 +61,18 @@ TEST_CASE("compiler: a nodedef's inherited inputs are its interface, and their d
     </add>
     <output name="out" type="float" nodename="a"/>
   </nodegraph>
+  <nodedef name="ND_plus5_float" node="plus5" inherit="ND_add_float">
+    <input name="in2" type="float" value="5"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <nodegraph name="NG_plus5_float" nodedef="ND_plus5_float">
+    <add name="a" type="float">
+      <input name="in1" type="float" interfacename="in1"/>
+      <input name="in2" type="float" interfacename="in2"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+  <plus5 name="library_base" type="float" nodedef="ND_plus5_float"><input name="in1" type="float" value="2"/></plus5>
   <scaled name="defaults" type="float" nodedef="ND_scaled_v2"/>
   <scaled name="set" type="float" nodedef="ND_scaled_v2">
     <input name="in" type="float" value="4"/>
@@ -69,6 +81,8 @@ TEST_CASE("compiler: a nodedef's inherited inputs are its interface, and their d
 )");
     CHECK(evaluate(doc, "defaults") == std::vector<std::vector<float>>{{2.0f * 3.0f + 0.5f}});
     CHECK(evaluate(doc, "set") == std::vector<std::vector<float>>{{4.0f * 3.0f + 1.0f}});
+    // A document's nodedef inheriting a library's (stdlib's ND_add_float) takes its inputs from there.
+    CHECK(evaluate(doc, "library_base") == std::vector<std::vector<float>>{{7.0f}});
     // The inherited inputs in the base's order, the nodedef's own `gain` in place of the base's.
     eval::LibraryLookup lookup(doc, flattentest::embedded());
     const Element* nodedef = lookup.findNodeDef("ND_scaled_v2");

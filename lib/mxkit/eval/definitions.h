@@ -26,8 +26,8 @@ public:
     // Null when there is none; `why` then says what was looked for.
     virtual const Element* nodedefFor(const Element& node, std::string& why) const = 0;
     virtual const Element* findNodeDef(std::string_view name) const = 0;
-    // The <input>s of `nodedef` with those it inherits, its own replacing a base's of the same name, in
-    // the base's order (LibrarySet::allInputs). This default knows no inheritance: its own inputs.
+    // The <input>s of `nodedef` with those it inherits, its own replacing a base's of the same name
+    // (DocumentDefinitions::allInputs, as lint takes them). This default knows no inheritance.
     virtual std::vector<const Element*> inputsOf(const Element& nodedef) const { return nodedef.childElements("input"); }
     // How `nodedef` is implemented for `target` (following nodedef and target inheritance); nothing when
     // it is not.

@@ -18,7 +18,7 @@ std::vector<const Element*> LibraryLookup::inputsOf(const Element& nodedef) cons
     DocumentDefinitions::Found record = definitions_.record(nodedef);
     if (!record) return DefinitionLookup::inputsOf(nodedef);
     std::vector<const Element*> inputs;
-    for (const PortDef& port : record.set->allInputs(*record.nodedef))
+    for (const PortDef& port : definitions_.allInputs(*record.nodedef))
         if (port.element && port.element->is("input")) inputs.push_back(port.element);
     return inputs;
 }

@@ -124,19 +124,7 @@ const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const
     auto found = allInputs_.find(&nodedef);
     if (found != allInputs_.end()) return found->second;
     std::vector<PortDef>& inputs = allInputs_[&nodedef];
-    if (own().nodeDef(nodedef.name) != &nodedef) {
-        inputs = libraries().allInputs(nodedef);
-        return inputs;
-    }
-    inputs = own().allInputs(nodedef);
-    // A document's nodedef may inherit from a library's.
-    std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
-    const NodeDef* last = chain.empty() ? &nodedef : chain.back();
-    if (!last->inherit.empty())
-        if (const NodeDef* base = libraries().nodeDef(last->inherit))
-            for (const PortDef& p : libraries().allInputs(*base))
-                if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
-                    inputs.push_back(p);
+    inputs = definitions_.allInputs(nodedef);
     return inputs;
 }
 

@@ -68,6 +68,19 @@ DocumentDefinitions::Found DocumentDefinitions::nodedefFor(const Element& node, 
     return {r.nodedef, own_.nodeDef(r.nodedef->name) == r.nodedef ? &own_ : libraries_};
 }
 
+std::vector<PortDef> DocumentDefinitions::allInputs(const NodeDef& nodedef) const {
+    if (own_.nodeDef(nodedef.name) != &nodedef) return libraries_->allInputs(nodedef);
+    std::vector<PortDef> inputs = own_.allInputs(nodedef);
+    std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
+    const NodeDef* last = chain.empty() ? &nodedef : chain.back();
+    if (!last->inherit.empty())
+        if (const NodeDef* base = libraries_->nodeDef(last->inherit))
+            for (const PortDef& p : libraries_->allInputs(*base))
+                if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
+                    inputs.push_back(p);
+    return inputs;
+}
+
 const ImplementationDef* DocumentDefinitions::implementationFor(std::string_view nodedefName, std::string_view target) const {
     if (const ImplementationDef* impl = own_.implementationFor(nodedefName, target)) return impl;
     return libraries_->implementationFor(nodedefName, target);

@@ -45,6 +45,9 @@ public:
     // The record of a nodedef element of the document or the libraries: its name is the qualified one,
     // which a namespace (the element's own, or its file's root's) makes differ from the name attribute.
     Found record(const Element& nodedef) const;
+    // The inputs (and tokens) of a nodedef with the ones it inherits (LibrarySet::allInputs), its own
+    // replacing a base's; a document's nodedef may inherit from a library's, whose inputs then follow.
+    std::vector<PortDef> allInputs(const NodeDef& nodedef) const;
     // The implementation of a nodedef for a target (LibrarySet::implementationFor), among the document's
     // own, then the libraries'.
     const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const;
