@@ -14,6 +14,7 @@
 #include "mxkit/lint/context.h"
 #include "mxkit/lint/rules/spec/spec_nodes.h"
 #include "mxkit/resolve/loader.h"
+#include "mxkit/semantics/inheritance.h"
 
 namespace mxkit::test {
 
@@ -38,12 +39,17 @@ inline void checkResolutionAgreement(const std::filesystem::path& file, const Se
     lint::Definitions lintDefinitions(libraries, &doc);
     eval::LibraryLookup evalLookup(doc, libraries);
     FlattenDefinitions flattenDefinitions(doc, libraries);
-    lint::spec::forEachNode(doc, [&](const Element& node, const Element&) {
+    lint::spec::forEachNode(doc, [&](const Element& node, const Element& graph) {
         ++count.nodes;
         NodeDefResolution lint = lintDefinitions.resolveNodeDef(node);
         std::string why;
-        const Element* eval = evalLookup.nodedefFor(node, why);
-        FlattenDefinitions::Found flatten = flattenDefinitions.nodedefFor(node, why);
+        // The namespace in force at the node, from its ancestry (lint works it out on its own).
+        ElementPath path{&doc.root};
+        if (&graph != &doc.root) path.push_back(&graph);
+        path.push_back(&node);
+        const std::string_view ns = activeNamespace(path);
+        const Element* eval = evalLookup.nodedefIn(node, ns, why);
+        FlattenDefinitions::Found flatten = flattenDefinitions.nodedefFor(node, why, ns);
         std::string lintPlace = placeOf(lint.nodedef ? lint.nodedef->element : nullptr);
         std::string evalPlace = placeOf(eval), flattenPlace = placeOf(flatten ? flatten.nodedef->element : nullptr);
         if (lint.nodedef) ++count.resolved;

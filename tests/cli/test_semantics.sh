@@ -28,6 +28,27 @@ expect_out "^1.5$"
 run "the flattened document's own namespace" mxeval "$WORK/ns_flat.mtlx" own_namespace
 expect_out "^6$"
 
+# ---- inside a namespace, a name qualified by it is tried first (MaterialX's Node::getNodeDef) ----
+UNQ="$LINT/spec/namespace-unqualified.mtlx"
+run "a namespaced library's graph uses its own <inc> and nodedef=\"ND_inc_float\" unprefixed" mxeval "$UNQ" out
+expect_rc 0
+expect_out "^2.5$"
+run "outside the namespace, <inc> has no nodedef" mxeval "$UNQ" outside
+expect_rc 1
+expect_err "no nodedef for <inc>"
+run "mxlint agrees: only the node outside the namespace is unknown" mxlint "$UNQ"
+expect_rc 1
+expect_out "namespace-unqualified.mtlx:11:3: error: .*\[spec/unknown-node\]"
+expect_no_out "namespaced_graph_defs.mtlx"
+run "mxflatten keeps the definitions the unprefixed names use" mxflatten "$UNQ" -o "$WORK/unq_flat.mtlx"
+expect_rc 0
+run "the flattened document gives the same value" mxeval "$WORK/unq_flat.mtlx" out
+expect_out "^2.5$"
+run "mxflatten --flatten-graphs: the inlined nodes keep the namespace they resolve in" mxflatten "$UNQ" --flatten-graphs -o "$WORK/unq_graphs.mtlx"
+expect_rc 0
+run "the graph-flattened document gives the same value" mxeval "$WORK/unq_graphs.mtlx" out
+expect_out "^2.5$"
+
 # ---- images to read: baked from constants (float EXR, no colour transform) ----
 mkdir -p "$WORK/src"
 cat >"$WORK/src/const.mtlx" <<'XML'

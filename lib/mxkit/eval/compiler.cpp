@@ -619,7 +619,9 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
     } done{inProgress_, key};
 
     std::string why;
-    const Element* nodedef = defs_.nodedefFor(node, why);
+    std::string_view ns = node.attribute("namespace");
+    if (ns.empty()) ns = activeNamespace(scope.path);
+    const Element* nodedef = defs_.nodedefIn(node, ns, why);
     if (!nodedef) {
         error("no nodedef for <" + node.category + "> '" + path + "'" + (why.empty() ? "" : ": " + why), node.location,
               "eval/no-nodedef");

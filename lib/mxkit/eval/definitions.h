@@ -25,6 +25,12 @@ public:
     // The nodedef a node instance uses (by its nodedef attribute, else by category, type and input types).
     // Null when there is none; `why` then says what was looked for.
     virtual const Element* nodedefFor(const Element& node, std::string& why) const = 0;
+    // The same for a node in whose graph the namespace `ns` is in force (semantics/inheritance.h): names
+    // qualified by it are tried first (semantics/resolution.h). This default ignores the namespace.
+    virtual const Element* nodedefIn(const Element& node, std::string_view ns, std::string& why) const {
+        (void)ns;
+        return nodedefFor(node, why);
+    }
     virtual const Element* findNodeDef(std::string_view name) const = 0;
     // The <input>s of `nodedef` with those it inherits, its own replacing a base's of the same name
     // (DocumentDefinitions::allInputs, as lint takes them). This default knows no inheritance.

@@ -9,8 +9,10 @@ const Element* LibraryLookup::findNodeDef(std::string_view name) const {
     return found ? found.nodedef->element : nullptr;
 }
 
-const Element* LibraryLookup::nodedefFor(const Element& node, std::string& why) const {
-    DocumentDefinitions::Found found = definitions_.nodedefFor(node, why);
+const Element* LibraryLookup::nodedefFor(const Element& node, std::string& why) const { return nodedefIn(node, {}, why); }
+
+const Element* LibraryLookup::nodedefIn(const Element& node, std::string_view ns, std::string& why) const {
+    DocumentDefinitions::Found found = definitions_.nodedefFor(node, why, ns);
     return found ? found.nodedef->element : nullptr;
 }
 

@@ -12,6 +12,7 @@ public:
     LibraryLookup(const Document& document, const LibrarySet& libraries);
 
     const Element* nodedefFor(const Element& node, std::string& why) const override;
+    const Element* nodedefIn(const Element& node, std::string_view ns, std::string& why) const override;
     const Element* findNodeDef(std::string_view name) const override;
     std::vector<const Element*> inputsOf(const Element& nodedef) const override;
     std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const override;

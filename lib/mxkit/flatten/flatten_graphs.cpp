@@ -171,8 +171,11 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
     for (const Element* c : inner) {
         Element copy = *c;
         copy.setAttribute("name", renamed[std::string(c->name())]);
-        if (const Attribute* cs = graph.findAttribute("colorspace"); cs && !copy.hasAttribute("colorspace"))
-            copy.attributes.push_back(*cs);
+        // What the graph's nodes inherited from it, they now carry: the colour space, and the namespace
+        // their unqualified names resolve in.
+        for (const char* inherited : {"colorspace", "namespace"})
+            if (const Attribute* a = graph.findAttribute(inherited); a && !copy.hasAttribute(inherited))
+                copy.attributes.push_back(*a);
         for (Element& port : copy.children) {
             if (!port.isElement() || !port.is("input")) continue;
             ElementPath path{&graph, c, &port};
@@ -216,7 +219,9 @@ void GraphFlattener::flattenContainer(Element& container, bool isRoot) {
             continue;
         }
         std::string why;
-        FlattenDefinitions::Found found = defs_.nodedefFor(node, why);
+        std::string_view ns = node.attribute("namespace");
+        if (ns.empty()) ns = container.attribute("namespace");
+        FlattenDefinitions::Found found = defs_.nodedefFor(node, why, ns);
         if (!found.nodedef || defs_.isCore(found)) {
             ++i;
             continue;

@@ -16,19 +16,25 @@ namespace {
 
 class UsageScan {
 public:
-    UsageScan(const Document& doc, const LibrarySet& libraries) : defs_(doc, libraries) {}
+    UsageScan(const Document& doc, const LibrarySet& libraries)
+        : defs_(doc, libraries), namespace_(doc.root.attribute("namespace")) {}
 
     // An element and everything below it: each node instance marks the nodedef it resolves to.
     void visit(const Element& element) {
         if (!element.is("input") && !element.is("output") && !element.is("token")) {
             std::string why;
-            FlattenDefinitions::Found found = defs_.nodedefFor(element, why);
+            std::string_view ns = element.attribute("namespace");
+            FlattenDefinitions::Found found = defs_.nodedefFor(element, why, ns.empty() ? namespace_ : ns);
             if (found.nodedef && found.set == &defs_.own()) use(*found.nodedef);
         }
         scan(element);
     }
+    // The nodes of a graph see the namespace in force at it (semantics/resolution.h), its own else the root's.
     void scan(const Element& element) {
+        std::string_view outer = namespace_;
+        if (element.is("nodegraph") && element.hasAttribute("namespace")) namespace_ = element.attribute("namespace");
         for (const Element* c : element.childElements()) visit(*c);
+        namespace_ = outer;
     }
     void use(const NodeDef& nodedef) {
         for (const NodeDef* nd : defs_.own().inheritChain(nodedef)) {
@@ -47,6 +53,7 @@ public:
 
 private:
     FlattenDefinitions defs_;
+    std::string_view namespace_;
 };
 
 void collectTypes(const Element& e, std::set<std::string>& types) {

@@ -164,8 +164,9 @@ public:
     // else an unversioned or isdefaultversion="true" nodedef) and that declares every input the instance
     // sets, each with the instance's type (its <token>s play no part). `target` restricts to nodedefs for
     // that target (or for all). Of one set: the tools resolve through semantics/resolution.h, which puts a
-    // document's own definitions in front.
-    NodeDefResolution resolveNodeDef(const Element& node, std::string_view target = {}) const;
+    // document's own definitions in front. `category`, when given, is matched in place of the node's own
+    // (its name qualified by the namespace in force).
+    NodeDefResolution resolveNodeDef(const Element& node, std::string_view target = {}, std::string_view category = {}) const;
 
     const ImplementationDef* implementation(std::string_view name) const;  // <implementation> or nodegraph
     const Element* nodeGraph(std::string_view name) const;

@@ -99,7 +99,7 @@ const PortDef* LibrarySet::findInput(const NodeDef& nodedef, std::string_view in
     return nullptr;
 }
 
-NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_view target) const {
+NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_view target, std::string_view category) const {
     NodeDefResolution result;
     if (node.hasAttribute("nodedef")) {
         std::string_view name = node.attribute("nodedef");
@@ -109,9 +109,10 @@ NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_vi
         return result;
     }
 
-    auto byCategory = nodeDefsByCategory_.find(node.category);
+    if (category.empty()) category = node.category;
+    auto byCategory = nodeDefsByCategory_.find(category);
     if (byCategory == nodeDefsByCategory_.end() || byCategory->second.empty()) {
-        result.message = "no nodedef for node category '" + node.category + "'";
+        result.message = "no nodedef for node category '" + std::string(category) + "'";
         return result;
     }
     const std::vector<const NodeDef*>& candidates = byCategory->second;
@@ -141,7 +142,7 @@ NodeDefResolution LibrarySet::resolveNodeDef(const Element& node, std::string_vi
         result.via = NodeDefResolution::Via::Signature;
         return result;
     }
-    std::string what = "<" + node.category + (type.empty() ? "" : " type=\"" + std::string(type) + "\"") +
+    std::string what = "<" + std::string(category) + (type.empty() ? "" : " type=\"" + std::string(type) + "\"") +
                        (version.empty() ? "" : " version=\"" + std::string(version) + "\"") + ">";
     if (typeMatches == 0)
         result.message = "no nodedef of " + what + " has that output type and version (" +

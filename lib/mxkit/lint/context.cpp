@@ -116,8 +116,23 @@ const NodeDef* Definitions::nodeDef(std::string_view name) const {
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
     auto found = resolved_.find(&node);
-    if (found == resolved_.end()) found = resolved_.emplace(&node, definitions_.resolve(node)).first;
+    if (found == resolved_.end()) found = resolved_.emplace(&node, definitions_.resolve(node, {}, namespaceAt(node))).first;
     return found->second;
+}
+
+std::string_view Definitions::namespaceAt(const Element& node) const {
+    if (std::string_view ns = node.attribute("namespace"); !ns.empty()) return ns;
+    if (!document_) return {};
+    if (!graphNamespaces_) {
+        // Only the nodes of graphs that carry a namespace (their own, or an included root's) are indexed.
+        graphNamespaces_.emplace();
+        for (const Element& graph : document_->root.children)
+            if (graph.isElement() && graph.is("nodegraph"))
+                if (std::string_view ns = graph.attribute("namespace"); !ns.empty())
+                    for (const Element& child : graph.children) graphNamespaces_->emplace(&child, ns);
+    }
+    if (auto in = graphNamespaces_->find(&node); in != graphNamespaces_->end()) return in->second;
+    return document_->root.attribute("namespace");
 }
 
 const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const {

@@ -102,6 +102,8 @@ public:
     const std::vector<const NodeDef*>& nodeDefsFor(std::string_view category) const;
     const NodeDef* nodeDef(std::string_view name) const;
     NodeDefResolution resolveNodeDef(const Element& node) const;
+    // The namespace in force at a node of the linted document: its own, its graph's, else the root's.
+    std::string_view namespaceAt(const Element& node) const;
     // The implementation of a nodedef for a target (DocumentDefinitions::implementationFor).
     const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const {
         return definitions_.implementationFor(nodedefName, target);
@@ -122,6 +124,7 @@ private:
     // Several rules ask the same questions of every node; the answers do not change while a file is linted.
     mutable std::unordered_map<const Element*, NodeDefResolution> resolved_;
     mutable std::unordered_map<const NodeDef*, std::vector<PortDef>> allInputs_;
+    mutable std::optional<std::unordered_map<const Element*, std::string_view>> graphNamespaces_;
     mutable std::map<std::string, std::vector<const NodeDef*>, std::less<>> nodeDefsFor_;
     mutable std::map<std::string, std::vector<const Element*>, std::less<>> elements_;
     // The implementations naming each nodegraph (nodegraph= attribute), in elements("implementation")

@@ -7,16 +7,32 @@
 namespace mxkit {
 
 NodeDefResolution resolveNodeDef(const LibrarySet& own, const LibrarySet& libraries, const Element& node,
-                                 std::string_view target) {
+                                 std::string_view target, std::string_view ns) {
+    // The name qualified by the namespace in force, or empty when that is the name as written.
+    auto qualified = [&](std::string_view name) {
+        if (ns.empty() || name.find(':') != std::string_view::npos) return std::string();
+        return std::string(ns) + ":" + std::string(name);
+    };
     if (node.hasAttribute("nodedef")) {
         // An explicit nodedef= may name a library nodedef from a document that defines others.
-        if (const NodeDef* n = own.nodeDef(node.attribute("nodedef"))) {
+        std::string_view written = node.attribute("nodedef");
+        const std::string inNamespace = qualified(written);
+        for (std::string_view name : {std::string_view(inNamespace), written}) {
+            if (name.empty()) continue;
+            const NodeDef* n = own.nodeDef(name);
+            if (!n) n = libraries.nodeDef(name);
+            if (!n) continue;
             NodeDefResolution r;
             r.nodedef = n;
             r.via = NodeDefResolution::Via::Explicit;
             return r;
         }
         return libraries.resolveNodeDef(node, target);
+    }
+    if (const std::string category = qualified(node.category); !category.empty()) {
+        NodeDefResolution r = own.resolveNodeDef(node, target, category);
+        if (!r.nodedef) r = libraries.resolveNodeDef(node, target, category);
+        if (r.nodedef) return r;
     }
     NodeDefResolution ownMatch = own.resolveNodeDef(node, target);
     if (ownMatch.nodedef) return ownMatch;
@@ -59,8 +75,8 @@ DocumentDefinitions::Found DocumentDefinitions::nodeDef(std::string_view name) c
     return {};
 }
 
-DocumentDefinitions::Found DocumentDefinitions::nodedefFor(const Element& node, std::string& why) const {
-    NodeDefResolution r = resolve(node);
+DocumentDefinitions::Found DocumentDefinitions::nodedefFor(const Element& node, std::string& why, std::string_view ns) const {
+    NodeDefResolution r = resolve(node, {}, ns);
     if (!r.nodedef) {
         why = r.message;
         return {};

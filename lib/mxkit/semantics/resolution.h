@@ -18,9 +18,11 @@ namespace mxkit {
 // document's, then the libraries') whose output type, version and target fit and that declares every
 // <input> the instance sets with the instance's type. The instance's <token>s are its own, for filename
 // substitution, and play no part. A namespaced category ("ns:node") also matches a nodedef that carries
-// namespace="ns" itself. `own` may be empty.
+// namespace="ns" itself. `own` may be empty. `ns` is the namespace in force at the node (inheritance.h:
+// activeNamespace): as MaterialX's Node::getNodeDef, a name qualified by it is tried before the name as
+// written, so a namespaced library's graph uses its own nodes and nodedefs unprefixed.
 NodeDefResolution resolveNodeDef(const LibrarySet& own, const LibrarySet& libraries, const Element& node,
-                                 std::string_view target = {});
+                                 std::string_view target = {}, std::string_view ns = {});
 
 // A document's definitions in front of the libraries', for the tools that resolve its nodes.
 class DocumentDefinitions {
@@ -36,10 +38,11 @@ public:
         const LibrarySet* set = nullptr;  // the set that holds it: own() or libraries()
         explicit operator bool() const { return nodedef != nullptr; }
     };
-    // The nodedef of a node instance (resolveNodeDef); `why` says what failed.
-    Found nodedefFor(const Element& node, std::string& why) const;
-    NodeDefResolution resolve(const Element& node, std::string_view target = {}) const {
-        return resolveNodeDef(own_, *libraries_, node, target);
+    // The nodedef of a node instance (resolveNodeDef, `ns` the namespace in force at it); `why` says
+    // what failed.
+    Found nodedefFor(const Element& node, std::string& why, std::string_view ns = {}) const;
+    NodeDefResolution resolve(const Element& node, std::string_view target = {}, std::string_view ns = {}) const {
+        return resolveNodeDef(own_, *libraries_, node, target, ns);
     }
     Found nodeDef(std::string_view name) const;
     // The record of a nodedef element of the document or the libraries: its name is the qualified one,

@@ -10,6 +10,11 @@ void check(const LintContext& context, Findings& findings) {
     if (context.legacy) return;  // spec/legacy-version
     forEachNode(*context.document, [&](const Element& node, const Element&) {
         if (!context.definitions->nodeDefsFor(node.category).empty()) return;
+        // Inside a namespace, the category qualified by it is tried first (semantics/resolution.h).
+        std::string_view ns = context.definitions->namespaceAt(node);
+        if (!ns.empty() && node.category.find(':') == std::string::npos &&
+            !context.definitions->nodeDefsFor(std::string(ns) + ":" + node.category).empty())
+            return;
         findings.add(node, "no nodedef defines a node '" + node.category + "' (in the document or its libraries)");
     });
 }
