@@ -40,6 +40,19 @@ run "mxlint agrees: only the node outside the namespace is unknown" mxlint "$UNQ
 expect_rc 1
 expect_out "namespace-unqualified.mtlx:11:3: error: .*\[spec/unknown-node\]"
 expect_no_out "namespaced_graph_defs.mtlx"
+mkdir -p "$WORK/nslib/ns"
+cp "$LINT/spec/support/namespaced_graph_defs.mtlx" "$WORK/nslib/ns/ns_defs.mtlx"
+cat >"$WORK/nslib/use.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <ns:inc2 name="twice" type="float"><input name="in" type="float" value="0.5"/></ns:inc2>
+</materialx>
+XML
+run "the same library loaded with --library: its file root's namespace is in force in its graphs" mxeval "$WORK/nslib/use.mtlx" twice --library "$WORK/nslib/ns"
+expect_rc 0
+expect_out "^2.5$"
+run "mxlint agrees on the library itself" mxlint "$WORK/nslib/ns/ns_defs.mtlx"
+expect_rc 0
 run "mxflatten keeps the definitions the unprefixed names use" mxflatten "$UNQ" -o "$WORK/unq_flat.mtlx"
 expect_rc 0
 run "the flattened document gives the same value" mxeval "$WORK/unq_flat.mtlx" out

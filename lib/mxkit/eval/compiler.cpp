@@ -107,6 +107,7 @@ struct Scope {
     std::map<std::string, std::string> tokens;        // interface token values for filenames
     // 0: the geometry as given; 1, 2: one texel further in u, in v (for nodes that differentiate).
     int geometryVariant = 0;
+    std::string_view ns;                              // the namespace in force at its nodes
     std::string prefix;                               // name path prefix for messages
     std::string documentFile;                         // file the container was read from
 };
@@ -391,6 +392,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
             g.parent = &scopes_.front();
             g.prefix = std::string(graph.name()) + "/";
             g.documentFile = graph.location.path();
+            g.ns = activeNamespace(g.path);
             it->second = &g;
         }
         return *shifted(it->second, scope.geometryVariant);
@@ -620,7 +622,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
 
     std::string why;
     std::string_view ns = node.attribute("namespace");
-    if (ns.empty()) ns = activeNamespace(scope.path);
+    if (ns.empty()) ns = scope.ns;
     const Element* nodedef = defs_.nodedefIn(node, ns, why);
     if (!nodedef) {
         error("no nodedef for <" + node.category + "> '" + path + "'" + (why.empty() ? "" : ": " + why), node.location,
@@ -775,6 +777,7 @@ std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Elem
     s.geometryVariant = instanceScope.geometryVariant;
     s.prefix = instanceScope.prefix + (instance ? std::string(instance->name()) : std::string(graph.name())) + "/";
     s.documentFile = graph.location.path();
+    s.ns = defs_.namespaceOf(graph);
     // Interface tokens: the nodedef's defaults, overridden by the instance's own <token> values.
     for (const Element* t : nodedef.childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
     if (instance)
@@ -803,6 +806,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
     root.container = &doc_.root;
     root.path = {&doc_.root};
     root.documentFile = doc_.path();
+    root.ns = doc_.root.attribute("namespace");
 
     std::string first(elementPath.substr(0, elementPath.find('/')));
     std::string second = elementPath.find('/') == std::string_view::npos ? std::string()
@@ -830,6 +834,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         g.parent = &root;
         g.prefix = first + "/";
         g.documentFile = top->location.path();
+        g.ns = activeNamespace(g.path);
         if (std::string_view nd = top->attribute("nodedef"); !nd.empty()) {
             // A functional graph evaluated on its own: its interface takes the nodedef's defaults.
             const Element* nodedef = defs_.findNodeDef(nd);
@@ -862,6 +867,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         g.parent = &root;
         g.prefix = first + "/";
         g.documentFile = target->location.path();
+        g.ns = activeNamespace(g.path);
         graphScopes_[target] = &g;
         for (const Element* out : target->childElements("output")) {
             if (!output.empty() && out->name() != output) continue;

@@ -38,6 +38,9 @@ public:
     // How `nodedef` is implemented for `target` (following nodedef and target inheritance); nothing when
     // it is not.
     virtual std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const = 0;
+    // The namespace in force at a top-level element (a nodegraph whose nodes are compiled): its own, else
+    // its file root's. This default knows the element's own only.
+    virtual std::string_view namespaceOf(const Element& topLevel) const { return topLevel.attribute("namespace"); }
     // A <geompropdef> by name (custom geometric properties), or null.
     virtual const Element* findGeomPropDef(std::string_view name) const { (void)name; return nullptr; }
 };

@@ -2,7 +2,8 @@
 
 namespace mxkit::eval {
 
-LibraryLookup::LibraryLookup(const Document& document, const LibrarySet& libraries) : definitions_(document, libraries) {}
+LibraryLookup::LibraryLookup(const Document& document, const LibrarySet& libraries)
+    : definitions_(document, libraries), documentNamespace_(document.root.attribute("namespace")) {}
 
 const Element* LibraryLookup::findNodeDef(std::string_view name) const {
     DocumentDefinitions::Found found = definitions_.nodeDef(name);
@@ -35,6 +36,14 @@ std::optional<Implementation> LibraryLookup::implementationFor(const Element& no
     if (impl->kind == ImplementationDef::Kind::NodeGraph) out.nodegraph = impl->element;
     else out.function = std::string(impl->element->attribute("function"));
     return out;
+}
+
+std::string_view LibraryLookup::namespaceOf(const Element& topLevel) const {
+    if (std::string_view ns = topLevel.attribute("namespace"); !ns.empty()) return ns;
+    // A library file's root does not hand its namespace to its elements as an XInclude does.
+    if (const LibraryFile* file = definitions_.libraries().fileOf(&topLevel))
+        return file->document ? file->document->root.attribute("namespace") : std::string_view();
+    return documentNamespace_;
 }
 
 const Element* LibraryLookup::findGeomPropDef(std::string_view name) const {

@@ -17,9 +17,11 @@ public:
     std::vector<const Element*> inputsOf(const Element& nodedef) const override;
     std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const override;
     const Element* findGeomPropDef(std::string_view name) const override;
+    std::string_view namespaceOf(const Element& topLevel) const override;
 
 private:
     DocumentDefinitions definitions_;
+    std::string documentNamespace_;  // the document root's
 };
 
 }  // namespace mxkit::eval
