@@ -1,12 +1,13 @@
 // Document shapes the evaluator's compiler once failed on (issue 14): a nodedef that inherits its inputs, a
-// port naming another nodegraph's output by nodename, and a string or filename passed on by a dot or a
-// constant.
+// port naming another nodegraph's output by nodename, a string or filename passed on by a dot or a
+// constant, and unqualified names inside a namespace.
 #include <doctest/doctest.h>
 
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/io/reader.h"
+#include "mxkit/semantics/resolution.h"
 
 #include "flatten_helpers.h"
 
@@ -177,4 +178,30 @@ TEST_CASE("compiler: a string or filename from a dot or a constant is folded int
     // Text has no value per point: as an output of its own it is an error, as is a number passed as a filename.
     CHECK(compileError(doc, "text").find("eval/not-data") == 0);
     CHECK(compileError(doc, "bad").find("eval/type") == 0);
+}
+
+TEST_CASE("resolveNodeDef: inside a namespace the qualified name is tried first, then the name as written") {
+    Document doc = parse(R"(
+  <nodedef name="ND_add_float" node="add" namespace="ns">
+    <input name="in1" type="float" value="0"/>
+    <input name="in2" type="float" value="0"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <add name="a" type="float"/>
+  <add name="b" type="float" nodedef="ND_add_float"/>
+  <multiply name="m" type="float"/>
+)");
+    DocumentDefinitions definitions(doc, flattentest::embedded());
+    auto resolved = [&](const char* node, std::string_view ns) {
+        NodeDefResolution r = definitions.resolve(*doc.root.findChild(node), {}, ns);
+        REQUIRE(r.nodedef);
+        return r.nodedef->name;
+    };
+    // In "ns", <add> and nodedef="ND_add_float" mean the document's ns:ND_add_float; outside it, stdlib's.
+    CHECK(resolved("a", "ns") == "ns:ND_add_float");
+    CHECK(resolved("b", "ns") == "ns:ND_add_float");
+    CHECK(resolved("a", "") == "ND_add_float");
+    CHECK(resolved("b", "") == "ND_add_float");
+    // A name the namespace does not define falls back to the name as written.
+    CHECK(resolved("m", "ns") == "ND_multiply_float");
 }
