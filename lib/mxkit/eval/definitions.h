@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/element.h"
@@ -24,10 +25,22 @@ public:
     // The nodedef a node instance uses (by its nodedef attribute, else by category, type and input types).
     // Null when there is none; `why` then says what was looked for.
     virtual const Element* nodedefFor(const Element& node, std::string& why) const = 0;
+    // The same for a node in whose graph the namespace `ns` is in force (semantics/inheritance.h): names
+    // qualified by it are tried first (semantics/resolution.h). This default ignores the namespace.
+    virtual const Element* nodedefIn(const Element& node, std::string_view ns, std::string& why) const {
+        (void)ns;
+        return nodedefFor(node, why);
+    }
     virtual const Element* findNodeDef(std::string_view name) const = 0;
+    // The <input>s of `nodedef` with those it inherits, its own replacing a base's of the same name
+    // (DocumentDefinitions::allInputs, as lint takes them). This default knows no inheritance.
+    virtual std::vector<const Element*> inputsOf(const Element& nodedef) const { return nodedef.childElements("input"); }
     // How `nodedef` is implemented for `target` (following nodedef and target inheritance); nothing when
     // it is not.
     virtual std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const = 0;
+    // The namespace in force at a top-level element (a nodegraph whose nodes are compiled): its own, else
+    // its file root's. This default knows the element's own only.
+    virtual std::string_view namespaceOf(const Element& topLevel) const { return topLevel.attribute("namespace"); }
     // A <geompropdef> by name (custom geometric properties), or null.
     virtual const Element* findGeomPropDef(std::string_view name) const { (void)name; return nullptr; }
 };

@@ -116,27 +116,30 @@ const NodeDef* Definitions::nodeDef(std::string_view name) const {
 
 NodeDefResolution Definitions::resolveNodeDef(const Element& node) const {
     auto found = resolved_.find(&node);
-    if (found == resolved_.end()) found = resolved_.emplace(&node, definitions_.resolve(node)).first;
+    if (found == resolved_.end()) found = resolved_.emplace(&node, definitions_.resolve(node, {}, namespaceAt(node))).first;
     return found->second;
+}
+
+std::string_view Definitions::namespaceAt(const Element& node) const {
+    if (std::string_view ns = node.attribute("namespace"); !ns.empty()) return ns;
+    if (!document_) return {};
+    if (!graphNamespaces_) {
+        // Only the nodes of graphs that carry a namespace (their own, or an included root's) are indexed.
+        graphNamespaces_.emplace();
+        for (const Element& graph : document_->root.children)
+            if (graph.isElement() && graph.is("nodegraph"))
+                if (std::string_view ns = graph.attribute("namespace"); !ns.empty())
+                    for (const Element& child : graph.children) graphNamespaces_->emplace(&child, ns);
+    }
+    if (auto in = graphNamespaces_->find(&node); in != graphNamespaces_->end()) return in->second;
+    return document_->root.attribute("namespace");
 }
 
 const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const {
     auto found = allInputs_.find(&nodedef);
     if (found != allInputs_.end()) return found->second;
     std::vector<PortDef>& inputs = allInputs_[&nodedef];
-    if (own().nodeDef(nodedef.name) != &nodedef) {
-        inputs = libraries().allInputs(nodedef);
-        return inputs;
-    }
-    inputs = own().allInputs(nodedef);
-    // A document's nodedef may inherit from a library's.
-    std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
-    const NodeDef* last = chain.empty() ? &nodedef : chain.back();
-    if (!last->inherit.empty())
-        if (const NodeDef* base = libraries().nodeDef(last->inherit))
-            for (const PortDef& p : libraries().allInputs(*base))
-                if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
-                    inputs.push_back(p);
+    inputs = definitions_.allInputs(nodedef);
     return inputs;
 }
 
