@@ -31,6 +31,22 @@ cat >"$CASE/values.mtlx" <<'XML'
   </constant>
 </materialx>
 XML
+# Ports that name each other with no node between them: a graph's output reading an interface input that
+# reads that output, and a top-level input naming itself.
+cat >"$CASE/port_cycles.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <input name="self" type="float" interfacename="self"/>
+  <add name="a" type="float">
+    <input name="in1" type="float" interfacename="self"/>
+  </add>
+  <nodegraph name="g">
+    <input name="gi" type="float" nodegraph="g" output="go"/>
+    <output name="go" type="float" interfacename="gi"/>
+  </nodegraph>
+  <output name="o" type="float" nodegraph="g" output="go"/>
+</materialx>
+XML
 cat >"$CASE/cycles.mtlx" <<'XML'
 <?xml version="1.0"?>
 <materialx version="1.39">
@@ -93,6 +109,8 @@ expect_rc 0
 expect_out "^0.25$"
 eval_case "a cycle of two nodes" 1 "cycles.mtlx:[36]:3: error: node '[ab]' is part of a cycle.*\[eval/cycle\]" "$CASE/cycles.mtlx" a
 eval_case "a node connected to itself" 1 "cycles.mtlx:9:3: error: node 'self' is part of a cycle.*\[eval/cycle\]" "$CASE/cycles.mtlx" self
+eval_case "an interface input and a graph output reading each other" 1 "port_cycles.mtlx:[0-9]+:5: error: .*is part of a cycle.*\\[eval/cycle\\]" "$CASE/port_cycles.mtlx" o
+eval_case "a top-level input naming itself" 1 "port_cycles.mtlx:3:3: error: 'self' is part of a cycle.*\\[eval/cycle\\]" "$CASE/port_cycles.mtlx" a
 eval_case "a cycle inside a nodegraph" 1 "cycles.mtlx:1[36]:5: error: node 'graph/[xy]' is part of a cycle.*\[eval/cycle\]" "$CASE/cycles.mtlx" graph/out
 eval_case "an output into a cycle" 1 "cycles.mtlx:[0-9]+:3: error: .*cycle.*\[eval/cycle\]" "$CASE/cycles.mtlx" loop
 eval_case "an unknown node category" 1 "unknown.mtlx:3:3: error: no nodedef for <frobnicate> 'f'.*\[eval/no-nodedef\]" "$CASE/unknown.mtlx" f

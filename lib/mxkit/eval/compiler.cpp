@@ -249,6 +249,7 @@ private:
     std::map<std::string, const Element*> geometricNodes_;
     std::map<std::pair<int, const Element*>, NodeResult> memo_;
     std::set<std::pair<int, const Element*>> inProgress_;
+    std::set<std::pair<int, const Element*>> portsInProgress_;  // connection()'s ports, for cycles of ports
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
     std::uintptr_t stackLimit_ = 0;
     std::map<const Element*, std::unordered_map<std::string_view, const Element*>> childIndex_;
@@ -370,6 +371,25 @@ std::optional<Binding> Compiler::pickOutput(const NodeResult& node, const Elemen
 std::optional<Binding> Compiler::connection(const Element& port, const Scope& scope, const std::string& type,
                                             std::size_t depth, bool& present, const Element* owner) {
     present = true;
+    // Ports can name each other without a node between them (an interface input naming a graph output that
+    // reads that input, an output naming itself): compileNode's cycle check never sees those.
+    auto key = std::make_pair(scope.id, &port);
+    if (portsInProgress_.count(key)) {
+        error("'" + std::string(port.name()) + "' is part of a cycle: its connection leads back to itself", port.location,
+              "eval/cycle");
+        return std::nullopt;
+    }
+    if (depth > options_.maxGraphDepth) {
+        error("the graph is deeper than " + std::to_string(options_.maxGraphDepth) + " connections (mxkit's limit)",
+              port.location, "eval/too-deep");
+        return std::nullopt;
+    }
+    portsInProgress_.insert(key);
+    struct Done {
+        std::set<std::pair<int, const Element*>>& set;
+        std::pair<int, const Element*> key;
+        ~Done() { set.erase(key); }
+    } done{portsInProgress_, key};
     auto checkType = [&](std::optional<Binding> b) -> std::optional<Binding> {
         if (b && !type.empty() && b->type != type) {
             error("'" + std::string(port.name()) + "' is " + type + " but is connected to " + withArticle(b->type) + " output",
