@@ -77,8 +77,6 @@ const char* const kMaterialNode =
 
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
-
-
         {"TestSuite/pbrlib/surfaceshader/lama/lama_generalized_schlick.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_iridescence.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_add.mtlx", "*", kCompiles | kBakes, kLama},
@@ -97,8 +95,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
 
         {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
          "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},
-
-
 
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
