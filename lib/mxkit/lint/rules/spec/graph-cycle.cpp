@@ -58,12 +58,72 @@ void checkGraph(const Element& graph, const Element& root, NodeIndex& nodes, Fin
         if (isNode(child) && finder.state[&child] == 0) finder.visit(child);
 }
 
+// Ports can lead to each other with no node between them: a graph's output naming an interface input
+// that reads that output (nodegraph=), an output naming itself (output=), an input naming itself
+// (interfacename= at the top level). The evaluator finds no value there (eval/cycle); follow each port of
+// a graph or of the document through such connections and report a port that comes back to itself.
+// `within` is the graph the port's own connection resolves in: a nodegraph's output resolves in that
+// nodegraph, a top-level nodegraph's input and a top-level port in the document.
+struct PortStep {
+    const Element* port = nullptr;
+    const Element* within = nullptr;
+};
+
+PortStep nextPort(const PortStep& at, const Element& root, NodeIndex& nodes) {
+    Connection c = connectionOf(*at.port, *at.within, root, nodes);
+    switch (c.kind) {
+        case Connection::Kind::GraphOutput:
+            return {c.output, c.nodeGraph};
+        case Connection::Kind::DocumentOutput: {
+            // The output's own graph: the enclosing one when it holds it, else the document.
+            bool inGraph = false;
+            for (const Element& child : at.within->children) inGraph = inGraph || &child == c.output;
+            return {c.output, inGraph ? at.within : &root};
+        }
+        case Connection::Kind::Interface:
+            // Only an output's interfacename names its own graph's input; an input of a top-level nodegraph
+            // with an interfacename is read around the graph, in the document.
+            if (at.port->is("output") || at.within == &root)
+                return {compoundInterfaceInput(*at.within, c.interfaceName), &root};
+            return {};
+        default:
+            return {};
+    }
+}
+
+void checkPortCycles(const Element& graph, const Element& root, NodeIndex& nodes, Findings& findings,
+                     std::set<const Element*>& reported) {
+    for (const Element& start : graph.children) {
+        if (!start.isElement() || !(start.is("input") || start.is("output")) || reported.count(&start)) continue;
+        // A top-level nodegraph's input resolves in the document, its outputs in the graph itself.
+        const PortStep first{&start, start.is("input") ? &root : &graph};
+        // A chain longer than this has met a cycle that does not pass through `start` (reported at its own
+        // ports) or is longer than any document writes.
+        constexpr int kMostSteps = 64;
+        PortStep at = first;
+        int steps = 0;
+        while (steps < kMostSteps && (at = nextPort(at, root, nodes)).port && at.port != &start) ++steps;
+        if (at.port != &start) continue;
+        std::string chain(start.name());
+        // Each cycle once: its other ports are not reported again.
+        for (PortStep p = nextPort(first, root, nodes); p.port; p = p.port == &start ? PortStep{} : nextPort(p, root, nodes)) {
+            chain += " -> " + std::string(p.port->name());
+            reported.insert(p.port);
+        }
+        findings.add(start, "cycle of connections with no node between them: " + chain);
+    }
+}
+
 void check(const LintContext& context, Findings& findings) {
     NodeIndex& nodes = context.shared<NodeIndex>();
     const Element& root = context.document->root;
+    std::set<const Element*> reportedPorts;
     checkGraph(root, root, nodes, findings);
+    checkPortCycles(root, root, nodes, findings, reportedPorts);
     forEachElement(context.document->root, [&](const Element& e, const std::vector<const Element*>&) {
-        if (e.is("nodegraph")) checkGraph(e, root, nodes, findings);
+        if (!e.is("nodegraph")) return;
+        checkGraph(e, root, nodes, findings);
+        checkPortCycles(e, root, nodes, findings, reportedPorts);
     });
 }
 
@@ -71,7 +131,8 @@ const RuleRegistration registration{{
     "spec/graph-cycle", Severity::Error,
     "Nodes of a graph feed themselves",
     "Reports a cycle of connections (nodename) among the nodes of a nodegraph or of the document's top "
-    "level, wherever it is in the graph: also one that no output reaches.",
+    "level, wherever it is in the graph: also one that no output reaches; and ports that lead back to "
+    "themselves with no node between them (a graph output naming an interface input that reads it).",
     "A MaterialX graph is acyclic: a cycle has no value to evaluate, MaterialX rejects it (\"Cycle in "
     "upstream path\") and shader generation fails or never ends.",
     R"xml(<nodegraph name="NG_loop">
