@@ -1,5 +1,6 @@
 // mxeval: evaluate a node's value at a point on the CPU, and run node-library unit tests.
 
+#include <chrono>
 #include <filesystem>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "mxkit/eval/overrides.h"
 #include "mxkit/eval/test_file.h"
 #include "mxkit/library/library.h"
+#include "mxkit/lint/report_junit.h"
 #include "mxkit/model/value.h"
 #include "mxkit/resolve/loader.h"
 #include "mxkit/version.h"
@@ -57,7 +59,7 @@ int main(int argc, char** argv) {
                  "  mxeval --test TESTFILE...         JSON test files (schemas/mxeval-tests.schema.json)",
                  "mxeval"};
     std::vector<std::string> positional, paths, libraries, sets;
-    std::string output, uv, position, normal, resolution, size;
+    std::string output, uv, position, normal, resolution, size, format = "text";
     float frame = 1.0f, time = 0.0f;
     bool json = false, test = false, quiet = false, verbose = false, noColor = false, noDefaultLibraries = false;
     app.add_option("ARGS", positional, "FILE ELEMENT, or test files with --test");
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
     app.add_option("--set", sets, "Override an input: NODE.INPUT=VALUE (repeatable)")->type_name("NODE.INPUT=VALUE")->allow_extra_args(false);
     app.add_flag("--json", json, "Print the value as JSON");
     app.add_flag("--test", test, "Run the JSON unit-test files given as arguments");
+    app.add_option("--format", format, "With --test: text (PASS/FAIL lines) or junit (JUnit XML on stdout, the summary on stderr)")
+        ->check(CLI::IsMember({"text", "junit"}));
     app.add_option("--path", paths, "Add a search-path directory (repeatable)")->type_name("DIR")->allow_extra_args(false);
     app.add_option("--library", libraries, "Add a library root folder, before the embedded ones (repeatable)")->type_name("DIR")->allow_extra_args(false);
     app.add_flag("--no-default-libraries", noDefaultLibraries, "Do not load mxkit's embedded libraries");
@@ -106,13 +110,18 @@ int main(int argc, char** argv) {
         return std::make_unique<eval::LibraryLookup>(doc, librarySet);
     };
 
+    if (format != "text" && !test) {
+        fmt::print(stderr, "mxeval: error: --format {} is only for --test\nRun 'mxeval --help' for usage.\n", format);
+        return cli::kExitUsage;
+    }
     if (test) {
         if (positional.empty()) {
             fmt::print(stderr, "mxeval: error: --test needs test files\nRun 'mxeval --help' for usage.\n");
             return cli::kExitUsage;
         }
         std::size_t passed = 0, failed = 0;
-        bool unreadable = false;
+        bool unreadable = false, junit = format == "junit";
+        std::vector<lint::JUnitSuite> suites;  // one per test file, for --format junit
         for (const std::string& file : positional) {
             eval::TestFile tests = eval::readTestFile(file);
             for (const Diagnostic& d : tests.diagnostics) cli::printDiagnostic(stderr, d, color);
@@ -120,18 +129,29 @@ int main(int argc, char** argv) {
                 unreadable = true;
                 continue;
             }
+            lint::JUnitSuite suite{file, {}, 0};
             for (const eval::TestCase& c : tests.cases) {
+                auto start = std::chrono::steady_clock::now();
                 eval::TestOutcome outcome = eval::runTestCase(c, searchPath, lookup);
+                double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                suite.seconds += seconds;
+                lint::JUnitCase junitCase{c.name, file, file, c.location.line, seconds, std::nullopt, {}};
                 if (outcome.passed) {
                     ++passed;
-                    if (!quiet) fmt::print("PASS {}: {}\n", c.location.str(), c.name);
+                    if (!quiet && !junit) fmt::print("PASS {}: {}\n", c.location.str(), c.name);
                 } else {
                     ++failed;
-                    fmt::print("FAIL {}: {}: {}\n", c.location.str(), c.name, outcome.message);
+                    junitCase.failure = lint::JUnitCase::Failure{outcome.message, "mxeval/test-failed",
+                                                                 fmt::format("{}: {}: {}", c.location.str(), c.name, outcome.message)};
+                    if (!junit) fmt::print("FAIL {}: {}: {}\n", c.location.str(), c.name, outcome.message);
                 }
+                suite.cases.push_back(std::move(junitCase));
             }
+            suites.push_back(std::move(suite));
         }
-        fmt::print("{} passed, {} failed\n", passed, failed);
+        // A test file that cannot be read leaves no partial report: exit 2 with nothing on stdout.
+        if (junit && !unreadable) fmt::print("{}", lint::formatJUnit("mxeval", suites));
+        fmt::print(junit ? stderr : stdout, "{} passed, {} failed\n", passed, failed);
         if (unreadable) return cli::kExitUsage;
         return failed ? cli::kExitFindings : cli::kExitOk;
     }

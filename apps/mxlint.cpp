@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <vector>
 #include <fmt/core.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include "mxkit/lint/fix.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/package.h"
+#include "mxkit/lint/project.h"
 #include "mxkit/lint/report.h"
 
 namespace fs = std::filesystem;
@@ -92,18 +94,24 @@ int main(int argc, char** argv) {
                  "definitions. Configuration: .mxlint.json, found by walking up from each path (docs/lint.md).\n\n"
                  "Exit codes: 0 no error-level findings, 1 error-level findings, 2 could not run.",
                  "mxlint"};
-    std::vector<std::string> inputs, paths, libraries, selectLists, ignoreLists, targets;
+    std::vector<std::string> inputs, paths, libraries, selectLists, ignoreLists, targets, excludes;
     std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile, threadsText = "0";
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
     bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false, fix = false, diff = false;
+    bool noIgnore = false;
     app.add_option("PATH", inputs, "Files and folders to lint (folders are searched recursively for *.mtlx)");
-    app.add_option("--format", format, "Report format: text, json, sarif, github (markdown: with --list-rules)")
-        ->check(CLI::IsMember({"text", "json", "sarif", "github", "markdown"}));
+    app.add_option("--format", format, "Report format: text, json, sarif, github, gitlab (Code Quality), junit "
+                                       "(markdown: with --list-rules)")
+        ->check(CLI::IsMember({"text", "json", "sarif", "github", "gitlab", "junit", "markdown"}));
     app.add_option("-o,--output", outputFile, "Write the report to FILE (atomically) instead of stdout")->type_name("FILE");
     app.add_flag("--statistics", statistics, "Print the number of findings per rule instead of the findings (text)");
     app.add_option("--select", selectLists, "Only these rules: comma-separated ids or families (e.g. spec,xml/syntax)")
         ->type_name("RULES")->allow_extra_args(false);
     app.add_option("--ignore", ignoreLists, "Skip these rules: comma-separated ids or families")->type_name("RULES")->allow_extra_args(false);
+    app.add_option("--exclude", excludes, "Do not lint paths matching GLOB, relative to the project root; without '/' it "
+                                          "matches any file or folder name (repeatable)")
+        ->type_name("GLOB")->allow_extra_args(false);
+    app.add_flag("--no-ignore", noIgnore, "Also lint, in the folders given, hidden entries and what git ignores");
     app.add_option("--config", configFile, "Use this configuration file for every path (no .mxlint.json search)")->type_name("FILE");
     app.add_flag("--no-config", noConfig, "Use no configuration file");
     app.add_option("--target", targets, "A shading target the library is meant for (repeatable)")->type_name("T")->allow_extra_args(false);
@@ -134,6 +142,9 @@ int main(int argc, char** argv) {
     if (noConfig && !configFile.empty()) return usageError("--config and --no-config contradict each other");
     if (fix && !writeBaselineFile.empty()) return usageError("--fix and --write-baseline contradict each other");
     if (diff && !writeBaselineFile.empty()) return usageError("--diff and --write-baseline contradict each other");
+    for (const std::string& glob : excludes)
+        if (glob.empty() || glob[0] == '/')
+            return usageError(fmt::format("--exclude '{}': a glob is relative to the project root", glob));
     int threads = 0;
     if (!cli::parseInt(threadsText, threads) || threads < 0)
         return usageError(fmt::format("--threads '{}' is not a whole number >= 0", threadsText));
@@ -189,67 +200,47 @@ int main(int argc, char** argv) {
         baseline = std::move(read.baseline);
     }
 
-    // Gather the files first: a path that does not exist or cannot be read is a usage error, reported
-    // before any output.
-    // Package folders (holding manifest.json) are recognised on the way: a folder given or found below one,
-    // a manifest.json given, or the folder directly holding a file given. Each gets one package pass.
-    std::vector<fs::path> files, packages;
-    auto addPackage = [&](const fs::path& folder) {
-        std::error_code ec;
-        fs::path key = fs::weakly_canonical(folder, ec);
-        for (const fs::path& known : packages)
-            if (fs::weakly_canonical(known, ec) == key) return;
-        packages.push_back(folder);
-    };
-    for (const std::string& input : inputs) {
-        std::error_code ec;
-        if (auto package = packageFolderOf(input)) addPackage(*package);
-        if (fs::is_directory(input, ec)) {
-            std::vector<fs::path> found;
-            for (auto it = fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied, ec);
-                 !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-                if (it->path().filename() == kManifestName && !it->is_directory(ec)) addPackage(it->path().parent_path());
-                if (it->path().extension() == ".mtlx" && !it->is_directory(ec)) found.push_back(it->path());
-            }
-            if (ec) {
-                fmt::print(stderr, "mxlint: error: cannot read folder '{}': {}\n", input, ec.message());
-                return cli::kExitUsage;
-            }
-            std::sort(found.begin(), found.end());
-            files.insert(files.end(), found.begin(), found.end());
-        } else if (fs::exists(input, ec)) {
-            if (!std::ifstream(input, std::ios::binary)) {
-                fmt::print(stderr, "mxlint: error: cannot read '{}'\n", input);
-                return cli::kExitUsage;
-            }
-            // A manifest.json stands for its package: its document is linted as a file too.
-            if (fs::path(input).filename() == kManifestName) {
-                std::vector<fs::path> found;
-                for (auto it = fs::directory_iterator(fs::path(input).parent_path().empty() ? fs::path(".") : fs::path(input).parent_path(), ec);
-                     !ec && it != fs::directory_iterator(); it.increment(ec))
-                    if (it->path().extension() == ".mtlx" && !it->is_directory(ec)) found.push_back(it->path());
-                std::sort(found.begin(), found.end());
-                files.insert(files.end(), found.begin(), found.end());
-            } else {
-                files.emplace_back(input);
-            }
-        } else {
-            fmt::print(stderr, "mxlint: error: '{}' does not exist\n", input);
-            return cli::kExitUsage;
-        }
-    }
-
     // The linter is deliberately never destroyed: the library sets it caches are read once per process,
     // and freeing their thousands of elements at exit would only cost time. It is held from a static
     // pointer, itself never destroyed, so that it stays reachable (a leak checker sees it kept, not lost).
     static auto* keptLinters = new std::vector<std::unique_ptr<Linter>>();
+    keptLinters->push_back(std::make_unique<Linter>(options));
+    const ProjectRoot root = findProjectRoot(options.configFile, options.useConfig);
+    if (verbose) fmt::print(stderr, "mxlint: project root {} (from the {})\n", root.folder.string(), root.origin);
+    ProjectPaths projectPaths(root.folder);
+
+    // Gather the files first: a path that does not exist or cannot be read, a bad configuration, is a
+    // usage error, reported before any output. Package folders (holding manifest.json) are recognised on
+    // the way; each gets one package pass.
+    CollectOptions collect;
+    collect.exclude = excludes;
+    collect.respectIgnores = !noIgnore;
+    collect.root = root.folder;
+    if (options.useConfig) collect.configFor = [linter = keptLinters->back().get()](const fs::path& p) { return linter->configFor(p); };
+    Collected collected = collectFiles(inputs, collect);
+    for (const std::string& note : collected.notes) fmt::print(stderr, "mxlint: note: {}\n", note);
+    for (const fs::path& folder : collected.unseen) fmt::print(stderr, "mxlint: note: cannot read folder '{}': not linted\n", folder.string());
+    if (collected.error) {
+        if (collected.error->code == "lint/input") {
+            fmt::print(stderr, "mxlint: error: {}\n", collected.error->message);
+            return cli::kExitUsage;
+        }
+        return couldNotRun(*collected.error);
+    }
+    const std::vector<fs::path>& files = collected.files;
+    const std::vector<fs::path>& packages = collected.packages;
+
     LintReport report;
+    report.root = root.folder;
     bool progress = !quiet && files.size() > 1 && ::isatty(::fileno(stderr)) == 1;
     std::optional<Diagnostic> fatal;
+    bool firstRun = true;
     auto lintAll = [&]() {
-        keptLinters->push_back(std::make_unique<Linter>(options));
+        if (!firstRun) keptLinters->push_back(std::make_unique<Linter>(options));
+        firstRun = false;
         Linter& linter = *keptLinters->back();
         report = {};
+        report.root = root.folder;
         std::function<void(std::size_t, const fs::path&)> showProgress;
         if (progress)
             showProgress = [&](std::size_t done, const fs::path& file) {
@@ -284,12 +275,21 @@ int main(int argc, char** argv) {
     if (fix || diff) {
         // Only what would be reported is fixed: baselined findings stay as they are.
         std::vector<Finding> fixable = report.findings;
-        if (!baselineFile.empty()) {
-            BaselineResult read = readBaseline(baselineFile);
-            if (read.baseline) fixable = applyBaseline(*read.baseline, std::move(fixable));
-        }
+        if (baseline) fixable = applyBaseline(*baseline, std::move(fixable), projectPaths, {}).kept;
         FixOptions fixOptions;
         fixOptions.write = !diff;
+        // A rename reaches every document linted and, when a renamed definition is in the project, every
+        // document under the project root, found as `mxlint ROOT` would find them (hidden, ignored and
+        // excluded ones left out). A definition outside the project is not the project's to rename in it.
+        fixOptions.documents = files;
+        if (std::any_of(fixable.begin(), fixable.end(), [&](const Finding& f) {
+                return !f.renameTo.empty() && f.diagnostic.location.file && projectPaths(f.diagnostic.location.path())[0] != '/';
+            })) {
+            Collected project = collectFiles({root.folder.string()}, collect);
+            if (project.error) return couldNotRun(*project.error);
+            fixOptions.documents.insert(fixOptions.documents.end(), project.files.begin(), project.files.end());
+            fixOptions.unseen = project.unseen;
+        }
         FixResult fixed = applyFixes(fixable, fixOptions);
         // What changed is printed unless -q; what could not be done always is.
         if (!quiet) {
@@ -313,19 +313,52 @@ int main(int argc, char** argv) {
         }
     }
 
+    // The project paths of the files linted: a baseline's entries for other files are neither stale nor
+    // dropped by --write-baseline.
+    std::set<std::string> linted;
+    for (const std::string& file : report.files) linted.insert(projectPaths(file));
     if (!writeBaselineFile.empty()) {
-        if (auto error = writeFileAtomically(writeBaselineFile, formatBaseline(report.findings))) {
+        std::optional<Baseline> previous;
+        std::error_code ec;
+        if (fs::exists(writeBaselineFile, ec)) {
+            BaselineResult read = readBaseline(writeBaselineFile);
+            if (read.error) {
+                fmt::print(stderr, "mxlint: error: --write-baseline: '{}' exists and is not a baseline ({}); not overwritten\n",
+                           writeBaselineFile, read.error->message);
+                return cli::kExitUsage;
+            }
+            previous = std::move(read.baseline);
+        }
+        std::size_t stale = 0, kept = 0;
+        if (previous) {
+            BaselineMatch match = applyBaseline(*previous, report.findings, projectPaths, linted);
+            stale = match.stale.size();
+            for (const BaselineEntry& e : previous->entries) kept += linted.count(e.file) ? 0 : 1;
+        }
+        if (auto error = writeFileAtomically(writeBaselineFile, formatBaseline(report.findings, projectPaths,
+                                                                              previous ? &*previous : nullptr, linted))) {
             fmt::print(stderr, "mxlint: error: {}\n", error->message);
             return cli::kExitUsage;
         }
-        if (!quiet) fmt::print(stderr, "mxlint: recorded {} finding(s) in {}\n", report.findings.size(), writeBaselineFile);
+        if (!quiet)
+            fmt::print(stderr, "mxlint: recorded {} finding(s) in {}{}\n", report.findings.size(), writeBaselineFile,
+                       previous ? fmt::format(" (dropped {} stale entr{}, kept {} of files not linted)", stale,
+                                              stale == 1 ? "y" : "ies", kept)
+                                : std::string());
         return cli::kExitOk;
     }
     std::size_t hidden = 0;
     if (baseline) {
-        std::size_t before = report.findings.size();
-        report.findings = applyBaseline(*baseline, std::move(report.findings));
-        hidden = before - report.findings.size();
+        BaselineMatch match = applyBaseline(*baseline, std::move(report.findings), projectPaths, linted);
+        report.findings = std::move(match.kept);
+        hidden = match.hidden;
+        const Rule* rule = findRule("lint/stale-baseline");
+        ConfigResult config = keptLinters->back()->configFor(baselineFile);
+        if (rule && !config.error)
+            if (auto severity = effectiveSeverity(*rule, options, config.config ? &*config.config : nullptr, baselineFile)) {
+                std::vector<Finding> stale = staleBaselineFindings(*baseline, match.stale, *severity);
+                report.findings.insert(report.findings.end(), stale.begin(), stale.end());
+            }
     }
     Counts counts = countFindings(report.findings);
 
@@ -342,7 +375,8 @@ int main(int argc, char** argv) {
             text = formatReport(shown, ReportFormat::Text, outputFile.empty() && cli::useColor(stdout, noColor));
         }
     } else {
-        ReportFormat f = format == "json" ? ReportFormat::Json : format == "sarif" ? ReportFormat::Sarif : ReportFormat::Github;
+        ReportFormat f = format == "json" ? ReportFormat::Json : format == "sarif" ? ReportFormat::Sarif
+                       : format == "gitlab" ? ReportFormat::Gitlab : format == "junit" ? ReportFormat::Junit : ReportFormat::Github;
         text = formatReport(report, f);
         if (statistics) fmt::print(stderr, "{}", formatStatistics(report.findings));
     }

@@ -173,7 +173,8 @@ TEST_CASE("lint glob") {
 TEST_CASE("lint baseline: keyed on file, rule, element and message, not the line") {
     std::vector<Finding> before{finding("spec/unknown-node", Severity::Error, "lib/a.mtlx", 10, "no nodedef 'x'"),
                                 finding("spec/unknown-node", Severity::Error, "lib/a.mtlx", 12, "no nodedef 'x'")};
-    BaselineResult read = parseBaseline(formatBaseline(before), "baseline.json");
+    ProjectPaths paths(fs::current_path());
+    BaselineResult read = parseBaseline(formatBaseline(before, paths), "baseline.json");
     REQUIRE(read.baseline);
     CHECK(read.baseline->entries.size() == 2);
     // The same findings moved down by 5 lines, plus a third identical one and a new one: only the new
@@ -182,7 +183,10 @@ TEST_CASE("lint baseline: keyed on file, rule, element and message, not the line
                                finding("spec/unknown-node", Severity::Error, "lib/a.mtlx", 17, "no nodedef 'x'"),
                                finding("spec/unknown-node", Severity::Error, "lib/a.mtlx", 19, "no nodedef 'x'"),
                                finding("spec/unknown-node", Severity::Error, "lib/a.mtlx", 20, "no nodedef 'y'", "NG_a/n2")};
-    std::vector<Finding> left = applyBaseline(*read.baseline, after);
+    BaselineMatch match = applyBaseline(*read.baseline, after, paths, {"lib/a.mtlx"});
+    std::vector<Finding>& left = match.kept;
+    CHECK(match.hidden == 2);
+    CHECK(match.stale.empty());
     REQUIRE(left.size() == 2);
     CHECK(left[0].diagnostic.location.line == 19);
     CHECK(left[1].diagnostic.message == "no nodedef 'y'");

@@ -127,6 +127,8 @@ TEST_CASE("lint fixtures: every rule has one") {
     // test_mxlint.sh cover them.
     for (const Rule* rule : allRules()) {
         if (rule->id == "xml/empty" || rule->id == "xml/unreadable") continue;
+        // lint/stale-baseline is about a baseline file: test_lint.cpp and tests/cli/test_mxlint_paths.sh cover it.
+        if (rule->id == "lint/stale-baseline") continue;
         // The package/ rules check package folders, not files: tests/unit/test_lint_package.cpp covers them.
         if (rule->family() == "package") continue;
         CHECK_MESSAGE(expected.count(std::string(rule->id)), "no fixture expects " << rule->id);

@@ -117,6 +117,11 @@ ConfigResult parseConfig(std::string_view text, const fs::path& file) {
                 config.select = ruleList(value, key, locate);
             } else if (key == "ignore") {
                 config.ignore = ruleList(value, key, locate);
+            } else if (key == "exclude") {
+                config.exclude = stringList(value, key, locate);
+                for (const std::string& glob : config.exclude)
+                    if (glob.empty() || glob[0] == '/')
+                        fail(locate.key(key), fmt::format("'exclude' globs are relative to the folder of {}: '{}'", kConfigFileName, glob));
             } else if (key == "targets") {
                 config.targets = stringList(value, key, locate);
             } else if (key == "libraries" || key == "paths") {
@@ -141,7 +146,7 @@ ConfigResult parseConfig(std::string_view text, const fs::path& file) {
                     config.perFileIgnores.emplace_back(glob, ruleList(rules, glob, locate, key));
             } else {
                 fail(locate.key(key), fmt::format("unknown key '{}' (known: select, ignore, severity, per-file-ignores, "
-                                                  "targets, libraries, paths)", key));
+                                                  "exclude, targets, libraries, paths)", key));
             }
         }
         result.config = std::move(config);

@@ -23,6 +23,8 @@ struct LintConfig {
     std::vector<std::pair<std::string, std::optional<Severity>>> severity;
     // Glob (relative to the config file's folder; without '/' it matches the file name) -> rules.
     std::vector<std::pair<std::string, std::vector<std::string>>> perFileIgnores;
+    // Globs of paths (relative to the config file's folder) not linted at all; project.h's collectFiles.
+    std::vector<std::string> exclude;
     std::vector<std::string> targets;
     std::vector<std::filesystem::path> libraries;  // resolved against the config file's folder
     std::vector<std::filesystem::path> paths;      // likewise

@@ -128,6 +128,7 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
     };
     std::map<fs::path, Scope> scopes;
     std::set<std::pair<fs::path, std::string>> seen;
+    std::set<std::pair<fs::path, fs::path>> searched;  // (scope, library folder or lone file) added to it
     for (const Finding& f : findings) {
         if (f.renameTo.empty()) continue;
         std::string category = categoryOfRule(f.diagnostic.code);
@@ -135,18 +136,23 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
         fs::path file = canonicalPath(f.diagnostic.location.path());
         if (!seen.insert({file, f.element}).second) continue;  // the same file linted twice
         LibraryContext library = findLibraryContext(file);
-        fs::path key = library.folder.empty() ? file : canonicalPath(library.folder);
+        fs::path folder = library.folder.empty() ? fs::path() : canonicalPath(library.folder);
+        // With documents given, every rename is made in one scope: a document may use several libraries.
+        fs::path key = !options.documents.empty() ? fs::path() : folder.empty() ? file : folder;
         Scope& scope = scopes[key];
-        if (scope.files.empty()) {
-            if (library.folder.empty()) {
+        if (searched.insert({key, folder.empty() ? file : folder}).second) {
+            if (!options.documents.empty() && searched.insert({key, fs::path()}).second)
+                for (const fs::path& document : options.documents) scope.files.push_back(canonicalPath(document));
+            if (folder.empty()) {
                 scope.files.push_back(file);
             } else {
                 std::error_code ec;
-                for (auto it = fs::recursive_directory_iterator(key, fs::directory_options::skip_permission_denied, ec);
+                for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
                      !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
                     if (it->path().extension() == ".mtlx" && it->is_regular_file(ec)) scope.files.push_back(canonicalPath(it->path()));
-                std::sort(scope.files.begin(), scope.files.end());
             }
+            std::sort(scope.files.begin(), scope.files.end());
+            scope.files.erase(std::unique(scope.files.begin(), scope.files.end()), scope.files.end());
         }
         Rename r{category, f.element, f.renameTo};
         scope.definedIn[file].push_back(r);
@@ -182,15 +188,29 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
         // before any file of it changes, so that definitions and references never disagree.
         std::vector<std::pair<fs::path, Edit>> pending;
         bool failed = false;
+        // What cannot be read may refer to a renamed definition: the renames are refused, naming it all.
+        std::vector<std::string> unseen;
+        std::vector<std::optional<std::string>> texts;
         for (const fs::path& file : scope.files) {
-            std::optional<std::string> text = readText(file);
-            if (!text) {
-                result.errors.push_back(fixError(
-                    "fix/unreadable",
-                    fmt::format("cannot read '{}' to update its references; nothing in its library was changed", file.string())));
-                failed = true;
-                break;
-            }
+            texts.push_back(readText(file));
+            if (!texts.back()) unseen.push_back(displayPath(file.string()));
+        }
+        for (const fs::path& folder : options.unseen) unseen.push_back(displayPath(folder.string()) + "/");
+        if (!unseen.empty()) {
+            std::string names;
+            for (const Rename& r : accepted) names += (names.empty() ? "" : ", ") + r.from;
+            std::string files;
+            for (const std::string& u : unseen) files += (files.empty() ? "'" : ", '") + u + "'";
+            result.errors.push_back(fixError(
+                "fix/unreadable",
+                fmt::format("not renamed {}: cannot read {}, which may refer to {}; nothing was changed", names, files,
+                            accepted.size() == 1 ? "it" : "them")));
+            result.renamed.resize(renamedBefore);
+            continue;
+        }
+        for (std::size_t index = 0; index < scope.files.size(); ++index) {
+            const fs::path& file = scope.files[index];
+            std::optional<std::string>& text = texts[index];
             auto here = acceptedIn.find(file);
             std::string before = *text;
             std::size_t changes = renameInText(*text, here == acceptedIn.end() ? std::vector<Rename>{} : here->second, accepted);

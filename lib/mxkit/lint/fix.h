@@ -1,9 +1,12 @@
 #pragma once
 // mxlint --fix: applies the safe fixes findings carry (Finding::renameTo, from the naming rules) to the
 // files in place. A renamed definition's references are updated too: every nodedef=, nodegraph= and
-// inherit= attribute naming it, in every .mtlx file of the library folder of the file that defines it (the
-// file alone when it is in no library). Files are edited as text, so that nothing but the renamed values
-// changes (attribute order, quoting, comments, whitespace), and written atomically. docs/lint.md.
+// inherit= attribute naming it, in every .mtlx file of the library folder of the file that defines it and
+// in every document of FixOptions::documents (mxlint passes the files it lints and those under the project
+// root). When one of those cannot be read, or a folder under the root cannot be searched, the renames are
+// refused, naming what could not be seen: a reference there would be left dangling. Files are edited as
+// text, so that nothing but the renamed values changes (attribute order, quoting, comments, whitespace),
+// and written atomically. docs/lint.md.
 
 #include <filesystem>
 #include <string>
@@ -29,6 +32,10 @@ struct FixResult {
 
 struct FixOptions {
     bool write = true;  // false: work out the changes only (mxlint --diff)
+    // Where references to a renamed definition may be, besides its library folder; empty: the library
+    // folder only (the file alone outside a library).
+    std::vector<std::filesystem::path> documents;
+    std::vector<std::filesystem::path> unseen;  // folders that could not be searched for documents
 };
 
 // Besides the renames, a file with a spec/legacy-version finding is rewritten as the 1.39 document it

@@ -1,18 +1,31 @@
 #include "mxkit/lint/report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
+#include <set>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "mxkit/library/default_libraries.h"
+#include "mxkit/lint/baseline.h"
 #include "mxkit/lint/linter.h"
+#include "mxkit/lint/project.h"
+#include "mxkit/lint/report_junit.h"
 #include "mxkit/version.h"
 
 namespace mxkit::lint {
 namespace {
 
 using ordered_json = nlohmann::ordered_json;
+
+std::filesystem::path rootOf(const LintReport& report) {
+    if (!report.root.empty()) return report.root;
+    std::error_code ec;
+    std::filesystem::path cwd = std::filesystem::current_path(ec);
+    return ec ? std::filesystem::path("/") : cwd.lexically_normal();
+}
 
 std::string locationText(const SourceLocation& where, DisplayPaths& displayPath) {
     SourceLocation shown = where;
@@ -76,30 +89,68 @@ const char* sarifLevel(Severity s) {
     return s == Severity::Error ? "error" : s == Severity::Warning ? "warning" : "note";
 }
 
-ordered_json sarifLocation(const SourceLocation& where, DisplayPaths& displayPath, const std::string& message = {}) {
-    ordered_json physical{{"artifactLocation", {{"uri", std::filesystem::path(displayPath(where.path())).generic_string()}}}};
-    if (where.known()) {
-        ordered_json region{{"startLine", where.line}};
-        if (where.column) region["startColumn"] = where.column;
-        physical["region"] = region;
+// RFC 3986: every byte but the unreserved characters and '/' percent-encoded (UTF-8 bytes one by one).
+std::string percentEncoded(std::string_view path) {
+    std::string out;
+    for (char c : path) {
+        unsigned char b = static_cast<unsigned char>(c);
+        if (std::isalnum(b) && b < 0x80) out += c;
+        else if (c == '-' || c == '.' || c == '_' || c == '~' || c == '/') out += c;
+        else out += fmt::format("%{:02X}", b);
     }
-    ordered_json location{{"physicalLocation", physical}};
+    return out;
+}
+
+std::string fileUri(const std::filesystem::path& absolute) { return "file://" + percentEncoded(absolute.generic_string()); }
+
+constexpr const char* kRootBase = "PROJECTROOT";
+
+// A file below the project root is named relative to it (uriBaseId PROJECTROOT, which the run maps to the
+// root's file:// URI), as GitHub code scanning and other SARIF viewers expect; any other by its file:// URI.
+ordered_json artifactLocation(const std::string& file, ProjectPaths& paths) {
+    const std::string& key = paths(file);
+    if (!key.empty() && key[0] == '/') return {{"uri", fileUri(key)}};
+    return {{"uri", percentEncoded(key)}, {"uriBaseId", kRootBase}};
+}
+
+std::optional<ordered_json> sarifLocation(const SourceLocation& where, ProjectPaths& paths, const std::string& message = {}) {
+    if (!where.file) return std::nullopt;
+    // A finding about a file as a whole is shown at its first line: viewers need a region to show it at all.
+    ordered_json region{{"startLine", where.known() ? where.line : 1}};
+    if (where.known() && where.column) region["startColumn"] = where.column;
+    ordered_json location{{"physicalLocation", {{"artifactLocation", artifactLocation(where.path(), paths)}, {"region", region}}}};
     if (!message.empty()) location["message"] = {{"text", message}};
     return location;
 }
 
+// The page documenting a rule: docs/rules/<family>.md#<name>, in the docs/ folder beside the embedded
+// libraries (the source tree's, or share/mxkit/docs when installed).
+std::optional<std::string> ruleHelpUri(const Rule& rule) {
+    static const std::optional<std::filesystem::path> docs = []() -> std::optional<std::filesystem::path> {
+        std::optional<std::filesystem::path> libraries = embeddedLibraryRoot();
+        if (!libraries) return std::nullopt;
+        std::error_code ec;
+        return std::filesystem::absolute(*libraries, ec).lexically_normal().parent_path() / "docs";
+    }();
+    if (!docs) return std::nullopt;
+    std::string family(rule.family());
+    return fileUri(*docs / "rules" / (family + ".md")) + "#" + std::string(rule.id.substr(family.size() + 1));
+}
+
 std::string sarif(const LintReport& report) {
-    DisplayPaths displayPath;
+    ProjectPaths paths(rootOf(report));
     ordered_json rules = ordered_json::array();
     std::map<std::string, std::size_t> ruleIndex;
     for (const Rule* rule : allRules()) {
         ruleIndex[std::string(rule->id)] = rules.size();
-        rules.push_back({{"id", rule->id},
-                         {"name", rule->id},
-                         {"shortDescription", {{"text", rule->summary}}},
-                         {"fullDescription", {{"text", fmt::format("{} {}", rule->what, rule->why)}}},
-                         {"help", {{"text", explainRule(*rule)}}},
-                         {"defaultConfiguration", {{"level", sarifLevel(rule->severity)}}}});
+        ordered_json item{{"id", rule->id},
+                          {"name", rule->id},
+                          {"shortDescription", {{"text", rule->summary}}},
+                          {"fullDescription", {{"text", fmt::format("{} {}", rule->what, rule->why)}}},
+                          {"help", {{"text", explainRule(*rule)}}}};
+        if (auto uri = ruleHelpUri(*rule)) item["helpUri"] = *uri;
+        item["defaultConfiguration"] = {{"level", sarifLevel(rule->severity)}};
+        rules.push_back(std::move(item));
     }
     ordered_json results = ordered_json::array();
     for (const Finding& f : report.findings) {
@@ -108,26 +159,119 @@ std::string sarif(const LintReport& report) {
         if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
         result["level"] = sarifLevel(d.severity);
         result["message"] = {{"text", d.message}};
-        result["locations"] = ordered_json::array({sarifLocation(d.location, displayPath)});
-        if (!f.element.empty())
-            result["locations"][0]["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
+        ordered_json location = sarifLocation(d.location, paths).value_or(ordered_json::object());
+        if (!f.element.empty()) location["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
+        result["locations"] = location.empty() ? ordered_json::array() : ordered_json::array({location});
         if (!d.related.empty()) {
             result["relatedLocations"] = ordered_json::array();
-            for (const Diagnostic::Related& r : d.related) result["relatedLocations"].push_back(sarifLocation(r.location, displayPath, r.message));
+            for (const Diagnostic::Related& r : d.related)
+                if (auto related = sarifLocation(r.location, paths, r.message)) result["relatedLocations"].push_back(*related);
         }
         results.push_back(std::move(result));
     }
     ordered_json artifacts = ordered_json::array();
-    for (const std::string& file : report.files)
-        artifacts.push_back({{"location", {{"uri", std::filesystem::path(file).generic_string()}}}});
+    for (const std::string& file : report.files) artifacts.push_back({{"location", artifactLocation(file, paths)}});
+    ordered_json run{{"tool", {{"driver", {{"name", "mxlint"}, {"version", MXKIT_VERSION}, {"rules", rules}}}}},
+                     {"originalUriBaseIds", {{kRootBase, {{"uri", fileUri(paths.root()) + (paths.root() == "/" ? "" : "/")}}}}},
+                     {"artifacts", artifacts},
+                     {"results", results}};
     ordered_json root{
         {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},
         {"version", "2.1.0"},
-        {"runs", ordered_json::array({{{"tool", {{"driver", {{"name", "mxlint"}, {"version", MXKIT_VERSION},
-                                                            {"rules", rules}}}}},
-                                       {"artifacts", artifacts},
-                                       {"results", results}}})}};
+        {"runs", ordered_json::array({run})}};
     return root.dump(2) + "\n";
+}
+
+// A finding's identity for the formats that track findings across runs (GitLab's fingerprint): its file,
+// rule, element and message as the baseline keys it, and its rank among findings with the same key; not
+// its line, so that an edit above it keeps it the same finding. FNV-1a, 64 bits, as hex.
+class Fingerprints {
+public:
+    std::string operator()(const Finding& f, ProjectPaths& paths) {
+        BaselineEntry key = baselineKey(f, paths);
+        std::size_t rank = seen_[key]++;
+        std::uint64_t hash = 14695981039346656037ull;
+        for (const std::string* part : {&key.file, &key.rule, &key.element, &key.message}) {
+            for (char c : *part) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+            hash = (hash ^ 0xffu) * 1099511628211ull;  // a separator no UTF-8 text holds
+        }
+        return fmt::format("{:016x}{:04x}", hash, rank & 0xffff);
+    }
+
+private:
+    std::map<BaselineEntry, std::size_t> seen_;
+};
+
+// GitLab's Code Quality report (artifacts:reports:codequality): a JSON array of issues, each with a
+// description, check_name, fingerprint, severity and location {path relative to the repository, lines}.
+std::string gitlab(const LintReport& report) {
+    ProjectPaths paths(rootOf(report));
+    Fingerprints fingerprint;
+    ordered_json issues = ordered_json::array();
+    for (const Finding& f : report.findings) {
+        const Diagnostic& d = f.diagnostic;
+        const char* severity = d.severity == Severity::Error ? "major" : d.severity == Severity::Warning ? "minor" : "info";
+        issues.push_back({{"type", "issue"},
+                          {"description", d.message},
+                          {"check_name", d.code},
+                          {"fingerprint", fingerprint(f, paths)},
+                          {"severity", severity},
+                          {"location", {{"path", d.location.file ? paths(d.location.path()) : std::string()},
+                                        {"lines", {{"begin", d.location.known() ? d.location.line : 1}}}}}});
+    }
+    return issues.dump(2) + "\n";
+}
+
+// JUnit: one test case per file linted, failed when it has error-level findings (the findings in the
+// failure's text); a file with only warnings or infos passes, with them in <system-out>.
+std::string junit(const LintReport& report) {
+    ProjectPaths paths(rootOf(report));
+    DisplayPaths displayPath;
+    std::map<std::string, std::vector<const Finding*>> byFile;
+    for (const Finding& f : report.findings) byFile[f.diagnostic.location.file ? paths(f.diagnostic.location.path()) : std::string()].push_back(&f);
+    JUnitSuite suite;
+    suite.name = "mxlint";
+    auto addCase = [&](const std::string& file, const std::vector<const Finding*>& findings) {
+        JUnitCase c;
+        c.name = file.empty() ? "(no file)" : file;
+        c.classname = "mxlint";
+        c.file = file;
+        std::string errors, others;
+        std::size_t errorCount = 0;
+        const Finding* first = nullptr;
+        for (const Finding* f : findings) {
+            const Diagnostic& d = f->diagnostic;
+            std::string where = locationText(d.location, displayPath);
+            std::string line = fmt::format("{}{}{}: {} [{}]\n", where, where.empty() ? "" : ": ", severityName(d.severity), d.message, d.code);
+            if (d.severity == Severity::Error) {
+                if (!first) first = f;
+                ++errorCount;
+                errors += line;
+            } else {
+                others += line;
+            }
+        }
+        if (first) {
+            c.line = first->diagnostic.location.line;
+            c.failure = JUnitCase::Failure{fmt::format("{} error(s); the first: {} [{}]", errorCount, first->diagnostic.message,
+                                                       first->diagnostic.code),
+                                           first->diagnostic.code, errors + others};
+        } else {
+            c.systemOut = others;
+        }
+        suite.cases.push_back(std::move(c));
+    };
+    std::set<std::string> named;
+    for (const std::string& shown : report.files) {
+        const std::string& file = paths(shown);
+        if (!named.insert(file).second) continue;
+        auto it = byFile.find(file);
+        addCase(file, it == byFile.end() ? std::vector<const Finding*>{} : it->second);
+    }
+    // Findings in files not linted themselves (a baseline's stale entries, a package's manifest).
+    for (const auto& [file, findings] : byFile)
+        if (!named.count(file)) addCase(file, findings);
+    return formatJUnit("mxlint", {suite});
 }
 
 // Workflow-command escaping: data escapes %, CR and LF; property values also ':' and ','.
@@ -145,12 +289,12 @@ std::string escapeData(std::string_view s, bool property) {
 }
 
 std::string github(const LintReport& report) {
-    DisplayPaths displayPath;
+    ProjectPaths paths(rootOf(report));
     std::string out;
     for (const Finding& f : report.findings) {
         const Diagnostic& d = f.diagnostic;
         const char* command = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "notice";
-        std::string properties = "file=" + escapeData(std::filesystem::path(displayPath(d.location.path())).generic_string(), true);
+        std::string properties = "file=" + escapeData(paths(d.location.path()), true);
         if (d.location.line) properties += fmt::format(",line={}", d.location.line);
         if (d.location.column) properties += fmt::format(",col={}", d.location.column);
         properties += ",title=" + escapeData(d.code, true);
@@ -177,6 +321,8 @@ std::string formatReport(const LintReport& report, ReportFormat format, bool col
         case ReportFormat::Json: return json(report);
         case ReportFormat::Sarif: return sarif(report);
         case ReportFormat::Github: return github(report);
+        case ReportFormat::Gitlab: return gitlab(report);
+        case ReportFormat::Junit: return junit(report);
     }
     return {};
 }
