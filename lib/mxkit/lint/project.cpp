@@ -198,7 +198,7 @@ Collected collectFiles(const std::vector<std::string>& inputs, const CollectOpti
                 const fs::path& path = it->path();
                 std::string name = path.filename().string();
                 bool folder = it->is_directory(ec);
-                bool skip = !name.empty() && name[0] == '.';
+                bool skip = options.respectIgnores && !name.empty() && name[0] == '.';
                 if (!skip && ignored && !ignored->empty()) {
                     std::string relative = path.lexically_relative(input).generic_string();
                     skip = ignored->count(folder ? relative + "/" : relative) > 0;

@@ -50,7 +50,9 @@ void reportLibrary(const LintContext& context, Findings& findings) {
     // whichever files are linted.
     std::vector<fs::path> files = mtlxFiles(context.library.folder, true);
     if (files.empty() || files.front() != layout::canonicalPath(context.file)) return;
-    findings.add(context.raw->root, "library folder '" + context.library.folder.string() + "' has no " + context.library.name +
+    // The folder by its name, not its path: a message must read the same however the file was spelled on
+    // the command line, or a baseline would not match it (baseline.h).
+    findings.add(context.raw->root, "library folder '" + context.library.folder.filename().string() + "' has no " + context.library.name +
                                         "_defs.mtlx (the file that holds, or XIncludes, the library's definitions)");
 }
 
@@ -71,8 +73,7 @@ void reportUnnamedLibrary(const LintContext& context, Findings& findings) {
         if (file == self) break;
         if (namedAfterFolder(file) && isDefinitionsFile(file)) return;
     }
-    fs::path spelled = context.file.parent_path();  // as the user spelled the file
-    findings.add(context.raw->root, "folder '" + (spelled.empty() ? std::string(".") : spelled.string()) +
+    findings.add(context.raw->root, "folder '" + folder.filename().string() +
                                         "' holds node definitions (" + self.filename().string() +
                                         ") but no *_defs.mtlx: as a library it needs " + folder.filename().string() +
                                         "_defs.mtlx");
