@@ -13,7 +13,6 @@
 #include "mxkit/bake/report.h"
 #include "mxkit/bake/udims.h"
 #include "mxkit/io/writer.h"
-#include "mxkit/library/default_libraries.h"
 #include "mxkit/resolve/loader.h"
 
 using namespace mxkit;
@@ -128,8 +127,7 @@ int main(int argc, char** argv) {
         if (!std::filesystem::is_directory(l, ec)) return usageError("--library '" + l + "' is not a folder");
         rootOptions.extraRoots.emplace_back(l);
     }
-    if (!noDefaultLibraries && !embeddedLibraryRoot())
-        return usageError("the standard libraries were not found (set MXKIT_LIBRARIES_DIR)");
+    if (!cli::librariesFound("mxbake", !noDefaultLibraries)) return cli::kExitUsage;
     for (const auto& root : libraryRoots(rootOptions)) searchPath.addLibraryRoot(root);
     options.searchPath = &searchPath;
 

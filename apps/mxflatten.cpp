@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
         if (!fs::is_directory(parent.parent_path(), ec)) return usage("the folder of '" + *target + "' does not exist");
     }
 
+    if (!cli::librariesFound("mxflatten", !noDefaultLibraries)) return cli::kExitUsage;
     LibraryRootOptions roots;
     roots.useDefaultLibraries = !noDefaultLibraries;
     for (const std::string& l : libraries) roots.extraRoots.emplace_back(l);

@@ -181,6 +181,7 @@ int main(int argc, char** argv) {
         return cli::kExitOk;
     }
     if (inputs.empty()) return usageError("no PATH given");
+    if (!cli::librariesFound("mxlint", !noDefaultLibraries)) return cli::kExitUsage;
 
     std::optional<Baseline> baseline;
     if (!baselineFile.empty()) {

@@ -14,10 +14,12 @@ target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlo
 set_target_properties(mxkit PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   CXX_VISIBILITY_PRESET default)
-# Where tools run from a build tree find the embedded libraries (installed tools use share/mxkit/libraries).
+# Where libmxkit finds the embedded libraries: from an installed libmxkit the relative path to
+# share/mxkit/libraries; from the build tree the source tree's libraries/ (default_libraries.h).
+file(RELATIVE_PATH MXKIT_LIBDIR_TO_LIBRARIES "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/mxkit/libraries")
 target_compile_definitions(mxkit PRIVATE
+  MXKIT_LIBDIR_TO_LIBRARIES="${MXKIT_LIBDIR_TO_LIBRARIES}"
   MXKIT_SOURCE_LIBRARIES_DIR="${PROJECT_SOURCE_DIR}/libraries"
-  MXKIT_INSTALL_LIBRARIES_SUBDIR="${CMAKE_INSTALL_DATADIR}/mxkit/libraries"
   MXKIT_BUILD_DIR="${PROJECT_BINARY_DIR}")
 
 install(TARGETS mxkit EXPORT mxkitTargets

@@ -5,12 +5,21 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "mxkit/library/default_libraries.h"
 #include "mxkit/version.h"
 
 namespace mxkit::cli {
 
 std::string versionText(const std::string& tool) {
     return fmt::format("{} {} (mxkit, MaterialX {})", tool, MXKIT_VERSION, kMaterialXVersion);
+}
+
+bool librariesFound(const std::string& tool, bool useDefaultLibraries) {
+    if (!useDefaultLibraries) return true;
+    LibraryRootSearch search = findEmbeddedLibraryRoot();
+    if (search.root) return true;
+    fmt::print(stderr, "{}: error: {}\n", tool, librariesNotFoundMessage(search));
+    return false;
 }
 
 bool useColor(std::FILE* stream, bool disabledByFlag) {

@@ -36,6 +36,11 @@ void addVersionFlag(CLI::App& app, const std::string& tool);
 // prints and returns kExitOk; returns -1 when the tool should go on.
 int parse(CLI::App& app, int argc, char** argv);
 
+// With `useDefaultLibraries` (no --no-default-libraries), true when the embedded libraries are found; else
+// prints "TOOL: error: libraries not found: <where it looked>" and gives false, and the tool exits
+// kExitUsage rather than report every node as unknown.
+bool librariesFound(const std::string& tool, bool useDefaultLibraries);
+
 // A whole decimal number and nothing else ("8", "-1"; not "8x", " 8" or ""), for flags such as --threads.
 bool parseInt(const std::string& text, int& out);
 

@@ -1,16 +1,12 @@
 #include "mxkit/library/default_libraries.h"
 
 #include <cstdlib>
+#include <dlfcn.h>
+#include <mutex>
 #include <system_error>
 
 namespace mxkit {
 namespace {
-
-std::filesystem::path executablePath() {
-    std::error_code ec;
-    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return ec ? std::filesystem::path() : exe;
-}
 
 bool isDirectory(const std::filesystem::path& p) {
     std::error_code ec;
@@ -24,27 +20,94 @@ bool isInside(const std::filesystem::path& p, const std::filesystem::path& dir) 
     return !ec && !rel.empty() && *rel.begin() != "..";
 }
 
+// The file libmxkit was loaded from: the object holding this very function.
+std::filesystem::path libmxkitFile() {
+    Dl_info info{};
+    if (::dladdr(reinterpret_cast<void*>(&libmxkitFile), &info) == 0 || !info.dli_fname || !*info.dli_fname)
+        return {};
+    std::error_code ec;
+    std::filesystem::path file = std::filesystem::weakly_canonical(info.dli_fname, ec);
+    return ec ? std::filesystem::path(info.dli_fname) : file;
+}
+
+// Where libmxkit is does not change while the process runs: worked out once (the linter asks per file).
+const LibraryRootSearch& searchBesideLibrary() {
+    static const LibraryRootSearch search = [] {
+        LibraryRootSearch s;
+        std::filesystem::path file = libmxkitFile();
+        if (file.empty()) return s;
+        s.looked = libraryRootCandidates(file);
+        for (const LibraryRootSearch::Candidate& c : s.looked)
+            if (isDirectory(c.folder)) {
+                s.root = c.folder;
+                break;
+            }
+        return s;
+    }();
+    return search;
+}
+
+std::mutex overrideMutex;
+std::optional<std::filesystem::path> apiOverride;  // guarded by overrideMutex
+
 }  // namespace
 
+std::vector<LibraryRootSearch::Candidate> libraryRootCandidates(const std::filesystem::path& libraryFile) {
+    std::vector<LibraryRootSearch::Candidate> candidates;
+    // MXKIT_LIBDIR_TO_LIBRARIES: the installed layout's path from the library folder to the libraries,
+    // worked out by CMake from the install directories ("../share/mxkit/libraries").
+    candidates.push_back({(libraryFile.parent_path() / MXKIT_LIBDIR_TO_LIBRARIES).lexically_normal(), "beside libmxkit"});
+    if (isInside(libraryFile, MXKIT_BUILD_DIR))
+        candidates.push_back({std::filesystem::path(MXKIT_SOURCE_LIBRARIES_DIR), "libmxkit's source tree"});
+    return candidates;
+}
+
+// The override in force (the API's, else the environment's) and what set it; nothing without one.
+static std::optional<LibraryRootSearch::Candidate> overrideRoot() {
+    {
+        std::lock_guard<std::mutex> lock(overrideMutex);
+        if (apiOverride) return LibraryRootSearch::Candidate{*apiOverride, "setEmbeddedLibraryRoot"};
+    }
+    for (const char* variable : {"MXKIT_LIBRARIES", "MXKIT_LIBRARIES_DIR"})
+        if (const char* over = std::getenv(variable); over && *over)
+            return LibraryRootSearch::Candidate{std::filesystem::path(over), variable};
+    return std::nullopt;
+}
+
+LibraryRootSearch findEmbeddedLibraryRoot() {
+    // An override that names no folder is not replaced by another root: the user asked for that one.
+    if (std::optional<LibraryRootSearch::Candidate> over = overrideRoot()) {
+        LibraryRootSearch s;
+        if (isDirectory(over->folder)) s.root = over->folder;
+        s.looked.push_back(std::move(*over));
+        return s;
+    }
+    return searchBesideLibrary();
+}
+
 std::optional<std::filesystem::path> embeddedLibraryRoot() {
-    if (const char* over = std::getenv("MXKIT_LIBRARIES_DIR"); over && *over) {
-        if (isDirectory(over)) return std::filesystem::path(over);
+    // The linter asks once per file: no copy of the search's candidates on this path.
+    if (std::optional<LibraryRootSearch::Candidate> over = overrideRoot()) {
+        if (isDirectory(over->folder)) return std::move(over->folder);
         return std::nullopt;
     }
-    // Where the executable is does not change while it runs: worked out once (the linter asks per file, and
-    // each answer cost a dozen system calls).
-    static const std::optional<std::filesystem::path> besideExecutable = []() -> std::optional<std::filesystem::path> {
-        std::filesystem::path exe = executablePath();
-        if (exe.empty()) return std::nullopt;
-        // An installed tool lives in <prefix>/bin.
-        std::filesystem::path installed = exe.parent_path().parent_path() / MXKIT_INSTALL_LIBRARIES_SUBDIR;
-        if (isDirectory(installed)) return installed;
-        // A tool (or test) run from the build tree uses the source tree's libraries.
-        if (isInside(exe, MXKIT_BUILD_DIR) && isDirectory(MXKIT_SOURCE_LIBRARIES_DIR))
-            return std::filesystem::path(MXKIT_SOURCE_LIBRARIES_DIR);
-        return std::nullopt;
-    }();
-    return besideExecutable;
+    return searchBesideLibrary().root;
+}
+
+void setEmbeddedLibraryRoot(std::optional<std::filesystem::path> folder) {
+    std::lock_guard<std::mutex> lock(overrideMutex);
+    apiOverride = std::move(folder);
+}
+
+std::string librariesNotFoundMessage(const LibraryRootSearch& search) {
+    std::string message = "libraries not found: ";
+    if (search.looked.empty()) message += "the location of libmxkit could not be read";
+    for (std::size_t i = 0; i < search.looked.size(); ++i) {
+        if (i) message += ", ";
+        message += search.looked[i].folder.string() + " (" + search.looked[i].why + ")";
+    }
+    return message + "; set MXKIT_LIBRARIES to the folder holding stdlib/, or pass --no-default-libraries with "
+                     "--library folders";
 }
 
 }  // namespace mxkit

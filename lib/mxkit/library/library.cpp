@@ -338,12 +338,10 @@ std::vector<std::filesystem::path> libraryRoots(const LibraryRootOptions& option
 
 LibrarySet loadLibraries(const LibraryRootOptions& rootOptions, LibraryOptions options) {
     LibrarySet set(std::move(options));
-    if (rootOptions.useDefaultLibraries && !embeddedLibraryRoot()) {
-        // Without it almost every node is unknown; say so once rather than letting each lookup fail.
-        set.addDiagnostic({Severity::Error, "library/no-embedded-root",
-                           "the embedded libraries were not found (set MXKIT_LIBRARIES_DIR, or pass "
-                           "--no-default-libraries with --library folders)",
-                           {}, {}});
+    if (rootOptions.useDefaultLibraries) {
+        // Without them almost every node is unknown; say so once rather than letting each lookup fail.
+        if (LibraryRootSearch search = findEmbeddedLibraryRoot(); !search.root)
+            set.addDiagnostic({Severity::Error, "library/no-embedded-root", librariesNotFoundMessage(search), {}, {}});
     }
     for (const std::filesystem::path& root : libraryRoots(rootOptions)) set.addRoot(root);
     return set;
