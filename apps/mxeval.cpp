@@ -5,15 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "common/cli.h"
-#include "mxkit/eval/compiler.h"
-#include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/eval/overrides.h"
 #include "mxkit/eval/test_file.h"
-#include "mxkit/library/library.h"
 #include "mxkit/model/value.h"
-#include "mxkit/resolve/loader.h"
-#include "mxkit/version.h"
+#include "mxkit/mxkit.h"
 
 using namespace mxkit;
 
@@ -25,20 +21,6 @@ bool parseFloats(const std::string& text, std::size_t count, std::vector<float>&
     if (!v) return false;
     out = v.value->floats;
     return out.size() == count;
-}
-
-// The value in the document's syntax, typed as the output is.
-std::string formatOutput(const std::string& type, const std::vector<float>& components) {
-    Value v;
-    v.typeName = type;
-    std::optional<TypeKind> kind = builtinType(type);
-    v.kind = kind ? *kind : TypeKind::Float;
-    if (v.kind == TypeKind::Integer || v.kind == TypeKind::Boolean) {
-        for (float f : components) v.integers.push_back(static_cast<int>(f));
-    } else {
-        v.floats = components;
-    }
-    return formatValue(v);
 }
 
 nlohmann::json jsonValue(const std::string& type, const std::vector<float>& components) {
@@ -83,13 +65,6 @@ int main(int argc, char** argv) {
     if (int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
     bool color = cli::useColor(stderr, noColor);
 
-    SearchPath searchPath;
-    for (const std::string& p : paths) searchPath.addPath(p);
-    searchPath.addEnvironmentFromProcess();
-    LibraryRootOptions rootOptions;
-    rootOptions.useDefaultLibraries = !noDefaultLibraries;
-    for (const std::string& l : libraries) rootOptions.extraRoots.emplace_back(l);
-    for (const auto& root : libraryRoots(rootOptions)) searchPath.addLibraryRoot(root);
     for (const std::string& l : libraries) {
         std::error_code ec;
         if (!std::filesystem::is_directory(l, ec)) {
@@ -97,13 +72,17 @@ int main(int argc, char** argv) {
             return cli::kExitUsage;
         }
     }
-    LibraryOptions libraryOptions;
-    libraryOptions.searchPath = searchPath;
-    LibrarySet librarySet = loadLibraries(rootOptions, libraryOptions);
-    for (const Diagnostic& d : librarySet.diagnostics())
+    if (!cli::librariesFound("mxeval", !noDefaultLibraries)) return cli::kExitUsage;
+    LibrarySettings librarySettings;
+    librarySettings.useDefaultLibraries = !noDefaultLibraries;
+    librarySettings.folders.assign(libraries.begin(), libraries.end());
+    librarySettings.searchPaths.assign(paths.begin(), paths.end());
+    Libraries loadedLibraries(librarySettings);
+    for (const Diagnostic& d : loadedLibraries.diagnostics())
         if (d.severity == Severity::Error || verbose) cli::printDiagnostic(stderr, d, color);
+    const SearchPath& searchPath = loadedLibraries.searchPath();
     eval::LookupFactory lookup = [&](const Document& doc) {
-        return std::make_unique<eval::LibraryLookup>(doc, librarySet);
+        return std::make_unique<eval::LibraryLookup>(doc, loadedLibraries.set());
     };
 
     if (test) {
@@ -140,28 +119,29 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "mxeval: error: give FILE and ELEMENT (or --test TESTFILE...)\nRun 'mxeval --help' for usage.\n");
         return cli::kExitUsage;
     }
-    eval::EvalPoint point;
+    EvalSettings settings;
+    settings.output = output;
     std::vector<float> v;
     if (!uv.empty()) {
         if (!parseFloats(uv, 2, v)) {
             fmt::print(stderr, "mxeval: error: --uv takes U,V, not '{}'\n", uv);
             return cli::kExitUsage;
         }
-        point.uv = {v[0], v[1]};
+        settings.uv = {v[0], v[1]};
     }
     if (!position.empty()) {
         if (!parseFloats(position, 3, v)) {
             fmt::print(stderr, "mxeval: error: --position takes X,Y,Z, not '{}'\n", position);
             return cli::kExitUsage;
         }
-        point.position = std::array<float, 3>{v[0], v[1], v[2]};
+        settings.position = std::array<float, 3>{v[0], v[1], v[2]};
     }
     if (!normal.empty()) {
         if (!parseFloats(normal, 3, v)) {
             fmt::print(stderr, "mxeval: error: --normal takes X,Y,Z, not '{}'\n", normal);
             return cli::kExitUsage;
         }
-        point.normal = {v[0], v[1], v[2]};
+        settings.normal = {v[0], v[1], v[2]};
     }
     if (!resolution.empty() && !size.empty()) {
         fmt::print(stderr, "mxeval: error: give --resolution or --size, not both\n");
@@ -173,69 +153,52 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "mxeval: error: --resolution '{}' is not a positive whole number\n", resolution);
             return cli::kExitUsage;
         }
-        point.resolution = {n, n};
+        settings.resolution = {n, n};
     }
-    if (!size.empty() && !cli::parseImageSize(size, point.resolution[0], point.resolution[1])) {
+    if (!size.empty() && !cli::parseImageSize(size, settings.resolution[0], settings.resolution[1])) {
         fmt::print(stderr, "mxeval: error: --size '{}' is not WxH with positive whole numbers\n", size);
         return cli::kExitUsage;
     }
-    point.frame = frame;
-    point.time = time;
-    std::vector<eval::InputOverride> overrides;
+    settings.frame = frame;
+    settings.time = time;
     for (const std::string& s : sets) {
-        auto o = eval::parseInputOverride(s);
-        if (!o) {
+        if (!eval::parseInputOverride(s)) {
             fmt::print(stderr, "mxeval: error: --set takes NODE.INPUT=VALUE, not '{}'\n", s);
             return cli::kExitUsage;
         }
-        overrides.push_back(*o);
     }
+    settings.overrides = sets;
     std::error_code ec;
     if (!std::filesystem::exists(positional[0], ec)) {
         fmt::print(stderr, "mxeval: error: '{}' does not exist\n", positional[0]);
         return cli::kExitUsage;
     }
 
-    LoadResult loaded = loadDocument(positional[0], searchPath);
-    for (const Diagnostic& d : loaded.diagnostics)
+    Evaluation evaluated = evaluate(positional[0], positional[1], settings, loadedLibraries);
+    for (const Diagnostic& d : evaluated.diagnostics)
         if (d.severity != Severity::Note || verbose) cli::printDiagnostic(stderr, d, color);
-    if (!loaded.document || hasErrors(loaded.diagnostics)) return cli::kExitFindings;
-    Document& doc = *loaded.document;
-    std::unique_ptr<eval::DefinitionLookup> definitions = lookup(doc);
-    for (const eval::InputOverride& o : overrides) {
-        if (auto problem = eval::applyInputOverride(doc, o, *definitions)) {
-            cli::printDiagnostic(stderr, *problem, color);
-            return cli::kExitFindings;
-        }
-    }
-    eval::CompileOptions options;
-    options.searchPath = &searchPath;
-    eval::CompileResult compiled = eval::compile(doc, positional[1], output, *definitions, options);
-    for (const Diagnostic& d : compiled.diagnostics)
-        if (d.severity == Severity::Error || verbose || d.severity == Severity::Warning) cli::printDiagnostic(stderr, d, color);
-    if (!compiled.program) return cli::kExitFindings;
+    if (!evaluated.ok) return cli::kExitFindings;
     if (verbose)
-        fmt::print(stderr, "mxeval: {} kernel calls, {} registers{}\n", compiled.program->instructions.size(),
-                   compiled.program->registers.size(), compiled.program->readsGeometry ? "" : " (constant)");
+        fmt::print(stderr, "mxeval: {} kernel calls, {} registers{}\n", evaluated.instructions, evaluated.registers,
+                   evaluated.constant ? " (constant)" : "");
 
-    std::vector<std::vector<float>> values = eval::evaluateAt(*compiled.program, point);
-    const auto& outs = compiled.program->outputs;
+    const std::vector<OutputValue>& outs = evaluated.outputs;
     if (json) {
         nlohmann::json result;
         if (outs.size() == 1) {
             result = {{"element", positional[1]}, {"output", outs[0].name}, {"type", outs[0].type},
-                      {"value", jsonValue(outs[0].type, values[0])}};
+                      {"value", jsonValue(outs[0].type, outs[0].components)}};
         } else {
             result = {{"element", positional[1]}, {"outputs", nlohmann::json::array()}};
             for (std::size_t i = 0; i < outs.size(); ++i)
                 result["outputs"].push_back({{"output", outs[i].name}, {"type", outs[i].type},
-                                             {"value", jsonValue(outs[i].type, values[i])}});
+                                             {"value", jsonValue(outs[i].type, outs[i].components)}});
         }
         fmt::print("{}\n", result.dump());
     } else if (outs.size() == 1) {
-        fmt::print("{}\n", formatOutput(outs[0].type, values[0]));
+        fmt::print("{}\n", outs[0].text);
     } else {
-        for (std::size_t i = 0; i < outs.size(); ++i) fmt::print("{}: {}\n", outs[i].name, formatOutput(outs[i].type, values[i]));
+        for (std::size_t i = 0; i < outs.size(); ++i) fmt::print("{}: {}\n", outs[i].name, outs[i].text);
     }
     return cli::kExitOk;
 }

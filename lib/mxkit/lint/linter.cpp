@@ -444,7 +444,11 @@ Linter::FileSetup Linter::setUp(const fs::path& file) {
     return setup;
 }
 
-FileLint Linter::lintFile(const fs::path& file) {
+FileLint Linter::lintFile(const fs::path& file) { return lint(file, nullptr); }
+
+FileLint Linter::lintText(const fs::path& file, std::string_view text) { return lint(file, &text); }
+
+FileLint Linter::lint(const fs::path& file, const std::string_view* text) {
     FileLint result;
     FileSetup setup = setUp(file);
     if (setup.fatal) {
@@ -462,10 +466,12 @@ FileLint Linter::lintFile(const fs::path& file) {
     std::optional<Document> raw;  // the file alone, kept apart only when expanding its XIncludes changes it
     // A file of a library is in its library set already (as read, immutable): linted from there when
     // expanding includes would not change it, instead of being read a second time.
-    std::optional<SharedRead> shared = sharedLibraryRead(file, options_.load.limits);
+    std::optional<SharedRead> shared;
+    if (!text) shared = sharedLibraryRead(file, options_.load.limits);
     if (shared && shared->document && hasIncludes(*shared->document)) shared.reset();
     ReadResult read;
-    if (!shared) read = readDocumentFromFile(file, options_.load.limits);
+    if (text) read = readDocumentFromString(*text, file.string(), options_.load.limits);
+    else if (!shared) read = readDocumentFromFile(file, options_.load.limits);
     // A legacy file is linted upgraded, as MaterialX reads it (a library's shared read is upgraded already).
     UpgradeResult upgrade;
     if (read.document) upgrade = upgradeDocument(*read.document);

@@ -46,6 +46,9 @@ public:
     Linter& operator=(const Linter&) = delete;
 
     FileLint lintFile(const std::filesystem::path& file);
+    // Lints `text` as the contents of `file` (an editor's unsaved buffer, a string from the C++ API): the
+    // configuration, library context and relative references are those of `file`, which need not exist.
+    FileLint lintText(const std::filesystem::path& file, std::string_view text);
     // Lints the files on `threads` threads (0: one per core; never more than there are files) and gives the
     // results in the order of `files`, the same whatever the number of threads (a caller that stops at the
     // first fatal result, a bad configuration, stops at the same one). `progress`, when given, is called
@@ -76,6 +79,7 @@ private:
         std::optional<Diagnostic> fatal;
     };
     FileSetup setUp(const std::filesystem::path& file);
+    FileLint lint(const std::filesystem::path& file, const std::string_view* text);
     const LibrarySet& librariesFor(const LibraryContext& library, const LintConfig* config);
     std::unique_ptr<LibrarySet> buildLibrarySet(const LibraryContext& library,
                                                 const std::vector<std::filesystem::path>& extraRoots,

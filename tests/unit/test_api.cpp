@@ -1,0 +1,230 @@
+// The public C++ API (mxkit/mxkit.h): each call gives what the tool built on the same module gives.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "mxkit/library/default_libraries.h"
+#include "mxkit/mxkit.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kData = MXKIT_TEST_DATA;
+
+// Sets an environment variable for the scope of a test, restoring what was there.
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        if (const char* old = std::getenv(name)) old_ = old;
+        if (value) ::setenv(name, value, 1);
+        else ::unsetenv(name);
+    }
+    ~ScopedEnv() {
+        if (old_) ::setenv(name_, old_->c_str(), 1);
+        else ::unsetenv(name_);
+    }
+
+private:
+    const char* name_;
+    std::optional<std::string> old_;
+};
+
+fs::path scratchFolder(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("mxkit-test-api-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+}  // namespace
+
+TEST_CASE("the embedded libraries are found from libmxkit, not from the program") {
+    ScopedEnv a("MXKIT_LIBRARIES", nullptr), b("MXKIT_LIBRARIES_DIR", nullptr);
+    mxkit::LibraryRootSearch search = mxkit::findEmbeddedLibraryRoot();
+    REQUIRE(search.root);
+    REQUIRE(!search.looked.empty());
+    // The first place looked at is beside libmxkit (build/lib/../share/mxkit/libraries), not beside the
+    // test executable in build/tests.
+    CHECK(search.looked.front().why == "beside libmxkit");
+    CHECK(search.looked.front().folder.parent_path().parent_path().filename() == "share");
+    CHECK(search.looked.front().folder.string().find("/tests/") == std::string::npos);
+    CHECK(fs::exists(*search.root / "stdlib"));
+}
+
+TEST_CASE("an installed libmxkit looks in share/mxkit/libraries beside its lib folder") {
+    auto candidates = mxkit::libraryRootCandidates("/opt/studio/lib/libmxkit.so.0.1");
+    REQUIRE(candidates.size() == 1);  // outside the build tree: no source tree to fall back on
+    CHECK(candidates[0].folder == fs::path("/opt/studio/share/mxkit/libraries"));
+}
+
+TEST_CASE("MXKIT_LIBRARIES and setLibrariesFolder override the search, and a missing folder says where it looked") {
+    fs::path dir = scratchFolder("override");
+    fs::create_directories(dir / "libs" / "stdlib");
+    {
+        ScopedEnv env("MXKIT_LIBRARIES", (dir / "libs").c_str());
+        CHECK(mxkit::librariesFolder() == dir / "libs");
+    }
+    {
+        ScopedEnv env("MXKIT_LIBRARIES", (dir / "missing").c_str());
+        CHECK_FALSE(mxkit::librariesFolder());
+        mxkit::LibraryRootSearch search = mxkit::findEmbeddedLibraryRoot();
+        std::string message = mxkit::librariesNotFoundMessage(search);
+        CHECK(message.rfind("libraries not found: " + (dir / "missing").string() + " (MXKIT_LIBRARIES)", 0) == 0);
+        // Loading reports it once, instead of every node being unknown later.
+        mxkit::Libraries libraries;
+        CHECK_FALSE(libraries.ok());
+        REQUIRE(libraries.diagnostics().size() == 1);
+        CHECK(libraries.diagnostics()[0].code == "library/no-embedded-root");
+        // Linting stops with the same reason rather than reporting unknown nodes.
+        mxkit::LintReport report = mxkit::lintFiles({kData / "eval" / "graph.mtlx"});
+        REQUIRE(report.fatal);
+        CHECK(report.fatal->message.rfind("libraries not found: ", 0) == 0);
+        CHECK(report.findings.empty());
+
+        // The API's override comes before the environment's.
+        mxkit::setLibrariesFolder(dir / "libs");
+        CHECK(mxkit::librariesFolder() == dir / "libs");
+        mxkit::setLibrariesFolder(std::nullopt);
+        CHECK_FALSE(mxkit::librariesFolder());
+    }
+    fs::remove_all(dir);
+}
+
+TEST_CASE("evaluate gives a node output's value at a point in one call") {
+    mxkit::Libraries libraries;
+    REQUIRE(libraries.ok());
+    mxkit::EvalSettings settings;
+    settings.uv = {0.25f, 0.75f};
+    mxkit::Evaluation e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "g/out", settings, libraries);
+    REQUIRE(e.ok);
+    REQUIRE(e.outputs.size() == 1);
+    CHECK(e.outputs[0].type == "color3");
+    REQUIRE(e.outputs[0].components.size() == 3);
+    CHECK(e.outputs[0].components[0] == doctest::Approx(0.5f));
+    CHECK(e.outputs[0].components[1] == doctest::Approx(0.75f));
+    CHECK(e.outputs[0].components[2] == doctest::Approx(0.25f));
+    CHECK(e.outputs[0].text == "0.5, 0.75, 0.25");
+    CHECK_FALSE(e.constant);
+
+    settings.overrides = {"top.in2=4"};
+    e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "top", settings, libraries);
+    REQUIRE(e.ok);
+    CHECK(e.outputs[0].components[0] == doctest::Approx(5.5f));
+    CHECK(e.constant);
+}
+
+TEST_CASE("evaluate reports bad input as diagnostics with their place") {
+    mxkit::Libraries libraries;
+    mxkit::Evaluation e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "unknown", {}, libraries);
+    CHECK_FALSE(e.ok);
+    REQUIRE(!e.diagnostics.empty());
+    CHECK(e.diagnostics.back().location.line == 29);
+
+    mxkit::EvalSettings bad;
+    bad.overrides = {"no-dot-here"};
+    e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "top", bad, libraries);
+    CHECK_FALSE(e.ok);
+    REQUIRE(e.diagnostics.size() == 1);
+    CHECK(e.diagnostics[0].code == "eval/override");
+
+    e = mxkit::evaluate(kData / "eval" / "does-not-exist.mtlx", "top", {}, libraries);
+    CHECK_FALSE(e.ok);
+    CHECK(!e.diagnostics.empty());
+}
+
+TEST_CASE("nodedefs are looked up by name and resolved for a node as the tools resolve them") {
+    mxkit::Libraries libraries;
+    std::optional<mxkit::NodeDefInfo> add = mxkit::findNodeDef(libraries, "ND_add_float");
+    REQUIRE(add);
+    CHECK(add->node == "add");
+    CHECK(add->type == "float");
+    REQUIRE(add->inputs.size() >= 2);
+    CHECK(add->inputs[0].name == "in1");
+    CHECK(add->location.known());
+    CHECK_FALSE(mxkit::findNodeDef(libraries, "ND_no_such_thing"));
+
+    mxkit::Diagnostics why;
+    std::optional<mxkit::NodeDefInfo> scaled = mxkit::resolveNodeDef(kData / "eval" / "graph.mtlx", "g/scaled", libraries, why);
+    REQUIRE(scaled);
+    CHECK(scaled->name == "ND_multiply_float");
+    CHECK_FALSE(mxkit::resolveNodeDef(kData / "eval" / "graph.mtlx", "unknown", libraries, why));
+    REQUIRE(!why.empty());
+    CHECK(why.back().location.line == 29);
+}
+
+TEST_CASE("a document is read with its top-level elements and problems") {
+    mxkit::Libraries libraries;
+    mxkit::DocumentInfo doc = mxkit::readDocument(kData / "eval" / "graph.mtlx", libraries);
+    REQUIRE(doc.ok);
+    CHECK(doc.version == "1.39");
+    REQUIRE(doc.elements.size() == 5);
+    CHECK(doc.elements[0].category == "nodegraph");
+    CHECK(doc.elements[0].name == "g");
+    CHECK(doc.elements[1].type == "float");
+
+    fs::path dir = scratchFolder("read");
+    std::ofstream(dir / "broken.mtlx") << "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n  <add name=\"a\"\n";
+    doc = mxkit::readDocument(dir / "broken.mtlx", libraries);
+    CHECK_FALSE(doc.ok);
+    REQUIRE(!doc.diagnostics.empty());
+    CHECK(doc.diagnostics[0].location.line >= 3);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("lintString lints text as the file it names, as lintFiles lints the file") {
+    const std::string text = "<?xml version=\"1.0\"?>\n"
+                             "<materialx version=\"1.39\">\n"
+                             "  <mystery name=\"m\" type=\"float\" />\n"
+                             "</materialx>\n";
+    fs::path dir = scratchFolder("lint");
+    std::ofstream(dir / "m.mtlx") << text;
+    mxkit::LintReport fromFile = mxkit::lintFiles({dir / "m.mtlx"});
+    mxkit::LintReport fromText = mxkit::lintString(text, dir / "unsaved.mtlx");
+    REQUIRE_FALSE(fromFile.fatal);
+    REQUIRE_FALSE(fromText.fatal);
+    REQUIRE(fromFile.findings.size() == fromText.findings.size());
+    bool unknown = false;
+    for (const mxkit::LintFinding& f : fromText.findings) {
+        if (f.diagnostic.code != "spec/unknown-node") continue;
+        unknown = true;
+        CHECK(f.diagnostic.location.path() == (dir / "unsaved.mtlx").string());
+        CHECK(f.diagnostic.location.line == 3);
+        CHECK(f.diagnostic.location.column == 3);
+    }
+    CHECK(unknown);
+    CHECK(fromText.errors() >= 1);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("flattenFile and bakeFile write what mxflatten and mxbake write") {
+    mxkit::Libraries libraries;
+    fs::path dir = scratchFolder("flatten");
+    mxkit::Flattening flat = mxkit::flattenFile(kData / "eval" / "graph.mtlx", dir / "flat.mtlx", {}, libraries);
+    REQUIRE(flat.ok);
+    CHECK(fs::exists(dir / "flat.mtlx"));
+    CHECK(mxkit::readDocument(dir / "flat.mtlx", libraries).elements.size() == 5);
+
+    mxkit::BakeSettings settings;
+    settings.element = "g/out";
+    settings.width = settings.height = 8;
+    mxkit::Baking baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "out.png", settings, libraries);
+    REQUIRE(baked.ok);
+    REQUIRE(baked.outputs.size() == 1);
+    CHECK(fs::exists(dir / "out.png"));
+
+    settings.format = "gif";
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "out2.png", settings, libraries);
+    CHECK_FALSE(baked.ok);
+    CHECK_FALSE(fs::exists(dir / "out2.png"));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("version names libmxkit's release and MaterialX's") {
+    CHECK(!mxkit::version().empty());
+    CHECK(mxkit::materialxVersion() == "1.39");
+}
