@@ -1,0 +1,208 @@
+"""mxkit for Python: lint, evaluate, flatten and bake MaterialX documents (docs/python.md).
+
+Every function calls mxkit's C++ library (the same code as mxlint, mxeval, mxflatten and mxbake), loading
+the embedded standard libraries from beside libmxkit unless told otherwise. Failures raise an ``Error``
+subclass whose message starts with the first error's ``file:line:col`` and whose ``diagnostics`` holds
+every diagnostic.
+"""
+
+import os
+from dataclasses import asdict, dataclass
+
+from . import _mxkit
+
+__all__ = [
+    "Diagnostic", "Error", "LintError", "EvalError", "FlattenError", "BakeError",
+    "lint", "lint_string", "evaluate", "flatten", "bake", "nodedef",
+    "version", "materialx_version", "libraries_folder", "set_libraries_folder", "__version__",
+]
+
+__version__ = _mxkit.version()
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One finding or error: ``rule`` is its stable id (``spec/unknown-node``), ``severity`` one of
+    ``"error"``, ``"warning"``, ``"note"``; ``line`` and ``column`` are 1-based, 0 when unknown."""
+
+    rule: str
+    severity: str
+    file: str
+    line: int
+    column: int
+    message: str
+    element: str = ""
+    text: str = ""  # "file:line:col: severity: message [rule]", as the tools print it
+
+    def __str__(self):
+        return self.text
+
+    def as_dict(self):
+        """The diagnostic as a plain dict (for JSON), without the preformatted text."""
+        d = asdict(self)
+        del d["text"]
+        return d
+
+
+class Error(Exception):
+    """A call could not do what it was asked; ``diagnostics`` says why and where."""
+
+    def __init__(self, message, diagnostics):
+        super().__init__(message)
+        self.diagnostics = diagnostics
+
+
+class LintError(Error):
+    """Linting could not run at all: a bad configuration, the libraries missing."""
+
+
+class EvalError(Error):
+    """The element could not be evaluated."""
+
+
+class FlattenError(Error):
+    """The document could not be flattened."""
+
+
+class BakeError(Error):
+    """Nothing was baked (a failed bake writes no file)."""
+
+
+def _diagnostics(dicts):
+    return [Diagnostic(**d) for d in dicts]
+
+
+def _raise(kind, what, diagnostics):
+    errors = [d for d in diagnostics if d.severity == "error"] or diagnostics
+    first = str(errors[0]) if errors else "no diagnostic"
+    raise kind(f"{what}: {first}", diagnostics)
+
+
+def _paths(value):
+    if value is None:
+        return []
+    if isinstance(value, (str, os.PathLike)):
+        return [os.fspath(value)]
+    return [os.fspath(v) for v in value]
+
+
+def _files(paths):
+    """Files as given, and the .mtlx files below each folder given, sorted."""
+    files = []
+    for path in _paths(paths):
+        if os.path.isdir(path):
+            found = []
+            for folder, _, names in os.walk(path):
+                found.extend(os.path.join(folder, n) for n in names if n.endswith(".mtlx"))
+            files.extend(sorted(found))
+        elif os.path.exists(path):
+            files.append(path)
+        else:
+            raise FileNotFoundError(f"'{path}' does not exist")
+    return files
+
+
+def version():
+    """The version of libmxkit in use."""
+    return _mxkit.version()
+
+
+def materialx_version():
+    """The MaterialX version mxkit reads and writes ("1.39")."""
+    return _mxkit.materialx_version()
+
+
+def libraries_folder():
+    """The folder of the embedded standard libraries in use, or None when none was found."""
+    folder = _mxkit.libraries_folder()
+    return None if folder is None else os.fspath(folder)
+
+
+def set_libraries_folder(folder):
+    """Use ``folder`` as the embedded libraries from now on (``None``: back to the search; the
+    environment variable MXKIT_LIBRARIES does the same for a whole process)."""
+    _mxkit.set_libraries_folder(None if folder is None else os.fspath(folder))
+
+
+def _lint_options(select, ignore, targets, config, use_config, warnings_as_errors, default_libraries,
+                  libraries, search_path):
+    return (None if select is None else list(select), list(ignore), list(targets),
+            None if config is None else os.fspath(config), use_config, warnings_as_errors, default_libraries,
+            _paths(libraries), _paths(search_path))
+
+
+def _lint_result(report):
+    if report["fatal"] is not None:
+        fatal = Diagnostic(**report["fatal"])
+        _raise(LintError, "cannot lint", [fatal])
+    return _diagnostics(report["findings"])
+
+
+def lint(paths, *, select=None, ignore=(), targets=(), config=None, use_config=True, warnings_as_errors=False,
+         default_libraries=True, libraries=None, search_path=None, threads=0):
+    """Lint files and folders as mxlint does; returns the findings, a list of Diagnostic, sorted by file,
+    line and column. Findings are not errors: LintError is raised only when linting cannot run."""
+    options = _lint_options(select, ignore, targets, config, use_config, warnings_as_errors, default_libraries,
+                            libraries, search_path)
+    return _lint_result(_mxkit.lint_files(_files(paths), *options, threads))
+
+
+def lint_string(text, file="string.mtlx", *, select=None, ignore=(), targets=(), config=None, use_config=True,
+                warnings_as_errors=False, default_libraries=True, libraries=None, search_path=None):
+    """Lint ``text`` as though it were the contents of ``file`` (which need not exist)."""
+    options = _lint_options(select, ignore, targets, config, use_config, warnings_as_errors, default_libraries,
+                            libraries, search_path)
+    return _lint_result(_mxkit.lint_string(text, os.fspath(file), *options))
+
+
+def evaluate(file, element, uv=(0.5, 0.5), output=None, *, position=None, normal=(0.0, 0.0, 1.0), frame=1.0,
+             time=0.0, resolution=1024, set=None, default_libraries=True, libraries=None, search_path=None):
+    """The value of ``element`` ("n1", "graph1/n1", "graph1/out") of ``file`` at a point, as mxeval gives it:
+    a float, int or bool, or a tuple for a vector or colour. A multi-output node without ``output`` gives a
+    dict of its outputs. ``set`` overrides inputs: {"node.input": "value"}. Raises EvalError."""
+    if isinstance(resolution, int):
+        resolution = (resolution, resolution)
+    overrides = [f"{k}={v}" for k, v in (set or {}).items()]
+    result = _mxkit.evaluate(os.fspath(file), element, output or "", tuple(uv),
+                             None if position is None else tuple(position), tuple(normal), frame, time,
+                             tuple(resolution), overrides, default_libraries, _paths(libraries), _paths(search_path))
+    diagnostics = _diagnostics(result["diagnostics"])
+    if not result["ok"]:
+        _raise(EvalError, f"cannot evaluate '{element}'", diagnostics)
+    outputs = result["outputs"]
+    if len(outputs) == 1:
+        return outputs[0]["value"]
+    return {o["name"]: o["value"] for o in outputs}
+
+
+def nodedef(name, *, default_libraries=True, libraries=None):
+    """The nodedef ``name`` of the loaded libraries as a dict (node, type, inputs with their inherited
+    ones, outputs, file, line), or None."""
+    return _mxkit.nodedef(name, default_libraries, _paths(libraries))
+
+
+def flatten(input, output, *, keep_unused=False, flatten_graphs=False, absolute_paths=False,
+            default_libraries=True, libraries=None, search_path=None):
+    """Write ``input`` flattened to ``output`` as mxflatten does; returns the warnings and notes (a list of
+    Diagnostic). Raises FlattenError, and then writes nothing."""
+    result = _mxkit.flatten(os.fspath(input), os.fspath(output), keep_unused, flatten_graphs, absolute_paths,
+                            default_libraries, _paths(libraries), _paths(search_path))
+    diagnostics = _diagnostics(result["diagnostics"])
+    if not result["ok"]:
+        _raise(FlattenError, f"cannot flatten '{os.fspath(input)}'", diagnostics)
+    return diagnostics
+
+
+def bake(file, output, element=None, *, resolution=1024, format=None, samples=1, threads=0, fold_constants=True,
+         default_libraries=True, libraries=None, search_path=None):
+    """Bake as mxbake does: every material of ``file`` into the folder ``output`` (with a baked document),
+    or one node or "graph/out" ``element`` into the image file ``output``. ``resolution`` is N or (W, H).
+    Returns a dict: ``outputs`` (one dict per image or folded constant), ``document`` (the baked document
+    or None), ``diagnostics``. Raises BakeError, and then writes nothing."""
+    width, height = (resolution, resolution) if isinstance(resolution, int) else resolution
+    result = _mxkit.bake(os.fspath(file), os.fspath(output), element or "", width, height, format or "", samples,
+                         threads, fold_constants, default_libraries, _paths(libraries), _paths(search_path))
+    diagnostics = _diagnostics(result["diagnostics"])
+    if not result["ok"]:
+        _raise(BakeError, f"cannot bake '{os.fspath(file)}'", diagnostics)
+    return {"outputs": result["outputs"], "document": result["document"], "diagnostics": diagnostics}

@@ -1,0 +1,175 @@
+"""The Python module mxkit, run by ctest ("python: unittest") with PYTHONPATH=build/python."""
+
+import json
+import os
+import tempfile
+import unittest
+
+import mxkit
+
+DATA = os.environ.get("MXKIT_TEST_DATA") or os.path.join(os.path.dirname(__file__), "..", "data")
+GRAPH = os.path.join(DATA, "eval", "graph.mtlx")
+
+UNKNOWN_NODE = """<?xml version="1.0"?>
+<materialx version="1.39">
+  <mystery name="m" type="float" />
+</materialx>
+"""
+
+
+class Scratch(unittest.TestCase):
+    def setUp(self):
+        self._dir = tempfile.TemporaryDirectory(prefix="mxkit-python-")
+        self.dir = self._dir.name
+
+    def tearDown(self):
+        self._dir.cleanup()
+
+    def write(self, name, text):
+        path = os.path.join(self.dir, name)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        return path
+
+
+class VersionTest(unittest.TestCase):
+    def test_versions(self):
+        self.assertRegex(mxkit.__version__, r"^\d+\.\d+\.\d+$")
+        self.assertEqual(mxkit.version(), mxkit.__version__)
+        self.assertEqual(mxkit.materialx_version(), "1.39")
+
+    def test_libraries_are_found_from_libmxkit(self):
+        folder = mxkit.libraries_folder()
+        self.assertIsNotNone(folder)
+        self.assertTrue(os.path.isdir(os.path.join(folder, "stdlib")))
+
+
+class LintTest(Scratch):
+    def test_findings_are_objects_with_their_place(self):
+        path = self.write("m.mtlx", UNKNOWN_NODE)
+        findings = mxkit.lint(path)
+        unknown = [f for f in findings if f.rule == "spec/unknown-node"]
+        self.assertEqual(len(unknown), 1)
+        f = unknown[0]
+        self.assertEqual((f.file, f.line, f.column, f.severity), (path, 3, 3, "error"))
+        self.assertIn("mystery", f.message)
+        self.assertTrue(str(f).startswith(f"{path}:3:3: error: "))
+        self.assertEqual(json.loads(json.dumps(f.as_dict()))["rule"], "spec/unknown-node")
+
+    def test_folders_are_walked_and_select_filters(self):
+        self.write("a.mtlx", UNKNOWN_NODE)
+        os.mkdir(os.path.join(self.dir, "sub"))
+        self.write(os.path.join("sub", "b.mtlx"), UNKNOWN_NODE)
+        files = {os.path.basename(f.file) for f in mxkit.lint(self.dir, select=["spec/unknown-node"])}
+        self.assertEqual(files, {"a.mtlx", "b.mtlx"})
+        self.assertEqual(mxkit.lint(self.dir, select=["naming"]), [])
+
+    def test_lint_string_matches_lint_of_the_file(self):
+        path = self.write("m.mtlx", UNKNOWN_NODE)
+        from_file = [(f.rule, f.line, f.column) for f in mxkit.lint(path)]
+        from_text = mxkit.lint_string(UNKNOWN_NODE, os.path.join(self.dir, "unsaved.mtlx"))
+        self.assertEqual(from_file, [(f.rule, f.line, f.column) for f in from_text])
+        self.assertTrue(all(f.file.endswith("unsaved.mtlx") for f in from_text))
+
+    def test_bad_xml_is_a_finding_with_line_and_column(self):
+        findings = mxkit.lint_string('<?xml version="1.0"?>\n<materialx version="1.39">\n  <add name="a"\n', "bad.mtlx")
+        self.assertTrue(findings)
+        self.assertEqual(findings[0].severity, "error")
+        self.assertGreaterEqual(findings[0].line, 3)
+
+    def test_a_missing_path_raises(self):
+        with self.assertRaises(FileNotFoundError):
+            mxkit.lint(os.path.join(self.dir, "nothing.mtlx"))
+
+    def test_a_bad_configuration_raises_lint_error_with_its_place(self):
+        config = self.write("bad.json", '{"select": [1, 2')
+        path = self.write("m.mtlx", UNKNOWN_NODE)
+        with self.assertRaises(mxkit.LintError) as caught:
+            mxkit.lint(path, config=config)
+        self.assertIn("bad.json", str(caught.exception))
+        self.assertTrue(caught.exception.diagnostics)
+
+
+class EvaluateTest(Scratch):
+    def test_value_at_a_point(self):
+        value = mxkit.evaluate(GRAPH, "g/out", uv=(0.25, 0.75))
+        self.assertEqual(len(value), 3)
+        for got, want in zip(value, (0.5, 0.75, 0.25)):
+            self.assertAlmostEqual(got, want, places=6)
+        self.assertAlmostEqual(mxkit.evaluate(GRAPH, "top"), 3.5)
+        self.assertAlmostEqual(mxkit.evaluate(GRAPH, "top", set={"top.in2": "4"}), 5.5)
+
+    def test_multi_output_nodes_give_a_dict_unless_one_output_is_asked_for(self):
+        outputs = mxkit.evaluate(GRAPH, "g/parts", uv=(0.25, 0.75))
+        self.assertEqual(set(outputs), {"outx", "outy"})
+        self.assertAlmostEqual(mxkit.evaluate(GRAPH, "g/parts", uv=(0.25, 0.75), output="outy"), 0.75)
+
+    def test_errors_raise_with_file_line_col(self):
+        with self.assertRaises(mxkit.EvalError) as caught:
+            mxkit.evaluate(GRAPH, "unknown")
+        self.assertRegex(str(caught.exception), r"graph\.mtlx:29:\d+: error: ")
+        self.assertTrue(any(d.severity == "error" for d in caught.exception.diagnostics))
+        with self.assertRaises(mxkit.EvalError):
+            mxkit.evaluate(GRAPH, "cycle_a")
+        with self.assertRaises(mxkit.EvalError):
+            mxkit.evaluate(os.path.join(self.dir, "missing.mtlx"), "top")
+        with self.assertRaises(mxkit.EvalError) as caught:
+            mxkit.evaluate(GRAPH, "top", set={"nosuchnode.in1": "1"})
+        self.assertIn("nosuchnode", str(caught.exception))
+
+    def test_missing_libraries_raise_libraries_not_found(self):
+        mxkit.set_libraries_folder(os.path.join(self.dir, "none"))
+        try:
+            with self.assertRaises(mxkit.EvalError) as caught:
+                mxkit.evaluate(GRAPH, "top")
+            self.assertIn("libraries not found: ", str(caught.exception))
+            with self.assertRaises(mxkit.LintError) as caught:
+                mxkit.lint(GRAPH)
+            self.assertIn("libraries not found: ", str(caught.exception))
+        finally:
+            mxkit.set_libraries_folder(None)
+        self.assertAlmostEqual(mxkit.evaluate(GRAPH, "top"), 3.5)
+
+
+class NodeDefTest(unittest.TestCase):
+    def test_lookup(self):
+        nd = mxkit.nodedef("ND_add_float")
+        self.assertEqual((nd["node"], nd["type"]), ("add", "float"))
+        self.assertEqual([i["name"] for i in nd["inputs"]][:2], ["in1", "in2"])
+        self.assertIsNone(mxkit.nodedef("ND_no_such_thing"))
+
+
+class FlattenBakeTest(Scratch):
+    def test_flatten_writes_the_document(self):
+        out = os.path.join(self.dir, "flat.mtlx")
+        mxkit.flatten(GRAPH, out)
+        self.assertTrue(os.path.exists(out))
+        self.assertAlmostEqual(mxkit.evaluate(out, "top"), 3.5)
+
+    def test_flatten_of_bad_xml_raises_and_writes_nothing(self):
+        bad = self.write("bad.mtlx", '<?xml version="1.0"?>\n<materialx version="1.39">\n  <add name="a"\n')
+        out = os.path.join(self.dir, "flat.mtlx")
+        with self.assertRaises(mxkit.FlattenError) as caught:
+            mxkit.flatten(bad, out)
+        self.assertRegex(str(caught.exception), r"bad\.mtlx:\d+:\d+: error: ")
+        self.assertFalse(os.path.exists(out))
+
+    def test_bake_one_output_to_an_image(self):
+        out = os.path.join(self.dir, "g.png")
+        result = mxkit.bake(GRAPH, out, "g/out", resolution=8)
+        self.assertEqual(len(result["outputs"]), 1)
+        self.assertEqual(os.path.realpath(result["outputs"][0]["path"]), os.path.realpath(out))
+        self.assertTrue(os.path.exists(out))
+
+    def test_bake_errors_raise_and_write_nothing(self):
+        out = os.path.join(self.dir, "u.png")
+        with self.assertRaises(mxkit.BakeError) as caught:
+            mxkit.bake(GRAPH, out, "unknown", resolution=8)
+        self.assertRegex(str(caught.exception), r"graph\.mtlx:29:\d+: error: ")
+        self.assertFalse(os.path.exists(out))
+        with self.assertRaises(mxkit.BakeError):
+            mxkit.bake(GRAPH, out, "g/out", resolution=8, format="gif")
+
+
+if __name__ == "__main__":
+    unittest.main()
