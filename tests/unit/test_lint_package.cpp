@@ -46,6 +46,18 @@ struct Fixture {
         REQUIRE_FALSE(result.fatal);
         return result.findings;
     }
+    // After an edit of the document, its manifest entry re-stated, so that only the edit's own finding remains.
+    void relistDocument() {
+        std::string doc = readText(dir / "m.mtlx");
+        std::string manifest = readText(dir / "manifest.json");
+        std::size_t entry = manifest.find("\"path\": \"m.mtlx\"");
+        REQUIRE(entry != std::string::npos);
+        std::size_t open = manifest.rfind('{', entry), close = manifest.find('}', entry);
+        std::string source = nlohmann::json::parse(manifest.substr(open, close - open + 1))["source"];
+        nlohmann::json e{{"path", "m.mtlx"}, {"size", doc.size()}, {"sha256", sha256Hex(doc)}, {"source", source}};
+        manifest.replace(open, close - open + 1, e.dump());
+        tree.write("pkg/manifest.json", manifest);
+    }
     void replace(const std::string& relative, const std::string& from, const std::string& to) {
         std::string text = readText(dir / relative);
         std::size_t at = text.find(from);
@@ -138,28 +150,16 @@ TEST_CASE("package lint: a stray file is package/unlisted-file, a warning") {
 
 TEST_CASE("package lint: a filename rewritten to ../x.png is package/escaping-path") {
     Fixture f;
-    // The document changes, so its hash no longer matches: re-state it in the manifest to isolate the rule.
-    auto relist = [&] {
-        std::string doc = readText(f.dir / "m.mtlx");
-        std::string manifest = readText(f.dir / "manifest.json");
-        std::size_t entry = manifest.find("\"path\": \"m.mtlx\"");
-        REQUIRE(entry != std::string::npos);
-        std::size_t open = manifest.rfind('{', entry), close = manifest.find('}', entry);
-        std::string source = nlohmann::json::parse(manifest.substr(open, close - open + 1))["source"];
-        nlohmann::json e{{"path", "m.mtlx"}, {"size", doc.size()}, {"sha256", sha256Hex(doc)}, {"source", source}};
-        manifest.replace(open, close - open + 1, e.dump());
-        f.tree.write("pkg/manifest.json", manifest);
-    };
     SUBCASE("relative") {
         f.replace("m.mtlx", "textures/wood.png", "../x.png");
-        relist();
+        f.relistDocument();
         Finding finding = only(f.lint(), "package/escaping-path");
         CHECK(finding.diagnostic.message.find("'../x.png' is outside the package") != std::string::npos);
         CHECK(finding.element == "wood/file");
     }
     SUBCASE("absolute") {
         f.replace("m.mtlx", "textures/wood.png", "/tmp/x.png");
-        relist();
+        f.relistDocument();
         Finding finding = only(f.lint(), "package/escaping-path");
         CHECK(finding.diagnostic.message.find("an absolute path") != std::string::npos);
     }
@@ -172,6 +172,17 @@ TEST_CASE("package lint: a filename rewritten to ../x.png is package/escaping-pa
         CHECK(findings[0].diagnostic.code == "package/escaping-path");
         CHECK(findings[1].diagnostic.code == "package/unlisted-file");
     }
+}
+
+TEST_CASE("package lint: an implementation's file= is taken as written, fileprefix aside, as flatten takes it") {
+    Fixture f;
+    // fileprefix applies to filename values only: "textures/wood.png" names the packaged file, not
+    // "textures/textures/wood.png".
+    f.replace("m.mtlx", "  <image name=\"wood\"",
+              "  <implementation name=\"IM_x\" fileprefix=\"textures/\" file=\"textures/wood.png\" />\n  <image name=\"wood\"");
+    f.relistDocument();
+    std::vector<Finding> findings = f.lint();
+    CHECK_MESSAGE(findings.empty(), describe(findings));
 }
 
 TEST_CASE("package lint: an xi:include left in the document is package/xinclude") {

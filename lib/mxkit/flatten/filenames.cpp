@@ -95,7 +95,7 @@ void rebaseBelow(Element& element, ElementPath& path, const std::string& topFile
             child.setAttribute("value", value);
         } else if (child.is("implementation")) {
             if (Attribute* attr = child.findAttribute("file"); attr && !attr->value.empty() && !isUriReference(attr->value)) {
-                FileReference ref = locateReference(attr->value, file, searchPath);
+                FileReference ref = resolveImplementationFile(child, searchPath, file);
                 if (!ref.found())
                     diagnostics.push_back(Diagnostic{Severity::Warning, "flatten/missing-file",
                                                      "implementation source '" + attr->value + "' is not found",

@@ -1,128 +1,66 @@
 #include "mxkit/flatten/sha256.h"
 
-#include <cstring>
-#include <fstream>
+#include <cstdio>
+#include <new>
 #include <vector>
+
+#include <openssl/evp.h>
 
 namespace mxkit {
 
-namespace {
-
-constexpr std::uint32_t kRound[64] = {
-    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2,
+struct Sha256::State {
+    EVP_MD_CTX* context = nullptr;
+    ~State() { EVP_MD_CTX_free(context); }
 };
 
-inline std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
-
-}  // namespace
-
-Sha256::Sha256()
-    : state_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
-
-void Sha256::block(const std::uint8_t* p) {
-    std::uint32_t w[64];
-    for (int i = 0; i < 16; ++i)
-        w[i] = (std::uint32_t(p[4 * i]) << 24) | (std::uint32_t(p[4 * i + 1]) << 16) | (std::uint32_t(p[4 * i + 2]) << 8) |
-               std::uint32_t(p[4 * i + 3]);
-    for (int i = 16; i < 64; ++i) {
-        std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
-        std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
-        w[i] = w[i - 16] + s0 + w[i - 7] + s1;
-    }
-    std::uint32_t a = state_[0], b = state_[1], c = state_[2], d = state_[3];
-    std::uint32_t e = state_[4], f = state_[5], g = state_[6], h = state_[7];
-    for (int i = 0; i < 64; ++i) {
-        std::uint32_t s1 = rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25);
-        std::uint32_t choose = (e & f) ^ (~e & g);
-        std::uint32_t t1 = h + s1 + choose + kRound[i] + w[i];
-        std::uint32_t s0 = rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22);
-        std::uint32_t majority = (a & b) ^ (a & c) ^ (b & c);
-        std::uint32_t t2 = s0 + majority;
-        h = g;
-        g = f;
-        f = e;
-        e = d + t1;
-        d = c;
-        c = b;
-        b = a;
-        a = t1 + t2;
-    }
-    state_[0] += a; state_[1] += b; state_[2] += c; state_[3] += d;
-    state_[4] += e; state_[5] += f; state_[6] += g; state_[7] += h;
+Sha256::Sha256() : state_(std::make_unique<State>()) {
+    state_->context = EVP_MD_CTX_new();
+    // Only allocation can fail here: SHA-256 is always present in libcrypto's default provider.
+    if (!state_->context || EVP_DigestInit_ex(state_->context, EVP_sha256(), nullptr) != 1) throw std::bad_alloc();
 }
 
+Sha256::~Sha256() = default;
+Sha256::Sha256(Sha256&&) noexcept = default;
+Sha256& Sha256::operator=(Sha256&&) noexcept = default;
+
 void Sha256::update(const void* data, std::size_t size) {
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    totalBytes_ += size;
-    while (size > 0) {
-        if (buffered_ == 0 && size >= 64) {
-            block(p);
-            p += 64;
-            size -= 64;
-            continue;
-        }
-        std::size_t take = std::min(size, 64 - buffered_);
-        std::memcpy(buffer_.data() + buffered_, p, take);
-        buffered_ += take;
-        p += take;
-        size -= take;
-        if (buffered_ == 64) {
-            block(buffer_.data());
-            buffered_ = 0;
-        }
-    }
+    if (size) EVP_DigestUpdate(state_->context, data, size);
 }
 
 std::array<std::uint8_t, 32> Sha256::finish() {
-    std::uint64_t bits = totalBytes_ * 8;
-    // Padding: a 1 bit, zeros up to 56 bytes mod 64, then the message length in bits, big-endian.
-    std::uint8_t pad[72] = {0x80};
-    std::size_t padLength = (buffered_ < 56 ? 56 - buffered_ : 120 - buffered_);
-    for (int i = 0; i < 8; ++i) pad[padLength + static_cast<std::size_t>(i)] = std::uint8_t(bits >> (56 - 8 * i));
-    update(pad, padLength + 8);
     std::array<std::uint8_t, 32> digest{};
-    for (int i = 0; i < 8; ++i)
-        for (int k = 0; k < 4; ++k) digest[static_cast<std::size_t>(4 * i + k)] = std::uint8_t(state_[static_cast<std::size_t>(i)] >> (24 - 8 * k));
+    unsigned int length = 0;
+    EVP_DigestFinal_ex(state_->context, digest.data(), &length);
     return digest;
 }
 
-namespace {
-std::string hex(const std::array<std::uint8_t, 32>& digest) {
-    static const char* kDigits = "0123456789abcdef";
-    std::string out;
-    for (std::uint8_t b : digest) {
-        out += kDigits[b >> 4];
-        out += kDigits[b & 15];
+std::string Sha256::finishHex() {
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string hex;
+    for (std::uint8_t byte : finish()) {
+        hex += kHex[byte >> 4];
+        hex += kHex[byte & 15];
     }
-    return out;
+    return hex;
 }
-}  // namespace
 
 std::string sha256Hex(std::string_view text) {
     Sha256 h;
     h.update(text);
-    return hex(h.finish());
+    return h.finishHex();
 }
 
 std::optional<std::string> sha256HexOfFile(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
+    std::FILE* in = std::fopen(file.c_str(), "rb");
     if (!in) return std::nullopt;
     Sha256 h;
-    std::vector<char> chunk(1 << 16);
-    while (in) {
-        in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-        std::streamsize got = in.gcount();
-        if (got > 0) h.update(chunk.data(), static_cast<std::size_t>(got));
-    }
-    if (in.bad()) return std::nullopt;
-    return hex(h.finish());
+    std::vector<char> buffer(1 << 20);
+    std::size_t n;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), in)) > 0) h.update(buffer.data(), n);
+    bool failed = std::ferror(in) != 0;
+    std::fclose(in);
+    if (failed) return std::nullopt;
+    return h.finishHex();
 }
 
 }  // namespace mxkit

@@ -1,11 +1,12 @@
 #pragma once
-// SHA-256 (FIPS 180-4), for the checksums of a package's manifest. Written here rather than taken from a
-// crypto library: the project's dependencies are fixed, and a manifest needs only the digest.
+// SHA-256, for the checksums of a package's manifest, computed by OpenSSL's libcrypto (EVP): a maintained,
+// tested implementation with the processor's SHA extensions where it has them.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,17 +16,19 @@ namespace mxkit {
 class Sha256 {
 public:
     Sha256();
+    ~Sha256();
+    Sha256(Sha256&&) noexcept;
+    Sha256& operator=(Sha256&&) noexcept;
     void update(const void* data, std::size_t size);
     void update(std::string_view text) { update(text.data(), text.size()); }
     // The digest of everything given; the object is spent afterwards.
     std::array<std::uint8_t, 32> finish();
+    // The same as lower-case hexadecimal.
+    std::string finishHex();
 
 private:
-    void block(const std::uint8_t* p);
-    std::array<std::uint32_t, 8> state_;
-    std::array<std::uint8_t, 64> buffer_{};
-    std::size_t buffered_ = 0;
-    std::uint64_t totalBytes_ = 0;
+    struct State;
+    std::unique_ptr<State> state_;
 };
 
 // Lower-case hexadecimal digest of a text, and of a file's contents (nothing when it cannot be read).

@@ -10,7 +10,6 @@
 
 #include "mxkit/io/reader.h"
 #include "mxkit/semantics/file_reference.h"
-#include "mxkit/semantics/inheritance.h"
 
 namespace fs = std::filesystem;
 
@@ -53,7 +52,8 @@ bool isHex64(const std::string& s) {
     return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
-// Every filename value (and implementation file=) of the document, with fileprefix and tokens applied.
+// Every filename value (and implementation file=) of the document, as the semantic layer resolves it:
+// fileprefix and tokens applied to filename values, file= taken as written.
 void collectReferences(const Element& parent, ElementPath& path, std::vector<PackageReference>& out) {
     for (const Element& child : parent.children) {
         if (!child.isElement()) continue;
@@ -63,8 +63,8 @@ void collectReferences(const Element& parent, ElementPath& path, std::vector<Pac
             if (!resolved.text.empty()) out.push_back({&child, "value", resolved.text});
         }
         if (child.is("implementation") && !child.attribute("file").empty()) {
-            std::string prefix(activeFilePrefix(path));
-            out.push_back({&child, "file", prefix + std::string(child.attribute("file"))});
+            // Resolved against no search path: a package's references are taken relative to it alone.
+            out.push_back({&child, "file", resolveImplementationFile(child, SearchPath{}).resolved});
         }
         collectReferences(child, path, out);
         path.pop_back();

@@ -93,4 +93,10 @@ FileReference locateReference(std::string name, const std::string& documentFile,
     return r;
 }
 
+FileReference resolveImplementationFile(const Element& implementation, const SearchPath& searchPath,
+                                        const std::string& documentFile) {
+    std::string holder = implementation.location.path().empty() ? documentFile : implementation.location.path();
+    return locateReference(std::string(implementation.attribute("file")), holder, searchPath);
+}
+
 }  // namespace mxkit

@@ -68,4 +68,10 @@ SubstitutionResult resolveFilenameValue(const ElementPath& path,
 // for a name that is not held by an element (an implementation's file=).
 FileReference locateReference(std::string name, const std::string& documentFile, const SearchPath& searchPath);
 
+// The file an <implementation>'s file= names, located as above. No fileprefix is folded in: fileprefix
+// applies to filename-typed values, and file= is a plain attribute (MaterialX's Implementation::getFile
+// reads it as written). `documentFile` stands in for the element's own file when it was read from none.
+FileReference resolveImplementationFile(const Element& implementation, const SearchPath& searchPath,
+                                        const std::string& documentFile = {});
+
 }  // namespace mxkit
