@@ -7,7 +7,7 @@
 
 #include "flatten_helpers.h"
 #include "mxkit/flatten/package.h"
-#include "mxkit/flatten/sha256.h"
+#include "mxkit/archive/sha256.h"
 
 using namespace mxkit;
 using namespace flattentest;

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "flatten_helpers.h"
-#include "mxkit/flatten/sha256.h"
+#include "mxkit/archive/sha256.h"
 
 using namespace mxkit;
 namespace fs = std::filesystem;

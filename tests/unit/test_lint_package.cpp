@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mxkit/flatten/package.h"
-#include "mxkit/flatten/sha256.h"
+#include "mxkit/archive/sha256.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/package.h"
 

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "mxkit/flatten/filenames.h"
-#include "mxkit/flatten/sha256.h"
+#include "mxkit/archive/sha256.h"
 #include "mxkit/io/writer.h"
 
 namespace mxkit {

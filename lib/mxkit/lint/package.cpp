@@ -1,7 +1,6 @@
 #include "mxkit/lint/package.h"
 
 #include <algorithm>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -54,19 +53,20 @@ bool isHex64(const std::string& s) {
 
 // Every filename value (and implementation file=) of the document, as the semantic layer resolves it:
 // fileprefix and tokens applied to filename values, file= taken as written.
-void collectReferences(const Element& parent, ElementPath& path, std::vector<PackageReference>& out) {
+void collectReferences(const Element& parent, ElementPath& path, const std::string& base,
+                       std::vector<PackageReference>& out) {
     for (const Element& child : parent.children) {
         if (!child.isElement()) continue;
         path.push_back(&child);
         if (child.type() == "filename" && child.hasAttribute("value")) {
             SubstitutionResult resolved = resolveFilenameValue(path);
-            if (!resolved.text.empty()) out.push_back({&child, "value", resolved.text});
+            if (!resolved.text.empty()) out.push_back({&child, "value", resolved.text, base});
         }
         if (child.is("implementation") && !child.attribute("file").empty()) {
             // Resolved against no search path: a package's references are taken relative to it alone.
-            out.push_back({&child, "file", resolveImplementationFile(child, SearchPath{}).resolved});
+            out.push_back({&child, "file", resolveImplementationFile(child, SearchPath{}).resolved, base});
         }
-        collectReferences(child, path, out);
+        collectReferences(child, path, base, out);
         path.pop_back();
     }
 }
@@ -80,6 +80,7 @@ bool isPackageFolder(const fs::path& folder) {
 
 std::optional<fs::path> packageFolderOf(const fs::path& input) {
     std::error_code ec;
+    if (isArchivePath(input) && fs::is_regular_file(input, ec)) return input;
     if (fs::is_directory(input, ec)) return isPackageFolder(input) ? std::optional<fs::path>(input) : std::nullopt;
     fs::path folder = input.parent_path();
     if (folder.empty()) folder = ".";
@@ -149,15 +150,15 @@ PackageContext readPackage(const fs::path& folder) {
     package.manifestFile = folder / kManifestName;
     auto file = std::make_shared<const std::string>(package.manifestFile.string());
     package.manifestLocation.file = file;
+    package.tree = FileTree::open(folder, package.refused);
+    if (!package.tree) return package;
 
-    std::ifstream in(package.manifestFile, std::ios::binary);
-    if (!in) {
+    std::optional<std::string> manifestText = package.tree->read(kManifestName);
+    if (!manifestText) {
         package.manifestProblems.push_back(problem(package.manifestLocation, "manifest.json cannot be read"));
         return package;
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    const std::string& text = *manifestText;
     LineTable lines(text);
 
     nlohmann::json json;
@@ -177,8 +178,19 @@ PackageContext readPackage(const fs::path& folder) {
         return package;
     }
     for (const auto& [key, value] : json.items())
-        if (key != "document" && key != "files")
+        if (key != "document" && key != "files" && key != "library" && key != "tool")
             package.manifestProblems.push_back(problem(start, fmt::format("manifest.json has an unknown key '{}'", key)));
+
+    // "library": a library package (mxflatten --package OUT LIBRARY_FOLDER).
+    if (json.contains("library")) {
+        const nlohmann::json& library = json["library"];
+        package.isLibrary = true;
+        if (!library.is_object() || !library.contains("name") || !library["name"].is_string() ||
+            !library.contains("nodedefs") || !library["nodedefs"].is_array() || !library.contains("targets") ||
+            !library["targets"].is_array())
+            package.manifestProblems.push_back(
+                problem(start, "manifest.json's \"library\" is not an object with \"name\", \"nodedefs\" and \"targets\""));
+    }
 
     // "document"
     if (!json.contains("document")) {
@@ -229,21 +241,37 @@ PackageContext readPackage(const fs::path& folder) {
     }
 
     // The document: it must exist inside the package; it is read as written.
+    auto readInside = [&](const std::string& name) -> std::optional<Document> {
+        std::optional<std::string> bytes = package.tree->read(packagePath(name));
+        if (!bytes) return std::nullopt;
+        ReadResult read = readDocumentFromString(*bytes, package.tree->displayPath(packagePath(name)).string());
+        if (!read.document) return std::nullopt;
+        return std::move(*read.document);
+    };
+    auto collect = [&](const Document& document, const std::string& name) {
+        ElementPath path{&document.root};
+        collectReferences(document.root, path, fs::path(packagePath(name)).parent_path().generic_string(), package.references);
+    };
     if (!package.document.empty() && !escapesPackage(package.document)) {
-        package.documentFile = folder / package.document;
-        std::error_code ec;
-        if (!fs::is_regular_file(package.documentFile, ec)) {
+        package.documentFile = package.tree->displayPath(packagePath(package.document));
+        if (!package.tree->isFile(package.document)) {
             package.manifestProblems.push_back(problem(package.documentLocation,
                 fmt::format("the document '{}' the manifest names is not in the package", package.document)));
-        } else {
-            ReadResult read = readDocumentFromFile(package.documentFile);
-            if (read.document) {
-                package.raw = std::move(*read.document);
-                ElementPath path{&package.raw->root};
-                collectReferences(package.raw->root, path, package.references);
-            }
+        } else if ((package.raw = readInside(package.document))) {
+            collect(*package.raw, package.document);
         }
     }
+    // A library's other files: their implementations' sources and their textures are references too.
+    if (package.isLibrary)
+        for (const PackageEntry& entry : package.entries) {
+            std::string name = packagePath(entry.path);
+            if (escapesPackage(entry.path) || name == packagePath(package.document) || fs::path(name).extension() != ".mtlx")
+                continue;
+            if (std::optional<Document> document = readInside(name)) {
+                package.libraryDocuments.push_back(std::move(*document));
+                collect(package.libraryDocuments.back(), name);
+            }
+        }
     return package;
 }
 

@@ -11,6 +11,15 @@ namespace mxkit::lint {
 FileLint Linter::lintPackage(const fs::path& folder) {
     FileLint result;
     PackageContext package = readPackage(folder);
+    // A refused archive is not looked into at all (archive.h says why one is refused).
+    if (!package.tree) {
+        Diagnostic why = package.refused.empty() ? Diagnostic{Severity::Error, "package/unreadable",
+                                                              "'" + folder.string() + "' is neither a package folder nor an archive", {}, {}}
+                                                 : package.refused.front();
+        why.message = "cannot check package '" + folder.string() + "': " + why.message;
+        result.fatal = why;
+        return result;
+    }
     // The configuration, select/ignore, per-file ignores and severities apply as for a file: the manifest.
     ConfigResult configResult = configFor(package.manifestFile);
     if (configResult.error) {

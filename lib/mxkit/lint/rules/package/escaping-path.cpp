@@ -4,8 +4,6 @@
 #include "mxkit/lint/context.h"
 #include "mxkit/lint/package.h"
 
-namespace fs = std::filesystem;
-
 namespace mxkit::lint {
 namespace {
 
@@ -22,9 +20,8 @@ void check(const LintContext& context, Findings& findings) {
     for (const PackageEntry& entry : package.entries)
         if (escapesPackage(entry.path))
             findings.addAt(entry.location, fmt::format("the manifest lists '{}', which is outside the package", entry.path));
-    std::string base = fs::path(package.document).parent_path().generic_string();
     for (const PackageReference& r : package.references) {
-        if (!escapesPackage(r.value, base)) continue;
+        if (!escapesPackage(r.value, r.base)) continue;
         const Attribute* attribute = r.element->findAttribute(r.attribute);
         findings.add(*r.element, fmt::format("'{}' is {}: a package must hold every file it references", r.value,
                                              absolute(r.value) ? "an absolute path" : "outside the package"),

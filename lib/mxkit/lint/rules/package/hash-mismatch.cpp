@@ -1,30 +1,27 @@
 // package/hash-mismatch: A file of a package differs from its manifest entry (size or SHA-256)
 #include <fmt/core.h>
 
-#include "mxkit/flatten/sha256.h"
 #include "mxkit/lint/context.h"
 #include "mxkit/lint/package.h"
-
-namespace fs = std::filesystem;
 
 namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
-    if (!context.package) return;
+    if (!context.package || !context.package->tree) return;
     const PackageContext& package = *context.package;
+    const FileTree& tree = *package.tree;
     for (const PackageEntry& entry : package.entries) {
         if (escapesPackage(entry.path)) continue;  // never read outside the package
-        fs::path file = package.folder / packagePath(entry.path);
-        std::error_code ec;
-        if (!fs::is_regular_file(file, ec)) continue;  // package/missing-file
-        std::uintmax_t size = fs::file_size(file, ec);
-        if (!ec && entry.size && size != *entry.size) {
-            findings.addAt(entry.location, fmt::format("'{}' has {} bytes; the manifest says {}", entry.path, size, *entry.size));
+        std::string file = packagePath(entry.path);
+        if (!tree.isFile(file)) continue;  // package/missing-file
+        std::optional<std::uint64_t> size = tree.size(file);
+        if (size && entry.size && *size != *entry.size) {
+            findings.addAt(entry.location, fmt::format("'{}' has {} bytes; the manifest says {}", entry.path, *size, *entry.size));
             continue;
         }
         if (!entry.sha256) continue;  // package/manifest
-        std::optional<std::string> digest = sha256HexOfFile(file);
+        std::optional<std::string> digest = tree.sha256(file);
         if (!digest)
             findings.addAt(entry.location, fmt::format("'{}' cannot be read to check its SHA-256", entry.path));
         else if (*digest != *entry.sha256)

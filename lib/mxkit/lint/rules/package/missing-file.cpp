@@ -11,10 +11,7 @@ namespace fs = std::filesystem;
 namespace mxkit::lint {
 namespace {
 
-bool present(const PackageContext& package, const std::string& path) {
-    std::error_code ec;
-    return fs::is_regular_file(package.folder / path, ec);
-}
+bool present(const PackageContext& package, const std::string& path) { return package.tree->isFile(path); }
 
 // A value that names no local file the package could hold: a URI, or a name with a token that only the
 // host or the geometry supplies (other than the tile tokens), or an unresolved [interfacetoken].
@@ -28,11 +25,11 @@ bool checkable(const std::string& value) {
 }
 
 void check(const LintContext& context, Findings& findings) {
-    if (!context.package) return;
+    if (!context.package || !context.package->tree) return;
     const PackageContext& package = *context.package;
     std::set<std::string> reported;  // each missing file once: where the document uses it, else in the manifest
-    std::string base = fs::path(package.document).parent_path().generic_string();
     for (const PackageReference& r : package.references) {
+        const std::string& base = r.base;
         if (escapesPackage(r.value, base) || !checkable(r.value)) continue;
         const Attribute* attribute = r.element->findAttribute(r.attribute);
         const SourceLocation* where = attribute ? &attribute->location : nullptr;
@@ -55,10 +52,8 @@ void check(const LintContext& context, Findings& findings) {
                              where, {{"listed here", entry.location}});
             }
         }
-        std::error_code ec;
-        fs::path folder = package.folder / fs::path(path).parent_path();
-        for (auto it = fs::directory_iterator(folder, ec); !anyTile && !ec && it != fs::directory_iterator(); it.increment(ec))
-            if (matchesTiledName(fs::path(path).filename().string(), it->path().filename().string())) anyTile = true;
+        for (const std::string& file : package.tree->files())
+            if (!anyTile && matchesTiledName(path, file)) anyTile = true;
         if (!anyTile && !anyListed && reported.insert(path).second)
             findings.add(*r.element, fmt::format("no tile of '{}' is in the package", r.value), where);
     }

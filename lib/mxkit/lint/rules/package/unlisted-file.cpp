@@ -13,23 +13,16 @@ namespace mxkit::lint {
 namespace {
 
 void check(const LintContext& context, Findings& findings) {
-    if (!context.package || !context.package->filesRead) return;
+    if (!context.package || !context.package->tree || !context.package->filesRead) return;
     const PackageContext& package = *context.package;
     std::set<std::string> listed;
     for (const PackageEntry& entry : package.entries) listed.insert(packagePath(entry.path));
     std::vector<std::string> stray;
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(package.folder, fs::directory_options::skip_permission_denied, ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        if (it->is_directory(ec)) continue;
-        std::string relative = it->path().lexically_relative(package.folder).generic_string();
-        if (relative == kManifestName || listed.count(relative)) continue;
-        stray.push_back(relative);
-    }
-    std::sort(stray.begin(), stray.end());
+    for (const std::string& relative : package.tree->files())
+        if (relative != kManifestName && !listed.count(relative)) stray.push_back(relative);
     for (const std::string& relative : stray) {
         SourceLocation where;
-        where.file = std::make_shared<const std::string>((package.folder / relative).string());
+        where.file = std::make_shared<const std::string>(package.tree->displayPath(relative).string());
         findings.addAt(where, fmt::format("'{}' is in the package but not in its manifest", relative), {},
                        {{"the manifest", package.manifestLocation}});
     }
@@ -38,7 +31,7 @@ void check(const LintContext& context, Findings& findings) {
 const RuleRegistration registration{{
     "package/unlisted-file", Severity::Warning,
     "A file in a package folder is not listed in its manifest",
-    "Lists every file below a package folder (manifest.json itself excepted) that the manifest does not list. Nothing is reported while the manifest cannot be read or has no \"files\" array (package/manifest reports that).",
+    "Lists every file below a package folder or in a package archive (manifest.json itself excepted) that the manifest does not list. Nothing is reported while the manifest cannot be read or has no \"files\" array (package/manifest reports that).",
     "A receiver cannot tell an unlisted file from one slipped in after packaging, and nothing checks its contents; it is usually a leftover (an editor's backup, a file copied in by hand) that makes the package bigger than it should be.",
     R"text(wood_pkg/manifest.json
 wood_pkg/wood.mtlx

@@ -1,4 +1,4 @@
-#include "mxkit/flatten/sha256.h"
+#include "mxkit/archive/sha256.h"
 
 #include <cstdio>
 #include <new>
