@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "common/cli.h"
+#include "mxkit/archive/archive.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/lint/baseline.h"
@@ -204,6 +205,8 @@ int main(int argc, char** argv) {
     for (const std::string& input : inputs) {
         std::error_code ec;
         if (auto package = packageFolderOf(input)) addPackage(*package);
+        // An archive is checked as a package, in memory: nothing of it is unpacked, so no file of it is linted.
+        if (isArchivePath(input) && fs::is_regular_file(input, ec)) continue;
         if (fs::is_directory(input, ec)) {
             std::vector<fs::path> found;
             for (auto it = fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied, ec);

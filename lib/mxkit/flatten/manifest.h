@@ -3,6 +3,7 @@
 // so that a receiver can check the package is complete and unchanged (schemas/manifest.schema.json).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,21 @@ struct ManifestEntry {
     std::string source;  // the file it was copied from, relative to the input document's folder
 };
 
+// A library package's description of the library it holds.
+struct ManifestNodeDef {
+    std::string name, node, version;  // version empty when unversioned
+};
+struct ManifestLibrary {
+    std::string name;                    // the library folder's name
+    std::vector<ManifestNodeDef> nodedefs;
+    std::vector<std::string> targets;    // those packaged: the chosen ones, else every one implemented
+};
+
 struct Manifest {
-    std::string document;  // the package's .mtlx, as a path inside the package
+    std::string document;  // the package's .mtlx, as a path inside the package (a library: its definitions file)
     std::vector<ManifestEntry> files;
+    std::optional<ManifestLibrary> library;  // library packages only
+    std::string tool;      // "mxflatten <version>"; library packages only
 };
 
 // The JSON text: keys sorted, files sorted by path, two-space indentation, a final newline; no timestamps,

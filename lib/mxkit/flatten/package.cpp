@@ -1,14 +1,22 @@
 #include "mxkit/flatten/package.h"
 
+#include <algorithm>
+#include <fstream>
+#include <functional>
 #include <map>
+#include <sstream>
 #include <regex>
 #include <set>
 #include <system_error>
 #include <unistd.h>
 
+#include "mxkit/archive/archive.h"
 #include "mxkit/flatten/filenames.h"
 #include "mxkit/archive/sha256.h"
 #include "mxkit/io/writer.h"
+#include "mxkit/resolve/canonical_path.h"
+#include "mxkit/semantics/file_reference.h"
+#include "mxkit/version.h"
 
 namespace mxkit {
 
@@ -85,6 +93,72 @@ std::vector<std::string> tileTargets(const std::string& sourcePattern, const std
     return targets;
 }
 
+// Where a package goes: a folder, or an archive (.zip/.mtlz) when the name says so.
+struct Destination {
+    fs::path path;  // absolute, lexically normal
+    bool archive = false;
+    bool exists = false;
+};
+
+// Refuses a destination that is not a folder (or not a file, for an archive) or is taken without --force.
+std::optional<Destination> checkDestination(const fs::path& given, const PackageOptions& options, PackageResult& result) {
+    std::error_code ec;
+    Destination d;
+    d.path = fs::absolute(given, ec).lexically_normal();
+    if (!d.path.has_filename()) d.path = d.path.parent_path();
+    d.archive = isArchivePath(d.path);
+    fs::file_status status = fs::symlink_status(d.path, ec);
+    d.exists = fs::exists(status);
+    auto refuse = [&](const char* code, std::string message) -> std::optional<Destination> {
+        result.refused = true;
+        result.diagnostics.push_back(error(code, std::move(message)));
+        return std::nullopt;
+    };
+    if (!d.exists) return d;
+    if (d.archive) {
+        if (!fs::is_regular_file(status)) return refuse("package/not-a-file", "'" + d.path.string() + "' exists and is not a file");
+        if (!options.force) return refuse("package/exists", "'" + d.path.string() + "' exists; give --force to replace it");
+        return d;
+    }
+    if (!fs::is_directory(status)) return refuse("package/not-a-folder", "'" + d.path.string() + "' exists and is not a folder");
+    if (!fs::is_empty(d.path, ec) && !options.force)
+        return refuse("package/not-empty", "'" + d.path.string() + "' is not empty; give --force to replace it");
+    return d;
+}
+
+// A complete package, assembled in `staging`, into its place: the folder renamed (an old one moved aside
+// only now, removed once the new one stands), or the archive written, `first` as its first entry and
+// every other file after it in sorted order. The staging folder is gone afterwards either way.
+std::optional<Diagnostic> putInPlace(const fs::path& staging, const Destination& destination, const std::string& first) {
+    std::error_code ec;
+    if (destination.archive) {
+        std::vector<ArchiveMember> members{{first, staging / first}};
+        std::vector<std::string> rest;
+        for (auto it = fs::recursive_directory_iterator(staging, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+            if (!it->is_directory(ec)) rest.push_back(it->path().lexically_relative(staging).generic_string());
+        std::sort(rest.begin(), rest.end());
+        for (const std::string& name : rest)
+            if (name != first) members.push_back({name, staging / name});
+        std::optional<Diagnostic> failed = writeArchive(destination.path, members);
+        fs::remove_all(staging, ec);
+        return failed;
+    }
+    fs::path aside;
+    if (destination.exists) {
+        aside = staging.parent_path() / (staging.filename().string() + ".old");
+        fs::rename(destination.path, aside, ec);
+        if (ec) return error("package/write", "cannot move '" + destination.path.string() + "' aside: " + ec.message());
+    }
+    fs::rename(staging, destination.path, ec);
+    if (ec) {
+        std::error_code ignored;
+        if (destination.exists) fs::rename(aside, destination.path, ignored);
+        return error("package/write", "cannot rename the package into '" + destination.path.string() + "': " + ec.message());
+    }
+    if (destination.exists) fs::remove_all(aside, ec);
+    return std::nullopt;
+}
+
 }  // namespace
 
 std::string safePackageName(const std::string& baseName) {
@@ -103,23 +177,10 @@ std::string safePackageName(const std::string& baseName) {
 
 PackageResult writePackage(Document document, const fs::path& input, const fs::path& dirGiven, const PackageOptions& options) {
     PackageResult result;
+    std::optional<Destination> destination = checkDestination(dirGiven, options, result);
+    if (!destination) return result;
+    const fs::path& dir = destination->path;
     std::error_code ec;
-    fs::path dir = fs::absolute(dirGiven, ec).lexically_normal();
-    if (!dir.has_filename()) dir = dir.parent_path();
-    bool exists = fs::exists(fs::symlink_status(dir, ec));
-    if (exists) {
-        if (!fs::is_directory(fs::symlink_status(dir, ec))) {
-            result.refused = true;
-            result.diagnostics.push_back(error("package/not-a-folder", "'" + dir.string() + "' exists and is not a folder"));
-            return result;
-        }
-        if (!fs::is_empty(dir, ec) && !options.force) {
-            result.refused = true;
-            result.diagnostics.push_back(error("package/not-empty",
-                                               "'" + dir.string() + "' is not empty; give --force to replace it"));
-            return result;
-        }
-    }
 
     // Every referenced file, by its absolute name; a sorted map makes the naming deterministic.
     std::map<std::string, Reference> references;
@@ -232,20 +293,221 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
     if (std::optional<Diagnostic> failed = writeFileAtomically(*staging / "manifest.json", manifestToJson(result.manifest)))
         return abandon(*failed);
 
-    // Into place: the old folder moves aside only now, and is removed once the new one stands.
-    fs::path aside;
-    if (exists) {
-        aside = staging->parent_path() / (staging->filename().string() + ".old");
-        fs::rename(dir, aside, ec);
-        if (ec) return abandon(error("package/write", "cannot move '" + dir.string() + "' aside: " + ec.message()));
+    if (std::optional<Diagnostic> failed = putInPlace(*staging, *destination, documentName)) return abandon(*failed);
+    result.ok = true;
+    return result;
+}
+
+}  // namespace mxkit
+
+namespace mxkit {
+
+namespace {
+
+bool definesSomething(const Document& document) {
+    static const std::set<std::string, std::less<>> kDefinitions{"nodedef", "implementation", "typedef", "targetdef",
+                                                                 "geompropdef", "unitdef", "unittypedef", "attributedef"};
+    for (const Element& child : document.root.children) {
+        if (!child.isElement()) continue;
+        if (kDefinitions.count(child.category) || (child.is("nodegraph") && child.hasAttribute("nodedef"))) return true;
     }
-    fs::rename(*staging, dir, ec);
-    if (ec) {
+    return false;
+}
+
+// The files a source file includes with `#include "name"` (GLSL, OSL), as written.
+std::vector<std::string> includesOf(const std::string& text) {
+    std::vector<std::string> names;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        std::size_t end = text.find('\n', at);
+        std::string line = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+        at = end == std::string::npos ? text.size() : end + 1;
+        std::size_t i = line.find_first_not_of(" \t");
+        if (i == std::string::npos || line[i] != '#') continue;
+        i = line.find_first_not_of(" \t", i + 1);
+        if (i == std::string::npos || line.compare(i, 7, "include") != 0) continue;
+        std::size_t open = line.find('"', i + 7), close = open == std::string::npos ? open : line.find('"', open + 1);
+        if (close != std::string::npos) names.push_back(line.substr(open + 1, close - open - 1));
+    }
+    return names;
+}
+
+bool followsIncludes(const fs::path& source) {
+    std::string extension = lower(source.extension().string());
+    return extension == ".glsl" || extension == ".osl" || extension == ".h" || extension == ".inline";
+}
+
+}  // namespace
+
+PackageResult writeLibraryPackage(const LibrarySet& libraries, const fs::path& folderGiven, const fs::path& out,
+                                  const LibraryPackageOptions& options) {
+    PackageResult result;
+    PackageOptions placeOptions;
+    placeOptions.force = options.force;
+    std::optional<Destination> destination = checkDestination(out, placeOptions, result);
+    if (!destination) return result;
+    std::error_code ec;
+    const fs::path folder = fs::absolute(folderGiven, ec).lexically_normal();
+    const fs::path root = folder.has_filename() ? folder : folder.parent_path();
+    const std::string name = root.filename().string();
+    auto inLibrary = [&](const fs::path& file) -> std::optional<std::string> {
+        fs::path relative = absoluteNormal(file).lexically_relative(root);
+        std::string text = relative.generic_string();
+        if (relative.empty() || text == ".." || text.rfind("../", 0) == 0) return std::nullopt;
+        return text;
+    };
+
+    // Targets an implementation may have to be packaged: the chosen ones and those they inherit from.
+    std::set<std::string> wanted;
+    for (const std::string& target : options.targets)
+        for (const std::string& t : libraries.matchingTargets(target)) wanted.insert(t);
+    auto chosen = [&](std::string_view targets) {
+        if (options.targets.empty() || targets.empty()) return true;
+        std::string list(targets);
+        std::size_t start = 0;
+        while (start <= list.size()) {
+            std::size_t comma = list.find(',', start);
+            std::string one = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            one.erase(0, one.find_first_not_of(' '));
+            one.erase(one.find_last_not_of(' ') + 1);
+            if (wanted.count(one)) return true;
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+        return false;
+    };
+
+    // The library's files: what it defines, implementation files only for a chosen target, and whatever a
+    // kept file XIncludes.
+    std::map<std::string, fs::path> files;  // package path below <name>/ -> source
+    std::set<std::string> implementedTargets;
+    std::vector<const LibraryFile*> kept;
+    SearchPath searchPath;
+    for (const fs::path& r : libraries.roots()) searchPath.addLibraryRoot(r);
+    for (const LibraryFile* file : libraries.files()) {
+        if (!file->document || absoluteNormal(file->root) != absoluteNormal(root)) continue;
+        std::optional<std::string> relative = inLibrary(file->path);
+        if (!relative) continue;
+        const Document& document = *file->document;
+        bool included = file->includedAt.known(), implementations = false, anyChosen = false;
+        for (const Element& child : document.root.children)
+            if (child.is("implementation")) {
+                implementations = true;
+                if (chosen(child.attribute("target"))) anyChosen = true;
+            }
+        if (!included && !definesSomething(document)) continue;
+        if (!included && implementations && !anyChosen) continue;
+        files[*relative] = file->path;
+        kept.push_back(file);
+    }
+    std::string definitions = name + "_defs.mtlx";
+    if (!files.count(definitions)) {
+        result.diagnostics.push_back(error("package/no-definitions", "'" + (root / definitions).string() +
+                                                                         "' does not exist: a library folder holds <libname>_defs.mtlx"));
+        return result;
+    }
+
+    // Sources and textures, located as every tool locates them.
+    auto addFound = [&](const fs::path& file, const SourceLocation& where, const std::string& what) {
+        std::optional<std::string> relative = inLibrary(file);
+        if (!relative) {
+            result.diagnostics.push_back(error("package/outside-library",
+                                               what + " '" + file.string() + "' is outside the library folder '" +
+                                                   root.string() + "'; a library package holds only the library's own files",
+                                               where));
+            return false;
+        }
+        return files.emplace(*relative, file).second;
+    };
+    for (const LibraryFile* file : kept) {
+        ElementPath path;
+        std::function<void(const Element&)> walk = [&](const Element& element) {
+            path.push_back(&element);
+            if (element.is("implementation") && !element.attribute("file").empty() && chosen(element.attribute("target"))) {
+                if (!element.attribute("target").empty()) implementedTargets.insert(std::string(element.attribute("target")));
+                FileReference source = resolveImplementationFile(element, searchPath, file->path.string());
+                const Attribute* attribute = element.findAttribute("file");
+                if (source.kind == FileReference::Kind::File && !source.found()) {
+                    result.diagnostics.push_back(error("package/missing", "implementation source '" + source.value + "' does not exist",
+                                                       attribute ? attribute->location : element.location));
+                } else if (source.found() && addFound(source.located, attribute->location, "implementation source")) {
+                    // The sources a source includes, beside it, when they belong to the library.
+                    std::vector<fs::path> pending{source.located};
+                    while (!pending.empty()) {
+                        fs::path current = pending.back();
+                        pending.pop_back();
+                        if (!followsIncludes(current)) continue;
+                        std::ifstream in(current, std::ios::binary);
+                        std::stringstream text;
+                        text << in.rdbuf();
+                        for (const std::string& include : includesOf(text.str())) {
+                            fs::path candidate = absoluteNormal(current.parent_path() / include);
+                            if (!fs::is_regular_file(candidate, ec) || !inLibrary(candidate)) continue;
+                            if (files.emplace(*inLibrary(candidate), candidate).second) pending.push_back(candidate);
+                        }
+                    }
+                }
+            } else if ((element.is("input") || element.is("token")) && element.type() == "filename" &&
+                       !element.attribute("value").empty()) {
+                FileReference texture = resolveFileReference(path, searchPath, {}, file->path.string());
+                if (texture.found()) {
+                    if (texture.kind == FileReference::Kind::Tiles) {
+                        for (const FileTile& tile : texture.tiles) addFound(tile.file, element.location, "texture");
+                    } else {
+                        addFound(texture.located, element.location, "texture");
+                    }
+                } else if (texture.local()) {
+                    result.diagnostics.push_back(Diagnostic{Severity::Warning, "package/missing",
+                                                            "texture '" + texture.resolved + "' does not exist; it is not packaged",
+                                                            element.location, {}});
+                }
+            }
+            for (const Element& child : element.children)
+                if (child.isElement()) walk(child);
+            path.pop_back();
+        };
+        walk(file->document->root);
+    }
+    if (hasErrors(result.diagnostics)) return result;
+
+    Manifest& manifest = result.manifest;
+    manifest.document = name + "/" + definitions;
+    manifest.tool = std::string("mxflatten ") + MXKIT_VERSION;
+    ManifestLibrary library;
+    library.name = name;
+    for (const NodeDef* nd : libraries.nodeDefs()) {
+        const LibraryFile* file = libraries.fileOf(nd->element);
+        if (file && std::find(kept.begin(), kept.end(), file) != kept.end()) library.nodedefs.push_back({nd->name, nd->node, nd->version});
+    }
+    library.targets = options.targets.empty() ? std::vector<std::string>(implementedTargets.begin(), implementedTargets.end())
+                                              : options.targets;
+    manifest.library = std::move(library);
+
+    std::optional<fs::path> staging = makeStagingFolder(destination->path, ec);
+    if (!staging) {
+        result.diagnostics.push_back(error("package/write", "cannot create a folder beside '" + destination->path.string() + "': " + ec.message()));
+        return result;
+    }
+    auto abandon = [&](Diagnostic d) {
+        result.diagnostics.push_back(std::move(d));
         std::error_code ignored;
-        if (exists) fs::rename(aside, dir, ignored);
-        return abandon(error("package/write", "cannot rename the package into '" + dir.string() + "': " + ec.message()));
+        fs::remove_all(*staging, ignored);
+        return result;
+    };
+    for (const auto& [relative, source] : files) {
+        fs::path written = *staging / name / relative;
+        fs::create_directories(written.parent_path(), ec);
+        if (ec || !fs::copy_file(source, written, fs::copy_options::none, ec))
+            return abandon(error("package/write", "cannot copy '" + source.string() + "': " + ec.message()));
+        std::optional<std::string> digest = sha256HexOfFile(written);
+        std::error_code sizeError;
+        std::uintmax_t size = fs::file_size(written, sizeError);
+        if (!digest || sizeError) return abandon(error("package/write", "cannot read back '" + written.string() + "'"));
+        manifest.files.push_back(ManifestEntry{name + "/" + relative, size, *digest, relative});
     }
-    if (exists) fs::remove_all(aside, ec);
+    if (std::optional<Diagnostic> failed = writeFileAtomically(*staging / "manifest.json", manifestToJson(manifest)))
+        return abandon(*failed);
+    if (std::optional<Diagnostic> failed = putInPlace(*staging, *destination, manifest.document)) return abandon(*failed);
     result.ok = true;
     return result;
 }

@@ -15,8 +15,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mxkit/flatten/manifest.h"
+#include "mxkit/library/library.h"
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/document.h"
 
@@ -40,6 +42,24 @@ struct PackageResult {
 // names the package's document, and it is the manifest's source for it).
 PackageResult writePackage(Document document, const std::filesystem::path& input, const std::filesystem::path& dir,
                            const PackageOptions& options = {});
+
+struct LibraryPackageOptions {
+    bool force = false;                // replace an existing OUT
+    std::vector<std::string> targets;  // implementations packaged: for these targets (and those they inherit
+                                       // from, and all targets); every implementation when empty
+};
+
+// A library package (docs/mxflatten.md, "Library packages"): the library folder `folder` as the library
+// layout has it, OUT/<libname>/..., holding its definitions file and what it XIncludes, every other file of
+// definitions, the implementation files for the chosen targets with the sources they name (file=, and the
+// files those #include, found beside them, for GLSL and OSL), the textures its filename values name; plus
+// OUT/manifest.json with the library's name, nodedefs and targets. Files are copied byte for byte, at their
+// place in the library: a source or texture outside the folder is an error (a package that is a library
+// folder cannot point outside itself). `libraries` is the set loaded with `folder` as a root; it gives the
+// files, nodedefs and target inheritance. OUT ending in .zip or .mtlz is written as one archive, the
+// definitions file first. Documents that define nothing (materials, tests) are not part of the package.
+PackageResult writeLibraryPackage(const LibrarySet& libraries, const std::filesystem::path& folder,
+                                  const std::filesystem::path& out, const LibraryPackageOptions& options = {});
 
 // The name a referenced file takes in a package: its base name with unsafe characters replaced.
 std::string safePackageName(const std::string& baseName);
