@@ -11,6 +11,7 @@
 
 #include <fmt/core.h>
 
+#include "mxkit/archive/archive.h"
 #include "mxkit/lint/package.h"
 
 extern char** environ;
@@ -235,6 +236,8 @@ Collected collectFiles(const std::vector<std::string>& inputs, const CollectOpti
             if (out.error) return out;
             if (skip) continue;
             if (auto package = packageFolderOf(input)) addPackage(*package);
+            // An archive is checked as a package, in memory: nothing of it is unpacked, so no file of it is linted.
+            if (isArchivePath(input)) continue;
             // A manifest.json stands for its package: its documents are linted as files too.
             if (fs::path(input).filename() == kManifestName) {
                 fs::path folder = fs::path(input).parent_path().empty() ? fs::path(".") : fs::path(input).parent_path();
