@@ -3,7 +3,8 @@
 # (Debian pybind11-dev, with python3-dev) is found.
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
-if(pybind11_FOUND AND Python3_FOUND)
+# Sanitized builds leave it off: an interpreter that is not sanitized cannot load a sanitized extension.
+if(pybind11_FOUND AND Python3_FOUND AND NOT MXKIT_SANITIZE AND NOT MXKIT_FUZZ)
   set(MXKIT_PYTHON_DEFAULT ON)
 else()
   set(MXKIT_PYTHON_DEFAULT OFF)

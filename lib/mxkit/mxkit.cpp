@@ -165,7 +165,7 @@ std::optional<NodeDefInfo> resolveNodeDef(const std::filesystem::path& file, std
         rest = slash == std::string_view::npos ? std::string_view() : rest.substr(slash + 1);
     }
     if (path.size() < 2) {
-        diagnostics.push_back(error("api/no-element", "no element named", doc.root.location));
+        diagnostics.push_back(error("api/no-element", "no element path given (\"n1\", \"graph1/n1\")", doc.root.location));
         return std::nullopt;
     }
     DocumentDefinitions definitions(doc, libraries.set());

@@ -217,6 +217,21 @@ TEST_CASE("flattenFile and bakeFile write what mxflatten and mxbake write") {
     REQUIRE(baked.outputs.size() == 1);
     CHECK(fs::exists(dir / "out.png"));
 
+    // Every material of a document, into a folder, with the baked document beside the images.
+    mxkit::BakeSettings materials;
+    materials.width = materials.height = 8;
+    fs::path marble = fs::path(MXKIT_TEST_DATA).parent_path().parent_path() / "examples" / "materials" / "marble.mtlx";
+    mxkit::Baking folder = mxkit::bakeFile(marble, dir / "baked", materials, libraries);
+    REQUIRE(folder.ok);
+    REQUIRE(folder.document);
+    CHECK(fs::exists(*folder.document));
+    bool image = false;
+    for (const mxkit::BakedImage& o : folder.outputs) {
+        CHECK(o.material == "M_marble");
+        if (!o.folded) image = fs::exists(o.path) && o.path.parent_path() == dir / "baked";
+    }
+    CHECK(image);
+
     settings.format = "gif";
     baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "out2.png", settings, libraries);
     CHECK_FALSE(baked.ok);
