@@ -19,6 +19,29 @@ expect_out "^lint: [0-9]+ errors"
 # The unknown node of the fixture is the only unknown node: the standard ones all resolve.
 [ "$(grep -c 'spec/unknown-node' "$WORK/stdout")" -eq 1 ] && ok || fail "expected exactly one spec/unknown-node"
 
+# The same program built with CMake against the installed package: the installed libmxkit finds
+# <prefix>/share/mxkit/libraries.
+current="examples/api against the installed package"
+prefix="$WORK/prefix"
+cmake --install "$BUILD_DIR" --prefix "$prefix" >"$WORK/stdout" 2>"$WORK/stderr" \
+  && cmake -S "$SOURCE/examples/api" -B "$WORK/example" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+       -DCMAKE_CXX_FLAGS="${MXKIT_CONSUMER_FLAGS:-}" -DCMAKE_EXE_LINKER_FLAGS="${MXKIT_CONSUMER_FLAGS:-}" >>"$WORK/stdout" 2>>"$WORK/stderr" \
+  && cmake --build "$WORK/example" >>"$WORK/stdout" 2>>"$WORK/stderr"; rc=$?
+expect_rc 0
+current="the installed example evaluates with the installed libraries"
+(cd "$WORK" && env -u MXKIT_LIBRARIES -u MXKIT_LIBRARIES_DIR LD_LIBRARY_PATH="$prefix/lib:$prefix/lib64" \
+   "$WORK/example/lint_and_eval" "$DOC" g/out 0.25 0.75) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+expect_rc 0
+expect_out "^g/out out = 0.5, 0.75, 0.25$"
+[ "$(grep -c 'spec/unknown-node' "$WORK/stdout")" -eq 1 ] && ok || fail "expected exactly one spec/unknown-node"
+# Moved away from the libraries, it says where it looked.
+current="the installed example without its share folder"
+mv "$prefix/share/mxkit/libraries" "$prefix/share/mxkit/moved"
+(cd "$WORK" && env -u MXKIT_LIBRARIES -u MXKIT_LIBRARIES_DIR LD_LIBRARY_PATH="$prefix/lib:$prefix/lib64" \
+   "$WORK/example/lint_and_eval" "$DOC" top) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+expect_rc 2
+expect_err "libraries not found: $prefix/share/mxkit/libraries \(beside libmxkit\)"
+
 current="the example without libraries"
 (cd "$WORK" && MXKIT_LIBRARIES="$WORK/nowhere" ./lint_and_eval "$DOC" top) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 2
