@@ -117,6 +117,12 @@ class EvaluateTest(Scratch):
             mxkit.evaluate(GRAPH, "top", set={"nosuchnode.in1": "1"})
         self.assertIn("nosuchnode", str(caught.exception))
 
+    def test_a_library_folder_that_is_not_one_raises(self):
+        missing = os.path.join(self.dir, "studio")
+        with self.assertRaises(mxkit.EvalError) as caught:
+            mxkit.evaluate(GRAPH, "top", libraries=[missing])
+        self.assertIn(f"'{missing}' is not a folder", str(caught.exception))
+
     def test_missing_libraries_raise_libraries_not_found(self):
         mxkit.set_libraries_folder(os.path.join(self.dir, "none"))
         try:
