@@ -197,6 +197,24 @@ PYBIND11_MODULE(_mxkit, m) {
                         py::arg("line") = found->location.line);
     });
 
+    m.def("read", [](const fs::path& file, bool useDefault, const std::vector<fs::path>& folders,
+                     const std::vector<fs::path>& searchPaths) {
+        py::dict out;
+        const mxkit::Libraries* libraries = usableLibraries(useDefault, folders, searchPaths, out);
+        if (!libraries) return out;
+        mxkit::DocumentInfo doc = mxkit::readDocument(file, *libraries);
+        out["ok"] = doc.ok;
+        out["diagnostics"] = diagnosticList(doc.diagnostics);
+        out["version"] = doc.version;
+        py::list elements;
+        for (const mxkit::TopLevelElement& e : doc.elements)
+            elements.append(py::dict(py::arg("category") = e.category, py::arg("name") = e.name, py::arg("type") = e.type,
+                                     py::arg("line") = e.location.line, py::arg("column") = e.location.column));
+        out["elements"] = elements;
+        out["files"] = doc.files;
+        return out;
+    });
+
     m.def("flatten",
           [](const fs::path& input, const fs::path& output, bool keepUnused, bool flattenGraphs, bool absolutePaths,
              bool useDefault, const std::vector<fs::path>& folders, const std::vector<fs::path>& searchPaths) {

@@ -12,8 +12,8 @@ from dataclasses import asdict, dataclass
 from . import _mxkit
 
 __all__ = [
-    "Diagnostic", "Error", "LintError", "EvalError", "FlattenError", "BakeError",
-    "lint", "lint_string", "evaluate", "flatten", "bake", "nodedef",
+    "Diagnostic", "Error", "ReadError", "LintError", "EvalError", "FlattenError", "BakeError",
+    "read", "lint", "lint_string", "evaluate", "flatten", "bake", "nodedef",
     "version", "materialx_version", "libraries_folder", "set_libraries_folder", "__version__",
 ]
 
@@ -50,6 +50,10 @@ class Error(Exception):
     def __init__(self, message, diagnostics):
         super().__init__(message)
         self.diagnostics = diagnostics
+
+
+class ReadError(Error):
+    """The document could not be read (malformed XML, a missing include, ...)."""
 
 
 class LintError(Error):
@@ -173,6 +177,18 @@ def evaluate(file, element, uv=(0.5, 0.5), output=None, *, position=None, normal
     if len(outputs) == 1:
         return outputs[0]["value"]
     return {o["name"]: o["value"] for o in outputs}
+
+
+def read(file, *, default_libraries=True, libraries=None, search_path=None):
+    """Read ``file`` with its XIncludes expanded: a dict with ``version``, ``elements`` (the top-level
+    elements: category, name, type, line, column), ``files`` (every file read) and ``diagnostics`` (the
+    warnings and notes). Raises ReadError when the document has errors."""
+    result = _mxkit.read(os.fspath(file), default_libraries, _paths(libraries), _paths(search_path))
+    diagnostics = _diagnostics(result["diagnostics"])
+    if not result["ok"]:
+        _raise(ReadError, f"cannot read '{os.fspath(file)}'", diagnostics)
+    return {"version": result["version"], "elements": result["elements"],
+            "files": [os.fspath(f) for f in result["files"]], "diagnostics": diagnostics}
 
 
 def nodedef(name, *, default_libraries=True, libraries=None):

@@ -137,6 +137,21 @@ class EvaluateTest(Scratch):
         self.assertAlmostEqual(mxkit.evaluate(GRAPH, "top"), 3.5)
 
 
+class ReadTest(Scratch):
+    def test_top_level_elements(self):
+        doc = mxkit.read(GRAPH)
+        self.assertEqual(doc["version"], "1.39")
+        self.assertEqual([(e["category"], e["name"]) for e in doc["elements"]][:2], [("nodegraph", "g"), ("add", "top")])
+        self.assertEqual(doc["elements"][1]["line"], 19)
+
+    def test_malformed_xml_raises_read_error_with_its_place(self):
+        bad = self.write("bad.mtlx", '<?xml version="1.0"?>\n<materialx version="1.39">\n  <add name="a"\n')
+        with self.assertRaises(mxkit.ReadError) as caught:
+            mxkit.read(bad)
+        self.assertRegex(str(caught.exception), r"bad\.mtlx:\d+:\d+: error: ")
+        self.assertIsInstance(caught.exception, mxkit.Error)
+
+
 class NodeDefTest(unittest.TestCase):
     def test_lookup(self):
         nd = mxkit.nodedef("ND_add_float")
