@@ -117,6 +117,12 @@ class EvaluateTest(Scratch):
             mxkit.evaluate(GRAPH, "top", set={"nosuchnode.in1": "1"})
         self.assertIn("nosuchnode", str(caught.exception))
 
+    def test_a_library_folder_that_is_not_one_raises(self):
+        missing = os.path.join(self.dir, "studio")
+        with self.assertRaises(mxkit.EvalError) as caught:
+            mxkit.evaluate(GRAPH, "top", libraries=[missing])
+        self.assertIn(f"'{missing}' is not a folder", str(caught.exception))
+
     def test_missing_libraries_raise_libraries_not_found(self):
         mxkit.set_libraries_folder(os.path.join(self.dir, "none"))
         try:
@@ -129,6 +135,21 @@ class EvaluateTest(Scratch):
         finally:
             mxkit.set_libraries_folder(None)
         self.assertAlmostEqual(mxkit.evaluate(GRAPH, "top"), 3.5)
+
+
+class ReadTest(Scratch):
+    def test_top_level_elements(self):
+        doc = mxkit.read(GRAPH)
+        self.assertEqual(doc["version"], "1.39")
+        self.assertEqual([(e["category"], e["name"]) for e in doc["elements"]][:2], [("nodegraph", "g"), ("add", "top")])
+        self.assertEqual(doc["elements"][1]["line"], 19)
+
+    def test_malformed_xml_raises_read_error_with_its_place(self):
+        bad = self.write("bad.mtlx", '<?xml version="1.0"?>\n<materialx version="1.39">\n  <add name="a"\n')
+        with self.assertRaises(mxkit.ReadError) as caught:
+            mxkit.read(bad)
+        self.assertRegex(str(caught.exception), r"bad\.mtlx:\d+:\d+: error: ")
+        self.assertIsInstance(caught.exception, mxkit.Error)
 
 
 class NodeDefTest(unittest.TestCase):
