@@ -3,7 +3,7 @@ add_library(mxkit_cli STATIC common/cli.cpp common/heap.cpp)
 target_include_directories(mxkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mxkit_cli PUBLIC mxkit::mxkit fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-foreach(tool mxlint mxflatten mxeval mxbake)
+foreach(tool mxlint mxflatten mxeval mxbake mxdiff)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE mxkit_cli)
   # Installed tools find libmxkit in ../lib.

@@ -89,45 +89,11 @@ ordered_json sarifLocation(const SourceLocation& where, DisplayPaths& displayPat
 }
 
 std::string sarif(const LintReport& report) {
-    DisplayPaths displayPath;
-    ordered_json rules = ordered_json::array();
-    std::map<std::string, std::size_t> ruleIndex;
-    for (const Rule* rule : allRules()) {
-        ruleIndex[std::string(rule->id)] = rules.size();
-        rules.push_back({{"id", rule->id},
-                         {"name", rule->id},
-                         {"shortDescription", {{"text", rule->summary}}},
-                         {"fullDescription", {{"text", fmt::format("{} {}", rule->what, rule->why)}}},
-                         {"help", {{"text", explainRule(*rule)}}},
-                         {"defaultConfiguration", {{"level", sarifLevel(rule->severity)}}}});
-    }
-    ordered_json results = ordered_json::array();
-    for (const Finding& f : report.findings) {
-        const Diagnostic& d = f.diagnostic;
-        ordered_json result{{"ruleId", d.code}};
-        if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
-        result["level"] = sarifLevel(d.severity);
-        result["message"] = {{"text", d.message}};
-        result["locations"] = ordered_json::array({sarifLocation(d.location, displayPath)});
-        if (!f.element.empty())
-            result["locations"][0]["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
-        if (!d.related.empty()) {
-            result["relatedLocations"] = ordered_json::array();
-            for (const Diagnostic::Related& r : d.related) result["relatedLocations"].push_back(sarifLocation(r.location, displayPath, r.message));
-        }
-        results.push_back(std::move(result));
-    }
-    ordered_json artifacts = ordered_json::array();
-    for (const std::string& file : report.files)
-        artifacts.push_back({{"location", {{"uri", std::filesystem::path(file).generic_string()}}}});
-    ordered_json root{
-        {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},
-        {"version", "2.1.0"},
-        {"runs", ordered_json::array({{{"tool", {{"driver", {{"name", "mxlint"}, {"version", MXKIT_VERSION},
-                                                            {"rules", rules}}}}},
-                                       {"artifacts", artifacts},
-                                       {"results", results}}})}};
-    return root.dump(2) + "\n";
+    std::vector<RuleDescription> rules;
+    for (const Rule* rule : allRules())
+        rules.push_back({std::string(rule->id), std::string(rule->summary), fmt::format("{} {}", rule->what, rule->why),
+                         explainRule(*rule), rule->severity});
+    return formatSarif("mxlint", rules, report.files, report.findings);
 }
 
 // Workflow-command escaping: data escapes %, CR and LF; property values also ':' and ','.
@@ -144,10 +110,57 @@ std::string escapeData(std::string_view s, bool property) {
     return out;
 }
 
-std::string github(const LintReport& report) {
+std::string github(const LintReport& report) { return formatGithub(report.findings); }
+
+}  // namespace
+
+std::string formatSarif(std::string_view tool, const std::vector<RuleDescription>& rules,
+                        const std::vector<std::string>& files, const std::vector<Finding>& findings) {
+    DisplayPaths displayPath;
+    ordered_json ruleList = ordered_json::array();
+    std::map<std::string, std::size_t> ruleIndex;
+    for (const RuleDescription& rule : rules) {
+        ruleIndex[rule.id] = ruleList.size();
+        ruleList.push_back({{"id", rule.id},
+                            {"name", rule.id},
+                            {"shortDescription", {{"text", rule.summary}}},
+                            {"fullDescription", {{"text", rule.description}}},
+                            {"help", {{"text", rule.help}}},
+                            {"defaultConfiguration", {{"level", sarifLevel(rule.severity)}}}});
+    }
+    ordered_json results = ordered_json::array();
+    for (const Finding& f : findings) {
+        const Diagnostic& d = f.diagnostic;
+        ordered_json result{{"ruleId", d.code}};
+        if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
+        result["level"] = sarifLevel(d.severity);
+        result["message"] = {{"text", d.message}};
+        result["locations"] = ordered_json::array({sarifLocation(d.location, displayPath)});
+        if (!f.element.empty())
+            result["locations"][0]["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
+        if (!d.related.empty()) {
+            result["relatedLocations"] = ordered_json::array();
+            for (const Diagnostic::Related& r : d.related) result["relatedLocations"].push_back(sarifLocation(r.location, displayPath, r.message));
+        }
+        results.push_back(std::move(result));
+    }
+    ordered_json artifacts = ordered_json::array();
+    for (const std::string& file : files)
+        artifacts.push_back({{"location", {{"uri", std::filesystem::path(file).generic_string()}}}});
+    ordered_json root{
+        {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},
+        {"version", "2.1.0"},
+        {"runs", ordered_json::array({{{"tool", {{"driver", {{"name", tool}, {"version", MXKIT_VERSION},
+                                                            {"rules", ruleList}}}}},
+                                       {"artifacts", artifacts},
+                                       {"results", results}}})}};
+    return root.dump(2) + "\n";
+}
+
+std::string formatGithub(const std::vector<Finding>& findings) {
     DisplayPaths displayPath;
     std::string out;
-    for (const Finding& f : report.findings) {
+    for (const Finding& f : findings) {
         const Diagnostic& d = f.diagnostic;
         const char* command = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "notice";
         std::string properties = "file=" + escapeData(std::filesystem::path(displayPath(d.location.path())).generic_string(), true);
@@ -158,8 +171,6 @@ std::string github(const LintReport& report) {
     }
     return out;
 }
-
-}  // namespace
 
 Counts countFindings(const std::vector<Finding>& findings) {
     Counts c;

@@ -24,6 +24,16 @@ Counts countFindings(const std::vector<Finding>& findings);
 
 // `color` only affects Text.
 std::string formatReport(const LintReport& report, ReportFormat format, bool color = false);
+// The SARIF 2.1.0 and GitHub writers for any tool's findings (mxdiff's as well as mxlint's): the tool's name
+// and the rules (or kinds) its findings name, each described once in the SARIF run.
+struct RuleDescription {
+    std::string id, summary, description, help;
+    Severity severity = Severity::Warning;
+};
+std::string formatSarif(std::string_view tool, const std::vector<RuleDescription>& rules,
+                        const std::vector<std::string>& files, const std::vector<Finding>& findings);
+std::string formatGithub(const std::vector<Finding>& findings);
+
 // "  12  spec/duplicate-name" lines, most frequent first, for --statistics.
 std::string formatStatistics(const std::vector<Finding>& findings);
 

@@ -1,0 +1,64 @@
+#include "mxkit/diff/version.h"
+
+#include <memory>
+
+#include "mxkit/library/default_libraries.h"
+
+namespace mxkit::diff {
+namespace {
+
+void addPath(LibrarySet& set, const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) set.addRoot(path);
+    else set.addFile(path);
+}
+
+Diagnostic noLibrary(std::string message) {
+    Diagnostic d;
+    d.code = "diff/no-library";
+    d.message = std::move(message);
+    return d;
+}
+
+}  // namespace
+
+SourceLocation LibraryVersion::shown(const SourceLocation& location) const {
+    if (!location.file || shownAs.empty()) return location;
+    const std::string& file = *location.file;
+    const std::string from = readFrom.generic_string();
+    if (file.compare(0, from.size(), from) != 0) return location;
+    SourceLocation out = location;
+    std::string rest = file.substr(from.size());
+    if (!shownAs.empty() && shownAs.back() == ':' && !rest.empty() && rest.front() == '/') rest.erase(0, 1);
+    out.file = std::make_shared<std::string>(shownAs + rest);
+    return out;
+}
+
+std::optional<LibraryVersion> loadVersion(const std::filesystem::path& path, std::string label,
+                                          const VersionOptions& options, Diagnostics& diagnostics) {
+    std::error_code ec;
+    bool folder = std::filesystem::is_directory(path, ec);
+    if (!folder && !std::filesystem::is_regular_file(path, ec)) {
+        diagnostics.push_back(noLibrary("'" + path.string() + "' is neither a .mtlx file nor a library folder"));
+        return std::nullopt;
+    }
+    LibraryVersion version;
+    version.label = std::move(label);
+    version.readFrom = path;
+    addPath(version.definitions, path);
+    addPath(version.evaluation, path);
+    if (options.useDefaultLibraries) {
+        std::optional<std::filesystem::path> embedded = options.embeddedRoot ? options.embeddedRoot : embeddedLibraryRoot();
+        if (embedded) version.evaluation.addRoot(*embedded);
+    }
+    bool anyRead = false;
+    for (const LibraryFile* f : version.definitions.files()) anyRead = anyRead || f->document != nullptr;
+    for (const Diagnostic& d : version.definitions.diagnostics()) diagnostics.push_back(d);
+    if (!anyRead) {
+        diagnostics.push_back(noLibrary("no MaterialX file could be read from '" + path.string() + "'"));
+        return std::nullopt;
+    }
+    return version;
+}
+
+}  // namespace mxkit::diff
