@@ -151,7 +151,7 @@ TEST_CASE("mxdiff: a look change whose delta is known") {
         const NodeDef* nd = newVersion.evaluation.nodeDef("ND_tweak_float");
         REQUIRE(nd);
         auto sets = sampleInputValues(newVersion.evaluation, *nd, LookOptions{});
-        REQUIRE(sets.size() == 4);
+        REQUIRE(sets.size() == 8);
         CHECK(sets[0].empty());
         for (std::size_t s = 1; s < sets.size(); ++s) {
             REQUIRE(sets[s].size() == 1);
@@ -240,4 +240,23 @@ TEST_CASE("mxdiff: a git revision's library, read with git show") {
 
     CHECK(!extractAtRevision("no-such-revision", tree / "repo/lib", into.path()).error.empty());
     CHECK(!extractAtRevision("HEAD", tree.root(), into.path()).error.empty());  // not a working tree
+}
+
+TEST_CASE("mxdiff: coverage through target inheritance, and an implementation for every target") {
+    TempTree tree;
+    std::string head = "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                       "<targetdef name=\"glsl\"/><targetdef name=\"msl\" inherit=\"glsl\"/><targetdef name=\"osl\"/>\n"
+                       "<nodedef name=\"ND_n\" node=\"n\"><output name=\"out\" type=\"float\"/></nodedef>\n";
+    // OLD: a graph for every target; NEW: glsl and osl implementations, msl by inheriting glsl.
+    fs::path o = tree.write("old.mtlx", head + "<nodegraph name=\"NG_n\" nodedef=\"ND_n\"><constant name=\"c\" type=\"float\"/>"
+                                               "<output name=\"out\" type=\"float\" nodename=\"c\"/></nodegraph></materialx>");
+    fs::path n = tree.write("new.mtlx", head + "<implementation name=\"IM_n_glsl\" nodedef=\"ND_n\" target=\"glsl\" function=\"f\"/>"
+                                               "<implementation name=\"IM_n_osl\" nodedef=\"ND_n\" target=\"osl\" function=\"f\"/></materialx>");
+    CHECK(compareInterfaces(version(o), version(n)).changes.empty());
+    // Without the osl implementation, osl is no longer covered.
+    fs::path lost = tree.write("lost.mtlx", head + "<implementation name=\"IM_n_glsl\" nodedef=\"ND_n\" target=\"glsl\" function=\"f\"/></materialx>");
+    InterfaceDiff d = compareInterfaces(version(o), version(lost));
+    REQUIRE(d.changes.size() == 1);
+    CHECK(d.changes[0].kind == "implementation-removed");
+    CHECK(*d.changes[0].oldValue == "osl");
 }

@@ -226,15 +226,35 @@ void compareNodeDef(Sides& s, const NodeDef& o, const NodeDef& n) {
     attributeChange("inherit", "inherit-changed", Impact::Look, "base nodedef (inherit)");
     attributeChange("nodegroup", "nodegroup-changed", Impact::Compatible, "nodegroup");
 
-    std::set<std::string> oldTargets = targetsOf(s.oldVersion.definitions, o), newTargets = targetsOf(s.newVersion.definitions, n);
+    // Coverage of a target: an implementation for it, for a target it inherits from (1.39's genmsl inherits
+    // genglsl, and keeps only its own overrides), or for every target.
+    const LibrarySet& os = s.oldVersion.definitions;
+    const LibrarySet& ns = s.newVersion.definitions;
+    auto covers = [](const LibrarySet& set, const NodeDef& nd, const std::string& t) {
+        return t.empty() ? targetsOf(set, nd).count("") > 0 : set.implementationFor(nd.name, t) != nullptr;
+    };
+    // An implementation for every target stands for each target either version declares (1.38's
+    // NG_extract_color3 for all, 1.39's implementations per target): only a declared target left without
+    // one is coverage lost. With no targetdefs known, "every target" is compared as it is.
+    auto expanded = [&](std::set<std::string> targets) {
+        std::set<std::string> known;
+        for (const LibrarySet* set : {&os, &ns})
+            for (const Element* t : set->elements("targetdef")) known.insert(std::string(t->name()));
+        if (targets.count("") && !known.empty()) {
+            targets.erase("");
+            targets.insert(known.begin(), known.end());
+        }
+        return targets;
+    };
+    std::set<std::string> oldTargets = expanded(targetsOf(os, o)), newTargets = expanded(targetsOf(ns, n));
     for (const std::string& t : oldTargets)
-        if (!newTargets.count(t)) {
+        if (!covers(ns, n, t)) {
             Change& c = s.add("implementation-removed", Impact::Breaking, n.name, n.name, n.element->location, false,
                               fmt::format("{} has no implementation for {} any more", n.name, targetName(t)));
             c.oldValue = t;
         }
     for (const std::string& t : newTargets)
-        if (!oldTargets.count(t)) {
+        if (!covers(os, o, t)) {
             Change& c = s.add("implementation-added", Impact::Compatible, n.name, n.name, n.element->location, false,
                               fmt::format("{} gains an implementation for {}", n.name, targetName(t)));
             c.newValue = t;

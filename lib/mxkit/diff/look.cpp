@@ -86,6 +86,43 @@ std::set<std::string> categoriesUsed(const Element& graph) {
     return out;
 }
 
+// The evaluator's view of one version, refusing a native kernel for a nodedef whose inputs differ from those
+// of the nodedef the kernel was written for (the embedded library's of that name): a kernel takes its inputs
+// by position, and a 1.38 nodedef with fewer inputs would hand it ports it does not have.
+class KernelSafeLookup : public eval::DefinitionLookup {
+public:
+    KernelSafeLookup(const Document& document, const LibraryVersion& version)
+        : inner_(document, version.evaluation), kernels_(version.embedded) {}
+    const Element* nodedefFor(const Element& node, std::string& why) const override { return inner_.nodedefFor(node, why); }
+    const Element* nodedefIn(const Element& node, std::string_view ns, std::string& why) const override {
+        return inner_.nodedefIn(node, ns, why);
+    }
+    const Element* findNodeDef(std::string_view name) const override { return inner_.findNodeDef(name); }
+    std::vector<const Element*> inputsOf(const Element& nodedef) const override { return inner_.inputsOf(nodedef); }
+    const Element* findGeomPropDef(std::string_view name) const override { return inner_.findGeomPropDef(name); }
+    std::string_view namespaceOf(const Element& topLevel) const override { return inner_.namespaceOf(topLevel); }
+    std::optional<eval::Implementation> implementationFor(const Element& nodedef, std::string_view target) const override {
+        std::optional<eval::Implementation> impl = inner_.implementationFor(nodedef, target);
+        if (!impl || impl->nodegraph) return impl;
+        const NodeDef* written = kernels_.nodeDef(nodedef.name());
+        if (!written || written->element == &nodedef) return impl;
+        std::vector<std::string> expected, given;
+        for (const PortDef& p : kernels_.allInputs(*written))
+            if (p.element->is("input")) expected.push_back(p.name + ":" + p.type);
+        for (const Element* input : inner_.inputsOf(nodedef)) given.push_back(std::string(input->name()) + ":" + std::string(input->type()));
+        if (expected == given) return impl;
+        refused_ = std::string(nodedef.name());
+        return std::nullopt;
+    }
+    // The last nodedef refused, empty when none was.
+    const std::string& refused() const { return refused_; }
+
+private:
+    eval::LibraryLookup inner_;
+    const LibrarySet& kernels_;
+    mutable std::string refused_;
+};
+
 struct Evaluated {
     std::vector<eval::ProgramOutput> outputs;
     std::vector<std::vector<float>> values;  // per output: components * points, component-major
@@ -112,8 +149,12 @@ Evaluated evaluate(const LibraryVersion& version, const NodeDef& nd, const std::
     doc.root.addChild(std::move(node));
 
     Evaluated out;
-    eval::LibraryLookup lookup(doc, version.evaluation);
+    KernelSafeLookup lookup(doc, version);
     eval::CompileResult compiled = eval::compile(doc, "probe", "", lookup);
+    if (!compiled.program && !lookup.refused().empty()) {
+        out.problem = "the native kernel of " + lookup.refused() + " takes other inputs than its nodedef there declares";
+        return out;
+    }
     if (!compiled.program) {
         for (const Diagnostic& d : compiled.diagnostics)
             if (d.severity == Severity::Error) {

@@ -16,7 +16,7 @@ namespace mxkit::diff {
 
 struct LookOptions {
     std::uint32_t seed = 1;   // for the random input values and sample points
-    int randomInputSets = 3;  // sets of random input values besides the defaults
+    int randomInputSets = 7;  // sets of random input values besides the defaults (a boolean is then both ways with odds 63 in 64)
     double tolerance = 1e-6;  // differences up to this are rounding, not a change
 };
 

@@ -49,7 +49,10 @@ std::optional<LibraryVersion> loadVersion(const std::filesystem::path& path, std
     addPath(version.evaluation, path);
     if (options.useDefaultLibraries) {
         std::optional<std::filesystem::path> embedded = options.embeddedRoot ? options.embeddedRoot : embeddedLibraryRoot();
-        if (embedded) version.evaluation.addRoot(*embedded);
+        if (embedded) {
+            version.evaluation.addRoot(*embedded);
+            version.embedded.addRoot(*embedded);
+        }
     }
     bool anyRead = false;
     for (const LibraryFile* f : version.definitions.files()) anyRead = anyRead || f->document != nullptr;

@@ -20,6 +20,9 @@ struct LibraryVersion {
     // graphs use that it does not define itself, so that its nodedefs can be evaluated. Its own
     // definitions come first and win, as a --library folder's would if it were loaded first.
     LibrarySet evaluation;
+    // The embedded libraries alone (empty when left out): the nodedefs the native cpu kernels are written
+    // for, whose inputs they take by position.
+    LibrarySet embedded;
     // Where its files were read from, and how reports spell that folder (a revision's files are read from
     // a temporary folder but shown as "REV:path").
     std::filesystem::path readFrom;
