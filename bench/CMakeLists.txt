@@ -23,3 +23,7 @@ target_compile_definitions(mxkit_bench_bake_graph PRIVATE MXKIT_SOURCE_DIR="${PR
 
 # Times commands as new processes without a shell in the loop (cold_start.sh, lint.sh).
 add_executable(mxkit_bench_timeit timeit.cpp)
+
+# mxdiff: the official libraries against a copy with one input default changed (docs/mxdiff.md).
+add_executable(mxkit_bench_diff diff_library.cpp)
+target_link_libraries(mxkit_bench_diff PRIVATE mxkit::mxkit fmt::fmt)

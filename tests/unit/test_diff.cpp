@@ -260,3 +260,20 @@ TEST_CASE("mxdiff: coverage through target inheritance, and an implementation fo
     CHECK(d.changes[0].kind == "implementation-removed");
     CHECK(*d.changes[0].oldValue == "osl");
 }
+
+TEST_CASE("mxdiff: a nodedef whose inputs differ from those its native kernel takes is not evaluated") {
+    // As 1.38's heighttonormal: no texcoord input, which the 1.39 kernel takes by position.
+    TempTree tree;
+    auto library = [&](const std::string& file, const std::string& scale) {
+        return tree.write(file, "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                                "<nodedef name=\"ND_heighttonormal_vector3\" node=\"heighttonormal\">"
+                                "<input name=\"in\" type=\"float\" value=\"0.0\"/><input name=\"scale\" type=\"float\" value=\"" +
+                                    scale + "\"/><output name=\"out\" type=\"vector3\"/></nodedef></materialx>\n");
+    };
+    DiffResult d = compareLibraries(version(library("old.mtlx", "1.0"), true), version(library("new.mtlx", "2.0"), true));
+    CHECK(d.evaluated == 0);
+    REQUIRE(d.notes.size() == 1);
+    CHECK(d.notes[0].message.find("the native kernel of ND_heighttonormal_vector3 takes other inputs") != std::string::npos);
+    REQUIRE(d.changes.size() == 1);
+    CHECK(d.changes[0].kind == "input-default-changed");
+}
