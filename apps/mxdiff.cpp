@@ -8,6 +8,7 @@
 #include "mxkit/diff/diff.h"
 #include "mxkit/diff/documents.h"
 #include "mxkit/diff/git.h"
+#include "mxkit/diff/images.h"
 #include "mxkit/diff/report.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/library/default_libraries.h"
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
     if (!git && positional.size() != 2) return usage("give OLD and NEW (or --git REV [PATH])");
     bool limitLook = maxLook->count() > 0;
     if (limitLook && !(maxLookDelta >= 0.0)) return usage("--max-look-delta takes a number of at least 0");
-    if (!imagesDir.empty()) return usage("--images is not available in this version");
+    if (!imagesDir.empty() && noLook) return usage("--images needs the look comparison; leave out --no-look");
     std::error_code ec;
     for (const std::string& d : documents)
         if (!fs::exists(d, ec)) return usage("--documents '" + d + "' does not exist");
@@ -111,6 +112,15 @@ int main(int argc, char** argv) {
         std::vector<fs::path> documentPaths(documents.begin(), documents.end());
         for (const Diagnostic& d : diff::markAffected(result.changes, result.interface, *oldVersion, documentPaths, searchPath))
             cli::printDiagnostic(stderr, d, color);
+    }
+
+    if (!imagesDir.empty()) {
+        diff::ImagesResult images = diff::writeLookImages(result.changes, result.largestAt, result.interface, *oldVersion, *newVersion, imagesDir);
+        for (const Diagnostic& d : images.diagnostics) cli::printDiagnostic(stderr, d, color);
+        if (hasErrors(images.diagnostics) && images.files.empty() &&
+            std::any_of(result.changes.begin(), result.changes.end(), [](const diff::Change& c) { return c.kind == "look-changed"; }))
+            return cli::kExitUsage;
+        if (verbose) fmt::print(stderr, "mxdiff: wrote {} file(s) to {}\n", images.files.size(), imagesDir);
     }
 
     diff::DiffReport report{oldLabel, newLabel, result.changes};

@@ -63,6 +63,18 @@ expect_err "a look change above 0.1"
 run "--max-look-delta above it passes" mxdiff --max-look-delta 0.6 "$DATA/look/old.mtlx" "$DATA/look/new.mtlx"
 expect_rc 0
 
+run "--images writes thumbnails, a contact sheet and an index" mxdiff --images "$WORK/images" "$DATA/look/old.mtlx" "$DATA/look/new.mtlx"
+expect_rc 0
+for f in ND_tweak_float_out_before.png ND_tweak_float_out_after.png ND_tweak_float_out_difference.png contact_sheet.png index.md; do
+  [ -s "$WORK/images/$f" ] && ok || fail "--images did not write $f"
+done
+grep -q "ND_tweak_float/out" "$WORK/images/index.md" && ok || fail "index.md does not name the change"
+run "--images with --no-look" mxdiff --no-look --images "$WORK/images2" "$DATA/look/old.mtlx" "$DATA/look/new.mtlx"
+expect_rc 2
+run "--images into a folder that cannot be made" mxdiff --images "$WORK/report.json/images" "$DATA/look/old.mtlx" "$DATA/look/new.mtlx"
+expect_rc 2
+expect_err "cannot make the folder"
+
 # --git on a repository made here.
 repo="$WORK/repo"
 mkdir -p "$repo/lib"

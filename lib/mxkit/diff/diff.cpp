@@ -12,6 +12,7 @@ DiffResult compareLibraries(const LibraryVersion& oldVersion, const LibraryVersi
         result.changes.insert(result.changes.end(), looks.changes.begin(), looks.changes.end());
         result.notes = std::move(looks.notes);
         result.evaluated = looks.evaluated;
+        result.largestAt = std::move(looks.largestAt);
     }
     sortChanges(result.changes);
     return result;

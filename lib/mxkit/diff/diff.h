@@ -19,6 +19,7 @@ struct DiffResult {
     InterfaceDiff interface;  // its changes are moved into `changes`; `matched` stays
     std::vector<Change> changes;  // interface and look changes, sorted (sortChanges)
     Diagnostics notes;            // what could not be compared, and why
+    std::map<std::string, InputValues> largestAt;  // LookDiff::largestAt
     std::size_t evaluated = 0;    // nodedefs compared by evaluation
 };
 

@@ -129,49 +129,18 @@ struct Evaluated {
     std::string problem;                     // why it could not be evaluated
 };
 
-Evaluated evaluate(const LibraryVersion& version, const NodeDef& nd, const std::string& type,
-                   const std::vector<std::pair<std::string, std::string>>& values, const std::vector<eval::EvalPoint>& points) {
-    Document doc;
-    doc.file = std::make_shared<std::string>(version.label + "#" + nd.name);
-    doc.root = makeElement("materialx");
-    doc.root.setAttribute("version", "1.39");
-    Element node = makeElement(nd.node, "probe");
-    node.setAttribute("type", type);
-    node.setAttribute("nodedef", nd.name);
-    for (const auto& [name, value] : values) {
-        const PortDef* input = version.evaluation.findInput(nd, name);
-        if (!input) continue;
-        Element in = makeElement("input", name);
-        in.setAttribute("type", input->type);
-        in.setAttribute("value", value);
-        node.addChild(std::move(in));
-    }
-    doc.root.addChild(std::move(node));
-
+Evaluated evaluate(const LibraryVersion& version, const NodeDef& nd, const std::string& type, const InputValues& values,
+                   const std::vector<eval::EvalPoint>& points) {
     Evaluated out;
-    KernelSafeLookup lookup(doc, version);
-    eval::CompileResult compiled = eval::compile(doc, "probe", "", lookup);
-    if (!compiled.program && !lookup.refused().empty()) {
-        out.problem = "the native kernel of " + lookup.refused() + " takes other inputs than its nodedef there declares";
-        return out;
-    }
-    if (!compiled.program) {
-        for (const Diagnostic& d : compiled.diagnostics)
-            if (d.severity == Severity::Error) {
-                out.problem = d.message;
-                break;
-            }
-        if (out.problem.empty()) out.problem = "it does not compile";
-        return out;
-    }
-    const eval::Program& program = *compiled.program;
-    eval::Runtime runtime(program);
+    std::optional<eval::Program> program = compileProbe(version, nd, type, values, out.problem);
+    if (!program) return out;
+    eval::Runtime runtime(*program);
     eval::GeometryBuffers buffers;
     int count = buffers.fill(points.data(), int(points.size()));
     eval::GeometryBatch batch = buffers.batch();
     runtime.run(batch, count);
-    out.outputs = program.outputs;
-    for (std::size_t o = 0; o < program.outputs.size(); ++o) {
+    out.outputs = program->outputs;
+    for (std::size_t o = 0; o < program->outputs.size(); ++o) {
         const float* data = runtime.output(o);
         std::vector<float> v;
         for (int c = 0; c < runtime.outputComponents(o); ++c)
@@ -198,12 +167,46 @@ double largestDifference(const std::vector<float>& a, const std::vector<float>& 
 
 }  // namespace
 
-std::vector<std::vector<std::pair<std::string, std::string>>> sampleInputValues(const LibrarySet& set, const NodeDef& nodedef,
-                                                                                const LookOptions& options) {
-    std::vector<std::vector<std::pair<std::string, std::string>>> sets(1);  // set 0: the defaults
+std::optional<eval::Program> compileProbe(const LibraryVersion& version, const NodeDef& nd, const std::string& type,
+                                          const InputValues& values, std::string& problem) {
+    Document doc;
+    doc.file = std::make_shared<std::string>(version.label + "#" + nd.name);
+    doc.root = makeElement("materialx");
+    doc.root.setAttribute("version", "1.39");
+    Element node = makeElement(nd.node, "probe");
+    node.setAttribute("type", type);
+    node.setAttribute("nodedef", nd.name);
+    for (const auto& [name, value] : values) {
+        const PortDef* input = version.evaluation.findInput(nd, name);
+        if (!input) continue;
+        Element in = makeElement("input", name);
+        in.setAttribute("type", input->type);
+        in.setAttribute("value", value);
+        node.addChild(std::move(in));
+    }
+    doc.root.addChild(std::move(node));
+
+    KernelSafeLookup lookup(doc, version);
+    eval::CompileResult compiled = eval::compile(doc, "probe", "", lookup);
+    if (compiled.program) return std::move(compiled.program);
+    if (!lookup.refused().empty()) {
+        problem = "the native kernel of " + lookup.refused() + " takes other inputs than its nodedef there declares";
+        return std::nullopt;
+    }
+    for (const Diagnostic& d : compiled.diagnostics)
+        if (d.severity == Severity::Error) {
+            problem = d.message;
+            return std::nullopt;
+        }
+    problem = "it does not compile";
+    return std::nullopt;
+}
+
+std::vector<InputValues> sampleInputValues(const LibrarySet& set, const NodeDef& nodedef, const LookOptions& options) {
+    std::vector<InputValues> sets(1);  // set 0: the defaults
     std::mt19937 random(options.seed);
     for (int s = 0; s < options.randomInputSets; ++s) {
-        std::vector<std::pair<std::string, std::string>> values;
+        InputValues values;
         for (const PortDef& p : set.allInputs(nodedef)) {
             const Element& input = *p.element;
             if (!input.is("input") || input.hasAttribute("defaultgeomprop") || input.hasAttribute("enum")) continue;
@@ -272,10 +275,11 @@ LookDiff compareLooks(const LibraryVersion& oldVersion, const LibraryVersion& ne
         for (const PortDef& out : ns.allOutputs(n)) evaluable = evaluable && eval::registerComponents(out.type) > 0;
         if (!evaluable) continue;  // closures and strings have no values to compare
         std::map<std::string, double> deltas;
+        std::map<std::string, InputValues> largestAt;
         bool failed = false;
         for (const auto& values : sampleInputValues(ns, n, options)) {
             // The same values on both sides: inputs OLD lacks or types differently are left to their default.
-            std::vector<std::pair<std::string, std::string>> shared;
+            InputValues shared;
             for (const auto& v : values) {
                 const PortDef* op = os.findInput(o, v.first);
                 if (op && op->type == ns.findInput(n, v.first)->type) shared.push_back(v);
@@ -296,7 +300,9 @@ LookDiff compareLooks(const LibraryVersion& oldVersion, const LibraryVersion& ne
             }
             for (std::size_t i = 0; i < after.outputs.size() && i < before.outputs.size(); ++i) {
                 double& d = deltas[after.outputs[i].name];
-                d = std::max(d, largestDifference(before.values[i], after.values[i]));
+                double here = largestDifference(before.values[i], after.values[i]);
+                if (here > d || !largestAt.count(after.outputs[i].name)) largestAt[after.outputs[i].name] = shared;
+                d = std::max(d, here);
             }
         }
         if (failed) continue;
@@ -315,6 +321,7 @@ LookDiff compareLooks(const LibraryVersion& oldVersion, const LibraryVersion& ne
             c.lookDelta = delta;
             c.message = fmt::format("output '{}' of {} evaluates differently in {} and {}", output, newName,
                                     oldVersion.label, newVersion.label);
+            result.largestAt[c.element] = largestAt[output];
             result.changes.push_back(std::move(c));
         }
     }
