@@ -277,3 +277,19 @@ TEST_CASE("mxdiff: a nodedef whose inputs differ from those its native kernel ta
     REQUIRE(d.changes.size() == 1);
     CHECK(d.changes[0].kind == "input-default-changed");
 }
+
+TEST_CASE("mxdiff: a legacy OLD is compared as upgraded to 1.39") {
+    // 1.36: the nodedef's type is its output, its uniform inputs are parameters; 1.39 reads it as NEW says.
+    TempTree tree;
+    fs::path o = tree.write("old.mtlx", "<?xml version=\"1.0\"?>\n<materialx version=\"1.36\">\n"
+                                        "<nodedef name=\"ND_pick_float\" node=\"pick\" type=\"float\">"
+                                        "<parameter name=\"mode\" type=\"string\" value=\"a\"/>"
+                                        "<input name=\"in\" type=\"float\" value=\"0.5\"/></nodedef></materialx>\n");
+    fs::path n = tree.write("new.mtlx", "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                                        "<nodedef name=\"ND_pick_float\" node=\"pick\">"
+                                        "<input name=\"mode\" type=\"string\" value=\"a\" uniform=\"true\"/>"
+                                        "<input name=\"in\" type=\"float\" value=\"0.5\"/><output name=\"out\" type=\"float\"/>"
+                                        "</nodedef></materialx>\n");
+    InterfaceDiff d = compareInterfaces(version(o), version(n));
+    CHECK(rows(d.changes).empty());
+}
