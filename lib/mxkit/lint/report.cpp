@@ -20,12 +20,14 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-std::filesystem::path rootOf(const LintReport& report) {
-    if (!report.root.empty()) return report.root;
+std::filesystem::path rootOr(const std::filesystem::path& root) {
+    if (!root.empty()) return root;
     std::error_code ec;
     std::filesystem::path cwd = std::filesystem::current_path(ec);
     return ec ? std::filesystem::path("/") : cwd.lexically_normal();
 }
+
+std::filesystem::path rootOf(const LintReport& report) { return rootOr(report.root); }
 
 std::string locationText(const SourceLocation& where, DisplayPaths& displayPath) {
     SourceLocation shown = where;
@@ -138,48 +140,11 @@ std::optional<std::string> ruleHelpUri(const Rule& rule) {
 }
 
 std::string sarif(const LintReport& report) {
-    ProjectPaths paths(rootOf(report));
-    ordered_json rules = ordered_json::array();
-    std::map<std::string, std::size_t> ruleIndex;
-    for (const Rule* rule : allRules()) {
-        ruleIndex[std::string(rule->id)] = rules.size();
-        ordered_json item{{"id", rule->id},
-                          {"name", rule->id},
-                          {"shortDescription", {{"text", rule->summary}}},
-                          {"fullDescription", {{"text", fmt::format("{} {}", rule->what, rule->why)}}},
-                          {"help", {{"text", explainRule(*rule)}}}};
-        if (auto uri = ruleHelpUri(*rule)) item["helpUri"] = *uri;
-        item["defaultConfiguration"] = {{"level", sarifLevel(rule->severity)}};
-        rules.push_back(std::move(item));
-    }
-    ordered_json results = ordered_json::array();
-    for (const Finding& f : report.findings) {
-        const Diagnostic& d = f.diagnostic;
-        ordered_json result{{"ruleId", d.code}};
-        if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
-        result["level"] = sarifLevel(d.severity);
-        result["message"] = {{"text", d.message}};
-        ordered_json location = sarifLocation(d.location, paths).value_or(ordered_json::object());
-        if (!f.element.empty()) location["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
-        result["locations"] = location.empty() ? ordered_json::array() : ordered_json::array({location});
-        if (!d.related.empty()) {
-            result["relatedLocations"] = ordered_json::array();
-            for (const Diagnostic::Related& r : d.related)
-                if (auto related = sarifLocation(r.location, paths, r.message)) result["relatedLocations"].push_back(*related);
-        }
-        results.push_back(std::move(result));
-    }
-    ordered_json artifacts = ordered_json::array();
-    for (const std::string& file : report.files) artifacts.push_back({{"location", artifactLocation(file, paths)}});
-    ordered_json run{{"tool", {{"driver", {{"name", "mxlint"}, {"version", MXKIT_VERSION}, {"rules", rules}}}}},
-                     {"originalUriBaseIds", {{kRootBase, {{"uri", fileUri(paths.root()) + (paths.root() == "/" ? "" : "/")}}}}},
-                     {"artifacts", artifacts},
-                     {"results", results}};
-    ordered_json root{
-        {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},
-        {"version", "2.1.0"},
-        {"runs", ordered_json::array({run})}};
-    return root.dump(2) + "\n";
+    std::vector<RuleDescription> rules;
+    for (const Rule* rule : allRules())
+        rules.push_back({std::string(rule->id), std::string(rule->summary), fmt::format("{} {}", rule->what, rule->why),
+                         explainRule(*rule), rule->severity, ruleHelpUri(*rule)});
+    return formatSarif("mxlint", rules, report.files, report.findings, rootOf(report));
 }
 
 // A finding's identity for the formats that track findings across runs (GitLab's fingerprint): its file,
@@ -288,10 +253,60 @@ std::string escapeData(std::string_view s, bool property) {
     return out;
 }
 
-std::string github(const LintReport& report) {
-    ProjectPaths paths(rootOf(report));
+std::string github(const LintReport& report) { return formatGithub(report.findings, rootOf(report)); }
+
+}  // namespace
+
+std::string formatSarif(std::string_view tool, const std::vector<RuleDescription>& rules, const std::vector<std::string>& files,
+                        const std::vector<Finding>& findings, const std::filesystem::path& root) {
+    ProjectPaths paths(rootOr(root));
+    ordered_json ruleList = ordered_json::array();
+    std::map<std::string, std::size_t> ruleIndex;
+    for (const RuleDescription& rule : rules) {
+        ruleIndex[rule.id] = ruleList.size();
+        ordered_json item{{"id", rule.id},
+                          {"name", rule.id},
+                          {"shortDescription", {{"text", rule.summary}}},
+                          {"fullDescription", {{"text", rule.description}}},
+                          {"help", {{"text", rule.help}}}};
+        if (rule.helpUri) item["helpUri"] = *rule.helpUri;
+        item["defaultConfiguration"] = {{"level", sarifLevel(rule.severity)}};
+        ruleList.push_back(std::move(item));
+    }
+    ordered_json results = ordered_json::array();
+    for (const Finding& f : findings) {
+        const Diagnostic& d = f.diagnostic;
+        ordered_json result{{"ruleId", d.code}};
+        if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
+        result["level"] = sarifLevel(d.severity);
+        result["message"] = {{"text", d.message}};
+        ordered_json location = sarifLocation(d.location, paths).value_or(ordered_json::object());
+        if (!f.element.empty()) location["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
+        result["locations"] = location.empty() ? ordered_json::array() : ordered_json::array({location});
+        if (!d.related.empty()) {
+            result["relatedLocations"] = ordered_json::array();
+            for (const Diagnostic::Related& r : d.related)
+                if (auto related = sarifLocation(r.location, paths, r.message)) result["relatedLocations"].push_back(*related);
+        }
+        results.push_back(std::move(result));
+    }
+    ordered_json artifacts = ordered_json::array();
+    for (const std::string& file : files) artifacts.push_back({{"location", artifactLocation(file, paths)}});
+    ordered_json run{{"tool", {{"driver", {{"name", tool}, {"version", MXKIT_VERSION}, {"rules", ruleList}}}}},
+                     {"originalUriBaseIds", {{kRootBase, {{"uri", fileUri(paths.root()) + (paths.root() == "/" ? "" : "/")}}}}},
+                     {"artifacts", artifacts},
+                     {"results", results}};
+    ordered_json document{
+        {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},
+        {"version", "2.1.0"},
+        {"runs", ordered_json::array({run})}};
+    return document.dump(2) + "\n";
+}
+
+std::string formatGithub(const std::vector<Finding>& findings, const std::filesystem::path& root) {
+    ProjectPaths paths(rootOr(root));
     std::string out;
-    for (const Finding& f : report.findings) {
+    for (const Finding& f : findings) {
         const Diagnostic& d = f.diagnostic;
         const char* command = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "notice";
         std::string properties = "file=" + escapeData(paths(d.location.path()), true);
@@ -302,8 +317,6 @@ std::string github(const LintReport& report) {
     }
     return out;
 }
-
-}  // namespace
 
 Counts countFindings(const std::vector<Finding>& findings) {
     Counts c;
