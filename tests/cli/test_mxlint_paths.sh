@@ -102,6 +102,9 @@ expect_rc 2
 expect_err "--exclude '/x': a glob is relative to the project root"
 run "bad input: --exclude without a glob" mxlint --no-config . --exclude
 expect_rc 2
+run "bad input: --no-ignore takes no value" mxlint --no-config --no-ignore=maybe .
+expect_rc 2
+expect_err "--no-ignore"
 if command -v git >/dev/null; then
   git init -q "$E" && printf 'build/\n*.tmp.mtlx\n' > "$E/.gitignore"
   cp "$LINT/spec/missing-version.mtlx" "$E/lib/scratch.tmp.mtlx"
@@ -114,6 +117,8 @@ if command -v git >/dev/null; then
   run "--no-ignore lints ignored files too" mxlint --no-config --no-ignore .
   expect_err "^mxlint: 8 file\(s\) checked"
   run "an ignored file named on the command line is linted" mxlint --no-config build/b.mtlx
+  expect_err "^mxlint: 1 file\(s\) checked"
+  run "an ignored folder named on the command line is linted" mxlint --no-config build
   expect_err "^mxlint: 1 file\(s\) checked"
   mkdir -p "$WORK/nogit" && ln -sf /bin/false "$WORK/nogit/git"
   run_nogit() { current="$1"; shift; PATH="$WORK/nogit" "$BIN/mxlint" "$@" </dev/null >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?; out=$(cat "$WORK/stdout"); }
