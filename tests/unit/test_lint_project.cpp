@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mxkit/lint/baseline.h"
+#include "mxkit/lint/fix.h"
 #include "mxkit/lint/project.h"
 #include "mxkit/lint/report.h"
 #include "mxkit/lint/report_junit.h"
@@ -231,4 +232,42 @@ TEST_CASE("JUnit writer: escapes what XML cannot hold") {
     std::string xml = formatJUnit("s", {JUnitSuite{"suite", {c}, 0.5}});
     CHECK(xml.find("name=\"a&quot;b&lt;c&gt;&amp;?\"") != std::string::npos);
     CHECK(xml.find("time=\"0.500\"") != std::string::npos);
+}
+
+TEST_CASE("applyFixes: a rename reaches the documents given, or is refused when one cannot be read") {
+    mxkit_test::TempTree tree;
+    fs::path defs = tree.write("lib/mine/mine_defs.mtlx",
+                               "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                               "  <nodedef name=\"ND_old\" node=\"mine\"><output name=\"out\" type=\"float\"/></nodedef>\n"
+                               "</materialx>\n");
+    const std::string material = "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                                 "  <mine name=\"m\" type=\"float\" nodedef=\"ND_old\"/>\n</materialx>\n";
+    fs::path use = tree.write("materials/use.mtlx", material);
+    Finding rename = at(defs.string(), 3, "naming/nodedef", Severity::Warning, "misnamed");
+    rename.element = "ND_old";
+    rename.renameTo = "ND_mine_float";
+
+    FixOptions libraryOnly;
+    libraryOnly.write = false;
+    FixResult alone = applyFixes({rename}, libraryOnly);
+    REQUIRE(alone.changes.size() == 1);
+    CHECK(alone.changes[0].file.filename() == "mine_defs.mtlx");
+
+    FixOptions withDocuments = libraryOnly;
+    withDocuments.documents = {use};
+    FixResult across = applyFixes({rename}, withDocuments);
+    REQUIRE(across.changes.size() == 2);
+    CHECK(across.changes[1].after.find("nodedef=\"ND_mine_float\"") != std::string::npos);
+
+    fs::create_symlink(tree / "nowhere.mtlx", tree / "materials/dangling.mtlx");
+    withDocuments.documents.push_back(tree / "materials/dangling.mtlx");
+    FixResult refused = applyFixes({rename}, withDocuments);
+    CHECK(refused.changes.empty());
+    CHECK(refused.renamed.empty());
+    REQUIRE(refused.errors.size() == 1);
+    CHECK(refused.errors[0].message.find("not renamed ND_old: cannot read") != std::string::npos);
+    CHECK(refused.errors[0].message.find("dangling.mtlx") != std::string::npos);
+    withDocuments.documents.pop_back();
+    withDocuments.unseen = {tree / "locked"};
+    CHECK(applyFixes({rename}, withDocuments).errors.at(0).message.find("locked/'") != std::string::npos);
 }
