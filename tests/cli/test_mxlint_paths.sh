@@ -154,7 +154,7 @@ cd "$WORK" && rm -rf "$F" && cp -r "$WORK/fixproj-orig" "$F" && cd "$F"
 ln -s "$WORK/nowhere.mtlx" "$F/materials/dangling.mtlx"
 run "--fix refuses when a document under the root cannot be read, naming it" mxlint --fix --select naming libs/fixlib
 expect_rc 2
-expect_err "not renamed .*ND_fixme_boolean4.*: cannot read 'materials/dangling.mtlx', which may refer to them; nothing was changed"
+expect_err "not renamed .*ND_fixme_boolean4.*: cannot read 'materials/dangling.mtlx', which may refer to them; no file was changed for them"
 rm "$F/materials/dangling.mtlx"
 diff -r "$WORK/fixproj-orig" "$F" >/dev/null && ok || fail "nothing changed: $(diff -r "$WORK/fixproj-orig" "$F")"
 cd "$WORK"

@@ -201,10 +201,10 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
             for (const Rename& r : accepted) names += (names.empty() ? "" : ", ") + r.from;
             std::string files;
             for (const std::string& u : unseen) files += (files.empty() ? "'" : ", '") + u + "'";
+            const char* them = accepted.size() == 1 ? "it" : "them";
             result.errors.push_back(fixError(
                 "fix/unreadable",
-                fmt::format("not renamed {}: cannot read {}, which may refer to {}; nothing was changed", names, files,
-                            accepted.size() == 1 ? "it" : "them")));
+                fmt::format("not renamed {}: cannot read {}, which may refer to {}; no file was changed for {}", names, files, them, them)));
             result.renamed.resize(renamedBefore);
             continue;
         }
