@@ -11,6 +11,7 @@
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/library/library.h"
 #include "mxkit/lint/linter.h"
+#include "mxkit/lint/project.h"
 #include "mxkit/model/value.h"
 #include "mxkit/resolve/loader.h"
 #include "mxkit/semantics/inheritance.h"
@@ -207,11 +208,23 @@ std::size_t LintReport::warnings() const {
     return n;
 }
 
-LintReport lintFiles(const std::vector<std::filesystem::path>& files, const LintSettings& settings) {
+LintReport lintFiles(const std::vector<std::filesystem::path>& paths, const LintSettings& settings) {
     LintReport report;
     if ((report.fatal = librariesMissing(settings.libraries))) return report;
     lint::Linter linter(lintOptionsOf(settings));
-    for (lint::FileLint& lint : linter.lintFiles(files, settings.threads)) collect(report, std::move(lint));
+    // The files mxlint would lint for the same paths: one answer (lint/project.h), exclusions included.
+    lint::CollectOptions gather;
+    gather.root = lint::findProjectRoot(settings.configFile, settings.useConfig).folder;
+    if (settings.useConfig) gather.configFor = [&linter](const std::filesystem::path& p) { return linter.configFor(p); };
+    std::vector<std::string> inputs;
+    for (const std::filesystem::path& p : paths) inputs.push_back(p.string());
+    lint::Collected collected = lint::collectFiles(inputs, gather);
+    if (collected.error) {
+        report.fatal = std::move(collected.error);
+        return report;
+    }
+    for (lint::FileLint& lint : linter.lintFiles(collected.files, settings.threads)) collect(report, std::move(lint));
+    for (const std::filesystem::path& package : collected.packages) collect(report, linter.lintPackage(package));
     if (report.fatal) report.findings.clear();
     return report;
 }

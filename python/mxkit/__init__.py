@@ -90,20 +90,13 @@ def _paths(value):
     return [os.fspath(v) for v in value]
 
 
-def _files(paths):
-    """Files as given, and the .mtlx files below each folder given, sorted."""
-    files = []
-    for path in _paths(paths):
-        if os.path.isdir(path):
-            found = []
-            for folder, _, names in os.walk(path):
-                found.extend(os.path.join(folder, n) for n in names if n.endswith(".mtlx"))
-            files.extend(sorted(found))
-        elif os.path.exists(path):
-            files.append(path)
-        else:
+def _existing(paths):
+    """The paths as given; libmxkit collects the files below folders as mxlint does."""
+    paths = _paths(paths)
+    for path in paths:
+        if not os.path.exists(path):
             raise FileNotFoundError(f"'{path}' does not exist")
-    return files
+    return paths
 
 
 def version():
@@ -148,7 +141,7 @@ def lint(paths, *, select=None, ignore=(), targets=(), config=None, use_config=T
     line and column. Findings are not errors: LintError is raised only when linting cannot run."""
     options = _lint_options(select, ignore, targets, config, use_config, warnings_as_errors, default_libraries,
                             libraries, search_path)
-    return _lint_result(_mxkit.lint_files(_files(paths), *options, threads))
+    return _lint_result(_mxkit.lint_files(_existing(paths), *options, threads))
 
 
 def lint_string(text, file="string.mtlx", *, select=None, ignore=(), targets=(), config=None, use_config=True,

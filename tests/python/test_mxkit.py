@@ -81,6 +81,15 @@ class LintTest(Scratch):
         with self.assertRaises(FileNotFoundError):
             mxkit.lint(os.path.join(self.dir, "nothing.mtlx"))
 
+    def test_a_folder_is_collected_as_mxlint_collects_it(self):
+        # Hidden folders and the configuration's exclude globs are skipped, as by `mxlint DIR`.
+        for sub in (".hidden", "skipped", "kept"):
+            os.makedirs(os.path.join(self.dir, sub))
+            self.write(os.path.join(sub, "m.mtlx"), UNKNOWN_NODE)
+        self.write(".mxlint.json", '{"exclude": ["skipped"]}')
+        files = {os.path.relpath(f.file, self.dir) for f in mxkit.lint(self.dir, config=os.path.join(self.dir, ".mxlint.json"))}
+        self.assertEqual(files, {os.path.join("kept", "m.mtlx")})
+
     def test_a_bad_configuration_raises_lint_error_with_its_place(self):
         config = self.write("bad.json", '{"select": [1, 2')
         path = self.write("m.mtlx", UNKNOWN_NODE)
