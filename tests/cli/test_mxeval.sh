@@ -45,6 +45,25 @@ expect_err "graph.mtlx:[0-9]+:3: error: no nodedef for <mystery> 'unknown'"
 run "nothing of that name" mxeval "$DATA/graph.mtlx" ghost
 expect_rc 1
 expect_err "no element 'ghost'"
+# A document redefining a library nodedef with other ports cannot run the library's kernel, which reads
+# its ports by position: an error at the document's nodedef, not a crash.
+cat > "$WORK/redefined.mtlx" <<'EOF'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodedef name="ND_heighttonormal_vector3" node="heighttonormal">
+    <input name="in" type="float" value="0.0" />
+    <input name="scale" type="float" value="1.0" />
+    <output name="out" type="vector3" />
+  </nodedef>
+  <heighttonormal name="h" type="vector3" nodedef="ND_heighttonormal_vector3">
+    <input name="in" type="float" value="0.5" />
+  </heighttonormal>
+</materialx>
+EOF
+run "a redefined nodedef with other ports than its kernel's" mxeval "$WORK/redefined.mtlx" h
+expect_rc 1
+expect_err "redefined.mtlx:3:3: error: nodedef 'ND_heighttonormal_vector3' of 'h' has the ports [(]in float, scale float, -> out vector3[)] but its CPU kernel"
+expect_err "eval/kernel-interface"
 run "a missing file" mxeval "$WORK/none.mtlx" x
 expect_rc 2
 expect_err "does not exist"

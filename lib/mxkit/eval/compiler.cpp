@@ -695,6 +695,31 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
             return std::nullopt;
         }
         std::vector<const Element*> ndInputs = inputsOf(*nodedef);
+        if (impl->declaredFor && impl->declaredFor != nodedef) {
+            // Kernels read their ports by position: another nodedef of the same name must have the same ones.
+            auto ports = [&](const Element& nd) {
+                std::vector<std::string> out;
+                for (const Element* input : inputsOf(nd)) out.push_back(std::string(input->name()) + " " + std::string(input->attribute("type")));
+                std::vector<std::string> types;
+                std::vector<std::string> names = outputNames(nd, types);
+                for (std::size_t i = 0; i < names.size(); ++i) out.push_back("-> " + names[i] + " " + types[i]);
+                return out;
+            };
+            std::vector<std::string> used = ports(*nodedef), declared = ports(*impl->declaredFor);
+            if (used != declared) {
+                auto list = [](const std::vector<std::string>& v) {
+                    std::string s;
+                    for (const std::string& p : v) s += (s.empty() ? "" : ", ") + p;
+                    return s;
+                };
+                error("nodedef '" + std::string(nodedef->name()) + "' of '" + path + "' has the ports (" + list(used) +
+                          ") but its CPU kernel '" + impl->function + "' takes those of the library's nodedef of that name at " +
+                          impl->declaredFor->location.str() + " (" + list(declared) +
+                          "); give the document's nodedef an implementation of its own, or the library's ports",
+                      nodedef->location, "eval/kernel-interface");
+                return std::nullopt;
+            }
+        }
         bool text = false;
         for (const std::string& t : outTypes) text = text || registerComponents(t) == 0;
         if (text) {

@@ -17,6 +17,10 @@ struct Implementation {
     const Element* nodegraph = nullptr;  // a nodegraph implementing the nodedef, or
     std::string function;                // the function of a native <implementation>
     const Element* element = nullptr;    // the <implementation> element, for messages
+    // The nodedef the <implementation> was declared for, as the set holding it defines it; null when not
+    // known. A native kernel takes that nodedef's ports, so a document redefining the nodedef under the same
+    // name with other ports cannot use the kernel (the compiler refuses it: eval/kernel-interface).
+    const Element* declaredFor = nullptr;
 };
 
 class DefinitionLookup {

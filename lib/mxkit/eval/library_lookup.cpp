@@ -33,6 +33,9 @@ std::optional<Implementation> LibraryLookup::implementationFor(const Element& no
     if (!impl) return std::nullopt;
     Implementation out;
     out.element = impl->element;
+    if (const NodeDef* declared = definitions_.libraries().nodeDef(impl->nodedef);
+        declared && definitions_.libraries().fileOf(impl->element))
+        out.declaredFor = declared->element;
     if (impl->kind == ImplementationDef::Kind::NodeGraph) out.nodegraph = impl->element;
     else out.function = std::string(impl->element->attribute("function"));
     return out;
