@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
     app.add_option("--position", position, "Position of the point (default (u, v, 0): a unit plane)")->type_name("X,Y,Z");
     app.add_option("--normal", normal, "Normal at the point (default 0,0,1)")->type_name("X,Y,Z");
     app.add_option("--resolution", resolution, "Evaluate as a texel of an N x N bake: derivative and filtering nodes "
-                                               "step 1/N (default 1024, as mxbake)")->type_name("N");
+                                               "step 1/N, texture lookups filter over 1/N (default: derivatives step "
+                                               "1/1024, lookups take the image at the point)")->type_name("N");
     app.add_option("--size", size, "Evaluate as a texel of a W x H bake")->type_name("WxH");
     app.add_option("--frame", frame, "Frame number (default 1)");
     app.add_option("--time", time, "Time in seconds (default 0)");
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "mxeval: error: --size '{}' is not WxH with positive whole numbers\n", size);
         return cli::kExitUsage;
     }
+    // A texel of a bake: texture lookups filter over it, as mxbake's do.
+    point.footprint = !resolution.empty() || !size.empty();
     point.frame = frame;
     point.time = time;
     std::vector<eval::InputOverride> overrides;

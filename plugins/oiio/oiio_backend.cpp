@@ -3,13 +3,18 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/color.h>
+#include <OpenImageIO/texture.h>
 
 #include <algorithm>
 #include <string_view>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <system_error>
 
 #include "mxkit/image/image_io.h"
+#include "mxkit/model/colorspaces.h"
 
 namespace {
 
@@ -40,6 +45,58 @@ int channelRank(std::string_view suffix) {
     return 4;
 }
 
+// The subimage and the file channels (at most four) that become r, g, b, a: the first four of subimage 0,
+// or those of `layer` (a subimage of that name, else the channels "<layer>.*" of subimage 0 in rank
+// order). False, with `error` set, when there is no such layer.
+bool selectChannels(OIIO::ImageInput& in, const std::string& layer, int& subimage, std::vector<int>& channels,
+                    std::string& error) {
+    subimage = 0;
+    channels.clear();
+    if (!layer.empty()) {
+        bool found = false;
+        for (int s = 0; !found && in.seek_subimage(s, 0); ++s)
+            if (std::string_view(in.spec().get_string_attribute("oiio:subimagename")) == layer) {
+                subimage = s;
+                found = true;
+            }
+        if (found) {
+            for (int c = 0; c < std::min(in.spec().nchannels, 4); ++c) channels.push_back(c);
+        } else if (in.seek_subimage(0, 0)) {
+            const std::string prefix = std::string(layer) + ".";
+            std::vector<std::pair<int, int>> ranked;  // (rank, channel)
+            const auto& names = in.spec().channelnames;
+            for (int c = 0; c < static_cast<int>(names.size()); ++c)
+                if (names[c].size() > prefix.size() && names[c].compare(0, prefix.size(), prefix) == 0)
+                    ranked.emplace_back(channelRank(std::string_view(names[c]).substr(prefix.size())), c);
+            std::stable_sort(ranked.begin(), ranked.end(),
+                             [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (std::size_t i = 0; i < ranked.size() && i < 4; ++i) channels.push_back(ranked[i].second);
+        }
+        if (channels.empty()) {
+            error = "no layer '" + std::string(layer) + "'";
+            takeOiioError(&in);
+            return false;
+        }
+    } else {
+        for (int c = 0; c < std::min(in.spec().nchannels, 4); ++c) channels.push_back(c);
+    }
+    if (!in.seek_subimage(subimage, 0)) {
+        error = takeOiioError(&in);
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in.spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || channels.empty()) {
+        error = "the image has no pixels";
+        return false;
+    }
+    // A header can claim any size: check it before anything takes the memory.
+    if (std::string tooLarge = mxkit::image::checkImageSize(spec.width, spec.height, spec.nchannels); !tooLarge.empty()) {
+        error = tooLarge;
+        return false;
+    }
+    return true;
+}
+
 ReadResult readWithOiio(const std::filesystem::path& file, const std::string& layer) {
     const std::string path = file.string();
     ReadResult result;
@@ -49,49 +106,9 @@ ReadResult readWithOiio(const std::filesystem::path& file, const std::string& la
         return result;
     }
     int subimage = 0;
-    std::vector<int> channels;  // the file channels that become r, g, b, a (up to four)
-    if (!layer.empty()) {
-        bool found = false;
-        for (int s = 0; !found && in->seek_subimage(s, 0); ++s)
-            if (std::string_view(in->spec().get_string_attribute("oiio:subimagename")) == layer) {
-                subimage = s;
-                found = true;
-            }
-        if (found) {
-            for (int c = 0; c < std::min(in->spec().nchannels, 4); ++c) channels.push_back(c);
-        } else if (in->seek_subimage(0, 0)) {
-            const std::string prefix = std::string(layer) + ".";
-            std::vector<std::pair<int, int>> ranked;  // (rank, channel)
-            const auto& names = in->spec().channelnames;
-            for (int c = 0; c < static_cast<int>(names.size()); ++c)
-                if (names[c].size() > prefix.size() && names[c].compare(0, prefix.size(), prefix) == 0)
-                    ranked.emplace_back(channelRank(std::string_view(names[c]).substr(prefix.size())), c);
-            std::stable_sort(ranked.begin(), ranked.end(),
-                             [](const auto& a, const auto& b) { return a.first < b.first; });
-            for (std::size_t i = 0; i < ranked.size() && i < 4; ++i) channels.push_back(ranked[i].second);
-        }
-        if (channels.empty()) {
-            result.error = "no layer '" + std::string(layer) + "'";
-            takeOiioError(in.get());
-            return result;
-        }
-    } else {
-        for (int c = 0; c < std::min(in->spec().nchannels, 4); ++c) channels.push_back(c);
-    }
-    if (!in->seek_subimage(subimage, 0)) {
-        result.error = takeOiioError(in.get());
-        return result;
-    }
+    std::vector<int> channels;
+    if (!selectChannels(*in, layer, subimage, channels, result.error)) return result;
     const OIIO::ImageSpec spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || channels.empty()) {
-        result.error = "the image has no pixels";
-        return result;
-    }
-    // A header can claim any size: check it before taking the memory.
-    if (std::string tooLarge = mxkit::image::checkImageSize(spec.width, spec.height, spec.nchannels); !tooLarge.empty()) {
-        result.error = tooLarge;
-        return result;
-    }
     std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
     if (!in->read_image(subimage, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
         result.error = takeOiioError(in.get());
@@ -218,8 +235,221 @@ bool tilesSupported(const std::string& formatOrFile) {
     return out->supports("tiles") != 0;
 }
 
-const Backend kBackend{&readWithOiio, &openWithOiio, &tilesSupported};
+// ---- textures -------------------------------------------------------------------------------------------
+
+// The process's texture cache, made on first use and never destroyed: OIIO's own at-exit teardown order
+// is not something mxkit should depend on.
+OIIO::TextureSystem& textureSystem() {
+    static OIIO::TextureSystem* system = [] {
+        OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
+        ts->attribute("max_memory_MB", static_cast<float>(kTextureCacheMegabytes));
+        ts->attribute("automip", 1);         // MIP levels of a file without any, made tile by tile
+        ts->attribute("autotile", 64);       // a scanline file is cached in 64 x 64 tiles
+        ts->attribute("accept_untiled", 1);
+        ts->attribute("accept_unmipped", 1);
+        ts->attribute("max_open_files", 64);
+        return ts;
+    }();
+    return *system;
+}
+
+OIIO::TextureOpt::Wrap wrapOf(Wrap w) {
+    switch (w) {
+        case Wrap::Black: return OIIO::TextureOpt::WrapBlack;
+        case Wrap::Clamp: return OIIO::TextureOpt::WrapClamp;
+        case Wrap::Periodic: return OIIO::TextureOpt::WrapPeriodic;
+        case Wrap::Mirror: return OIIO::TextureOpt::WrapMirror;
+    }
+    return OIIO::TextureOpt::WrapPeriodic;
+}
+
+class OiioTexture : public TextureFile {
+public:
+    OiioTexture(OIIO::ustring name, OIIO::TextureSystem::TextureHandle* handle, int subimage, std::vector<int> selected)
+        : name_(name), handle_(handle), subimage_(subimage), channels_(std::move(selected)) {
+        first_ = *std::min_element(channels_.begin(), channels_.end());
+        span_ = *std::max_element(channels_.begin(), channels_.end()) - first_ + 1;
+        contiguous_ = span_ == static_cast<int>(channels_.size());
+        for (std::size_t i = 0; i < channels_.size() && contiguous_; ++i)
+            contiguous_ = channels_[i] == first_ + static_cast<int>(i);
+        channels = static_cast<int>(channels_.size());
+    }
+
+    bool sample(const Lookup& lookup, const Footprint& at, float* out) const override {
+        OIIO::TextureSystem& ts = textureSystem();
+        OIIO::TextureOpt opt;
+        opt.subimage = subimage_;
+        opt.firstchannel = first_;
+        opt.swrap = wrapOf(lookup.s);
+        opt.twrap = wrapOf(lookup.t);
+        const bool point = at.dsdx == 0.0f && at.dtdx == 0.0f && at.dsdy == 0.0f && at.dtdy == 0.0f;
+        switch (lookup.interpolation) {
+            case Interpolation::Closest:
+                opt.interpmode = OIIO::TextureOpt::InterpClosest;
+                opt.mipmode = point ? OIIO::TextureOpt::MipModeNoMIP : OIIO::TextureOpt::MipModeOneLevel;
+                break;
+            case Interpolation::Linear:
+                opt.interpmode = OIIO::TextureOpt::InterpBilinear;
+                opt.mipmode = point ? OIIO::TextureOpt::MipModeNoMIP : OIIO::TextureOpt::MipModeAniso;
+                break;
+            case Interpolation::Cubic:
+                opt.interpmode = OIIO::TextureOpt::InterpBicubic;
+                opt.mipmode = point ? OIIO::TextureOpt::MipModeNoMIP : OIIO::TextureOpt::MipModeAniso;
+                break;
+        }
+        OIIO::TextureSystem::Perthread* thread = ts.get_perthread_info();
+        float texels[16];
+        float* dst = contiguous_ ? out : texels;
+        const bool ok = ts.texture(handle_, thread, opt, at.s, at.t, at.dsdx, at.dtdx, at.dsdy, at.dtdy, span_, dst);
+        if (!ok) {
+            ts.geterror();  // taken, so that it does not pile up
+            return false;
+        }
+        if (!contiguous_)
+            for (std::size_t i = 0; i < channels_.size(); ++i) out[i] = texels[channels_[i] - first_];
+        return true;
+    }
+
+private:
+    OIIO::ustring name_;
+    OIIO::TextureSystem::TextureHandle* handle_;
+    int subimage_ = 0;
+    std::vector<int> channels_;
+    int first_ = 0, span_ = 1;
+    bool contiguous_ = true;
+};
+
+TextureOpenResult openTextureWithOiio(const std::filesystem::path& file, const std::string& layer) {
+    TextureOpenResult result;
+    const std::string path = file.string();
+    int subimage = 0;
+    std::vector<int> channels;
+    int width = 0, height = 0;
+    {
+        auto in = OIIO::ImageInput::open(path);
+        if (!in) {
+            result.error = takeOiioError(nullptr);
+            return result;
+        }
+        if (!selectChannels(*in, layer, subimage, channels, result.error)) return result;
+        width = in->spec().width;
+        height = in->spec().height;
+        if (*std::max_element(channels.begin(), channels.end()) - *std::min_element(channels.begin(), channels.end()) >= 16) {
+            result.error = "the layer's channels are too far apart in the file";
+            return result;
+        }
+    }
+    OIIO::TextureSystem& ts = textureSystem();
+    const OIIO::ustring name(path);
+    OIIO::TextureSystem::TextureHandle* handle = ts.get_texture_handle(name, ts.get_perthread_info());
+    if (!handle) {
+        result.error = ts.geterror();
+        if (result.error.empty()) result.error = "cannot open it as a texture";
+        return result;
+    }
+    auto texture = std::make_shared<OiioTexture>(name, handle, subimage, channels);
+    texture->width = width;
+    texture->height = height;
+    // The header is not the pixels: one lookup reads the first tile (all of a PNG), so that a file that
+    // breaks off after its header is reported now rather than sampled as the fallback in silence.
+    float probe[4];
+    if (!texture->sample(Lookup{}, Footprint{0.5f, 0.5f}, probe)) {
+        result.error = "its texels cannot be read";
+        return result;
+    }
+    result.file = std::move(texture);
+    return result;
+}
+
+// ---- colour configuration -------------------------------------------------------------------------------
+
+class OiioColorProcessor : public ColorProcessor {
+public:
+    explicit OiioColorProcessor(OIIO::ColorProcessorHandle p) : processor_(std::move(p)) {}
+    void apply(float* rgb, int count, int stride) const override {
+        // OpenColorIO takes interleaved pixels only: component-major colours go through a buffer.
+        constexpr int kChunk = 64;
+        float pixels[3 * kChunk];
+        for (int start = 0; start < count; start += kChunk) {
+            const int n = std::min(kChunk, count - start);
+            for (int i = 0; i < n; ++i)
+                for (int c = 0; c < 3; ++c) pixels[3 * i + c] = rgb[c * stride + start + i];
+            try {
+                processor_->apply(pixels, n, 1, 3, sizeof(float), 3 * sizeof(float), 3 * n * sizeof(float));
+            } catch (const std::exception&) {
+                return;  // left as they are: OCIO's processors throw only on a malformed image description
+            }
+            for (int i = 0; i < n; ++i)
+                for (int c = 0; c < 3; ++c) rgb[c * stride + start + i] = pixels[3 * i + c];
+        }
+    }
+
+private:
+    OIIO::ColorProcessorHandle processor_;
+};
+
+// The configuration $OCIO names (else OIIO's built-in names), read again when $OCIO changes. Processors
+// made from an older one stay valid (OIIO holds them by shared pointer).
+OIIO::ColorConfig& colorConfig() {
+    static std::unique_ptr<OIIO::ColorConfig> config;
+    static std::string readFrom;
+    const char* ocio = std::getenv("OCIO");
+    const std::string now = ocio ? ocio : "";
+    if (!config || now != readFrom) {
+        config = std::make_unique<OIIO::ColorConfig>(now);
+        readFrom = now;
+    }
+    return *config;
+}
+
+// A colour space's name, alias or role in the configuration.
+bool knows(const OIIO::ColorConfig& config, const std::string& name) {
+    for (const std::string& n : config.getColorSpaceNames()) {
+        if (n == name) return true;
+        for (const std::string& alias : config.getAliases(n))
+            if (alias == name) return true;
+    }
+    for (const std::string& role : config.getRoles())
+        if (role == name) return true;
+    return false;
+}
+
+ColorProcessorResult colorProcessorWithOiio(const std::string& source, const std::string& target) {
+    ColorProcessorResult result;
+    static std::mutex mutex;  // one configuration at a time, and its error state is not for several threads
+    std::lock_guard<std::mutex> lock(mutex);
+    OIIO::ColorConfig& config = colorConfig();
+    const bool ocio = std::getenv("OCIO") && *std::getenv("OCIO");
+    const std::string configName =
+        ocio ? "the OpenColorIO config '" + config.configname() + "' ($OCIO)" : std::string("OpenImageIO's built-in colour names");
+    // The name that is not MaterialX's is the one the user meant the configuration for: checked first.
+    const bool sourceIsMaterialX = mxkit::isStandardColorSpace(source);
+    const std::string* order[2] = {sourceIsMaterialX ? &target : &source, sourceIsMaterialX ? &source : &target};
+    for (const std::string* name : order) {
+        if (knows(config, *name)) continue;
+        const std::string& other = name == &source ? target : source;
+        if (mxkit::isStandardColorSpace(*name))
+            result.error = "no colour space '" + *name + "' in " + configName + " to convert '" + other + "' " +
+                           (name == &source ? "from" : "to");
+        else
+            result.error = "unknown colour space '" + *name + "' (" +
+                           (ocio ? "in neither MaterialX's colour spaces nor " + configName
+                                 : std::string("not one of MaterialX's colour spaces, and $OCIO names no OpenColorIO config")) +
+                           ")";
+        return result;
+    }
+    OIIO::ColorProcessorHandle processor = config.createColorProcessor(source, target);
+    if (!processor) {
+        result.error = "no conversion from '" + source + "' to '" + target + "' in the colour configuration";
+        if (config.has_error()) result.error += ": " + config.geterror();
+        return result;
+    }
+    result.processor = std::make_shared<OiioColorProcessor>(std::move(processor));
+    return result;
+}
+
+const Backend kBackend{&readWithOiio, &openWithOiio, &tilesSupported, &openTextureWithOiio, &colorProcessorWithOiio};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v1() { return &kBackend; }
+extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v2() { return &kBackend; }

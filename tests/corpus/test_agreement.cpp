@@ -502,6 +502,7 @@ void checkBakes(const DocumentSweep& d, Tally& t) {
             for (auto [x, y] : {std::pair{0, 0}, {7, 0}, {3, 4}, {0, 7}, {7, 7}}) {
                 eval::EvalPoint p;
                 p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
+                p.footprint = true;      // and texture lookups filter over one
                 bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
                 std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
                 std::vector<float> got;
@@ -573,6 +574,7 @@ void checkRoundTrip(const DocumentSweep& d, Tally& t) {
                 const int x = texel % 8, y = texel / 8;
                 eval::EvalPoint p;
                 p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
+                p.footprint = true;      // and texture lookups filter over one
                 bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
                 std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
                 for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));

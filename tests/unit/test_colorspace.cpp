@@ -2,9 +2,11 @@
 
 #include <doctest/doctest.h>
 
+#include <string>
 #include <vector>
 
 #include "mxkit/eval/colorspace.h"
+#include "ocio_config.h"
 #include "mxkit/model/colorspaces.h"
 
 using namespace mxkit::eval;
@@ -57,7 +59,7 @@ TEST_CASE("colorspace: names") {
     CHECK_FALSE(findColorSpace("acescc"));
     ColorTransformResult bad = colorTransform("lin_rec709", "acescc");
     CHECK_FALSE(bad);
-    CHECK(bad.error == "unknown colour space 'acescc'");
+    CHECK(bad.error.rfind("unknown colour space 'acescc' (", 0) == 0);
     CHECK_FALSE(colorTransform("sRGB", "lin_rec709"));
     // no colour management: identity
     ColorTransformResult none = colorTransform("none", "acescg");
@@ -122,4 +124,38 @@ TEST_CASE("colorspace: apply over SoA data, alpha untouched, in place, any strid
         CHECK(data[static_cast<size_t>(2 * n + i)] == doctest::Approx(1.0));
         CHECK(data[static_cast<size_t>(3 * n + i)] == static_cast<float>(i) / 100.0f);
     }
+}
+
+TEST_CASE("colorspace: names beyond MaterialX's come from the OpenColorIO config $OCIO names") {
+    test_ocio::Config config;
+    ColorTransformResult t = colorTransform("doubled", "lin");
+    REQUIRE_MESSAGE(t, t.error);
+    CHECK(t.transform->processor);
+    std::vector<float> rgb = {0.25f, 0.5f, 1.0f};
+    applyColorTransform(*t.transform, rgb.data(), rgb.data(), 3, 1, 1);
+    CHECK(rgb[0] == doctest::Approx(0.5f));
+    CHECK(rgb[1] == doctest::Approx(1.0f));
+    CHECK(rgb[2] == doctest::Approx(2.0f));
+    // Several colours component-major, as registers hold them, and back the other way.
+    std::vector<float> soa = {1, 2, /* g */ 3, 4, /* b */ 5, 6};
+    ColorTransformResult back = colorTransform("lin", "doubled");
+    REQUIRE(back);
+    applyColorTransform(*back.transform, soa.data(), soa.data(), 3, 2, 2);
+    CHECK(soa == std::vector<float>{0.5f, 1, 1.5f, 2, 2.5f, 3});
+
+    // A name the config does not have either: the error names it and the config.
+    ColorTransformResult unknown = colorTransform("tripled", "lin");
+    REQUIRE_FALSE(unknown);
+    CHECK(unknown.error.find("'tripled'") != std::string::npos);
+    CHECK(unknown.error.find(config.file.string()) != std::string::npos);
+    // A MaterialX name the config lacks, paired with one of its own names.
+    ColorTransformResult mixed = colorTransform("doubled", "srgb_texture");
+    REQUIRE_FALSE(mixed);
+    CHECK(mixed.error.find("no colour space 'srgb_texture'") != std::string::npos);
+
+    // MaterialX's own spaces never reach the config: the built-in transform, exactly as without one.
+    ColorTransformResult builtin = colorTransform("srgb_texture", "lin_rec709");
+    REQUIRE(builtin);
+    CHECK_FALSE(builtin.transform->processor);
+    CHECK(convert("srgb_texture", "lin_rec709", {0.5f, 0.5f, 0.5f})[0] == doctest::Approx(0.21404f).epsilon(1e-4));
 }

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <unistd.h>
 #include <string>
 #include <vector>
 
 #include "kernel_harness.h"
+#include "ocio_config.h"
 #include "mxkit/eval/texture.h"
 #include "mxkit/image/image_io.h"
 
@@ -90,6 +92,27 @@ kernel_test::Result image(const ImageCall& c, std::vector<std::vector<float>> uv
         named("filtertype", "string", c.filter), named("framerange", "string"), named("frameoffset", "integer"),
         named("frameendaction", "string", "constant")};
     return run("mx_image", inputs, {c.components}, static_cast<int>(uvs.size()), nullptr, prep, {c.type}, c.working);
+}
+
+// Runs mx_image as a bake runs it: every lane's texcoord also one texel further in u and in v (the ports the
+// compiler adds for KernelDefinition::differentiatedInput), in a batch whose points are texels of a grid.
+kernel_test::Result imageWithFootprint(const ImageCall& c, std::vector<std::vector<float>> uvs, float du, float dv) {
+    std::vector<std::vector<float>> shiftedU = uvs, shiftedV = uvs;
+    for (auto& uv : shiftedU) uv[0] += du;
+    for (auto& uv : shiftedV) uv[1] += dv;
+    std::vector<Input> inputs = {Input::string(c.file), Input::string(c.layer), Input({c.fallback}), Input(uvs),
+                                 Input::string(c.uaddress), Input::string(c.vaddress), Input::string(c.filter),
+                                 Input::string(""), Input({0.0f}), Input::string("constant"),
+                                 Input(shiftedU), Input(shiftedV), Input(uvs)};
+    std::vector<PrepareContext::Input> prep = {
+        named("file", "filename", c.file, c.colorspace), named("layer", "string", c.layer), named("default", c.type.c_str()),
+        named("texcoord", "vector2"), named("uaddressmode", "string", c.uaddress), named("vaddressmode", "string", c.vaddress),
+        named("filtertype", "string", c.filter), named("framerange", "string"), named("frameoffset", "integer"),
+        named("frameendaction", "string", "constant"), named("texcoord", "vector2"), named("texcoord", "vector2"),
+        named("texcoord", "vector2")};
+    mxkit::eval::GeometryBatch grid;
+    grid.footprint = true;
+    return run("mx_image", inputs, {c.components}, static_cast<int>(uvs.size()), &grid, prep, {c.type}, c.working);
 }
 
 std::size_t warnings(const kernel_test::Result& r) {
@@ -321,6 +344,25 @@ TEST_CASE("image: colour spaces convert the texels once - vectors are not colour
     CHECK(warnings(unknown) == 1);
 }
 
+TEST_CASE("image: a colour space of the OpenColorIO config $OCIO names converts the filtered colour") {
+    TempFolder dir;
+    test_ocio::Config config;
+    writeCorners(dir.file("corners.exr"));
+    ImageCall c;
+    c.file = dir.file("corners.exr");
+    c.colorspace = "doubled";
+    c.working = "lin";
+    c.fallback = {0.5f, 0.25f, 0.125f};
+    c.uaddress = "constant";
+    // Bottom row: blue (0, 0, 1) doubled; halfway between blue and white (0.5, 0.5, 1) doubled; at u = 0
+    // (constant) half blue doubled, half the default, which is a working-space value already.
+    auto r = image(c, {{0.25f, 0.25f}, {0.5f, 0.25f}, {0.0f, 0.25f}});
+    CHECK(warnings(r) == 0);
+    checkNear(r.lane(0), {0, 0, 2});
+    checkNear(r.lane(1), {1, 1, 2});
+    checkNear(r.lane(2), {0.25f, 0.125f, 1.0625f});
+}
+
 TEST_CASE("latlongimage: the view direction picks longitude and latitude") {
     TempFolder dir;
     writeCorners(dir.file("corners.exr"));
@@ -437,14 +479,66 @@ TEST_CASE("hextilednormalmap: a flat normal map gives the surface normal") {
     }
 }
 
-TEST_CASE("sampleImage: non-finite coordinates give the fallback") {
-    mxkit::eval::Image img;
-    img.width = img.height = 1;
-    img.rgba = {1, 1, 1, 1};
-    const float fallback[4] = {0.5f, 0.5f, 0.5f, 0.5f};
-    float out[4];
-    mxkit::eval::sampleImage(img, std::nanf(""), 0.5f, {}, fallback, out);
-    CHECK(out[0] == 0.5f);
-    mxkit::eval::sampleImage(img, 1e30f, 0.5f, {}, fallback, out);
-    CHECK(out[0] == 1.0f);
+// A 4x4 ramp, texel (x, y) from the top-left = x + 4y. Its MIP level 1 averages 2x2 blocks: top-left block
+// (0 + 1 + 4 + 5) / 4 = 2.5, top-right 4.5, bottom-left 10.5, bottom-right 12.5; level 2 is the mean, 7.5.
+// The call of a float image of it, written into `dir`, clamped in v.
+ImageCall rampCall(const TempFolder& dir) {
+    std::vector<float> pixels;
+    for (int i = 0; i < 16; ++i) pixels.push_back(static_cast<float>(i));
+    writeImage(dir.file("ramp.exr"), 4, 4, {"Y"}, pixels);
+    ImageCall c;
+    c.file = dir.file("ramp.exr");
+    c.type = "float";
+    c.components = 1;
+    c.fallback = {-1.0f};
+    c.vaddress = "clamp";
+    return c;
+}
+
+TEST_CASE("image: in a bake, the footprint of a texel picks the MIP level a GPU would") {
+    TempFolder dir;
+    ImageCall c = rampCall(dir);
+    c.uaddress = "clamp";
+    // Texel centres of the top-left level-1 texel (uv (0.25, 0.75)) and of the bottom-right one.
+    const std::vector<std::vector<float>> centres = {{0.25f, 0.75f}, {0.75f, 0.25f}};
+    // One texel of the image per point: level 0, bilinear between the four texels around each centre.
+    auto full = imageWithFootprint(c, centres, 0.25f, 0.25f);
+    checkNear(full.lane(0), {2.5f}, 1e-4f);  // (0 + 1 + 4 + 5) / 4 from level 0 as well
+    // Two texels per point: level 1, at its texel centres exactly those texels.
+    auto half = imageWithFootprint(c, {{0.125f, 0.875f}, {0.25f, 0.75f}, {0.75f, 0.25f}}, 0.5f, 0.5f);
+    checkNear(half.lane(1), {2.5f}, 1e-4f);
+    checkNear(half.lane(2), {12.5f}, 1e-4f);
+    // At level 0 the point (0.125, 0.875) is texel 0's centre: 0. The footprint of two texels averages it
+    // with its neighbours: level 1's clamped bilinear at a quarter texel from its centre is still 2.5.
+    checkNear(half.lane(0), {2.5f}, 1e-4f);
+    // Four texels: level 2, the mean.
+    auto whole = imageWithFootprint(c, centres, 1.0f, 1.0f);
+    checkNear(whole.lane(0), {7.5f}, 1e-4f);
+    checkNear(whole.lane(1), {7.5f}, 1e-4f);
+    // Without the footprint (mxeval at a point) the same lookups take level 0: at (0.125, 0.875) texel 0.
+    checkNear(image(c, {{0.125f, 0.875f}}).lane(0), {0.0f}, 1e-5f);
+}
+
+TEST_CASE("image: a footprint long in u and short in v filters along u only (anisotropic)") {
+    TempFolder dir;
+    ImageCall c = rampCall(dir);
+    // At the centre of the top row's texel 1 (uv (0.375, 0.875)), one texel high and the whole row wide: the
+    // row's values 0..3, nothing from the rows below (4 and more); an isotropic footprint of the same
+    // length would take level 2's 7.5.
+    auto r = imageWithFootprint(c, {{0.375f, 0.875f}}, 1.0f, 0.25f);
+    CHECK(r.lane(0)[0] >= 0.0f);
+    CHECK(r.lane(0)[0] <= 3.0f);
+    CHECK(r.lane(0)[0] == doctest::Approx(1.5f).epsilon(0.35));
+}
+
+TEST_CASE("image: non-finite coordinates give the default, huge ones wrap by whole periods") {
+    TempFolder dir;
+    writeImage(dir.file("white.exr"), 1, 1, {"R", "G", "B"}, {1.0f, 1.0f, 1.0f});
+    ImageCall c;
+    c.file = dir.file("white.exr");
+    c.fallback = {0.5f, 0.5f, 0.5f};
+    auto r = image(c, {{std::nanf(""), 0.5f}, {1e30f, 0.5f}, {0.5f, -std::numeric_limits<float>::infinity()}});
+    checkNear(r.lane(0), {0.5f, 0.5f, 0.5f});
+    checkNear(r.lane(1), {1.0f, 1.0f, 1.0f});
+    checkNear(r.lane(2), {0.5f, 0.5f, 0.5f});
 }

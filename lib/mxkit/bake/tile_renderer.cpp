@@ -54,6 +54,7 @@ struct BatchGeometry {
         const std::array<float, 2> texel = eval::texelSizeOf(grid.width, grid.height);
         g.texelSize[0] = texel[0];
         g.texelSize[1] = texel[1];
+        g.footprint = true;  // texels of a grid: texture lookups filter over one texel
         return g;
     }
 };

@@ -1,4 +1,5 @@
 #include "mxkit/eval/colorspace.h"
+#include "mxkit/image/image_io.h"
 #include "mxkit/model/colorspaces.h"
 
 #include <algorithm>
@@ -163,10 +164,24 @@ ColorTransformResult colorTransform(std::string_view source, std::string_view ta
         result.transform = ColorTransform{};
         return result;
     }
+    if (source == target) {
+        result.transform = ColorTransform{};
+        return result;
+    }
     const ColorSpace* from = findColorSpace(source);
     const ColorSpace* to = findColorSpace(target);
     if (!from || !to) {
-        result.error = "unknown colour space '" + std::string(from ? target : source) + "'";
+        // Not MaterialX's: the colour configuration's (OpenColorIO through OpenImageIO), if it knows both.
+        image::ColorProcessorResult configured = image::colorProcessor(std::string(source), std::string(target));
+        if (!configured.processor) {
+            result.error = configured.error;
+            return result;
+        }
+        ColorTransform t;
+        t.isIdentity = false;
+        t.matrixIsIdentity = false;
+        t.processor = std::move(configured.processor);
+        result.transform = std::move(t);
         return result;
     }
     ColorTransform t;
@@ -188,6 +203,12 @@ void applyColorTransform(const ColorTransform& transform, const float* in, float
     if (transform.isIdentity) {
         if (in != out)
             for (int c = 0; c < components; ++c) std::copy_n(in + c * stride, count, out + c * stride);
+        return;
+    }
+    if (transform.processor) {
+        if (in != out)
+            for (int c = 0; c < components; ++c) std::copy_n(in + c * stride, count, out + c * stride);
+        transform.processor->apply(out, count, stride);
         return;
     }
     // Chunks of kBatchSize lanes through a stack buffer, so that `in` may alias `out`.

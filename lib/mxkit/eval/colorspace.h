@@ -7,14 +7,23 @@
 // the source's transfer function, applies one combined matrix (source -> lin_rec709 -> target), and encodes
 // with the target's transfer function. The names, transfer functions and matrices are the specification's
 // list and the official cmlib nodegraphs; docs/evaluator-color-and-adjustment.md lists them.
+//
+// Any other name is looked up in OpenImageIO's colour configuration (the OpenColorIO config $OCIO names):
+// a transform between two names of which one is not MaterialX's is the configuration's, from the first
+// name to the second, both as the configuration spells them (docs/colour-management.md).
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "mxkit/eval/kernel.h"
+
+namespace mxkit::image {
+class ColorProcessor;
+}
 
 namespace mxkit::eval {
 
@@ -52,11 +61,13 @@ struct ColorTransform {
     TransferFunction encode;                // the target's transfer function, applied inverted
     bool matrixIsIdentity = true;
     bool isIdentity = true;                 // nothing to do at all (same space, or "none")
+    // Set for a transform of the colour configuration (OpenColorIO), which replaces the three steps above.
+    std::shared_ptr<const image::ColorProcessor> processor;
 };
 
 struct ColorTransformResult {
     std::optional<ColorTransform> transform;
-    std::string error;  // "unknown colour space 'acescc'" when transform is empty
+    std::string error;  // "unknown colour space 'acescc' (...)" when transform is empty
     explicit operator bool() const { return transform.has_value(); }
 };
 
@@ -65,7 +76,8 @@ struct ColorTransformResult {
 inline bool isColorManagedType(std::string_view type) { return type == "color3" || type == "color4"; }
 
 // The transform from `source` to `target`. "none" or an empty name on either side means no colour
-// management: the identity.
+// management: the identity; so do two equal names. Two of MaterialX's names never reach the colour
+// configuration (nor load the image plugin).
 ColorTransformResult colorTransform(std::string_view source, std::string_view target);
 
 // Applies `transform` to `count` colours stored component-major with `stride` floats between components

@@ -726,9 +726,11 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
             bindings.push_back(*b);
         }
         // A kernel that differentiates an input gets it again one texel further in u and in v: the upstream
-        // graph is compiled a second and third time in shifted scopes (after the ports of the nodedef).
+        // graph is compiled a second and third time in shifted scopes (after the ports of the nodedef);
+        // then at the unshifted point, which is the input itself except in a scope that is shifted already
+        // (a texture lookup upstream of heighttonormal), where the differences must still be taken from it.
         if (int k = kernel->differentiatedInput; k >= 0 && k < static_cast<int>(ndInputs.size())) {
-            for (int variant : {1, 2}) {
+            for (int variant : {1, 2, 0}) {
                 const Element* ndInput = ndInputs[static_cast<std::size_t>(k)];
                 std::optional<Binding> b = bindInput(*ndInput, instanceInput(ndInput), *shifted(&scope, variant), node, depth);
                 if (!b) return std::nullopt;

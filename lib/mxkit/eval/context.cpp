@@ -22,6 +22,7 @@ GeometryBatch GeometryBuffers::batch() const {
     g.time = time;
     g.texelSize[0] = texelSize[0];
     g.texelSize[1] = texelSize[1];
+    g.footprint = footprint;
     return g;
 }
 
@@ -49,6 +50,7 @@ int GeometryBuffers::fill(const EvalPoint* points, int count) {
         frame = points[0].frame;
         time = points[0].time;
         texelSize = texelSizeOf(points[0].resolution[0], points[0].resolution[1]);
+        footprint = points[0].footprint;
     }
     return count;
 }

@@ -24,6 +24,9 @@ struct EvalPoint {
     // The image the point is a texel centre of, width x height: derivative and filtering nodes
     // (heighttonormal, bump, blur) step one texel, as a renderer's derivatives do. 1024 is mxbake's default.
     std::array<int, 2> resolution{1024, 1024};
+    // Whether the point stands for a texel of that image (a bake): texture lookups then filter over one
+    // texel of it, as the bake's do (GeometryBatch::footprint). False: a lookup takes the image at the point.
+    bool footprint = false;
 };
 
 // The size of one texel in uv units in a width x height image: what GeometryBatch::texelSize holds.
@@ -38,6 +41,7 @@ struct GeometryBuffers {
     GeometryBatch batch() const;
     float frame = 1.0f, time = 0.0f;
     std::array<float, 2> texelSize = texelSizeOf(1024, 1024);
+    bool footprint = false;
     // Lays out up to kBatchSize points; returns how many were taken.
     int fill(const EvalPoint* points, int count);
 };

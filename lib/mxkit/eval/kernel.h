@@ -55,6 +55,10 @@ struct GeometryBatch {
     // The size of one texel (or pixel footprint) in uv units, for nodes that filter or differentiate
     // (blur, heighttonormal, image filtering). A baker sets it from its resolution.
     float texelSize[2] = {1.0f / 1024.0f, 1.0f / 1024.0f};
+    // Whether the points are texels of a grid texelSize apart (a bake): texture lookups then filter over
+    // the area between neighbouring points (MIP levels, anisotropy), as a GPU's derivatives make them do.
+    // False for points on their own (mxeval): a lookup takes the full-resolution image at the point.
+    bool footprint = false;
 };
 
 struct KernelCall {
@@ -107,9 +111,11 @@ struct KernelDefinition {
     // True for kernels that read call.geometry (texcoord, position, frame, ...): they vary per point even
     // when every input is constant, so the compiler never folds them.
     bool readsGeometry = false;
-    // The index of an input the kernel differentiates (heighttonormal's height), or -1. The compiler then
-    // appends two more ports after the nodedef's inputs: that input's value one texel further in u
-    // (GeometryBatch::texelSize), and one texel further in v, computed from the shifted geometry.
+    // The index of an input the kernel differentiates (heighttonormal's height, an image's texcoord), or
+    // -1. The compiler then appends three more ports after the nodedef's inputs: that input's value one
+    // texel further in u (GeometryBatch::texelSize), one texel further in v, computed from the shifted
+    // geometry, and at the unshifted point (the input itself, unless the node is itself upstream of a
+    // differentiating node and so evaluated shifted).
     int differentiatedInput = -1;
     // The index of the input the kernel's one output copies (dot, constant), or -1. A string or filename
     // output has no register for the kernel to write: the compiler gives the node that input's text.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mxkit/eval/colorspace.h"
 #include "mxkit/image/image_io.h"
 #include "mxkit/resolve/filename.h"
 
@@ -24,32 +23,11 @@ std::optional<FilterType> parseFilterType(std::string_view name) {
     return std::nullopt;
 }
 
-ImageReadResult readImage(const std::string& path, std::string_view layer) {
-    ImageReadResult result;
-    image::ReadResult read = image::readImage(path, std::string(layer));
-    if (!read.image) {
-        result.error = read.error;
-        return result;
-    }
-    const image::Image& file = *read.image;
-    Image image;
-    image.width = file.width;
-    image.height = file.height;
-    image.rgba.resize(static_cast<std::size_t>(file.width) * file.height * 4);
-    const std::size_t texels = static_cast<std::size_t>(file.width) * file.height;
-    const int n = std::min(file.channels, 4);
-    for (std::size_t t = 0; t < texels; ++t) {
-        const float* src = file.pixels.data() + t * static_cast<std::size_t>(file.channels);
-        float* dst = image.rgba.data() + t * 4;
-        if (n == 1) {
-            dst[0] = dst[1] = dst[2] = src[0];
-            dst[3] = 1.0f;
-        } else {
-            for (int i = 0; i < 4; ++i) dst[i] = i < n ? src[i] : (i == 3 ? 1.0f : 0.0f);
-        }
-    }
-    result.image = std::move(image);
-    return result;
+TexcoordFootprint texcoordFootprint(const GeometryBatch* geometry, const InPort& texcoord, const InPort* shiftedU,
+                                    const InPort* shiftedV, int lane) {
+    if (!geometry || !geometry->footprint || !shiftedU || !shiftedV || !shiftedU->data || !shiftedV->data) return {};
+    const float u = texcoord.at(0, lane), v = texcoord.at(1, lane);
+    return {shiftedU->at(0, lane) - u, shiftedU->at(1, lane) - v, shiftedV->at(0, lane) - u, shiftedV->at(1, lane) - v};
 }
 
 namespace {
@@ -58,13 +36,105 @@ void warn(Diagnostics* diagnostics, const SourceLocation& where, std::string mes
     if (diagnostics) diagnostics->push_back(Diagnostic{Severity::Warning, "eval/image", std::move(message), where, {}});
 }
 
-void convertImage(Image& image, const ColorTransform& transform) {
-    // One texel at a time: its four components are 1 float apart, which is applyColorTransform's stride.
-    const std::size_t texels = static_cast<std::size_t>(image.width) * image.height;
-    for (std::size_t t = 0; t < texels; ++t) {
-        float* px = image.rgba.data() + t * 4;
-        applyColorTransform(transform, px, px, 4, 1, 1);
+image::Wrap wrapOf(AddressMode mode) {
+    switch (mode) {
+        case AddressMode::Constant: return image::Wrap::Black;  // the default is blended in by coverage()
+        case AddressMode::Clamp: return image::Wrap::Clamp;
+        case AddressMode::Periodic: return image::Wrap::Periodic;
+        case AddressMode::Mirror: return image::Wrap::Mirror;
     }
+    return image::Wrap::Periodic;
+}
+
+image::Interpolation interpolationOf(FilterType filter) {
+    switch (filter) {
+        case FilterType::Closest: return image::Interpolation::Closest;
+        case FilterType::Linear: return image::Interpolation::Linear;
+        case FilterType::Cubic: return image::Interpolation::Cubic;
+    }
+    return image::Interpolation::Linear;
+}
+
+// Brings a coordinate into a range where the texture system's texel arithmetic stays exact, without
+// changing what is sampled: periodic by whole periods, mirror by pairs of periods, clamp and constant
+// into [-1, 2].
+inline float reduceCoordinate(float x, AddressMode mode) {
+    switch (mode) {
+        case AddressMode::Periodic: return x - std::floor(x);
+        case AddressMode::Mirror: return x - 2.0f * std::floor(x * 0.5f);
+        default: return std::clamp(x, -1.0f, 2.0f);
+    }
+}
+
+// The integral of the quadratic B-spline (centred, support [-1.5, 1.5]) from -infinity to y.
+inline float quadraticBsplineIntegral(float y) {
+    if (y <= -1.5f) return 0.0f;
+    if (y >= 1.5f) return 1.0f;
+    if (y > 0.0f) return 1.0f - quadraticBsplineIntegral(-y);
+    if (y <= -0.5f) {
+        const float a = y + 1.5f;
+        return a * a * a / 6.0f;
+    }
+    return 1.0f / 6.0f + 0.75f * (y + 0.5f) - (y * y * y + 0.125f) / 3.0f;
+}
+
+// How much of one axis's filter falls inside the image, for constant mode: the texture system samples
+// with black outside, and the default fills what the filter took from outside, as OpenGL's border colour
+// does. `x` is the position in texels (0 at the image's edge, n at the other), `width` the footprint in
+// texels (0: a point). For a point the weights are exactly the filter's: closest takes one texel,
+// bilinear a tent whose in-image weights sum to a one-texel box's overlap, the B-spline its quadratic
+// integral. A footprint (MIP levels, anisotropy) is taken as a box of its width: an approximation at the
+// edge only.
+inline float coverage(float x, float n, float width, FilterType filter) {
+    if (width > 1.0f) {
+        const float lo = x - 0.5f * width, hi = x + 0.5f * width;
+        return std::max(0.0f, std::min(hi, n) - std::max(lo, 0.0f)) / width;
+    }
+    switch (filter) {
+        case FilterType::Closest: return x >= 0.0f && x < n ? 1.0f : 0.0f;
+        case FilterType::Linear: return std::max(0.0f, std::min(x + 0.5f, n) - std::max(x - 0.5f, 0.0f));
+        case FilterType::Cubic: return quadraticBsplineIntegral(x) - quadraticBsplineIntegral(x - n);
+    }
+    return 1.0f;
+}
+
+// Samples one file at texture-space (s, t), t = 0 at its first scanline, and expands its channels to RGBA
+// as MaterialX's GLSL renderer does: one channel -> (r, r, r, 1), two -> (r, g, 0, 1), three -> (r, g, b, 1).
+// The filtered colour is then converted (`transform`, as MaterialX converts an image node's output) and,
+// in constant mode, blended with the default, which is a value in the working space already.
+void sampleFile(const image::TextureFile& file, float s, float t, const TexcoordFootprint& fp,
+                const SamplerSettings& settings, const ColorTransform* transform, const float* fallback, float* out) {
+    s = reduceCoordinate(s, settings.u);
+    t = reduceCoordinate(t, settings.v);
+    // Texture space runs down the image, texcoords up it: t's derivatives change sign.
+    const image::Footprint at{s, t, fp.dudx, -fp.dvdx, fp.dudy, -fp.dvdy};
+    const image::Lookup lookup{wrapOf(settings.u), wrapOf(settings.v), interpolationOf(settings.filter)};
+    float texels[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    if (!file.sample(lookup, at, texels)) {
+        for (int k = 0; k < 4; ++k) out[k] = fallback[k];
+        return;
+    }
+    float inside = 1.0f;
+    if (settings.u == AddressMode::Constant) {
+        const float w = static_cast<float>(file.width);
+        inside *= coverage(s * w, w, (std::fabs(at.dsdx) + std::fabs(at.dsdy)) * w, settings.filter);
+    }
+    if (settings.v == AddressMode::Constant) {
+        const float h = static_cast<float>(file.height);
+        inside *= coverage(t * h, h, (std::fabs(at.dtdx) + std::fabs(at.dtdy)) * h, settings.filter);
+    }
+    // A channel the file does not have is 0 (alpha 1) inside the image: with black outside, that is the
+    // coverage for alpha.
+    const int n = file.channels;
+    if (n == 1) {
+        out[0] = out[1] = out[2] = texels[0];
+    } else {
+        for (int k = 0; k < 3; ++k) out[k] = k < n ? texels[k] : 0.0f;
+    }
+    out[3] = n == 4 ? texels[3] : inside;
+    if (transform) applyColorTransform(*transform, out, out, 3, 1, 1);
+    if (inside < 1.0f)
+        for (int k = 0; k < 4; ++k) out[k] += (1.0f - inside) * fallback[k];
 }
 
 }  // namespace
@@ -75,28 +145,22 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
     texture.tileIndex_.fill(-1);
     if (filename.empty()) return texture;  // no file asked for: the default, silently
 
-    std::optional<ColorTransform> transform;
     if (!options.sourceColorspace.empty() && !options.targetColorspace.empty() &&
         options.sourceColorspace != options.targetColorspace) {
         ColorTransformResult found = colorTransform(options.sourceColorspace, options.targetColorspace);
         if (!found)
             warn(diagnostics, where, "image '" + filename + "' is not colour-converted: " + found.error);
         else if (!found.transform->isIdentity)
-            transform = *found.transform;
+            texture.transform_ = *found.transform;
     }
 
-    auto add = [&](Image image) {
-        if (transform) convertImage(image, *transform);
-        texture.images_.push_back(std::move(image));
-    };
-
     if (!isTilePattern(filename)) {
-        ImageReadResult read = readImage(filename, options.layer);
-        if (!read.image) {
-            warn(diagnostics, where, "cannot read image '" + filename + "': " + read.error + "; using the default value");
+        image::TextureOpenResult opened = image::openTexture(filename, options.layer);
+        if (!opened.file) {
+            warn(diagnostics, where, "cannot read image '" + filename + "': " + opened.error + "; using the default value");
             return texture;
         }
-        add(std::move(*read.image));
+        texture.files_.push_back(std::move(opened.file));
         return texture;
     }
 
@@ -104,125 +168,28 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
     texture.tiled_ = true;
     std::vector<std::string> failures;
     for (const FileTile& tile : existingTiles(filename)) {
-        ImageReadResult read = readImage(tile.file.string(), options.layer);
-        if (!read.image) {
-            failures.push_back("cannot read image '" + tile.file.string() + "': " + read.error);
+        image::TextureOpenResult opened = image::openTexture(tile.file, options.layer);
+        if (!opened.file) {
+            failures.push_back("cannot read image '" + tile.file.string() + "': " + opened.error);
             continue;
         }
-        texture.tileIndex_[static_cast<std::size_t>(tile.udim - 1001)] = static_cast<std::int16_t>(texture.images_.size());
-        add(std::move(*read.image));
+        texture.tileIndex_[static_cast<std::size_t>(tile.udim - 1001)] = static_cast<std::int16_t>(texture.files_.size());
+        texture.files_.push_back(std::move(opened.file));
     }
     for (const std::string& f : failures) warn(diagnostics, where, f + "; its tile gets the default value");
-    if (texture.images_.empty() && failures.empty())
+    if (texture.files_.empty() && failures.empty())
         warn(diagnostics, where, "no tile of image '" + filename + "' (1001 to 1100) exists; using the default value");
     return texture;
 }
 
-namespace {
-
-// The texel index `i` of an axis of `n` texels after the address mode; false when it lies outside the
-// image in constant mode (the fallback colour then stands in for the texel, like OpenGL's border colour).
-inline bool addressTexel(int i, int n, AddressMode mode, int& out) {
-    switch (mode) {
-        case AddressMode::Constant:
-            if (i < 0 || i >= n) return false;
-            out = i;
-            return true;
-        case AddressMode::Clamp:
-            out = std::clamp(i, 0, n - 1);
-            return true;
-        case AddressMode::Periodic:
-            out = ((i % n) + n) % n;
-            return true;
-        case AddressMode::Mirror: {
-            const int period = 2 * n;
-            int p = ((i % period) + period) % period;
-            out = p < n ? p : period - 1 - p;
-            return true;
-        }
-    }
-    return false;
-}
-
-// Brings a coordinate into a range where texel indices fit an int, without changing what is sampled:
-// periodic by whole periods, mirror by pairs of periods, clamp and constant into [-1, 2].
-inline float reduceCoordinate(float x, AddressMode mode) {
-    switch (mode) {
-        case AddressMode::Periodic: return x - std::floor(x);
-        case AddressMode::Mirror: return x - 2.0f * std::floor(x * 0.5f);
-        default: return std::clamp(x, -1.0f, 2.0f);
-    }
-}
-
-inline void accumulate(const Image& image, int x, int y, const SamplerSettings& settings, const float* fallback,
-                       float weight, float* sum) {
-    int ix, iy;
-    const float* c = fallback;
-    if (addressTexel(x, image.width, settings.u, ix) && addressTexel(y, image.height, settings.v, iy))
-        c = image.texel(ix, iy);
-    for (int k = 0; k < 4; ++k) sum[k] += weight * c[k];
-}
-
-// Uniform cubic B-spline weights at fraction f (OpenImageIO's bicubic texture filter uses the same).
-inline void bsplineWeights(float f, float* w) {
-    const float f2 = f * f, f3 = f2 * f;
-    const float g = 1.0f - f;
-    w[0] = g * g * g / 6.0f;
-    w[1] = (3.0f * f3 - 6.0f * f2 + 4.0f) / 6.0f;
-    w[2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) / 6.0f;
-    w[3] = f3 / 6.0f;
-}
-
-}  // namespace
-
-void sampleImage(const Image& image, float s, float t, const SamplerSettings& settings, const float* fallback,
-                 float* out) {
-    if (!std::isfinite(s) || !std::isfinite(t)) {
-        for (int k = 0; k < 4; ++k) out[k] = fallback[k];
-        return;
-    }
-    s = reduceCoordinate(s, settings.u);
-    t = reduceCoordinate(t, settings.v);
-    const float x = s * static_cast<float>(image.width);
-    const float y = t * static_cast<float>(image.height);
-    float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    switch (settings.filter) {
-        case FilterType::Closest: {
-            accumulate(image, static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y)), settings, fallback, 1.0f, sum);
-            break;
-        }
-        case FilterType::Linear: {
-            const float fx = x - 0.5f, fy = y - 0.5f;
-            const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-            const float ax = fx - static_cast<float>(x0), ay = fy - static_cast<float>(y0);
-            accumulate(image, x0, y0, settings, fallback, (1.0f - ax) * (1.0f - ay), sum);
-            accumulate(image, x0 + 1, y0, settings, fallback, ax * (1.0f - ay), sum);
-            accumulate(image, x0, y0 + 1, settings, fallback, (1.0f - ax) * ay, sum);
-            accumulate(image, x0 + 1, y0 + 1, settings, fallback, ax * ay, sum);
-            break;
-        }
-        case FilterType::Cubic: {
-            const float fx = x - 0.5f, fy = y - 0.5f;
-            const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-            float wx[4], wy[4];
-            bsplineWeights(fx - static_cast<float>(x0), wx);
-            bsplineWeights(fy - static_cast<float>(y0), wy);
-            for (int j = 0; j < 4; ++j)
-                for (int i = 0; i < 4; ++i)
-                    accumulate(image, x0 - 1 + i, y0 - 1 + j, settings, fallback, wx[i] * wy[j], sum);
-            break;
-        }
-    }
-    for (int k = 0; k < 4; ++k) out[k] = sum[k];
-}
-
-void Texture::sample(float u, float v, const SamplerSettings& settings, const float* fallback, float* out) const {
-    if (images_.empty() || !std::isfinite(u) || !std::isfinite(v)) {
+void Texture::sample(float u, float v, const TexcoordFootprint& footprint, const SamplerSettings& settings,
+                     const float* fallback, float* out) const {
+    if (files_.empty() || !std::isfinite(u) || !std::isfinite(v)) {
         for (int k = 0; k < 4; ++k) out[k] = fallback[k];
         return;
     }
     if (!tiled_) {
-        sampleImage(images_.front(), u, 1.0f - v, settings, fallback, out);
+        sampleFile(*files_.front(), u, 1.0f - v, footprint, settings, transform_ ? &*transform_ : nullptr, fallback, out);
         return;
     }
     const float fu = std::floor(u), fv = std::floor(v);
@@ -235,7 +202,8 @@ void Texture::sample(float u, float v, const SamplerSettings& settings, const fl
         for (int k = 0; k < 4; ++k) out[k] = fallback[k];
         return;
     }
-    sampleImage(images_[static_cast<std::size_t>(index)], u - fu, 1.0f - (v - fv), settings, fallback, out);
+    sampleFile(*files_[static_cast<std::size_t>(index)], u - fu, 1.0f - (v - fv), footprint, settings,
+               transform_ ? &*transform_ : nullptr, fallback, out);
 }
 
 }  // namespace mxkit::eval

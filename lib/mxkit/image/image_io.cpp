@@ -35,9 +35,9 @@ const Loaded& loaded() {
             return;
         }
         using Entry = const Backend* (*)();
-        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v1"));
+        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v2"));
         if (!entry) {
-            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v1)";
+            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v2)";
             return;
         }
         result.backend = entry();  // the handle stays open for the life of the process
@@ -96,6 +96,23 @@ std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, 
 bool supportsTiles(const std::string& formatOrFile) {
     const Loaded& l = loaded();
     return l.backend && l.backend->supportsTiles(formatOrFile);
+}
+
+}  // namespace mxkit::image
+
+namespace mxkit::image {
+
+TextureOpenResult openTexture(const std::filesystem::path& path, const std::string& layer) {
+    const Loaded& l = loaded();
+    if (!l.backend) return TextureOpenResult{nullptr, l.error};
+    return l.backend->openTexture(path, layer);
+}
+
+ColorProcessorResult colorProcessor(const std::string& source, const std::string& target) {
+    const Loaded& l = loaded();
+    if (!l.backend)
+        return ColorProcessorResult{nullptr, "no colour configuration for '" + source + "' to '" + target + "': " + l.error};
+    return l.backend->colorProcessor(source, target);
 }
 
 }  // namespace mxkit::image

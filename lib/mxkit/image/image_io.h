@@ -82,17 +82,83 @@ std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, 
 // Whether a format ("openexr") or the format of a file name ("x.exr") can be written tile by tile.
 bool supportsTiles(const std::string& formatOrFile);
 
+// ---------------------------------------------------------------------------------------------------------
+// Filtered texture lookups through OpenImageIO's TextureSystem: one cache per process, shared by every
+// thread, that reads a file's tiles on demand, makes its MIP levels on the fly when the file has none, and
+// keeps at most kTextureCacheMegabytes of texels, whatever the size of the files.
+inline constexpr int kTextureCacheMegabytes = 48;
+
+enum class Wrap { Black, Clamp, Periodic, Mirror };
+enum class Interpolation { Closest, Linear, Cubic };
+
+struct Lookup {
+    Wrap s = Wrap::Periodic;
+    Wrap t = Wrap::Periodic;
+    Interpolation interpolation = Interpolation::Linear;
+};
+
+// Where a lookup lands in texture space (s across, t down from the first scanline, the image [0, 1]^2)
+// and how far apart its neighbouring sample points are: the change of (s, t) one point further in x and
+// in y. A zero footprint is a point: the full-resolution image, interpolated as asked. Otherwise the
+// footprint picks MIP levels and, where it is longer one way than the other, filters anisotropically
+// along it (closest: the one nearest level, nearest texel).
+struct Footprint {
+    float s = 0.0f, t = 0.0f;
+    float dsdx = 0.0f, dtdx = 0.0f, dsdy = 0.0f, dtdy = 0.0f;
+};
+
+// One image file (or one layer of it) in the texture cache. Thread-safe: lookups take no lock of mxkit's.
+class TextureFile {
+public:
+    virtual ~TextureFile() = default;
+    int width = 0, height = 0;
+    int channels = 0;  // 1..4: the file's first four channels, or the layer's
+    // Writes `channels` floats to `out`; false when the texels cannot be read (a file truncated after its
+    // header), `out` then unspecified.
+    virtual bool sample(const Lookup& lookup, const Footprint& at, float* out) const = 0;
+};
+
+struct TextureOpenResult {
+    std::shared_ptr<const TextureFile> file;
+    std::string error;  // why not, when there is no file
+};
+
+// Opens a texture: reads its header (and checks that its first texels can be read), picks the layer as
+// readImage does. The texels are read by lookups, a tile at a time.
+TextureOpenResult openTexture(const std::filesystem::path& path, const std::string& layer = {});
+
+// ---------------------------------------------------------------------------------------------------------
+// Colour spaces beyond the built-in ones: OpenImageIO's colour configuration, which is OpenColorIO's
+// config named by $OCIO when it is set (else OpenImageIO's own few names).
+class ColorProcessor {
+public:
+    virtual ~ColorProcessor() = default;
+    // Converts `count` RGB colours in place, stored component-major: component c of colour i at
+    // rgb[c * stride + i].
+    virtual void apply(float* rgb, int count, int stride) const = 0;
+};
+
+struct ColorProcessorResult {
+    std::shared_ptr<const ColorProcessor> processor;
+    std::string error;  // why not, when there is no processor
+};
+
+// The conversion from one colour space of the configuration to another.
+ColorProcessorResult colorProcessor(const std::string& source, const std::string& target);
+
 // Whether the image plugin can be loaded here; `why` says what went wrong when not.
 bool available(std::string* why = nullptr);
 
 // ---------------------------------------------------------------------------------------------------------
-// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v1, with C linkage).
+// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v2, with C linkage).
 struct Backend {
     ReadResult (*read)(const std::filesystem::path& path, const std::string& layer);
     std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
                                                const std::filesystem::path& temporaryPath, const WriteSpec& spec,
                                                std::string& error);
     bool (*supportsTiles)(const std::string& formatOrFile);
+    TextureOpenResult (*openTexture)(const std::filesystem::path& path, const std::string& layer);
+    ColorProcessorResult (*colorProcessor)(const std::string& source, const std::string& target);
 };
 
 }  // namespace mxkit::image

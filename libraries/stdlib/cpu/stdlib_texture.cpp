@@ -1,6 +1,7 @@
 // Kernels of the stdlib image nodes: image, latlongimage, hextiledimage and hextilednormalmap. prepare()
-// loads the file once into an eval::Texture (float RGBA, colour-converted when asked); the kernels sample it
-// per lane. tiledimage and triplanarprojection are nodegraphs over <image> and need no kernel of their own.
+// opens the file once as an eval::Texture (in OpenImageIO's texture cache); the kernels sample it per lane,
+// over the lane's footprint when the points are texels of a bake: each kernel differentiates the input its
+// texture coordinate comes from (KernelDefinition::differentiatedInput). tiledimage and triplanarprojection are nodegraphs over <image> and need no kernel of their own.
 // Numerics follow the official GLSL implementations; docs/evaluator-textures.md lists every choice.
 
 #include <algorithm>
@@ -21,6 +22,7 @@ using eval::KernelCall;
 using eval::OutPort;
 using eval::PrepareContext;
 using eval::SamplerSettings;
+using eval::TexcoordFootprint;
 using eval::Texture;
 
 struct TextureState {
@@ -85,18 +87,35 @@ std::shared_ptr<const void> prepareImage(const PrepareContext& context) {
     return state;
 }
 
+// The ports the differentiated input adds after the nodedef's `inputs` (KernelDefinition::
+// differentiatedInput): 0 one texel further in u, 1 in v, 2 at the unshifted point; null where the caller
+// gave none (a kernel run on its own).
+inline const InPort* shiftedPort(const KernelCall& call, int inputs, int which) {
+    return call.inputCount == inputs + 3 ? &call.in(inputs + which) : nullptr;
+}
+
+constexpr int kImageInputs = 10;
+
 void mx_image(const KernelCall& call) {
     const auto& state = *static_cast<const TextureState*>(call.state);
     const InPort& fallback = call.in(2);
     const InPort& texcoord = call.in(3);
+    const InPort* du = shiftedPort(call, kImageInputs, 0);
+    const InPort* dv = shiftedPort(call, kImageInputs, 1);
+    const InPort* base = shiftedPort(call, kImageInputs, 2);
     const OutPort& out = call.out();
     for (int i = 0; i < call.count; ++i) {
         float d[4], rgba[4];
         laneDefault(fallback, i, d);
-        state.texture.sample(texcoord.at(0, i), texcoord.at(1, i), state.sampler, d, rgba);
+        const TexcoordFootprint fp = eval::texcoordFootprint(call.geometry, base ? *base : texcoord, du, dv, i);
+        state.texture.sample(texcoord.at(0, i), texcoord.at(1, i), fp, state.sampler, d, rgba);
         store(out, i, rgba);
     }
 }
+
+struct V2Coord {
+    float u, v;
+};
 
 // ---- latlongimage --------------------------------------------------------------------------------------
 // Inputs: file, default, viewdir, rotation. The official nodegraph NG_latlongimage, as one kernel:
@@ -110,20 +129,44 @@ std::shared_ptr<const void> prepareLatlong(const PrepareContext& context) {
     return state;
 }
 
+inline V2Coord latlongCoord(const InPort& dir, float rotation, int i) {
+    const float x = dir.at(0, i), y = dir.at(1, i), z = dir.at(2, i);
+    const float longitude = std::atan2(x, z) * -0.15915494f + 0.5f;
+    return {rotation * 0.00277778f + longitude, std::asin(std::clamp(y, -1.0f, 1.0f)) * 0.31830989f + 0.5f};
+}
+
+// The change of the latlong coordinate towards a neighbour's; across the seam where u wraps, the short
+// way round (a GPU's derivatives take the long way, and blur a line along the seam).
+inline V2Coord latlongDelta(V2Coord from, V2Coord to) {
+    float du = to.u - from.u;
+    du -= std::round(du);
+    return {du, to.v - from.v};
+}
+
+constexpr int kLatlongInputs = 4;
+
 void mx_latlongimage(const KernelCall& call) {
     const auto& state = *static_cast<const TextureState*>(call.state);
     const InPort& fallback = call.in(1);
     const InPort& dir = call.in(2);
     const InPort& rotation = call.in(3);
+    const InPort* dirU = shiftedPort(call, kLatlongInputs, 0);
+    const InPort* dirV = shiftedPort(call, kLatlongInputs, 1);
+    const InPort* dirBase = shiftedPort(call, kLatlongInputs, 2);
+    const bool footprint = call.geometry && call.geometry->footprint && dirU && dirV && dirBase;
     const OutPort& out = call.out();
     for (int i = 0; i < call.count; ++i) {
-        const float x = dir.at(0, i), y = dir.at(1, i), z = dir.at(2, i);
-        const float longitude = std::atan2(x, z) * -0.15915494f + 0.5f;
-        const float u = rotation.at(0, i) * 0.00277778f + longitude;
-        const float v = std::asin(std::clamp(y, -1.0f, 1.0f)) * 0.31830989f + 0.5f;
+        const V2Coord uv = latlongCoord(dir, rotation.at(0, i), i);
+        TexcoordFootprint fp;
+        if (footprint) {
+            const V2Coord at = latlongCoord(*dirBase, rotation.at(0, i), i);
+            const V2Coord x = latlongDelta(at, latlongCoord(*dirU, rotation.at(0, i), i));
+            const V2Coord y = latlongDelta(at, latlongCoord(*dirV, rotation.at(0, i), i));
+            fp = {x.u, x.v, y.u, y.v};
+        }
         float d[4], rgba[4];
         laneDefault(fallback, i, d);
-        state.texture.sample(u, v, state.sampler, d, rgba);
+        state.texture.sample(uv.u, uv.v, fp, state.sampler, d, rgba);
         store(out, i, rgba);
     }
 }
@@ -172,6 +215,7 @@ struct Hextile {
     V2 coords[3];
     V3 weights;
     float rotations[3];  // radians
+    float scales[3];
 };
 
 // `coord` is in texture space (the official code's mx_transform_uv with its v flip already applied).
@@ -207,12 +251,14 @@ inline Hextile hextileCoord(V2 coord, float rotation, V2 rotationRange, float sc
         const V2 rotated{d.x * cr - d.y * sr, d.x * sr + d.y * cr};
         h.coords[k] = {rotated.x / sc + ctr.x + off.x, rotated.y / sc + ctr.y + off.y};
         h.rotations[k] = r;
+        h.scales[k] = sc;
     }
     return h;
 }
 
 struct HextileInputs {
     V2 coord;
+    V2 ddx{0.0f, 0.0f}, ddy{0.0f, 0.0f};  // the coordinate's change to the neighbours in x and y (a bake)
     float rotation, scale, offset, falloff;
     V2 rotationRange, scaleRange, offsetRange;
 };
@@ -221,22 +267,35 @@ inline V2 v2(const InPort& p, int i) { return {p.at(0, i), p.at(1, i)}; }
 inline V3 v3(const InPort& p, int i) { return {p.at(0, i), p.at(1, i), p.at(2, i)}; }
 
 // Texcoord (input 2) times tiling (input 3), v flipped, and the tiling inputs 4..10, which both hextile
-// nodes share in this order.
-inline HextileInputs hextileInputs(const KernelCall& call, int i) {
+// nodes share in this order. `inputs` is the node's count of inputs, after which come the texcoord's
+// shifted ports.
+inline HextileInputs hextileInputs(const KernelCall& call, int inputs, int i) {
     const V2 uv = v2(call.in(2), i), tiling = v2(call.in(3), i);
-    return {{uv.x * tiling.x, 1.0f - uv.y * tiling.y},
-            call.in(4).at(0, i), call.in(6).at(0, i), call.in(8).at(0, i), call.in(10).at(0, i),
-            v2(call.in(5), i), v2(call.in(7), i), v2(call.in(9), i)};
+    HextileInputs in{{uv.x * tiling.x, 1.0f - uv.y * tiling.y}, {0.0f, 0.0f}, {0.0f, 0.0f},
+                     call.in(4).at(0, i), call.in(6).at(0, i), call.in(8).at(0, i), call.in(10).at(0, i),
+                     v2(call.in(5), i), v2(call.in(7), i), v2(call.in(9), i)};
+    const InPort* base = shiftedPort(call, inputs, 2);
+    const TexcoordFootprint fp = eval::texcoordFootprint(call.geometry, base ? *base : call.in(2),
+                                                         shiftedPort(call, inputs, 0), shiftedPort(call, inputs, 1), i);
+    in.ddx = {fp.dudx * tiling.x, -fp.dvdx * tiling.y};
+    in.ddy = {fp.dudy * tiling.x, -fp.dvdy * tiling.y};
+    return in;
 }
 
 inline Hextile hextileAt(const HextileInputs& in) {
     return hextileCoord(in.coord, in.rotation, in.rotationRange, in.scale, in.scaleRange, in.offset, in.offsetRange);
 }
 
-// The official nodes sample with the default sampler: periodic, linear. Texture::sample takes MaterialX
-// texcoords (v up), so the texture-space t of a hextile coordinate goes back as 1 - t.
-inline void sampleTextureSpace(const TextureState& state, V2 st, const float* fallback, float* out) {
-    state.texture.sample(st.x, 1.0f - st.y, state.sampler, fallback, out);
+// The official nodes sample with the default sampler: periodic, linear, and the coordinate's derivatives
+// turned and scaled as tile k turns and scales its coordinate. Texture::sample takes MaterialX texcoords
+// (v up), so the texture-space t of a hextile coordinate goes back as 1 - t.
+inline void sampleTile(const TextureState& state, const HextileInputs& in, const Hextile& h, int k,
+                       const float* fallback, float* out) {
+    const float sr = std::sin(h.rotations[k]), cr = std::cos(h.rotations[k]), sc = h.scales[k];
+    const V2 dx{(in.ddx.x * cr - in.ddx.y * sr) / sc, (in.ddx.x * sr + in.ddx.y * cr) / sc};
+    const V2 dy{(in.ddy.x * cr - in.ddy.y * sr) / sc, (in.ddy.x * sr + in.ddy.y * cr) / sc};
+    const V2 st = h.coords[k];
+    state.texture.sample(st.x, 1.0f - st.y, TexcoordFootprint{dx.x, -dx.y, dy.x, -dy.y}, state.sampler, fallback, out);
 }
 
 std::shared_ptr<const void> prepareHextile(const PrepareContext& context) {
@@ -249,17 +308,20 @@ std::shared_ptr<const void> prepareHextile(const PrepareContext& context) {
 // ---- hextiledimage: file, default, texcoord, tiling, rotation, rotationrange, scale, scalerange, offset,
 // offsetrange, falloff, falloffcontrast, lumacoeffs.
 
+constexpr int kHextiledImageInputs = 13;
+constexpr int kHextiledNormalmapInputs = 16;
+
 void mx_hextiledimage(const KernelCall& call) {
     const auto& state = *static_cast<const TextureState*>(call.state);
     const OutPort& out = call.out();
     for (int i = 0; i < call.count; ++i) {
-        const HextileInputs in = hextileInputs(call, i);
+        const HextileInputs in = hextileInputs(call, kHextiledImageInputs, i);
         const Hextile h = hextileAt(in);
         const float contrast = call.in(11).at(0, i);
         const V3 luma = v3(call.in(12), i);
         float d[4], c[3][4];
         laneDefault(call.in(1), i, d);
-        for (int k = 0; k < 3; ++k) sampleTextureSpace(state, h.coords[k], d, c[k]);
+        for (int k = 0; k < 3; ++k) sampleTile(state, in, h, k, d, c[k]);
         float cw[3];
         for (int k = 0; k < 3; ++k) cw[k] = mixf(1.0f, c[k][0] * luma.x + c[k][1] * luma.y + c[k][2] * luma.z, contrast);
         const V3 w = blendWeights({cw[0], cw[1], cw[2]}, h.weights, in.falloff);
@@ -303,7 +365,7 @@ void mx_hextilednormalmap(const KernelCall& call) {
     const auto& state = *static_cast<const TextureState*>(call.state);
     const OutPort& out = call.out();
     for (int i = 0; i < call.count; ++i) {
-        const HextileInputs in = hextileInputs(call, i);
+        const HextileInputs in = hextileInputs(call, kHextiledNormalmapInputs, i);
         const Hextile h = hextileAt(in);
         const float strength = call.in(11).at(0, i);
         const bool flipG = call.in(12).at(0, i) != 0.0f;
@@ -315,7 +377,7 @@ void mx_hextilednormalmap(const KernelCall& call) {
         V3 gradient{0.0f, 0.0f, 0.0f};
         for (int k = 0; k < 3; ++k) {
             float c[4];
-            sampleTextureSpace(state, h.coords[k], d, c);
+            sampleTile(state, in, h, k, d, c);
             V3 nm{c[0], flipG ? 1.0f - c[1] : c[1], c[2]};
             nm = {2.0f * nm.x - 1.0f, 2.0f * nm.y - 1.0f, 2.0f * nm.z - 1.0f};
             const V3 tk = mul(axisRotate(n, -h.rotations[k], t), strength);
@@ -329,11 +391,13 @@ void mx_hextilednormalmap(const KernelCall& call) {
     }
 }
 
+// Each kernel differentiates the input its texture coordinate comes from (texcoord, or latlongimage's
+// viewdir): in a bake, the lookup's footprint is the change of that coordinate one texel further.
 const eval::KernelDefinition kKernels[] = {
-    {"mx_image", mx_image, prepareImage},
-    {"mx_latlongimage", mx_latlongimage, prepareLatlong},
-    {"mx_hextiledimage", mx_hextiledimage, prepareHextile},
-    {"mx_hextilednormalmap", mx_hextilednormalmap, prepareHextile},
+    {"mx_image", mx_image, prepareImage, false, 3},
+    {"mx_latlongimage", mx_latlongimage, prepareLatlong, false, 2},
+    {"mx_hextiledimage", mx_hextiledimage, prepareHextile, false, 2},
+    {"mx_hextilednormalmap", mx_hextilednormalmap, prepareHextile, false, 2},
 };
 const eval::KernelRegistration kRegistration(kKernels, sizeof(kKernels) / sizeof(kKernels[0]));
 
