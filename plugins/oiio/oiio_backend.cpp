@@ -390,15 +390,23 @@ private:
 
 // The configuration $OCIO names (else OIIO's built-in names), read again when $OCIO changes. Processors
 // made from an older one stay valid (OIIO holds them by shared pointer).
-OIIO::ColorConfig& colorConfig() {
+// `unreadable` says why $OCIO's file could not be read (OIIO then falls back to its built-in names).
+OIIO::ColorConfig& colorConfig(std::string& unreadable) {
     static std::unique_ptr<OIIO::ColorConfig> config;
-    static std::string readFrom;
+    static std::string readFrom, readError;
     const char* ocio = std::getenv("OCIO");
     const std::string now = ocio ? ocio : "";
     if (!config || now != readFrom) {
         config = std::make_unique<OIIO::ColorConfig>(now);
         readFrom = now;
+        readError.clear();
+        if (!now.empty() && (config->has_error() || config->configname() == "built-in")) {
+            readError = config->geterror();
+            if (readError.empty()) readError = "not an OpenColorIO config";
+            while (!readError.empty() && (readError.back() == '\n' || readError.back() == ' ')) readError.pop_back();
+        }
     }
+    unreadable = readError;
     return *config;
 }
 
@@ -418,8 +426,9 @@ ColorProcessorResult colorProcessorWithOiio(const std::string& source, const std
     ColorProcessorResult result;
     static std::mutex mutex;  // one configuration at a time, and its error state is not for several threads
     std::lock_guard<std::mutex> lock(mutex);
-    OIIO::ColorConfig& config = colorConfig();
-    const bool ocio = std::getenv("OCIO") && *std::getenv("OCIO");
+    std::string unreadable;
+    OIIO::ColorConfig& config = colorConfig(unreadable);
+    const bool ocio = std::getenv("OCIO") && *std::getenv("OCIO") && unreadable.empty();
     const std::string configName =
         ocio ? "the OpenColorIO config '" + config.configname() + "' ($OCIO)" : std::string("OpenImageIO's built-in colour names");
     // The name that is not MaterialX's is the one the user meant the configuration for: checked first.
@@ -434,7 +443,10 @@ ColorProcessorResult colorProcessorWithOiio(const std::string& source, const std
         else
             result.error = "unknown colour space '" + *name + "' (" +
                            (ocio ? "in neither MaterialX's colour spaces nor " + configName
-                                 : std::string("not one of MaterialX's colour spaces, and $OCIO names no OpenColorIO config")) +
+                                 : !unreadable.empty()
+                                       ? "not one of MaterialX's colour spaces, and $OCIO's '" + std::string(std::getenv("OCIO")) +
+                                             "' cannot be read: " + unreadable
+                                       : std::string("not one of MaterialX's colour spaces, and $OCIO names no OpenColorIO config")) +
                            ")";
         return result;
     }
