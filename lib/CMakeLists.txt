@@ -10,14 +10,21 @@ target_include_directories(mxkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# Archives (.zip/.mtlz packages) through libzip, checksums through OpenSSL's libcrypto: both by pkg-config, as
+# Debian ships them (libzip-dev, libssl-dev).
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json PkgConfig::LIBZIP
+                      PkgConfig::LIBCRYPTO ${CMAKE_DL_LIBS})
 set_target_properties(mxkit PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   CXX_VISIBILITY_PRESET default)
-# Where tools run from a build tree find the embedded libraries (installed tools use share/mxkit/libraries).
+# Where libmxkit finds the embedded libraries: from an installed libmxkit the relative path to
+# share/mxkit/libraries; from the build tree the source tree's libraries/ (default_libraries.h).
+file(RELATIVE_PATH MXKIT_LIBDIR_TO_LIBRARIES "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/mxkit/libraries")
 target_compile_definitions(mxkit PRIVATE
+  MXKIT_LIBDIR_TO_LIBRARIES="${MXKIT_LIBDIR_TO_LIBRARIES}"
   MXKIT_SOURCE_LIBRARIES_DIR="${PROJECT_SOURCE_DIR}/libraries"
-  MXKIT_INSTALL_LIBRARIES_SUBDIR="${CMAKE_INSTALL_DATADIR}/mxkit/libraries"
   MXKIT_BUILD_DIR="${PROJECT_BINARY_DIR}")
 
 install(TARGETS mxkit EXPORT mxkitTargets
