@@ -277,6 +277,7 @@ Evaluation evaluate(const std::filesystem::path& file, std::string_view element,
     point.frame = settings.frame;
     point.time = settings.time;
     point.resolution = settings.resolution;
+    point.footprint = settings.footprint;
     std::vector<std::vector<float>> values = eval::evaluateAt(*compiled.program, point);
     const auto& outs = compiled.program->outputs;
     for (std::size_t i = 0; i < outs.size(); ++i)

@@ -152,6 +152,7 @@ struct EvalSettings {
     float frame = 1.0f;
     float time = 0.0f;
     std::array<int, 2> resolution{1024, 1024};  // the bake the point is a texel of (derivatives, blur)
+    bool footprint = false;  // texture lookups filter over that texel, as the bake's do (else: at the point)
     std::vector<std::string> overrides;         // "NODE.INPUT=VALUE", as mxeval --set
 };
 struct OutputValue {
