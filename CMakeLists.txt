@@ -14,8 +14,18 @@ option(MXKIT_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(MXKIT_BUILD_BENCH "Build the benchmarks" ON)
 option(MXKIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (halt on UB)" OFF)
 option(MXKIT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang, e.g. -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
+option(MXKIT_INSTALL_STRIP "Strip the installed library, plugin and tools of debug information and symbol tables" ON)
 
 include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+# An install is for users, not debuggers: the RelWithDebInfo build's debug info would make it ~120 MB
+# instead of ~6 MB. `cmake --install` strips unless MXKIT_INSTALL_STRIP=OFF or CMAKE_INSTALL_DO_STRIP is
+# set on the install's command line (-DCMAKE_INSTALL_DO_STRIP=0). This rule comes before every
+# add_subdirectory so that it runs before their install rules (policy CMP0082).
+if(MXKIT_INSTALL_STRIP)
+  install(CODE "if(NOT DEFINED CMAKE_INSTALL_DO_STRIP)\n  set(CMAKE_INSTALL_DO_STRIP TRUE)\nendif()")
+endif()
 
 # Every dependency comes from the system (Debian packages); nothing is downloaded or vendored.
 find_package(pugixml REQUIRED)
@@ -57,12 +67,20 @@ if(MXKIT_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-install(DIRECTORY libraries/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mxkit/libraries)
+# The embedded libraries without their CPU kernels' sources (compiled into libmxkit); the JSON Schemas and
+# docs the tools' --help and reports point at; the licence.
+install(DIRECTORY libraries/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mxkit/libraries
+        PATTERN "cpu/*.cpp" EXCLUDE PATTERN "cpu/*.h" EXCLUDE)
+install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mxkit/schemas)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mxkit/docs)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 include(CMakePackageConfigHelpers)
+set(MXKIT_INSTALL_LIBRARIES_DIR ${CMAKE_INSTALL_DATADIR}/mxkit/libraries)
 configure_package_config_file(cmake/mxkitConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/mxkitConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mxkit)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mxkit
+  PATH_VARS MXKIT_INSTALL_LIBRARIES_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mxkitConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mxkitConfig.cmake

@@ -10,3 +10,23 @@ foreach(tool mxlint mxflatten mxeval mxbake mxdiff)
   set_target_properties(${tool} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+# Man pages and shell completions, generated after each tool is linked from its own --help (cmake/cli-docs.sh),
+# into build/share/cli/ and installed where man, bash-completion, zsh and fish look for them.
+set(MXKIT_CLI_DOCS_DIR ${PROJECT_BINARY_DIR}/share/cli)
+set(cli_docs)
+foreach(tool mxlint mxflatten mxeval mxbake)
+  set(outputs ${MXKIT_CLI_DOCS_DIR}/${tool}.1 ${MXKIT_CLI_DOCS_DIR}/${tool}.bash
+              ${MXKIT_CLI_DOCS_DIR}/_${tool} ${MXKIT_CLI_DOCS_DIR}/${tool}.fish)
+  add_custom_command(OUTPUT ${outputs}
+    COMMAND sh ${PROJECT_SOURCE_DIR}/cmake/cli-docs.sh $<TARGET_FILE:${tool}> ${tool} ${PROJECT_VERSION} ${MXKIT_CLI_DOCS_DIR}
+    DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/cmake/cli-docs.sh ${PROJECT_SOURCE_DIR}/cmake/cli-docs.awk
+    COMMENT "Man page and completions of ${tool}" VERBATIM)
+  list(APPEND cli_docs ${outputs})
+  install(FILES ${MXKIT_CLI_DOCS_DIR}/${tool}.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${MXKIT_CLI_DOCS_DIR}/${tool}.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+          RENAME ${tool})
+  install(FILES ${MXKIT_CLI_DOCS_DIR}/_${tool} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+  install(FILES ${MXKIT_CLI_DOCS_DIR}/${tool}.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+endforeach()
+add_custom_target(mxkit_cli_docs ALL DEPENDS ${cli_docs})

@@ -19,6 +19,10 @@ target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlo
 set_target_properties(mxkit PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   CXX_VISIBILITY_PRESET default)
+# Only namespace mxkit is exported: the fmt, nlohmann::json and standard-library code compiled into the
+# library stays local to it (cmake/mxkit.map says why; tests/cli/test_exported_symbols.sh checks it).
+target_link_options(mxkit PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/mxkit.map")
+set_property(TARGET mxkit APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/mxkit.map)
 # Where libmxkit finds the embedded libraries: from an installed libmxkit the relative path to
 # share/mxkit/libraries; from the build tree the source tree's libraries/ (default_libraries.h).
 file(RELATIVE_PATH MXKIT_LIBDIR_TO_LIBRARIES "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/mxkit/libraries")
@@ -31,7 +35,13 @@ install(TARGETS mxkit EXPORT mxkitTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY mxkit/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mxkit FILES_MATCHING PATTERN "*.h")
+include(mxkitPublicHeaders)
+mxkit_public_header_roots(MXKIT_PUBLIC_HEADER_ROOTS)
+mxkit_header_closure(MXKIT_INSTALLED_HEADERS ${CMAKE_CURRENT_SOURCE_DIR} ${MXKIT_PUBLIC_HEADER_ROOTS})
+foreach(header IN LISTS MXKIT_INSTALLED_HEADERS)
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${folder})
+endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/mxkit/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mxkit)
 
 # Native CPU kernels live beside the embedded libraries' cpu implementation files, as the seed's layout asks.

@@ -1,5 +1,7 @@
-# `cmake --install` gives the tools, libmxkit with headers, a CMake package and share/mxkit/libraries; an
-# installed tool finds its libraries there, and a project builds against mxkit::mxkit.
+# `cmake --install` gives the tools (stripped), libmxkit with its public headers only, a CMake package
+# naming the installed libraries, share/mxkit/{libraries,schemas,docs}, the licence, man pages and shell
+# completions; an installed tool finds its libraries there, and a project built against mxkit::mxkit with
+# find_package lints with them.
 . "$(dirname "$0")/lib.sh"
 BUILD_DIR="$(dirname "$BIN")"
 prefix="$WORK/prefix"
@@ -8,10 +10,37 @@ current="cmake --install"
 cmake --install "$BUILD_DIR" --prefix "$prefix" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
 for f in bin/mxlint bin/mxflatten bin/mxeval bin/mxbake include/mxkit/io/reader.h include/mxkit/version.h \
-         lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so share/mxkit/libraries; do
+         lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so share/mxkit/libraries/stdlib/stdlib_defs.mtlx \
+         share/mxkit/libraries/naming_exceptions.txt share/mxkit/schemas/lint-report.schema.json \
+         share/mxkit/docs/lint.md share/mxkit/docs/rules share/doc/mxkit/LICENSE \
+         share/man/man1/mxlint.1 share/man/man1/mxflatten.1 share/man/man1/mxeval.1 share/man/man1/mxbake.1 \
+         share/bash-completion/completions/mxlint share/zsh/site-functions/_mxlint \
+         share/fish/vendor_completions.d/mxlint.fish; do
   [ -e "$prefix/$f" ] && ok || fail "$f is not installed"
 done
 ls "$prefix"/lib*/libmxkit.so* >/dev/null 2>&1 && ok || fail "libmxkit.so is not installed"
+current="the kernels' sources stay out of share/"
+[ -z "$(find "$prefix/share/mxkit/libraries" -name '*.cpp' -o -name '*.h')" ] && ok || fail "kernel sources installed"
+
+# Stripped: no debug sections, no static symbol table (the dynamic one stays).
+for f in "$prefix"/bin/mx* "$prefix"/lib/libmxkit.so.*.* "$prefix"/lib/libmxkit_oiio.so; do
+  current="$(basename "$f") is stripped"
+  sections=$(readelf -S -W "$f" 2>&1)
+  echo "$sections" | grep -qE '\.debug_|\.symtab' && fail "$(echo "$sections" | grep -oE '\.debug_[a-z]+|\.symtab' | sort -u | tr '\n' ' ')" || ok
+done
+current="install size"
+size=$(du -sk "$prefix" | cut -f1)
+# Sanitized builds' binaries are several times larger; the figure is for the normal build.
+[ -n "${MXKIT_CONSUMER_FLAGS:-}" ] || [ "$size" -lt 20000 ] && ok || fail "the install takes ${size} KiB"
+
+# Headers: the public ones and what they include, all found in the install alone (one translation unit
+# including every installed header); no rule internals.
+current="no rule internals installed"
+[ ! -e "$prefix/include/mxkit/lint/rules" ] && ok || fail "include/mxkit/lint/rules is installed"
+current="the installed headers need no header that is not installed"
+(cd "$prefix/include" && find mxkit -name '*.h' | sort | sed 's/.*/#include "&"/') >"$WORK/headers.cpp"
+c++ -std=c++17 -fsyntax-only -Wall -Wextra -I "$prefix/include" "$WORK/headers.cpp" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+expect_rc 0
 
 # The installed tool runs from anywhere and uses the installed libraries, not the source tree.
 current="installed mxlint"
@@ -21,6 +50,25 @@ expect_out "^$prefix/share/mxkit/libraries	library$"
 "$prefix/bin/mxlint" --version >"$WORK/stdout" 2>&1; rc=$?
 expect_rc 0
 
+# Man pages render and say what --help says; completions load.
+current="man page"
+if command -v man >/dev/null 2>&1; then
+  MANWIDTH=200 man -l "$prefix/share/man/man1/mxlint.1" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+  expect_rc 0
+  expect_out "mxlint - Lint MaterialX documents"
+  expect_out "--write-baseline FILE"
+else
+  grep -q '^\.SH OPTIONS' "$prefix/share/man/man1/mxlint.1" && ok || fail "no OPTIONS section"
+fi
+current="bash completion"
+bash -c '. "$1"; COMP_WORDS=(mxlint --form); COMP_CWORD=1; _mxlint; printf "%s\n" "${COMPREPLY[@]}"
+         COMP_WORDS=(mxlint --format s); COMP_CWORD=2; _mxlint; printf "%s\n" "${COMPREPLY[@]}"' sh \
+  "$prefix/share/bash-completion/completions/mxlint" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+expect_rc 0
+expect_out "^--format$"
+expect_out "^sarif$"
+[ ! -s "$WORK/stderr" ] && ok || fail "the bash completion printed errors"
+
 current="find_package(mxkit)"
 # MXKIT_CONSUMER_FLAGS: compiler and linker flags the consumer needs to link this build (set for
 # sanitized builds by tests/CMakeLists.txt).
@@ -28,8 +76,15 @@ cmake -S "$SOURCE/tests/install/consumer" -B "$WORK/consumer" -G Ninja -DCMAKE_P
   -DCMAKE_CXX_FLAGS="${MXKIT_CONSUMER_FLAGS:-}" -DCMAKE_EXE_LINKER_FLAGS="${MXKIT_CONSUMER_FLAGS:-}" >"$WORK/stdout" 2>"$WORK/stderr" \
   && cmake --build "$WORK/consumer" >>"$WORK/stdout" 2>>"$WORK/stderr"; rc=$?
 expect_rc 0
+current="mxkit_LIBRARIES_DIR"
+grep -q "CONSUMER_LIBRARIES_DIR=\\\\\"$prefix/share/mxkit/libraries\\\\\"" "$WORK/consumer/build.ninja" && ok ||
+  fail "the package's mxkit_LIBRARIES_DIR is not $prefix/share/mxkit/libraries"
 current="consumer runs"
-LD_LIBRARY_PATH="$prefix/lib:$prefix/lib64" "$WORK/consumer/consumer" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+mkdir -p "$WORK/docs"
+LD_LIBRARY_PATH="$prefix/lib:$prefix/lib64" "$WORK/consumer/consumer" "$WORK/docs" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
 expect_out "consumer linked mxkit [0-9.]+, read version 1.39"
+expect_out "^libraries: $prefix/share/mxkit/libraries$"
+expect_out "^bad.mtlx: spec/unknown-node$"
+expect_out "^good: 0 error\(s\), bad: [1-9][0-9]* error\(s\)$"
 finish

@@ -1,0 +1,21 @@
+#!/bin/sh
+# cli-docs.sh TOOL_EXE NAME VERSION OUT_DIR: writes NAME's man page (NAME.1) and its bash, zsh and fish
+# completions (NAME.bash, _NAME, NAME.fish) into OUT_DIR, generated from `TOOL_EXE --help` by cli-docs.awk.
+# The build runs it after linking each tool (apps/CMakeLists.txt), so they never drift from the options.
+set -eu
+exe=$1 name=$2 version=$3 out=$4
+here=$(dirname "$0")
+mkdir -p "$out"
+help=$(mktemp)
+trap 'rm -f "$help"' EXIT
+"$exe" --help >"$help"
+for kind in man bash zsh fish; do
+  case $kind in
+    man) file=$name.1 ;;
+    bash) file=$name.bash ;;
+    zsh) file=_$name ;;
+    fish) file=$name.fish ;;
+  esac
+  awk -v tool="$name" -v output="$kind" -v version="$version" -f "$here/cli-docs.awk" "$help" >"$out/$file.tmp"
+  mv "$out/$file.tmp" "$out/$file"
+done
