@@ -8,7 +8,8 @@ here=$(dirname "$0")
 mkdir -p "$out"
 help=$(mktemp)
 trap 'rm -f "$help"' EXIT
-"$exe" --help >"$help"
+# A sanitized build runs its tools here too; a leak report at exit is not this step's business.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$exe" --help >"$help"
 for kind in man bash zsh fish; do
   case $kind in
     man) file=$name.1 ;;
