@@ -68,6 +68,19 @@ expect_rc 0
 expect_out "^--format$"
 expect_out "^sarif$"
 [ ! -s "$WORK/stderr" ] && ok || fail "the bash completion printed errors"
+for tool in mxflatten mxeval mxbake; do
+  current="bash completion of $tool"
+  bash -c '. "$1"; COMP_WORDS=("$2" --vers); COMP_CWORD=1; "_$2"; printf "%s\n" "${COMPREPLY[@]}"' sh \
+    "$prefix/share/bash-completion/completions/$tool" "$tool" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+  expect_rc 0
+  expect_out "^--version$"
+done
+# No zsh here: its completions are checked for balanced quoting, which bash parses the same way.
+for tool in mxlint mxflatten mxeval mxbake; do
+  current="zsh completion of $tool"
+  head -n 1 "$prefix/share/zsh/site-functions/_$tool" | grep -qx "#compdef $tool" && ok || fail "no #compdef line"
+  bash -n "$prefix/share/zsh/site-functions/_$tool" 2>"$WORK/stderr" && ok || fail "unbalanced quoting"
+done
 
 current="find_package(mxkit)"
 # MXKIT_CONSUMER_FLAGS: compiler and linker flags the consumer needs to link this build (set for
