@@ -19,10 +19,10 @@ option(MXKIT_INSTALL_STRIP "Strip the installed library, plugin and tools of deb
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
-# An install is for users, not debuggers: the RelWithDebInfo build's debug info would make it ~120 MB
-# instead of ~6 MB. `cmake --install` strips unless MXKIT_INSTALL_STRIP=OFF or CMAKE_INSTALL_DO_STRIP is
-# set on the install's command line (-DCMAKE_INSTALL_DO_STRIP=0). This rule comes before every
-# add_subdirectory so that it runs before their install rules (policy CMP0082).
+# An install is for users, not debuggers: the RelWithDebInfo build's debug info would make it 123 MB
+# instead of 5 MB. `cmake --install` strips unless MXKIT_INSTALL_STRIP=OFF, or CMAKE_INSTALL_DO_STRIP is
+# given to the install script (cmake -DCMAKE_INSTALL_DO_STRIP=0 -P build/cmake_install.cmake). This rule
+# comes before every add_subdirectory so that it runs before their install rules (policy CMP0082).
 if(MXKIT_INSTALL_STRIP)
   install(CODE "if(NOT DEFINED CMAKE_INSTALL_DO_STRIP)\n  set(CMAKE_INSTALL_DO_STRIP TRUE)\nendif()")
 endif()
