@@ -1,7 +1,7 @@
 # `cmake --install` gives the tools (stripped), libmxkit with its public headers only, a CMake package
 # naming the installed libraries, share/mxkit/{libraries,schemas,docs}, the licence, man pages and shell
 # completions; an installed tool finds its libraries there, and a project built against mxkit::mxkit with
-# find_package lints with them.
+# find_package finds the same ones, lints and evaluates with them.
 . "$(dirname "$0")/lib.sh"
 BUILD_DIR="$(dirname "$BIN")"
 prefix="$WORK/prefix"
@@ -9,7 +9,7 @@ prefix="$WORK/prefix"
 current="cmake --install"
 cmake --install "$BUILD_DIR" --prefix "$prefix" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
-for f in bin/mxlint bin/mxflatten bin/mxeval bin/mxbake include/mxkit/io/reader.h include/mxkit/version.h \
+for f in bin/mxlint bin/mxflatten bin/mxeval bin/mxbake include/mxkit/mxkit.h include/mxkit/version.h \
          lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so share/mxkit/libraries/stdlib/stdlib_defs.mtlx \
          share/mxkit/libraries/naming_exceptions.txt share/mxkit/schemas/lint-report.schema.json \
          share/mxkit/docs/lint.md share/mxkit/docs/rules share/doc/mxkit/LICENSE \
@@ -35,8 +35,10 @@ size=$(du -sk "$prefix" | cut -f1)
 
 # Headers: the public ones and what they include, all found in the install alone (one translation unit
 # including every installed header); no rule internals.
-current="no rule internals installed"
-[ ! -e "$prefix/include/mxkit/lint/rules" ] && ok || fail "include/mxkit/lint/rules is installed"
+current="no internals installed"
+for internal in lint/rules lint/linter.h eval/compiler.h io/reader.h; do
+  [ ! -e "$prefix/include/mxkit/$internal" ] && ok || fail "include/mxkit/$internal is installed"
+done
 current="the installed headers need no header that is not installed"
 (cd "$prefix/include" && find mxkit -name '*.h' | sort | sed 's/.*/#include "&"/') >"$WORK/headers.cpp"
 c++ -std=c++17 -fsyntax-only -Wall -Wextra -I "$prefix/include" "$WORK/headers.cpp" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
@@ -94,10 +96,12 @@ grep -q "CONSUMER_LIBRARIES_DIR=\\\\\"$prefix/share/mxkit/libraries\\\\\"" "$WOR
   fail "the package's mxkit_LIBRARIES_DIR is not $prefix/share/mxkit/libraries"
 current="consumer runs"
 mkdir -p "$WORK/docs"
-LD_LIBRARY_PATH="$prefix/lib:$prefix/lib64" "$WORK/consumer/consumer" "$WORK/docs" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+LD_LIBRARY_PATH="$prefix/lib:$prefix/lib64" env -u MXKIT_LIBRARIES "$WORK/consumer/consumer" "$WORK/docs" \
+  >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
-expect_out "consumer linked mxkit [0-9.]+, read version 1.39"
-expect_out "^libraries: $prefix/share/mxkit/libraries$"
-expect_out "^bad.mtlx: spec/unknown-node$"
+expect_out "consumer linked mxkit [0-9.]+, runs [0-9.]+, reads MaterialX 1.39"
+expect_out "^libraries: $prefix/share/mxkit/libraries \(package: $prefix/share/mxkit/libraries\)$"
+expect_out "bad.mtlx:3:3: error: .*\[spec/unknown-node\]"
 expect_out "^good: 0 error\(s\), bad: [1-9][0-9]* error\(s\)$"
+expect_out "^m = 0.125$"
 finish

@@ -1,5 +1,5 @@
 # A project that uses an installed mxkit the way a studio tool would: find_package(mxkit), link
-# mxkit::mxkit, and lint with the libraries the package names (mxkit_LIBRARIES_DIR).
+# mxkit::mxkit, and check that libmxkit finds the libraries the package names (mxkit_LIBRARIES_DIR).
 cmake_minimum_required(VERSION 3.25)
 project(mxkit_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)

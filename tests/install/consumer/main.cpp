@@ -1,50 +1,48 @@
-// Reads a document and lints two with only the libraries of mxkit_LIBRARIES_DIR: a stdlib node resolves
-// (no finding), a made-up one is spec/unknown-node. Prints what it found; exit 1 when anything is off.
+// A studio program linking the installed libmxkit through its facade (mxkit/mxkit.h): the embedded
+// libraries it finds by itself must be the package's mxkit_LIBRARIES_DIR; with them a stdlib node lints
+// clean and evaluates, a made-up node is spec/unknown-node. Prints what it found; exit 1 when anything is off.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "mxkit/io/reader.h"
-#include "mxkit/lint/linter.h"
+#include "mxkit/mxkit.h"
 #include "mxkit/version.h"
 
 namespace fs = std::filesystem;
 
-static int errorsAndPrint(mxkit::lint::Linter& linter, const fs::path& file, const char* text) {
-    std::ofstream(file) << text;
-    mxkit::lint::FileLint result = linter.lintFile(file);
-    if (result.fatal) {
-        std::printf("%s: fatal: %s\n", file.filename().c_str(), result.fatal->message.c_str());
-        return -1;
-    }
-    int errors = 0;
-    for (const mxkit::lint::Finding& f : result.findings) {
-        std::printf("%s: %s\n", file.filename().c_str(), f.diagnostic.code.c_str());
-        if (f.diagnostic.severity == mxkit::Severity::Error) errors++;
-    }
-    return errors;
-}
-
 int main(int argc, char** argv) {
-    mxkit::ReadResult r = mxkit::readDocumentFromString("<materialx version=\"1.39\"/>", "inline.mtlx");
-    if (!r.document) return 1;
-    std::printf("consumer linked mxkit %s, read version %s\n", MXKIT_VERSION, std::string(r.document->version()).c_str());
-    std::printf("libraries: %s\n", CONSUMER_LIBRARIES_DIR);
+    std::printf("consumer linked mxkit %s, runs %s, reads MaterialX %s\n", MXKIT_VERSION, mxkit::version().c_str(),
+                mxkit::materialxVersion().c_str());
+    std::optional<fs::path> found = mxkit::librariesFolder();
+    std::printf("libraries: %s (package: %s)\n", found ? found->c_str() : "none", CONSUMER_LIBRARIES_DIR);
+    bool same = found && fs::equivalent(*found, CONSUMER_LIBRARIES_DIR);
+
+    mxkit::Libraries libraries;
+    for (const mxkit::Diagnostic& d : libraries.diagnostics()) std::printf("%s\n", mxkit::formatDiagnostic(d).c_str());
 
     fs::path work = argc > 1 ? fs::path(argv[1]) : fs::temp_directory_path();
-    mxkit::lint::LintOptions options;
-    options.useDefaultLibraries = false;  // only what the package says
-    options.useConfig = false;
-    options.libraries = {CONSUMER_LIBRARIES_DIR};
-    mxkit::lint::Linter linter(options);
-    int good = errorsAndPrint(linter, work / "good.mtlx",
-                              "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
-                              "  <add name=\"sum\" type=\"float\"><input name=\"in1\" type=\"float\" value=\"1\"/></add>\n"
-                              "</materialx>\n");
-    int bad = errorsAndPrint(linter, work / "bad.mtlx",
-                             "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
-                             "  <no_such_node name=\"n\" type=\"float\"/>\n</materialx>\n");
-    std::printf("good: %d error(s), bad: %d error(s)\n", good, bad);
-    return good == 0 && bad > 0 ? 0 : 1;
+    fs::path good = work / "good.mtlx";
+    std::ofstream(good) << "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                           "  <multiply name=\"m\" type=\"float\">\n"
+                           "    <input name=\"in1\" type=\"float\" value=\"0.5\"/>\n"
+                           "    <input name=\"in2\" type=\"float\" value=\"0.25\"/>\n"
+                           "  </multiply>\n</materialx>\n";
+    mxkit::LintReport clean = mxkit::lintFiles({good});
+    mxkit::LintReport bad = mxkit::lintString("<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                                              "  <no_such_node name=\"n\" type=\"float\"/>\n</materialx>\n",
+                                              work / "bad.mtlx");
+    for (const mxkit::LintReport* report : {&clean, &bad}) {
+        if (report->fatal) std::printf("fatal: %s\n", mxkit::formatDiagnostic(*report->fatal).c_str());
+        for (const mxkit::LintFinding& f : report->findings) std::printf("%s\n", mxkit::formatDiagnostic(f.diagnostic).c_str());
+    }
+    std::printf("good: %zu error(s), bad: %zu error(s)\n", clean.errors(), bad.errors());
+
+    mxkit::Evaluation value = mxkit::evaluate(good, "m", {}, libraries);
+    for (const mxkit::Diagnostic& d : value.diagnostics) std::printf("%s\n", mxkit::formatDiagnostic(d).c_str());
+    std::string text = value.ok && value.outputs.size() == 1 ? value.outputs[0].text : "nothing";
+    std::printf("m = %s\n", text.c_str());
+    bool ok = same && libraries.ok() && !clean.fatal && clean.errors() == 0 && !bad.fatal && bad.errors() > 0 &&
+              value.ok && text == "0.125";
+    return ok ? 0 : 1;
 }
