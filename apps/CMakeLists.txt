@@ -3,7 +3,8 @@ add_library(mxkit_cli STATIC common/cli.cpp common/heap.cpp)
 target_include_directories(mxkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mxkit_cli PUBLIC mxkit::mxkit fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-foreach(tool mxlint mxflatten mxeval mxbake mxdiff)
+set(MXKIT_TOOLS mxlint mxflatten mxeval mxbake mxdiff)
+foreach(tool ${MXKIT_TOOLS})
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE mxkit_cli)
   # Installed tools find libmxkit in ../lib.
@@ -15,11 +16,12 @@ endforeach()
 # into build/share/cli/ and installed where man, bash-completion, zsh and fish look for them.
 set(MXKIT_CLI_DOCS_DIR ${PROJECT_BINARY_DIR}/share/cli)
 set(cli_docs)
-foreach(tool mxlint mxflatten mxeval mxbake)
+foreach(tool ${MXKIT_TOOLS})
   set(outputs ${MXKIT_CLI_DOCS_DIR}/${tool}.1 ${MXKIT_CLI_DOCS_DIR}/${tool}.bash
               ${MXKIT_CLI_DOCS_DIR}/_${tool} ${MXKIT_CLI_DOCS_DIR}/${tool}.fish)
   add_custom_command(OUTPUT ${outputs}
     COMMAND sh ${PROJECT_SOURCE_DIR}/cmake/cli-docs.sh $<TARGET_FILE:${tool}> ${tool} ${PROJECT_VERSION} ${MXKIT_CLI_DOCS_DIR}
+            "${MXKIT_TOOLS}"
     DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/cmake/cli-docs.sh ${PROJECT_SOURCE_DIR}/cmake/cli-docs.awk
     COMMENT "Man page and completions of ${tool}" VERBATIM)
   list(APPEND cli_docs ${outputs})

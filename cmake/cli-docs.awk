@@ -1,6 +1,6 @@
 # Turns a tool's CLI11 --help text into its man page or a shell completion, so that both say exactly what
 # the tool's own option definitions say. Run by cmake/cli-docs.sh at build time:
-#   awk -v tool=mxlint -v output=man|bash|zsh|fish -v version=0.1.0 -f cli-docs.awk HELP.txt
+#   awk -v tool=mxlint -v output=man|bash|zsh|fish -v version=0.1.0 -v tools="mxlint mxeval ..." -f cli-docs.awk HELP.txt
 #
 # The --help layout CLI11 prints (and this reads):
 #   description paragraphs, then "Usage: TOOL ...", then "Positionals:" and "Options:" blocks where each
@@ -92,7 +92,7 @@ function option_heading(i,    names, n, k, out, c) {
     return out
 }
 
-function print_man(    i, verbatim, others, t) {
+function print_man(    i, n, verbatim, others, t) {
     printf ".TH %s 1 \"\" \"mxkit %s\" \"mxkit manual\"\n", toupper(tool), version
     print ".\\\" Generated from `" tool " --help` by cmake/cli-docs.awk; edit the tool's option text instead."
     print ".SH NAME"
@@ -137,8 +137,8 @@ function print_man(    i, verbatim, others, t) {
     print "The documentation and the JSON Schemas of the files the tools read and write."
     print ".SH SEE ALSO"
     others = ""
-    split("mxlint mxflatten mxeval mxbake", t, " ")
-    for (i = 1; i <= 4; i++) if (t[i] != tool) others = others (others == "" ? "" : ", ") "\\fB" t[i] "\\fR(1)"
+    n = split(tools, t, " ")
+    for (i = 1; i <= n; i++) if (t[i] != tool) others = others (others == "" ? "" : ", ") "\\fB" t[i] "\\fR(1)"
     print others
 }
 

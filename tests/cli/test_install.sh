@@ -13,7 +13,7 @@ for f in bin/mxlint bin/mxflatten bin/mxeval bin/mxbake include/mxkit/mxkit.h in
          lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so share/mxkit/libraries/stdlib/stdlib_defs.mtlx \
          share/mxkit/libraries/naming_exceptions.txt share/mxkit/schemas/lint-report.schema.json \
          share/mxkit/docs/lint.md share/mxkit/docs/rules share/doc/mxkit/LICENSE \
-         share/man/man1/mxlint.1 share/man/man1/mxflatten.1 share/man/man1/mxeval.1 share/man/man1/mxbake.1 \
+         share/man/man1/mxlint.1 share/man/man1/mxflatten.1 share/man/man1/mxeval.1 share/man/man1/mxbake.1 share/man/man1/mxdiff.1 \
          share/bash-completion/completions/mxlint share/zsh/site-functions/_mxlint \
          share/fish/vendor_completions.d/mxlint.fish; do
   [ -e "$prefix/$f" ] && ok || fail "$f is not installed"
@@ -70,7 +70,7 @@ expect_rc 0
 expect_out "^--format$"
 expect_out "^sarif$"
 [ ! -s "$WORK/stderr" ] && ok || fail "the bash completion printed errors"
-for tool in mxflatten mxeval mxbake; do
+for tool in mxflatten mxeval mxbake mxdiff; do
   current="bash completion of $tool"
   bash -c '. "$1"; COMP_WORDS=("$2" --vers); COMP_CWORD=1; "_$2"; printf "%s\n" "${COMPREPLY[@]}"' sh \
     "$prefix/share/bash-completion/completions/$tool" "$tool" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
@@ -78,7 +78,7 @@ for tool in mxflatten mxeval mxbake; do
   expect_out "^--version$"
 done
 # No zsh here: its completions are checked for balanced quoting, which bash parses the same way.
-for tool in mxlint mxflatten mxeval mxbake; do
+for tool in mxlint mxflatten mxeval mxbake mxdiff; do
   current="zsh completion of $tool"
   head -n 1 "$prefix/share/zsh/site-functions/_$tool" | grep -qx "#compdef $tool" && ok || fail "no #compdef line"
   bash -n "$prefix/share/zsh/site-functions/_$tool" 2>"$WORK/stderr" && ok || fail "unbalanced quoting"
