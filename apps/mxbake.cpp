@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
     LibraryRootOptions rootOptions;
     rootOptions.useDefaultLibraries = !noDefaultLibraries;
     for (const std::string& l : libraryFolders) {
-        if (!std::filesystem::is_directory(l, ec)) return usageError("--library '" + l + "' is not a folder");
+        if (!isLibraryRoot(l)) return usageError("--library '" + l + "' is not a folder or an archive");
         rootOptions.extraRoots.emplace_back(l);
     }
     if (!noDefaultLibraries && !embeddedLibraryRoot())

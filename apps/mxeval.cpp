@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
     for (const auto& root : libraryRoots(rootOptions)) searchPath.addLibraryRoot(root);
     for (const std::string& l : libraries) {
         std::error_code ec;
-        if (!std::filesystem::is_directory(l, ec)) {
-            fmt::print(stderr, "mxeval: error: --library '{}' is not a folder\n", l);
+        if (!isLibraryRoot(l)) {
+            fmt::print(stderr, "mxeval: error: --library '{}' is not a folder or an archive\n", l);
             return cli::kExitUsage;
         }
     }

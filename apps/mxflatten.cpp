@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     for (const std::string& folder : paths)
         if (!fs::is_directory(folder, ec)) return usage("'" + folder + "' is not a folder");
     for (const std::string& folder : libraries)
-        if (!fs::is_directory(folder, ec) && !(isArchivePath(folder) && fs::is_regular_file(folder, ec)))
+        if (!isLibraryRoot(folder))
             return usage("'" + folder + "' is not a folder or an archive");
     for (const std::string* target : {&output, &packageDir}) {
         if (target->empty()) continue;

@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
     for (const std::string& p : paths) options.paths.emplace_back(p);
     for (const std::string& l : libraries) {
         std::error_code ec;
-        if (!fs::is_directory(l, ec)) return usageError(fmt::format("--library: '{}' is not a folder", l));
+        if (!isLibraryRoot(l)) return usageError(fmt::format("--library: '{}' is not a folder or an archive", l));
         options.libraries.emplace_back(l);
     }
     options.useDefaultLibraries = !noDefaultLibraries;

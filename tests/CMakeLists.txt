@@ -18,7 +18,7 @@ endif()
 # Unit tests: small, self-contained, no corpus.
 file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
-target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest nlohmann_json::nlohmann_json)
+target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}")
 # ctest takes a ';' in a test case's name as a list separator: the case becomes two entries whose filters

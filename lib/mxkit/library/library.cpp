@@ -11,6 +11,7 @@
 
 #include <sys/stat.h>
 
+#include "mxkit/archive/file_tree.h"
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/library/document_index.h"
 #include "mxkit/resolve/canonical_path.h"
@@ -40,8 +41,7 @@ struct CachedRead {
     std::shared_future<LibraryRead> read;
 };
 
-LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
-    ReadResult read = readDocumentFromFile(file, limits);
+LibraryRead fromRead(ReadResult read) {
     LibraryRead result;
     result.read.diagnostics = std::move(read.diagnostics);
     if (read.document) {
@@ -52,6 +52,25 @@ LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits
         result.index = indexDocument(*result.read.document);
     }
     return result;
+}
+
+LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits) {
+    return fromRead(readDocumentFromFile(file, limits));
+}
+
+// An entry of an archive root: read from memory, not cached (the archive has no stamp per entry).
+LibraryRead readArchiveFile(const FileTree& archive, const std::filesystem::path& file, const ReadLimits& limits) {
+    std::string name = file.lexically_relative(archive.root()).generic_string(), why;
+    std::optional<std::string> bytes = archive.read(name, &why);
+    if (!bytes) {
+        SourceLocation where;
+        where.file = std::make_shared<const std::string>(file.string());
+        LibraryRead failed;
+        failed.read.diagnostics.push_back({Severity::Error, "library/archive", why, where, {}});
+        return failed;
+    }
+    if (limits.maxFileBytes && bytes->size() > limits.maxFileBytes) return readFile(file, limits);  // reports the limit
+    return fromRead(readDocumentFromString(*bytes, file.string(), limits));
 }
 
 std::mutex& cacheMutex() {
@@ -137,6 +156,23 @@ void LibrarySet::report(Severity severity, std::string code, std::string message
 
 bool LibrarySet::addRoot(const std::filesystem::path& directory) {
     std::error_code ec;
+    if (isArchivePath(directory) && std::filesystem::is_regular_file(directory, ec)) {
+        Diagnostics refused;
+        std::optional<FileTree> archive = FileTree::open(directory, refused);
+        for (Diagnostic& d : refused) {
+            d.code = "library/archive";
+            d.message = "library archive refused: " + d.message;
+            diagnostics_.push_back(std::move(d));
+        }
+        if (!archive) return false;
+        roots_.push_back(directory);
+        for (const std::string& name : archive->files()) {
+            if (std::filesystem::path(name).extension() != ".mtlx") continue;
+            std::vector<std::filesystem::path> chain;
+            loadFile(archive->displayPath(name), directory, {}, chain, &*archive);
+        }
+        return true;
+    }
     if (!std::filesystem::is_directory(directory, ec)) {
         SourceLocation where;
         where.file = std::make_shared<const std::string>(directory.string());
@@ -193,11 +229,13 @@ void LibrarySet::addIndexedDocument(const Document& doc, std::shared_ptr<const D
 }
 
 void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
-                          const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain) {
-    std::filesystem::path canonical = canonicalPath(file);
+                          const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain,
+                          const FileTree* archive) {
+    // (An archive's entry exists on no disk: its name is normal already, and nothing is resolved.)
+    std::filesystem::path canonical = archive ? file.lexically_normal() : canonicalPath(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
-    LibraryRead libraryRead = readLibraryFile(file, options_.limits);
+    LibraryRead libraryRead = archive ? readArchiveFile(*archive, file, options_.limits) : readLibraryFile(file, options_.limits);
     SharedRead& read = libraryRead.read;
     for (Diagnostic& d : read.diagnostics) {
         if (includedAt.known()) d.related.push_back({"included from here", includedAt});
@@ -244,7 +282,18 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
                    child.location);
             continue;
         }
-        std::optional<std::filesystem::path> target = options_.searchPath.find(href, &here);
+        std::optional<std::filesystem::path> target;
+        const FileTree* targetArchive = nullptr;
+        if (archive) {
+            // Beside the including entry, inside the archive, before the search path.
+            std::filesystem::path inside = (here / href).lexically_normal();
+            std::string name = inside.lexically_relative(archive->root()).generic_string();
+            if (name.rfind("..", 0) != 0 && archive->isFile(name)) {
+                target = inside;
+                targetArchive = archive;
+            }
+        }
+        if (!target) target = options_.searchPath.find(href, &here);
         if (!target) {
             report(Severity::Error, "xinclude/unresolved",
                    "cannot find included file '" + href + "' (looked beside '" + here.string() +
@@ -252,14 +301,14 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
                    child.location);
             continue;
         }
-        std::filesystem::path targetCanonical = canonicalPath(*target);
+        std::filesystem::path targetCanonical = targetArchive ? target->lexically_normal() : canonicalPath(*target);
         if (std::find(chain.begin(), chain.end(), targetCanonical) != chain.end()) {
             // Harmless for loading (the file is taken once already) but a sign of a tangled library.
             report(Severity::Warning, "xinclude/cycle",
                    "'" + href + "' is already being loaded: the library's includes form a cycle", child.location);
             continue;
         }
-        loadFile(*target, root, child.location, chain);
+        loadFile(*target, root, child.location, chain, targetArchive);
     }
     chain.pop_back();
 }
@@ -325,6 +374,11 @@ const LibraryFile* LibrarySet::fileOf(const Element* element) const {
     for (const ElementRange& range : ranges_)
         if (!before(element, range.begin) && before(element, range.end)) return range.file;
     return nullptr;
+}
+
+bool isLibraryRoot(const std::filesystem::path& path) {
+    std::error_code ec;
+    return std::filesystem::is_directory(path, ec) || (isArchivePath(path) && std::filesystem::is_regular_file(path, ec));
 }
 
 std::vector<std::filesystem::path> libraryRoots(const LibraryRootOptions& options) {

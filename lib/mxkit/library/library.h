@@ -44,6 +44,7 @@ struct LibraryFile {
 };
 
 struct DocumentIndex;  // document_index.h
+class FileTree;       // archive/file_tree.h
 
 // NodeDef and ImplementationDef records belong to the document they were read from and are shared by every
 // set that loads it (document_index.h); LibrarySet::fileOf(record.element) gives the file in a set.
@@ -112,6 +113,8 @@ public:
     LibrarySet& operator=(LibrarySet&&) = default;
 
     // Loads every .mtlx file below `directory` (and what they include). False when it is not a folder.
+    // An archive (.zip/.mtlz, archive/archive.h) is a root too: it is checked and read in memory, never
+    // unpacked, its files named "<archive>/<entry>"; a hostile archive is refused (library/archive) whole.
     bool addRoot(const std::filesystem::path& directory);
     // Loads one file (and what it includes), e.g. a definitions file outside any root.
     bool addFile(const std::filesystem::path& file);
@@ -181,8 +184,11 @@ public:
     std::vector<std::string> matchingTargets(std::string_view target) const;
 
 private:
+    // `archive`: the root is that archive, and `file` names one of its entries (its includes are looked
+    // for in it first).
     void loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
-                  const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain);
+                  const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain,
+                  const FileTree* archive = nullptr);
     // addDocument and addBorrowedDocument: a file of the set with no path of its own to load.
     void addIndexedDocument(const Document& document, std::shared_ptr<const DocumentIndex> index);
     // Files entry `entry` of `index` in the set's indexes, unless its name is taken.
@@ -258,6 +264,9 @@ struct SharedRead {
 // size and modification time; nothing when no library set has read it. The linter lints a library's own
 // files from it rather than reading them once more.
 std::optional<SharedRead> sharedLibraryRead(const std::filesystem::path& file, const ReadLimits& limits);
+
+// Whether a path can be a library root (--library): a folder, or an archive file (.zip/.mtlz).
+bool isLibraryRoot(const std::filesystem::path& path);
 
 // The library roots a tool loads, in order: the embedded root (embeddedLibraryRoot()) unless
 // `useDefaultLibraries` is false (--no-default-libraries), then `extraRoots` (each --library DIR) in order.
