@@ -45,10 +45,13 @@ expect_err "does not exist"
 run "--package into a folder that does not exist" mxflatten "$WORK/src/m.mtlx" --package "$WORK/no/such/pkg"
 expect_rc 2
 [ ! -e "$WORK/no" ] && ok || fail "a folder was created"
-run "--package FILE.mtlz is not there yet" mxflatten "$WORK/src/m.mtlx" --package "$WORK/p.mtlz"
+run "a library folder without --package" mxflatten "$LIBS/studiolib" -o "$WORK/a.mtlx"
 expect_rc 2
-expect_err "not available in this version"
-[ ! -e "$WORK/p.mtlz" ] && ok || fail "something was written"
+expect_err "packaged with --package OUT"
+run "--target with a document" mxflatten "$WORK/src/m.mtlx" --package "$WORK/p" --target genglsl
+expect_rc 2
+expect_err "go with --package of a library folder"
+[ ! -e "$WORK/p" ] && ok || fail "something was written"
 run "--allow-missing without --package" mxflatten "$WORK/src/m.mtlx" -o "$WORK/a.mtlx" --allow-missing
 expect_rc 2
 
@@ -134,6 +137,78 @@ expect_rc 0
 run "missing file with -o is a warning" mxflatten "$WORK/src/gone.mtlx" -o "$WORK/out/gone.mtlx" --path "$LIBS"
 expect_rc 0
 expect_err "warning: file 'tex/gone.png' is not found"
+
+# Material packages as archives: deterministic, checked by mxlint in memory, refused when taken.
+run "material package as .mtlz" mxflatten "$WORK/src/m.mtlx" --package "$WORK/m.mtlz" --path "$LIBS"
+expect_rc 0
+run "the same again, as .zip" mxflatten "$WORK/src/m.mtlx" --package "$WORK/m2.zip" --path "$LIBS"
+expect_rc 0
+cmp -s "$WORK/m.mtlz" "$WORK/m2.zip" && ok || fail "the same inputs gave different archives"
+run "mxlint checks the material archive" mxlint "$WORK/m.mtlz" --library "$LIBS"
+expect_rc 0
+run "an existing archive without --force" mxflatten "$WORK/src/m.mtlx" --package "$WORK/m.mtlz" --path "$LIBS"
+expect_rc 2
+expect_err "exists; give --force"
+mkdir -p "$WORK/folder.zip"
+run "a folder named x.zip is never written into" mxflatten "$WORK/src/m.mtlx" --package "$WORK/folder.zip" --path "$LIBS"
+expect_rc 2
+expect_err "is not a file"
+
+# Library packages: studiolib for all targets and for one, as a folder and an archive.
+run "library package, all targets" mxflatten "$LIBS/studiolib" --package "$WORK/lib"
+expect_rc 0
+[ -f "$WORK/lib/studiolib/genglsl/mx_studio_tint_color3.glsl" ] && ok || fail "the genglsl source is not packaged"
+[ ! -e "$WORK/lib/studiolib/studiolib_mtls.mtlx" ] && ok || fail "a document that defines nothing was packaged"
+grep -q '"name": "studiolib"' "$WORK/lib/manifest.json" && ok || fail "the manifest does not name the library"
+run "library package, genosl only, as .mtlz" mxflatten "$LIBS/studiolib" --package "$WORK/lib.mtlz" --target genosl
+expect_rc 0
+run "the same again" mxflatten "$LIBS/studiolib" --package "$WORK/lib2.mtlz" --target genosl
+cmp -s "$WORK/lib.mtlz" "$WORK/lib2.mtlz" && ok || fail "the same inputs gave different archives"
+run "mxlint checks the library folder package" mxlint "$WORK/lib"
+expect_rc 0
+run "mxlint checks the library archive" mxlint "$WORK/lib.mtlz"
+expect_rc 0
+printf 'tint' > "$WORK/tint.mtlx"
+cat > "$WORK/tint.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <studio_tint name="t" type="color3"><input name="in" type="color3" value="0.5, 0.25, 1.0" /></studio_tint>
+</materialx>
+XML
+run "mxeval with the original library" mxeval "$WORK/tint.mtlx" t --library "$LIBS"
+expect_rc 0
+cp "$WORK/stdout" "$WORK/original.txt"
+run "mxeval with --library pkg.mtlz" mxeval "$WORK/tint.mtlx" t --library "$WORK/lib.mtlz"
+expect_rc 0
+cmp -s "$WORK/stdout" "$WORK/original.txt" && ok || fail "the archive evaluates otherwise than the original"
+run "mxeval with --library pkg/" mxeval "$WORK/tint.mtlx" t --library "$WORK/lib"
+cmp -s "$WORK/stdout" "$WORK/original.txt" && ok || fail "the folder package evaluates otherwise than the original"
+# Tampered, then an archive of it: mxlint reports both.
+printf 'x' >> "$WORK/lib/studiolib/studiolib_ng.mtlx"
+run "mxlint: a tampered library package" mxlint "$WORK/lib"
+expect_rc 1
+expect_out "package/hash-mismatch"
+printf 'not a zip' > "$WORK/bogus.zip"
+run "mxlint: an archive that is no zip" mxlint "$WORK/bogus.zip"
+expect_rc 2
+expect_err "not a readable zip archive"
+run "--library: an archive that is no zip" mxeval "$WORK/tint.mtlx" t --library "$WORK/bogus.zip"
+expect_rc 1
+expect_err "library archive refused"
+# A library with a layout error (an implementation source that is missing) is refused, located.
+mkdir -p "$WORK/badlib"
+cp -r "$LIBS/studiolib" "$WORK/badlib/studiolib"
+rm "$WORK/badlib/studiolib/genglsl/mx_studio_tint_color3.glsl"
+run "a library with layout errors is refused" mxflatten "$WORK/badlib/studiolib" --package "$WORK/badpkg"
+expect_rc 1
+expect_err "studiolib_genglsl_impl.mtlx:[0-9]+:[0-9]+: error: .*\\[layout/source-missing\\]"
+expect_err "give --allow-lint-errors"
+[ ! -e "$WORK/badpkg" ] && ok || fail "a refused library was packaged"
+run "--allow-lint-errors lets the lint pass; the missing source still stops it" mxflatten "$WORK/badlib/studiolib" --package "$WORK/badpkg" --allow-lint-errors
+expect_rc 1
+expect_err "warning: .*\\[layout/source-missing\\]"
+expect_err "implementation source 'mx_studio_tint_color3.glsl' does not exist"
+[ ! -e "$WORK/badpkg" ] && ok || fail "a refused library was packaged"
 
 # A filename escaping upwards stays inside the package.
 mkdir -p "$WORK/deep/a/b"
