@@ -98,7 +98,9 @@ TEST_CASE("archive: hostile archives are refused with a message") {
     std::string bytes = readText(twice);
     for (std::size_t at; (at = bytes.find("lib/b.mtlx")) != std::string::npos;) bytes.replace(at, 10, "lib/a.mtlx");
     std::ofstream(twice, std::ios::binary | std::ios::trunc) << bytes;
-    CHECK(refusal(twice) == "entry 'lib/a.mtlx' appears twice");
+    CHECK(refusal(twice) == "two of its entries have the same name");
+    // The same name spelled twice ("lib/./c.mtlx", "lib/c.mtlx") gets past libzip, not past the reader.
+    CHECK(refusal(make("spelled.zip", {{"lib/c.mtlx", kDoc}, {"lib/./c.mtlx", kDoc}})) == "entry 'lib/./c.mtlx' appears twice");
     tree.write("not-a-zip.zip", "just text");
     CHECK(refusal(tree / "not-a-zip.zip").rfind("not a readable zip archive", 0) == 0);
 }

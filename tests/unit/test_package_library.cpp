@@ -119,6 +119,7 @@ TEST_CASE("library package: for one target, the other targets' implementations s
 
 TEST_CASE("library package: GLSL #include of a file beside the source is packaged, a missing source refuses") {
     TempTree tree;
+    fs::create_directories(tree / "src");
     fs::copy(studiolib(), tree / "src/studiolib", fs::copy_options::recursive);
     tree.write("src/studiolib/genglsl/mx_studio_tint_color3.glsl",
                "#include \"lib/studio_helpers.glsl\"\n#include \"stdlib/genglsl/lib/mx_elsewhere.glsl\"\n" +
@@ -140,6 +141,7 @@ TEST_CASE("library package: GLSL #include of a file beside the source is package
 
 TEST_CASE("library package: the same inputs give byte-identical archives, the definitions file first") {
     TempTree tree;
+    fs::create_directories(tree / "src");
     fs::copy(studiolib(), tree / "src/studiolib", fs::copy_options::recursive);
     package(tree / "src/studiolib", tree / "a.mtlz");
     // Other modification times, another output name: the same bytes.
@@ -172,7 +174,7 @@ TEST_CASE("library package: a folder and an archive load as a library that evalu
         LibrarySet packaged = librariesWith(root);
         CHECK(errorsOf(packaged.diagnostics()).empty());
         REQUIRE(packaged.nodeDef("ND_studio_tint_color3"));
-        for (const std::string& path : {"t", "b"})
+        for (const char* path : {"t", "b"})
             for (std::array<float, 2> uv : {std::array<float, 2>{0.1f, 0.2f}, {0.7f, 0.45f}})
                 CHECK(evaluate(*read.document, path, packaged, uv) == evaluate(*read.document, path, original, uv));
     }
@@ -187,7 +189,7 @@ TEST_CASE("library package: broken one way at a time, mxlint reports it in the f
     };
     std::vector<Case> cases{
         {"a missing source file", [](const fs::path& p) { fs::remove(p / "studiolib/genglsl/mx_studio_tint_color3.glsl"); },
-         "package/missing-file package/missing-file "},
+         "package/missing-file "},  // once, where the implementation names it
         {"a tampered file",
          [](const fs::path& p) {
              std::string text = readText(p / "studiolib/studiolib_ng.mtlx");

@@ -126,6 +126,8 @@ ArchiveReader::Opened ArchiveReader::open(const fs::path& file, const ArchiveLim
     // size hidden in a local header is a classic trick).
     zip_t* archive = zip_open(file.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code);
     if (!archive) {
+        // libzip itself refuses a central directory naming one entry twice.
+        if (code == ZIP_ER_EXISTS) return refuse("two of its entries have the same name");
         zip_error_t error;
         zip_error_init_with_code(&error, code);
         std::string message = fmt::format("not a readable zip archive: {}", zip_error_strerror(&error));
