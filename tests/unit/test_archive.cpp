@@ -56,7 +56,7 @@ const std::string kDoc = mtlx("  <nodedef name=\"ND_x\" node=\"x\"><output name=
 
 }  // namespace
 
-TEST_CASE("archive: written from the same files, the same bytes; read back entry by entry") {
+TEST_CASE("archive: written from the same files, the same bytes, read back entry by entry") {
     TempTree tree;
     fs::path a = tree.write("in/a.mtlx", kDoc), b = tree.write("in/tex/b.png", std::string(5000, 'p'));
     REQUIRE_FALSE(writeArchive(tree / "one.zip", {{"a.mtlx", a}, {"tex/b.png", b}}));
