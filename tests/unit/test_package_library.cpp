@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "flatten_helpers.h"
+#include <nlohmann/json.hpp>
 
 #include "mxkit/archive/archive.h"
 #include "mxkit/archive/sha256.h"
@@ -220,4 +221,37 @@ TEST_CASE("library package: broken one way at a time, mxlint reports it in the f
         std::vector<lint::Finding> inArchive = lintPackage(archive);
         CHECK_MESSAGE(rules(inArchive) == c.expected, describe(inArchive));
     }
+}
+
+TEST_CASE("library package: its definitions file may include the package's files, not others; its manifest's library is checked") {
+    TempTree tree;
+    package(studiolib(), tree / "pkg");
+    // Re-state an edited file in the manifest, so that only the edit's own finding remains.
+    auto relist = [&](const std::string& path) {
+        std::string text = readText(tree / "pkg" / path), manifest = readText(tree / "pkg/manifest.json");
+        nlohmann::json json = nlohmann::json::parse(manifest);
+        for (nlohmann::json& entry : json["files"])
+            if (entry["path"] == path) {
+                entry["size"] = text.size();
+                entry["sha256"] = sha256Hex(text);
+            }
+        tree.write("pkg/manifest.json", json.dump(2));
+    };
+    std::string defs = readText(tree / "pkg/studiolib/studiolib_defs.mtlx");
+    std::string include = "<xi:include href=\"studiolib_ng.mtlx\" />";
+    REQUIRE(defs.find(include) != std::string::npos);
+    defs.replace(defs.find(include), include.size(), include + "<xi:include href=\"elsewhere.mtlx\" />");
+    tree.write("pkg/studiolib/studiolib_defs.mtlx", defs);
+    relist("studiolib/studiolib_defs.mtlx");
+    std::vector<lint::Finding> findings = lintPackage(tree / "pkg");
+    REQUIRE_MESSAGE(findings.size() == 1, describe(findings));
+    CHECK(findings[0].diagnostic.code == "package/xinclude");
+    CHECK(findings[0].diagnostic.message == "the packaged document still includes 'elsewhere.mtlx'");
+
+    std::string manifest = readText(tree / "pkg/manifest.json");
+    nlohmann::json json = nlohmann::json::parse(manifest);
+    json["library"].erase("targets");
+    tree.write("pkg/manifest.json", json.dump(2));
+    findings = lintPackage(tree / "pkg");
+    CHECK(rules(findings) == "package/manifest package/xinclude ");
 }
