@@ -173,6 +173,7 @@ ArchiveReader::Opened ArchiveReader::open(const fs::path& file, const ArchiveLim
         if (size > limits.ratioExemptBytes && size / std::max<std::uint64_t>(compressed, 1) > limits.maxRatio)
             return refuse(fmt::format("entry '{}' inflates {} bytes to {}, more than {} times (a zip bomb)", name,
                                       compressed, size, limits.maxRatio));
+        reader.byName_.emplace(normal, reader.entries_.size());
         reader.entries_.push_back({normal, size});
         reader.indexes_.push_back(i);
     }
@@ -181,10 +182,8 @@ ArchiveReader::Opened ArchiveReader::open(const fs::path& file, const ArchiveLim
 }
 
 const ArchiveEntry* ArchiveReader::find(const std::string& name) const {
-    std::string normal = fs::path(name).lexically_normal().generic_string();
-    for (const ArchiveEntry& entry : entries_)
-        if (entry.name == normal) return &entry;
-    return nullptr;
+    auto found = byName_.find(fs::path(name).lexically_normal().generic_string());
+    return found == byName_.end() ? nullptr : &entries_[found->second];
 }
 
 std::optional<std::string> ArchiveReader::read(const std::string& name, std::string* error) const {

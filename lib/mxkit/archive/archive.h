@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,6 +75,7 @@ private:
     std::filesystem::path file_;
     std::vector<ArchiveEntry> entries_;
     std::vector<std::uint64_t> indexes_;  // libzip's index of each entry
+    std::map<std::string, std::size_t, std::less<>> byName_;  // entry by name: package lint asks for each
 };
 
 struct ArchiveReader::Opened {
