@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
 
     for (const std::string& l : libraries) {
         std::error_code ec;
-        if (!std::filesystem::is_directory(l, ec)) {
-            fmt::print(stderr, "mxeval: error: --library '{}' is not a folder\n", l);
+        if (!isLibraryRoot(l)) {
+            fmt::print(stderr, "mxeval: error: --library '{}' is not a folder or an archive\n", l);
             return cli::kExitUsage;
         }
     }
