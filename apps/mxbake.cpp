@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
                  "mxbake"};
     std::string file, element, elementOutput, output, resolution, size, format, depth, udims = "auto", samples = "1",
                                                                                      threads = "0", nameTemplate, report,
-                                                                                     progress = "auto", shard;
+                                                                                     progress = "auto", shard,
+                                                                                     geometry = "quad";
     std::vector<std::string> paths;
     bool noFold = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
@@ -50,6 +51,8 @@ int main(int argc, char** argv) {
     app.add_option("--format", format, "png, exr, tif or jpg (default: -o's extension for one image, else png)")->type_name("FMT");
     app.add_option("--depth", depth, "8, 16, half or float (default: 8, half for exr)")->type_name("D");
     app.add_option("--udims", udims, "auto, or a list of tiles: 1001,1002,...")->type_name("LIST");
+    app.add_option("--geometry", geometry, "quad: MaterialX's bake quad, position (2u-1, 2v-1, 0) (default); uv: position (u, v, 0)")
+        ->type_name("quad|uv");
     app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
     app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
@@ -104,6 +107,8 @@ int main(int argc, char** argv) {
         options.udims.emplace();
         for (const bake::UdimTile& t : *tiles) options.udims->push_back(t.udim);
     }
+    if (geometry == "uv") options.geometry = bake::BakeGeometry::Uv;
+    else if (geometry != "quad") return usageError("--geometry must be quad or uv, not '" + geometry + "'");
     if (!cli::parseInt(samples, options.samples) || options.samples < 1) return usageError("--samples '" + samples + "' is not a positive whole number");
     if (!cli::parseInt(threads, options.threads) || options.threads < 0) return usageError("--threads '" + threads + "' is not a whole number >= 0");
     if (!shard.empty()) {

@@ -26,12 +26,15 @@ run "the baked document reads cleanly" mxlint "$WORK/rel/marble_baked.mtlx"
 expect_rc 0
 
 # The baked document re-evaluates to the original: mxeval on its image node at texel centres
-# u = (x + 0.5) / W, v = 1 - (y + 0.5) / H against mxeval on the source graph. Float EXR holds the values
+# u = (x + 0.5) / W, v = 1 - (y + 0.5) / H against mxeval on the source graph at the same point of the bake
+# quad, position (2u - 1, 2v - 1, 0). Float EXR holds the values
 # (linear filtering at a texel centre returns the texel); 8-bit sRGB PNG is within half a code value times
 # the slope of sRGB decoding (at most 2.27): 1.14/255.
 # close A B TOL: every component of "a, b, c" A within TOL of B's.
 close() { awk -v a="$1" -v b="$2" -v tol="$3" 'BEGIN { n = split(a, x, ", "); m = split(b, y, ", "); if (n != m) exit 1;
   for (i = 1; i <= n; i++) { d = x[i] - y[i]; if (d < 0) d = -d; if (d > tol) exit 1 } }'; }
+# texel_pos X Y W H: the bake quad's position at the centre of texel (X, Y) of a WxH image.
+texel_pos() { awk -v x="$1" -v y="$2" -v w="$3" -v h="$4" 'BEGIN { printf "%.6f,%.6f,0", 2 * (x + 0.5) / w - 1, 1 - 2 * (y + 0.5) / h }'; }
 for depth in float 8; do
   if [ "$depth" = float ]; then fmt=exr tol=0.00001; else fmt=png tol=0.0045; fi
   run "bake marble to $fmt $depth for re-evaluation" mxbake "$MAT/marble.mtlx" -o "$WORK/rt_$fmt" --size 16x8 --format $fmt --depth $depth
@@ -39,7 +42,8 @@ for depth in float 8; do
   for xy in "0 0" "5 3" "15 7" "9 6"; do
     set -- $xy
     uv=$(awk -v x="$1" -v y="$2" 'BEGIN { printf "%.6f,%.6f", (x + 0.5) / 16, 1 - (y + 0.5) / 8 }')
-    run "original at $uv" mxeval "$MAT/marble.mtlx" NG_marble/base_color --uv "$uv"
+    pos=$(texel_pos "$1" "$2" 16 8)
+    run "original at $uv" mxeval "$MAT/marble.mtlx" NG_marble/base_color --uv "$uv" --position "$pos"
     expect_rc 0
     want=$out
     run "baked $fmt at $uv" mxeval "$WORK/rt_$fmt/marble_baked.mtlx" SR_marble_base_color --uv "$uv"
@@ -47,6 +51,25 @@ for depth in float 8; do
     close "$out" "$want" "$tol" && ok || fail "baked $out, original $want (tolerance $tol)"
   done
 done
+
+# --geometry uv bakes the unit square, position (u, v, 0): mxeval's default point.
+run "bake marble on the uv square" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/uvsq.exr" --size 16x8 --depth float --geometry uv
+expect_rc 0
+run "bake marble on the quad" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/quad.exr" --size 16x8 --depth float
+expect_rc 0
+cmp -s "$WORK/uvsq.exr" "$WORK/quad.exr" && fail "the two geometries gave the same marble" || ok
+# Texel (11, 3) of 16x8 is centred at uv (0.71875, 0.5625).
+run "the uv-square bake at one texel" mxbake "$MAT/marble.mtlx" -o "$WORK/uvdoc" --size 16x8 --format exr --depth float --geometry uv
+expect_rc 0
+run "its baked document there" mxeval "$WORK/uvdoc/marble_baked.mtlx" SR_marble_base_color --uv 0.71875,0.5625
+expect_rc 0
+baked=$out
+run "mxeval's default point there" mxeval "$MAT/marble.mtlx" NG_marble/base_color --uv 0.71875,0.5625
+expect_rc 0
+close "$baked" "$out" 0.00001 && ok || fail "uv-square bake $baked, mxeval $out"
+run "--geometry takes quad or uv" mxbake "$MAT/marble.mtlx" -o "$WORK/bad" --geometry sphere
+expect_rc 2
+expect_err "--geometry must be quad or uv"
 
 # One graph output to one image file, format from the extension.
 run "bake a graph output to an exr" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/one.exr" --size 40x20 --depth float
@@ -255,12 +278,12 @@ for xy in "0 0" "3 5" "7 7"; do
   uv=$(texel_uv "$1" "$2" 8 8)
   run "baked normal at $uv" mxeval "$WORK/read_normal.mtlx" img --uv "$uv"
   baked=$out
-  run "mxeval --resolution 8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --resolution 8
+  run "mxeval --resolution 8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --position "$(texel_pos "$1" "$2" 8 8)" --resolution 8
   expect_rc 0
   close "$out" "$baked" 0.00001 && ok || fail "mxeval $out, baked $baked"
-  run "mxeval --size 8x8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --size 8x8
+  run "mxeval --size 8x8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --position "$(texel_pos "$1" "$2" 8 8)" --size 8x8
   close "$out" "$baked" 0.00001 && ok || fail "mxeval --size $out, baked $baked"
-  run "mxeval at the default resolution at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv"
+  run "mxeval at the default resolution at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --position "$(texel_pos "$1" "$2" 8 8)"
   close "$out" "$baked" 0.001 || differs=1
 done
 [ "$differs" = 1 ] && ok || fail "heighttonormal gives the same at 1024 as at 8: the resolution is not exercised"

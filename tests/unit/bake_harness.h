@@ -15,6 +15,7 @@
 
 
 #include "mxkit/bake/baker.h"
+#include "mxkit/eval/context.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/library/library.h"
 
@@ -77,6 +78,16 @@ inline std::string messages(const mxkit::bake::BakeResult& result) {
     std::string out;
     for (const mxkit::Diagnostic& d : result.diagnostics) out += mxkit::formatDiagnostic(d) + "\n";
     return out;
+}
+
+// The point a bake samples at the centre of texel (x, y) of a width x height image (tile 1001): its uv,
+// and its position on `geometry`, so that evaluation there gives the texel's value.
+inline mxkit::eval::EvalPoint texelCentre(int x, int y, int width, int height,
+                                          mxkit::bake::BakeGeometry geometry = mxkit::bake::BakeGeometry::Quad) {
+    mxkit::eval::EvalPoint p;
+    p.uv = {(static_cast<float>(x) + 0.5f) / static_cast<float>(width), 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(height)};
+    p.position = mxkit::bake::bakePosition(geometry, p.uv[0], p.uv[1], 0, 0);
+    return p;
 }
 
 // A nodegraph "g" whose output "out" is the texture coordinate.

@@ -70,8 +70,7 @@ float largestDifference(const eval::Program& baked, const eval::Program& origina
     float worst = 0.0f;
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) {
-            eval::EvalPoint p;
-            p.uv = {(static_cast<float>(x) + 0.5f) / kWidth, 1.0f - (static_cast<float>(y) + 0.5f) / kHeight};
+            eval::EvalPoint p = texelCentre(x, y, kWidth, kHeight);
             std::vector<float> a = eval::evaluateAt(baked, p).at(0), b = eval::evaluateAt(original, p).at(0);
             REQUIRE(a.size() == b.size());
             for (std::size_t c = 0; c < a.size(); ++c) worst = std::max(worst, std::fabs(a[c] - b[c]));
@@ -232,8 +231,7 @@ TEST_CASE("bake round trip: one output of a multi-output node, named by elementO
     REQUIRE(compiled.program);
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) {
-            eval::EvalPoint p;
-            p.uv = {(static_cast<float>(x) + 0.5f) / kWidth, 1.0f - (static_cast<float>(y) + 0.5f) / kHeight};
+            eval::EvalPoint p = texelCentre(x, y, kWidth, kHeight);
             CHECK(image.at(x, y, 0) == doctest::Approx(eval::evaluateAt(*compiled.program, p).at(0).at(0)).epsilon(1e-6));
         }
 }
@@ -257,8 +255,7 @@ TEST_CASE("bake round trip: a derivative node equals evaluation at the bake's re
     float atBakeResolution = 0.0f, atDefault = 0.0f;
     for (int y = 0; y < kSide; ++y)
         for (int x = 0; x < kSide; ++x) {
-            eval::EvalPoint p;
-            p.uv = {(static_cast<float>(x) + 0.5f) / kSide, 1.0f - (static_cast<float>(y) + 0.5f) / kSide};
+            eval::EvalPoint p = texelCentre(x, y, kSide, kSide);
             const std::vector<float> fine = eval::evaluateAt(program, p).at(0);  // 1024, the default
             p.resolution = {kSide, kSide};
             const std::vector<float> coarse = eval::evaluateAt(program, p).at(0);

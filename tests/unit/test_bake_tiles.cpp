@@ -128,3 +128,55 @@ TEST_CASE("bake: on 2 threads every tile of a many-tile image lands in its place
             CHECK(image.at(x, y, 1) == doctest::Approx(1.0 - (y + 0.5) / 200.0));
         }
 }
+
+TEST_CASE("bake: the default geometry is MaterialX's quad, --geometry uv the unit square, both at texel centres") {
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <position name="p" type="vector3" />
+    <normal name="n" type="vector3" />
+    <tangent name="t" type="vector3" />
+    <bitangent name="b" type="vector3" />
+    <output name="out" type="vector3" nodename="p" />
+    <output name="frame_n" type="vector3" nodename="n" />
+    <output name="frame_t" type="vector3" nodename="t" />
+    <output name="frame_b" type="vector3" nodename="b" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    for (BakeGeometry geometry : {BakeGeometry::Quad, BakeGeometry::Uv}) {
+        options.geometry = geometry;
+        BakeResult r = bakeGraph(doc, scratch.root / "p.exr", 4, 2, options);
+        REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+        Image image = readImage(scratch.root / "p.exr");
+        REQUIRE(image.channels == 3);
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 4; ++x) {
+                const double u = (x + 0.5) / 4.0, v = 1.0 - (y + 0.5) / 2.0;
+                INFO("texel " << x << "," << y << (geometry == BakeGeometry::Quad ? " quad" : " uv"));
+                CHECK(image.at(x, y, 0) == doctest::Approx(geometry == BakeGeometry::Quad ? 2 * u - 1 : u));
+                CHECK(image.at(x, y, 1) == doctest::Approx(geometry == BakeGeometry::Quad ? 2 * v - 1 : v));
+                CHECK(image.at(x, y, 2) == 0.0f);
+            }
+    }
+    // The frame of the quad, whichever geometry.
+    const std::pair<const char*, std::array<float, 3>> frames[] = {
+        {"g/frame_n", {0, 0, 1}}, {"g/frame_t", {1, 0, 0}}, {"g/frame_b", {0, 1, 0}}};
+    for (const auto& [output, axis] : frames) {
+        options.element = output;
+        options.output = scratch.root / "f.exr";
+        options.width = options.height = 2;
+        options.threads = 1;
+        options.foldConstants = false;
+        BakeResult r = bake::bake(doc, standardLibraries(), options);
+        REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+        Image image = readImage(scratch.root / "f.exr");
+        INFO(output);
+        for (int c = 0; c < 3; ++c) CHECK(image.at(1, 1, c) == axis[static_cast<std::size_t>(c)]);
+    }
+}
+
+TEST_CASE("bake: on the quad each UDIM tile spans [-1, 1] in position, as MaterialX draws one quad per tile") {
+    CHECK(bakePosition(BakeGeometry::Quad, 2.25f, 1.75f, 2, 1) == std::array<float, 3>{-0.5f, 0.5f, 0.0f});
+    CHECK(bakePosition(BakeGeometry::Uv, 2.25f, 1.75f, 2, 1) == std::array<float, 3>{2.25f, 1.75f, 0.0f});
+}

@@ -455,6 +455,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.grid = grid;
         request.udimU = job.tile.u;
         request.udimV = job.tile.v;
+        request.geometry = options.geometry;
         request.samples = options.samples;
         request.threads = threads;
         bool ok = renderTiles(request, [&](const Tile& tile) {

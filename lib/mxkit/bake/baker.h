@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mxkit/bake/image_writer.h"
+#include "mxkit/bake/tile_renderer.h"
 #include "mxkit/library/library.h"
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/document.h"
@@ -30,6 +31,7 @@ struct BakeOptions {
     std::optional<ImageFormat> format;  // none: from -o's extension for one image, else png
     std::optional<BitDepth> depth;      // none: the format's default
     std::optional<std::vector<int>> udims;  // none: auto (udims.h)
+    BakeGeometry geometry = BakeGeometry::Quad;  // where the baked square lies in object space
     int samples = 1;                 // N x N stratified samples per texel
     int threads = 0;                 // 0: every core
     std::string nameTemplate;        // empty: defaultNameTemplate (naming.h)

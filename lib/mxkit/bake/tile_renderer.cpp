@@ -19,9 +19,15 @@ void samplePoint(const RenderRequest& request, int x, int y, int sx, int sy, flo
     v = static_cast<float>(request.udimV + 1.0 - fy);
 }
 
+std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int udimU, int udimV) {
+    if (geometry == BakeGeometry::Uv) return {u, v, 0.0f};
+    // MaterialX draws the same quad for every UDIM tile: the position spans [-1, 1] over each tile.
+    return {2.0f * (u - static_cast<float>(udimU)) - 1.0f, 2.0f * (v - static_cast<float>(udimV)) - 1.0f, 0.0f};
+}
+
 namespace {
 
-// Geometry of one batch on the unit plane: position (u, v, 0), normal +Z, tangent +X, bitangent +Y.
+// Geometry of one batch on the plane z = 0: normal +Z, tangent +X, bitangent +Y; position by BakeGeometry.
 struct BatchGeometry {
     std::vector<float> texcoord = std::vector<float>(2 * eval::kBatchSize, 0.0f);
     std::vector<float> position = std::vector<float>(3 * eval::kBatchSize, 0.0f);
@@ -36,12 +42,13 @@ struct BatchGeometry {
         std::fill_n(tangent.begin(), B, 1.0f);
         std::fill_n(bitangent.begin() + B, B, 1.0f);
     }
-    void set(int lane, float u, float v) {
+    void set(const RenderRequest& request, int lane, float u, float v) {
         constexpr int B = eval::kBatchSize;
         texcoord[lane] = u;
         texcoord[B + lane] = v;
-        position[lane] = u;
-        position[B + lane] = v;
+        const std::array<float, 3> p = bakePosition(request.geometry, u, v, request.udimU, request.udimV);
+        position[lane] = p[0];
+        position[B + lane] = p[1];
     }
     eval::GeometryBatch batch(const TileGrid& grid) const {
         eval::GeometryBatch g;
@@ -81,7 +88,7 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
             const int tx = static_cast<int>(texel % tile.width), ty = static_cast<int>(texel / tile.width);
             float u, v;
             samplePoint(request, tile.x + tx, tile.y + ty, s % request.samples, s / request.samples, u, v);
-            geometry.set(lane, u, v);
+            geometry.set(request, lane, u, v);
         }
         runtime.run(batch, count);
         const float* out = runtime.output(request.output);

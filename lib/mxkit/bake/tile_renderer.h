@@ -9,6 +9,7 @@
 // Determinism: every texel is computed from its own sample points, and the points of a tile are grouped
 // into batches in a fixed order, so the values do not depend on which thread computed a tile or when.
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -39,11 +40,19 @@ struct Tile {
     std::vector<float> texels;
 };
 
+// The surface a bake samples. Both are the plane z = 0 with normal +Z, tangent +X, bitangent +Y over the
+// texture's uv square; they differ in where that square lies in object space.
+enum class BakeGeometry {
+    Quad,  // MaterialX's TextureBaker: position (2u - 1, 2v - 1, 0), the [-1, 1] square (u, v within the tile)
+    Uv,    // position (u, v, 0), the UDIM tile's offset included (mxeval's default point)
+};
+
 struct RenderRequest {
     const eval::Program* program = nullptr;
     std::size_t output = 0;      // which program output
     TileGrid grid;
     int udimU = 0, udimV = 0;    // the UDIM tile's integer uv offset (tile 1001: 0, 0)
+    BakeGeometry geometry = BakeGeometry::Quad;
     int samples = 1;             // samples x samples stratified sample points per texel, averaged
     int threads = 1;
     int window = 0;              // tiles in flight; 0: 4 per thread
@@ -55,6 +64,9 @@ using TileSink = std::function<bool(const Tile& tile)>;
 // The uv of sample (sx, sy) of texel (x, y) for a `samples`-per-side stratification. With one sample this
 // is the texel centre: u = (x + 0.5) / W, v = 1 - (y + 0.5) / H, plus the UDIM tile's offset.
 void samplePoint(const RenderRequest& request, int x, int y, int sx, int sy, float& u, float& v);
+
+// The object-space position of texture coordinate (u, v) on `geometry`, for the tile at (udimU, udimV).
+std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int udimU, int udimV);
 
 // Renders every tile; false when the sink stopped it.
 bool renderTiles(const RenderRequest& request, const TileSink& sink);
