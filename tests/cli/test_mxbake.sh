@@ -76,6 +76,21 @@ run "bake a graph output to an exr" mxbake "$MAT/marble.mtlx" NG_marble/base_col
 expect_rc 0
 [ -s "$WORK/one.exr" ] && ok || fail "no exr written"
 
+# A single-output bake writes its image even when the graph is uniform.
+cat >"$WORK/flat.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodegraph name="NG_flat">
+    <constant name="grey" type="float"><input name="value" type="float" value="0.5" /></constant>
+    <output name="out" type="float" nodename="grey" />
+  </nodegraph>
+</materialx>
+XML
+run "bake a constant graph output" mxbake "$WORK/flat.mtlx" NG_flat/out -o "$WORK/flat.png" --resolution 4
+expect_rc 0
+expect_out "1 image written"
+[ -s "$WORK/flat.png" ] && ok || fail "no image written for a constant graph"
+
 # UDIMs: one image per tile, and a shard takes every N-th tile.
 run "bake UDIM tiles" mxbake "$MAT/marble.mtlx" -o "$WORK/udim" --resolution 16 --udims 1001,1002
 expect_rc 0

@@ -180,3 +180,40 @@ TEST_CASE("bake: on the quad each UDIM tile spans [-1, 1] in position, as Materi
     CHECK(bakePosition(BakeGeometry::Quad, 2.25f, 1.75f, 2, 1) == std::array<float, 3>{-0.5f, 0.5f, 0.0f});
     CHECK(bakePosition(BakeGeometry::Uv, 2.25f, 1.75f, 2, 1) == std::array<float, 3>{2.25f, 1.75f, 0.0f});
 }
+
+TEST_CASE("bake: a single-output bake of a uniform graph writes its image, filled with the constant") {
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <constant name="c" type="color3"><input name="value" type="color3" value="0.25, 0.5, 1.0" /></constant>
+    <output name="out" type="color3" nodename="c" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    BakeResult r = bakeGraph(doc, scratch.root / "c.exr", 3, 2, options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.outputs.size() == 1);
+    CHECK_FALSE(r.outputs[0].folded);
+    CHECK(r.outputs[0].path == scratch.root / "c.exr");
+    Image image = readImage(scratch.root / "c.exr");
+    REQUIRE(image.width == 3);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x) {
+            CHECK(image.at(x, y, 0) == 0.25f);
+            CHECK(image.at(x, y, 1) == 0.5f);
+            CHECK(image.at(x, y, 2) == 1.0f);
+        }
+}
+
+TEST_CASE("bake: a single-output bake of a uniform integer says that the type, not the variation, is the problem") {
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <constant name="c" type="integer"><input name="value" type="integer" value="3" /></constant>
+    <output name="out" type="integer" nodename="c" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeResult r = bakeGraph(doc, scratch.root / "i.exr", 2, 2);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(messages(r).find("'g/out' is an integer, which cannot be stored in an image") != std::string::npos);
+    CHECK_FALSE(fs::exists(scratch.root / "i.exr"));
+}

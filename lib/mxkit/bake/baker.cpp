@@ -250,7 +250,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     // The baked document relies on the standard libraries and carries the document's own definitions that
     // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library
     // (--library) has, or that has none, cannot be carried over.
-    DocumentDefinitions definitions(document, libraries);
+    const DocumentDefinitions& definitions = lookup.definitions();
     bool ownShaders = false;
     std::set<const Element*> rejected;
     for (const auto& [name, shader, graph] : shaders) {
@@ -334,10 +334,14 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
         if (item.type.empty()) item.type = compiled.program->outputs[0].type;
         item.constant = compiled.program->constantValue(0);
-        item.folded = options.foldConstants && !item.constant.empty();
+        // A single bake asked for an image file: it is written even when the graph is uniform.
+        item.folded = !single && options.foldConstants && !item.constant.empty();
         if (!item.folded && !isImageType(item.type)) {
             fail(makeError("bake/type",
-                           fmt::format("'{}' varies over the surface, but {} cannot be stored in an image", path, withArticle(item.type)),
+                           item.constant.empty()
+                               ? fmt::format("'{}' varies over the surface, but {} cannot be stored in an image", path,
+                                             withArticle(item.type))
+                               : fmt::format("'{}' is {}, which cannot be stored in an image", path, withArticle(item.type)),
                            item.location));
             continue;
         }

@@ -18,6 +18,8 @@ public:
     std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const override;
     const Element* findGeomPropDef(std::string_view name) const override;
     std::string_view namespaceOf(const Element& topLevel) const override;
+    // The index the lookup answers from, for callers that need more of it (which set a nodedef is in).
+    const DocumentDefinitions& definitions() const { return definitions_; }
 
 private:
     DocumentDefinitions definitions_;
