@@ -125,17 +125,18 @@ TEST_CASE("bake document: graph inputs become images, uniform ones constants, th
     CHECK(inputOf(*material, "surfaceshader")->attribute("nodename") == "SR");
 }
 
-TEST_CASE("bake document: 8-bit colour is sRGB-encoded, float colour and data stay linear") {
+TEST_CASE("bake document: 8-bit colour is sRGB-encoded, a normal 0.5 n + 0.5, float colour stays linear") {
     Scratch scratch;
     Document doc = document(kMaterial, (scratch.root / "mat.mtlx").string());
     REQUIRE(bakeMaterial(doc, scratch.root / "png").status == BakeResult::Status::Ok);
     Image colour = readImage(scratch.root / "png" / "M_base_color.png");
-    Image data = readImage(scratch.root / "png" / "M_normal.png");
+    Image normal = readImage(scratch.root / "png" / "M_normal.png");
     for (int x = 0; x < 8; ++x) {
         const float u = (x + 0.5f) / 8.0f;
         const float encoded = eval::encodeTransfer(eval::TransferFunction{eval::TransferFunction::Kind::Srgb}, u);
         CHECK(std::abs(colour.at(x, 1, 0) - encoded) <= 0.6f / 255.0f);
-        CHECK(std::abs(data.at(x, 1, 0) - u) <= 0.6f / 255.0f);
+        CHECK(std::abs(normal.at(x, 1, 0) - (0.5f * u + 0.5f)) <= 0.6f / 255.0f);
+        CHECK(std::abs(normal.at(x, 1, 2) - 1.0f) <= 0.6f / 255.0f);
     }
 
     BakeOptions options;

@@ -374,3 +374,114 @@ TEST_CASE("bake round trip: a nodegraph shader input reading an interface input 
     CHECK_FALSE(r.document);
     CHECK_FALSE(fs::exists(scratch.root / "out" / "ng_baked.mtlx"));
 }
+
+namespace {
+
+// A world-space normal leaning with the position of the bake quad, and a colour read by two inputs.
+const char* kNormalMaterial = R"(
+  <nodegraph name="NG">
+    <position name="pos" type="vector3" />
+    <multiply name="lean" type="vector3"><input name="in1" type="vector3" nodename="pos" /><input name="in2" type="vector3" value="0.6, -0.4, 0" /></multiply>
+    <add name="tilted" type="vector3"><input name="in1" type="vector3" nodename="lean" /><input name="in2" type="vector3" value="0, 0, 1" /></add>
+    <normalize name="n" type="vector3"><input name="in" type="vector3" nodename="tilted" /></normalize>
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <combine3 name="col" type="color3"><input name="in1" type="float" nodename="u" /><input name="in2" type="float" value="0.5" /><input name="in3" type="float" nodename="u" /></combine3>
+    <output name="normal" type="vector3" nodename="n" />
+    <output name="color" type="color3" nodename="col" />
+  </nodegraph>
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" nodegraph="NG" output="color" />
+    <input name="subsurface_color" type="color3" nodegraph="NG" output="color" />
+    <input name="normal" type="vector3" nodegraph="NG" output="normal" />
+  </standard_surface>
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>
+)";
+
+const Element& shaderIn(const Document& doc) {
+    const Element* shader = doc.root.findChild("SR");
+    REQUIRE(shader);
+    return *shader;
+}
+
+}  // namespace
+
+TEST_CASE("bake round trip: a normal input bakes to an encoded tangent-space map that a normalmap node decodes") {
+    for (BitDepth depth : {BitDepth::Uint8, BitDepth::Float}) {
+        Scratch scratch;
+        Document source = document(kNormalMaterial, (scratch.root / "mat.mtlx").string());
+        BakeOptions options;
+        options.format = depth == BitDepth::Uint8 ? ImageFormat::Png : ImageFormat::Exr;
+        options.depth = depth;
+        const Document baked = bakeAndReadBack(source, scratch.root / "out", options);
+        const Element* normal = shaderIn(baked).findChild("normal");
+        REQUIRE(normal);
+        const Element* decode = baked.root.findChild(normal->attribute("nodename"));
+        REQUIRE(decode);
+        CHECK(decode->category == "normalmap");
+        const Element* image = baked.root.findChild(decode->findChild("in")->attribute("nodename"));
+        REQUIRE(image);
+        CHECK(image->category == "image");
+        CHECK_FALSE(image->findChild("file")->hasAttribute("colorspace"));  // data, not colour
+
+        // Encoded: 0.5 n + 0.5, so the leaning normal's negative components fit an unsigned image.
+        const Image pixels = readImage(scratch.root / "out" / (std::string("M_normal.") + (depth == BitDepth::Uint8 ? "png" : "exr")));
+        const eval::Program original = compileOrFail(source, "NG/normal", standardLibraries());
+        const std::vector<float> corner = eval::evaluateAt(original, texelCentre(0, kHeight - 1, kWidth, kHeight)).at(0);
+        CHECK(corner[0] < -0.1f);
+        CHECK(pixels.at(0, kHeight - 1, 0) == doctest::Approx(0.5f * corner[0] + 0.5f).epsilon(depth == BitDepth::Float ? 1e-6 : 0.01));
+
+        // Decoded on the bake quad (tangent +X, bitangent +Y, normal +Z), the map gives the original normal.
+        const eval::Program readBack = compileOrFail(baked, std::string(decode->name()), standardLibraries());
+        const float worst = largestDifference(readBack, original);
+        INFO("largest difference " << worst);
+        CHECK(worst <= (depth == BitDepth::Float ? 1e-5f : 2.5f / 255.0f));
+    }
+}
+
+TEST_CASE("bake round trip: inputs connected to one output share one image and one image node") {
+    Scratch scratch;
+    Document source = document(kNormalMaterial, (scratch.root / "mat.mtlx").string());
+    BakeOptions options;
+    options.output = scratch.root / "out";
+    options.width = kWidth;
+    options.height = kHeight;
+    options.threads = 1;
+    BakeResult r = bake::bake(source, standardLibraries(), options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    CHECK(scratch.files(scratch.root / "out") == std::vector<std::string>{"M_base_color.png", "M_normal.png", "mat_baked.mtlx"});
+    int images = 0;
+    for (const BakedOutput& o : r.outputs) images += o.folded ? 0 : 1;
+    CHECK(images == 2);
+    ReadResult back = readDocumentFromFile(*r.document);
+    REQUIRE(back.document);
+    const Element& shader = shaderIn(*back.document);
+    CHECK(shader.findChild("subsurface_color")->attribute("nodename") == shader.findChild("base_color")->attribute("nodename"));
+    CHECK(back.document->root.findChild(shader.findChild("base_color")->attribute("nodename"))->category == "image");
+}
+
+TEST_CASE("bake round trip: a value an 8-bit image cannot hold is refused with a message, not clipped") {
+    Scratch scratch;
+    // The position of the quad runs over [-1, 1]: half of it is negative.
+    Document source = document(R"(
+  <nodegraph name="g">
+    <position name="p" type="vector3" />
+    <output name="out" type="vector3" nodename="p" />
+  </nodegraph>)");
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = scratch.root / "p.png";
+    options.width = options.height = 4;
+    options.threads = 1;
+    BakeResult r = bake::bake(source, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    INFO(messages(r));
+    CHECK(messages(r).find("bake/range") != std::string::npos);
+    CHECK(messages(r).find("texel (0, 0) channel 0 is -0.75, which 8-bit pixels cannot hold") != std::string::npos);
+    CHECK(scratch.files(scratch.root).empty());
+    // Float holds it.
+    options.output = scratch.root / "p.exr";
+    CHECK(bake::bake(source, standardLibraries(), options).status == BakeResult::Status::Ok);
+}

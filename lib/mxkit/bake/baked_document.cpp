@@ -63,6 +63,7 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
         Element shader = makeElement(s.shader->category);
         for (const Attribute& a : s.shader->attributes) shader.setAttribute(a.name, a.value);
         shader.setAttribute("name", shaderName);
+        std::map<std::string, std::string> readers;  // a baked input -> the node its image reaches it through
         for (const Element* in : s.shader->childElements("input")) {
             const BakedInput* baked = nullptr;
             for (const BakedInput& b : s.inputs)
@@ -102,6 +103,8 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                 if (eval::isColorManagedType(baked->type) && !workingColorspace.empty() &&
                     !shader.attribute("colorspace").empty() && shader.attribute("colorspace") != workingColorspace)
                     input.setAttribute("colorspace", workingColorspace);
+            } else if (!baked->sharesWith.empty()) {
+                input.setAttribute("nodename", readers.at(baked->sharesWith));
             } else {
                 Element image = makeElement("image", uniqueName(shaderName + "_" + baked->name, taken));
                 image.setAttribute("type", baked->type);
@@ -110,8 +113,20 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                 file.setAttribute("value", baked->file);
                 if (!baked->colorspace.empty()) file.setAttribute("colorspace", baked->colorspace);
                 image.addChild(std::move(file));
-                input.setAttribute("nodename", image.name());
+                std::string reader(image.name());
                 doc.root.addChild(std::move(image));
+                if (baked->normalMap) {
+                    Element decode = makeElement("normalmap", uniqueName(reader + "_normalmap", taken));
+                    decode.setAttribute("type", "vector3");
+                    Element encoded = makeElement("input", "in");
+                    encoded.setAttribute("type", "vector3");
+                    encoded.setAttribute("nodename", reader);
+                    decode.addChild(std::move(encoded));
+                    reader = std::string(decode.name());
+                    doc.root.addChild(std::move(decode));
+                }
+                input.setAttribute("nodename", reader);
+                readers[baked->name] = reader;
             }
             shader.addChild(std::move(input));
         }

@@ -4,6 +4,8 @@
 // image's colorspace on colour images), folded inputs holding their constant, an input of a shader moved out
 // of its nodegraph that read the graph's interface holding the interface input's value (or nothing, so that
 // its nodedef default applies), every other input as it was.
+// An encoded normal image is decoded by a normalmap node between the image and the input; inputs that
+// share an image connect to the same node.
 // It uses nothing but the standard libraries (no nodegraphs, no custom nodes, no XIncludes), except for
 // the definitions of the document's own shader nodes, which the baker adds afterwards (baker.cpp).
 
@@ -20,6 +22,8 @@ struct BakedInput {
     std::string file;        // Image: relative to the baked document, "<UDIM>" where tiled
     std::string colorspace;  // Image: set on colour images only
     std::string value;       // Constant
+    bool normalMap = false;  // Image: an encoded tangent-space normal, read through a normalmap node
+    std::string sharesWith;  // Image: another input of the shader whose image (node) this one reads
 };
 
 struct BakedShader {

@@ -72,7 +72,26 @@ struct Item {
     std::optional<eval::Program> program;
     bool folded = false;
     std::vector<float> constant;
+    // A world-space normal input (its nodedef default is the geometric normal): baked in tangent space,
+    // encoded 0.5 n + 0.5, and decoded by a normalmap node in the baked document, as MaterialX does.
+    bool normalMap = false;
+    // Another input of the same shader connected to the same output: this one reads that one's image.
+    std::optional<std::size_t> sharesWith;
 };
+
+// Whether `input` of `shader` takes a world-space normal: its nodedef input defaults to the geometric
+// normal (standard_surface's normal and coat_normal, open_pbr_surface's geometry_normal, ...).
+bool isNormalInput(const Element& shader, std::string_view input, const DocumentDefinitions& definitions) {
+    std::string why;
+    DocumentDefinitions::Found found = definitions.nodedefFor(shader, why);
+    if (!found) return false;
+    for (const PortDef& port : definitions.allInputs(*found.nodedef))
+        if (port.name == input && port.type == "vector3" && port.element) {
+            std::string_view geomprop = port.element->attribute("defaultgeomprop");
+            return geomprop == "Nworld" || geomprop == "Nobject";
+        }
+    return false;
+}
 
 struct Job {
     std::size_t item;
@@ -276,8 +295,12 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     for (const auto& [name, shader, graph] : shaders) {
         // A shader shared by several materials is baked once, named after the first of them.
         if (rejected.count(shader) || !collected.insert(shader).second) continue;
+        // Inputs connected to the same output (marble's base_color and subsurface_color) share one image,
+        // as MaterialX's baker bakes each connected output once.
+        std::map<std::tuple<std::string, std::string, std::string, bool>, std::size_t> baked;
         for (const Element* in : shader->childElements("input")) {
-            if (!compileTarget(*in, *graph, document.root, nodes)) {
+            auto target = compileTarget(*in, *graph, document.root, nodes);
+            if (!target) {
                 // An interface input with only a defaultgeomprop stands for a geometric node, which nothing
                 // here bakes; leaving it out would give the shader its nodedef default instead.
                 Connection c = connectionOf(*in, *graph, document.root, nodes);
@@ -299,12 +322,16 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             item.shader = shader;
             item.graph = graph;
             item.location = in->location;
+            item.normalMap = item.type == "vector3" && isNormalInput(*shader, item.input, definitions);
+            auto [first, fresh] = baked.try_emplace({target->first, target->second, item.type, item.normalMap}, items.size());
+            if (!fresh) item.sharesWith = first->second;
             items.push_back(std::move(item));
         }
     }
 
     // Compile everything before writing anything.
     for (Item& item : items) {
+        if (item.sharesWith) continue;
         std::string path, output;
         if (item.shader) {
             auto connection = compileTarget(*item.shader->findChild(item.input), *item.graph, document.root, nodes);
@@ -348,6 +375,11 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         item.program = std::move(compiled.program);
     }
     if (result.status != BakeResult::Status::Ok) return result;
+    for (Item& item : items)
+        if (item.sharesWith) {
+            item.folded = items[*item.sharesWith].folded;
+            item.constant = items[*item.sharesWith].constant;
+        }
 
     // Formats, names and UDIM tiles.
     ImageFormat format = options.format.value_or(ImageFormat::Png);
@@ -440,7 +472,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         spec.channels = eval::registerComponents(item.type);
         spec.format = format;
         spec.depth = depth;
-        if (color && isIntegerDepth(depth)) {
+        if (item.normalMap) {
+            spec.encodeNormal = true;
+        } else if (color && isIntegerDepth(depth)) {
             spec.encode = *toSrgb.transform;
             spec.colorspace = "srgb_texture";
         } else if (color) {
@@ -468,6 +502,11 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             if (options.progress) options.progress(tilesDone, tilesTotal);
             return true;
         });
+        if (!ok && writer.outOfRange()) {
+            std::string what = item.input.empty() ? item.material : fmt::format("{}'s input '{}'", item.material, item.input);
+            fail(makeError("bake/range", fmt::format("{} ({}): {}", what, withArticle(item.type), error), where));
+            break;
+        }
         if (!writer.close(error) || !ok) {
             fail(makeError("bake/write", fmt::format("{}: {}", job.destination.string(), error), where));
             break;
@@ -522,7 +561,10 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
                 if (item.folded) {
                     in.kind = BakedInput::Kind::Constant;
                     in.value = formatConstant(item.constant, item.type);
+                } else if (item.sharesWith) {
+                    in.sharesWith = items[*item.sharesWith].input;
                 } else {
+                    in.normalMap = item.normalMap;
                     for (const Job& job : jobs)
                         if (&items[job.item] == &item) in.file = job.documentFile;
                     if (eval::isColorManagedType(item.type)) in.colorspace = isIntegerDepth(depth) ? "srgb_texture" : working;

@@ -3,7 +3,10 @@
 #include "mxkit/image/image_io.h"
 
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 
 namespace mxkit::bake {
@@ -109,7 +112,24 @@ struct ImageWriter::State {
     bool tiled = false;
     std::vector<float> strip;  // scanline formats: one row of tiles
     int stripRow = -1;
+    bool outOfRange = false;
 };
+
+namespace {
+// The first texel (x, y, channel) inside `tile` whose value an integer depth with `levels` code values
+// cannot hold: one that would round outside [0, levels - 1], or NaN.
+std::optional<std::array<int, 3>> unrepresentable(const Tile& tile, const std::vector<float>& texels, int tileSize,
+                                                  double levels) {
+    const double half = 0.5 / (levels - 1.0);
+    for (int y = 0; y < tile.height; ++y)
+        for (int x = 0; x < tile.width; ++x)
+            for (int c = 0; c < tile.components; ++c) {
+                const float v = texels[(static_cast<std::size_t>(y) * tileSize + x) * tile.components + c];
+                if (!(v >= -half && v < 1.0 + half)) return std::array<int, 3>{tile.x + x, tile.y + y, c};
+            }
+    return std::nullopt;
+}
+}  // namespace
 
 ImageWriter::ImageWriter() : state_(std::make_unique<State>()) {}
 // An output never closed is abandoned by the image plugin, which removes what it had written.
@@ -153,6 +173,21 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
         for (std::size_t t = 0; t < n; ++t)
             for (int c = 0; c < 3; ++c) texels[t * ch + c] = planar[c * n + t];
     }
+    if (s.spec.encodeNormal)
+        for (std::size_t t = 0; t < texels.size(); t += static_cast<std::size_t>(ch))
+            for (int c = 0; c < std::min(ch, 3); ++c) texels[t + c] = 0.5f * texels[t + c] + 0.5f;
+    if (isIntegerDepth(s.spec.depth)) {
+        const double levels = s.spec.depth == BitDepth::Uint8 ? 256.0 : 65536.0;
+        if (auto at = unrepresentable(tile, texels, ts, levels)) {
+            const float v = texels[(static_cast<std::size_t>((*at)[1] - tile.y) * ts + ((*at)[0] - tile.x)) * ch + (*at)[2]];
+            error = fmt::format("texel ({}, {}) channel {} is {}{}, which {}-bit pixels cannot hold (they store [0, 1]); "
+                                "bake to --depth half or float (exr, tif), or remap the value in the graph",
+                                (*at)[0], (*at)[1], (*at)[2], v, s.spec.encode || s.spec.encodeNormal ? " once encoded" : "",
+                                bitDepthName(s.spec.depth));
+            s.outOfRange = true;
+            return false;
+        }
+    }
     if (s.tiled) {
         if (!s.output->writeTile(tile.x, tile.y, texels.data())) {
             error = "cannot write a tile: " + s.output->error();
@@ -176,6 +211,8 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
     }
     return true;
 }
+
+bool ImageWriter::outOfRange() const { return state_->outOfRange; }
 
 bool ImageWriter::close(std::string& error) {
     State& s = *state_;

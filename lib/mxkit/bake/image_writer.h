@@ -40,6 +40,8 @@ struct ImageSpecification {
     // Applied to the first three channels of every texel before writing (the working space -> sRGB for
     // integer colour images); none for data and float images.
     std::optional<eval::ColorTransform> encode;
+    // Maps the first three channels from [-1, 1] to [0, 1] (0.5 v + 0.5): a normal map's encoding.
+    bool encodeNormal = false;
     std::string colorspace;  // what the pixels are, for the file's metadata ("srgb_texture", "lin_rec709", "")
 };
 
@@ -52,8 +54,10 @@ public:
 
     // Opens `file` (a temporary name; the format comes from the specification, not the name).
     bool open(const std::filesystem::path& file, const ImageSpecification& spec, std::string& error);
-    // Tiles in index order (as renderTiles delivers them).
+    // Tiles in index order (as renderTiles delivers them). An integer-depth image refuses a value it cannot
+    // hold (outside [0, 1] once encoded, or not a number) rather than clip it: false, with outOfRange().
     bool write(const Tile& tile, std::string& error);
+    bool outOfRange() const;
     bool close(std::string& error);
 
 private:
