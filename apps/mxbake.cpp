@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                                                                                      progress = "auto", shard,
                                                                                      geometry = "quad";
     std::vector<std::string> paths;
-    bool noFold = false, quiet = false, verbose = false, noColor = false;
+    bool noFold = false, allowMissing = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
     app.add_option("ELEMENT", element, "A material, shader node, nodegraph output (graph/out) or node; default: every material");
     app.add_option("--node-output", elementOutput, "The output of a multi-output node ELEMENT to bake")->type_name("NAME");
@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
                                            "(default $MATERIAL_$INPUT.$EXT, with .$UDIM before .$EXT for UDIMs)")->type_name("TEMPLATE");
     app.add_flag("--no-fold-constants", noFold, "Bake uniform inputs to images too, instead of constant values");
+    app.add_flag("--allow-missing", allowMissing, "Bake a texture that cannot be read as its node's default value (a warning)");
     app.add_option("--report", report, "Write a JSON report (schemas/bake-report.schema.json)")->type_name("FILE");
     app.add_option("--progress", progress, "auto (on a terminal), on or off")->type_name("WHEN");
     app.add_option("--shard", shard, "Bake only every N-th image tile starting at I (0 <= I < N)")->type_name("I/N");
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
     options.elementOutput = elementOutput;
     options.output = output;
     options.foldConstants = !noFold;
+    options.allowMissing = allowMissing;
     options.nameTemplate = nameTemplate;
     if (output.empty()) return usageError("no output: give -o PATH");
     if (!resolution.empty() && !size.empty()) return usageError("give --resolution or --size, not both");

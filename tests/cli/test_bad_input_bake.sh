@@ -27,6 +27,14 @@ cat >"$CASE/cycle.mtlx" <<'XML'
   </add>
 </materialx>
 XML
+cat >"$CASE/missing_texture.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <image name="tex" type="color3">
+    <input name="file" type="filename" value="nothere.png"/>
+  </image>
+</materialx>
+XML
 printf 'an existing image that must survive' >"$CASE/existing.png"
 cp "$SOURCE/tests/data/bake/multioutput.mtlx" "$SOURCE/tests/data/bake/custom_shader.mtlx" "$CASE/"
 
@@ -49,6 +57,13 @@ bake_bad "a graph cycle" 1 "cycle.mtlx:[36]:3: error: .*cycle" "$CASE/cycle.mtlx
 # A failed bake over an existing image: the image survives byte for byte.
 bake_bad "a failed bake over an existing image" 1 "cycle.mtlx:[36]:3: error" "$CASE/cycle.mtlx" a -o "$CASE/existing.png"
 [ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
+
+# A texture that cannot be read: an error at the node's file input, no image.
+bake_bad "a missing texture" 1 "missing_texture.mtlx:4:5: error: image 'nothere.png' is not found.*--allow-missing" \
+  "$CASE/missing_texture.mtlx" tex -o "$CASE/out.png"
+bake_bad "a missing texture over an existing image" 1 "missing_texture.mtlx:4:5: error" "$CASE/missing_texture.mtlx" tex -o "$CASE/existing.png"
+[ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
+bake_bad "--geometry that is neither quad nor uv" 2 "--geometry must be quad or uv" "$CASE/good.mtlx" c --geometry sphere -o "$CASE/out.png"
 
 # --node-output: an output the node does not have, one without ELEMENT, one for a material.
 bake_bad "an output the node does not have" 1 "multioutput.mtlx:[0-9]+:3: error: 'parts' has no output 'nope'" \

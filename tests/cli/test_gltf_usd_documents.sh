@@ -35,14 +35,15 @@ run "gltf_normalmap with a missing texture: the flat normal" mxeval "$DOC" image
 expect_rc 0
 expect_out "^0, 0, 1$"
 
-run "the glTF material bakes" mxbake "$DOC" -o "$WORK/baked" --resolution 4
+# Only its base colour texture was baked beside it: the others bake their default with --allow-missing.
+run "the glTF material bakes" mxbake "$DOC" -o "$WORK/baked" --resolution 4 --allow-missing
 expect_rc 0
 [ -f "$WORK/baked/Material_textured_base_color.png" ] && ok || fail "no base colour image"
 [ -f "$WORK/baked/gltf_textured_baked.mtlx" ] && ok || fail "no baked document"
 
 if [ -n "$CORPUS" ] && [ -d "$CORPUS/materialx" ]; then
-  # Its images are not in the corpus: the textures give UsdUVTexture's fallback.
-  run "the corpus's UsdUVTexture material bakes" mxbake "$CORPUS/materialx/resources/Materials/TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx" -o "$WORK/usd" --resolution 4
+  # Its images are not in the corpus: with --allow-missing the textures give UsdUVTexture's fallback.
+  run "the corpus's UsdUVTexture material bakes" mxbake "$CORPUS/materialx/resources/Materials/TestSuite/pbrlib/surfaceshader/usd_uv_texture.mtlx" -o "$WORK/usd" --resolution 4 --allow-missing
   expect_rc 0
 fi
 finish

@@ -91,6 +91,27 @@ expect_rc 0
 expect_out "1 image written"
 [ -s "$WORK/flat.png" ] && ok || fail "no image written for a constant graph"
 
+# A texture that cannot be read fails the bake (the report says which), unless --allow-missing.
+cat >"$WORK/notex.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <image name="tex" type="color3">
+    <input name="file" type="filename" value="nothere.png" />
+  </image>
+</materialx>
+XML
+run "a missing texture fails the bake" mxbake "$WORK/notex.mtlx" tex -o "$WORK/notex.png" --resolution 4 --report "$WORK/notex.json"
+expect_rc 1
+[ ! -e "$WORK/notex.png" ] && ok || fail "an image was written despite the missing texture"
+grep -q '"status": "failed"' "$WORK/notex.json" && ok || fail "the report of a missing texture does not say failed"
+grep -A3 '"missing"' "$WORK/notex.json" | grep -q "nothere.png" && ok || fail "the report does not list the missing texture"
+run "--allow-missing bakes the default" mxbake "$WORK/notex.mtlx" tex -o "$WORK/notex.png" --resolution 4 --report "$WORK/notex.json" --allow-missing
+expect_rc 0
+expect_err "notex.mtlx:4:5: warning: image 'nothere.png' is not found"
+[ -s "$WORK/notex.png" ] && ok || fail "--allow-missing wrote no image"
+grep -q '"status": "ok"' "$WORK/notex.json" && ok || fail "the report does not say ok"
+grep -A3 '"missing"' "$WORK/notex.json" | grep -q "nothere.png" && ok || fail "the report of --allow-missing does not list the missing texture"
+
 # UDIMs: one image per tile, and a shard takes every N-th tile.
 run "bake UDIM tiles" mxbake "$MAT/marble.mtlx" -o "$WORK/udim" --resolution 16 --udims 1001,1002
 expect_rc 0

@@ -123,3 +123,51 @@ TEST_CASE("bake failures: a material whose shader input names no node says so an
           std::string::npos);
     CHECK(scratch.files(scratch.root).empty());
 }
+
+namespace {
+// A material whose base_color and coat_color read one image file that is not there (its file input: line 6, column 7).
+const char* kMissingTexture = R"(
+  <nodegraph name="NG">
+    <image name="tex" type="color3">
+      <input name="file" type="filename" value="nothere.png" />
+    </image>
+    <output name="base_color" type="color3" nodename="tex" />
+  </nodegraph>
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" nodegraph="NG" output="base_color" />
+    <input name="coat_color" type="color3" nodegraph="NG" output="base_color" />
+  </standard_surface>
+  <surfacematerial name="M" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+  </surfacematerial>
+)";
+}  // namespace
+
+TEST_CASE("bake failures: a texture that cannot be read is an error at its node, and nothing is written") {
+    Scratch scratch;
+    Document doc = document(kMissingTexture, (scratch.root / "mat.mtlx").string());
+    BakeOptions options;
+    options.output = scratch.root / "out";
+    options.width = options.height = 4;
+    options.threads = 1;
+    BakeResult r = bake::bake(doc, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    INFO(messages(r));
+    CHECK(messages(r).find("mat.mtlx:6:7: error: image 'nothere.png' is not found") != std::string::npos);
+    CHECK(messages(r).find("--allow-missing") != std::string::npos);
+    CHECK(messages(r).find("using the default value") == std::string::npos);
+    REQUIRE(r.missing.size() == 1);  // once, though two inputs read it
+    CHECK(r.missing[0].location.str().find("mat.mtlx:6:7") != std::string::npos);
+    CHECK(r.outputs.empty());
+    CHECK_FALSE(r.document);
+    CHECK((!fs::exists(scratch.root / "out") || scratch.files(scratch.root / "out").empty()));
+
+    // --allow-missing: the default value is baked (folded: the image is uniform) and the file still reported.
+    options.allowMissing = true;
+    BakeResult allowed = bake::bake(doc, standardLibraries(), options);
+    REQUIRE_MESSAGE(allowed.status == BakeResult::Status::Ok, messages(allowed));
+    REQUIRE(allowed.missing.size() == 1);
+    CHECK(allowed.missing[0].severity == Severity::Warning);
+    CHECK(messages(allowed).find("warning: image 'nothere.png' is not found") != std::string::npos);
+    CHECK(allowed.document);
+}

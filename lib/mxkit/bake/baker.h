@@ -36,6 +36,7 @@ struct BakeOptions {
     int threads = 0;                 // 0: every core
     std::string nameTemplate;        // empty: defaultNameTemplate (naming.h)
     bool foldConstants = true;
+    bool allowMissing = false;       // a texture that cannot be read bakes the node's default (a warning)
     int shardIndex = 0, shardCount = 1;  // bake only the images/tiles i with i % count == index
     const SearchPath* searchPath = nullptr;
     // Called on the baking thread after every tile written.
@@ -63,6 +64,9 @@ struct BakeResult {
     std::vector<BakedOutput> outputs;
     std::optional<std::filesystem::path> document;  // the baked document, for material bakes
     std::string udimSource;                         // where the UDIM list came from
+    // The texture files that could not be read, each once, at the node that names it: errors unless
+    // BakeOptions::allowMissing, then warnings (the evaluator's, as it gave them).
+    Diagnostics missing;
 };
 
 // Largest image mxbake accepts: 65536 texels a side and 16 GiB of float pixel data (4 channels).

@@ -44,6 +44,9 @@ std::string formatBakeReport(const BakeResult& result, const ReportContext& cont
         diagnostics.push_back(std::move(entry));
     }
     report["diagnostics"] = std::move(diagnostics);
+    nlohmann::ordered_json missing = nlohmann::ordered_json::array();
+    for (const Diagnostic& d : result.missing) missing.push_back({{"message", d.message}, {"location", d.location.str()}});
+    report["missing"] = std::move(missing);
     return report.dump(2) + "\n";
 }
 
