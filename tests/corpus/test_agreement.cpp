@@ -69,8 +69,8 @@ const char* const kLama =
 const char* const kSourceCode =
     "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
 const char* const kClipped =
-    "an 8-bit PNG (mxbake's default) holds 0..1: a negative displacement or normal component is clipped, as in "
-    "MaterialX's 8-bit bakes (which keep only normalmap nodes out of the image)";
+    "an 8-bit PNG (mxbake's default) holds 0..1: a negative value (a displacement, an emission below 0) is "
+    "refused (bake/range) where MaterialX's 8-bit bakes clip it";
 const char* const kMaterialNode =
     "a material node of the document's own nodedef (a material nodegraph) names no shader for mxbake to bake: the "
     "baked document keeps a node nothing defines";
@@ -106,7 +106,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
         {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d.id", kBakes,
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/definition/definition_using_definitions.mtlx", "material_layered", kRoundTrips, kClipped},
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
          "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
 
@@ -116,9 +115,7 @@ const std::vector<ExpectedFailure>& expectedFailures() {
          "mxbake does not follow a shader input's interfacename= to a top-level <input>: the baked document keeps "
          "interfacename= naming an input it does not hold"},
         {"TestSuite/pbrlib/displacement/displaced_material.mtlx", "*", kRoundTrips, kClipped},
-        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake_surfaceshader", kRoundTrips, kClipped},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "test_flake2d", kRoundTrips, kClipped},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "test_flake3d", kRoundTrips, kClipped},
+        {"TestSuite/stdlib/definition/definition_with_enum_interface.mtlx", "Mtl", kRoundTrips, kClipped},
     };
     return list;
 }
@@ -292,6 +289,7 @@ bake::BakeResult bakeMaterial(const Document& doc, const std::string& material, 
     options.format = format;
     if (format == bake::ImageFormat::Exr) options.depth = bake::BitDepth::Float;
     options.threads = 1;
+    options.allowMissing = true;  // the corpus holds no images: the bake takes the defaults mxeval gives
     options.searchPath = &setup().searchPath;
     return bake::bake(doc, setup().libraries, options);
 }
@@ -476,6 +474,7 @@ void checkBakes(const DocumentSweep& d, Tally& t) {
         options.depth = bake::BitDepth::Float;
         options.threads = 1;
         options.foldConstants = !image;
+        options.allowMissing = true;  // the corpus holds no images: the bake takes the defaults mxeval gives
         options.searchPath = &setup().searchPath;
         bake::BakeResult r = bake::bake(*d.document, setup().libraries, options);
         if (r.status != bake::BakeResult::Status::Ok || r.outputs.empty()) {
@@ -503,6 +502,7 @@ void checkBakes(const DocumentSweep& d, Tally& t) {
                 eval::EvalPoint p;
                 p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
                 bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
+                p.position = bake::bakePosition(grid.geometry, p.uv[0], p.uv[1], grid.udimU, grid.udimV);
                 std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
                 std::vector<float> got;
                 for (int k = 0; k < read.image->channels; ++k) got.push_back(read.image->at(x, y, k));
@@ -574,6 +574,7 @@ void checkRoundTrip(const DocumentSweep& d, Tally& t) {
                 eval::EvalPoint p;
                 p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
                 bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
+                p.position = bake::bakePosition(grid.geometry, p.uv[0], p.uv[1], grid.udimU, grid.udimV);
                 std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
                 for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));
                 bool near = got.size() == expected.size();

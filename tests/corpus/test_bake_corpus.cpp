@@ -50,6 +50,7 @@ std::vector<float> valueAt(const Document& doc, const std::string& path, const C
     REQUIRE_MESSAGE(compiled.program, path << ": " << why);
     eval::EvalPoint p;
     p.uv = {(static_cast<float>(x) + 0.5f) / kSide, 1.0f - (static_cast<float>(y) + 0.5f) / kSide};
+    p.position = bake::bakePosition(bake::BakeGeometry::Quad, p.uv[0], p.uv[1], 0, 0);
     p.resolution = {kSide, kSide};
     return eval::evaluateAt(*compiled.program, p).at(0);
 }
@@ -63,6 +64,7 @@ Document bakeAndRead(const Document& source, const fs::path& folder, const Corpu
     options.format = bake::ImageFormat::Exr;
     options.depth = bake::BitDepth::Float;
     options.threads = 1;
+    options.allowMissing = true;  // the corpus holds no images: the bake takes the defaults mxeval gives
     options.searchPath = &corpus.searchPath;
     bake::BakeResult r = bake::bake(source, corpus.libraries, options);
     std::string why;

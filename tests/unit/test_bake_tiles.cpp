@@ -205,14 +205,21 @@ TEST_CASE("bake: a single-output bake of a uniform graph writes its image, fille
         }
 }
 
-TEST_CASE("bake: a single-output bake of a uniform integer says that the type, not the variation, is the problem") {
+TEST_CASE("bake: a single-output bake of a uniform integer reports its value; unfolded, the type is the problem") {
     Document doc = document(R"(
   <nodegraph name="g">
     <constant name="c" type="integer"><input name="value" type="integer" value="3" /></constant>
     <output name="out" type="integer" nodename="c" />
   </nodegraph>)");
     Scratch scratch;
-    BakeResult r = bakeGraph(doc, scratch.root / "i.exr", 2, 2);
+    BakeResult folded = bakeGraph(doc, scratch.root / "i.exr", 2, 2);
+    REQUIRE_MESSAGE(folded.status == BakeResult::Status::Ok, messages(folded));
+    REQUIRE(folded.outputs.size() == 1);
+    CHECK(folded.outputs[0].folded);
+    CHECK(folded.outputs[0].value == "3");
+    BakeOptions options;
+    options.foldConstants = false;
+    BakeResult r = bakeGraph(doc, scratch.root / "i.exr", 2, 2, options);
     CHECK(r.status == BakeResult::Status::Failed);
     CHECK(messages(r).find("'g/out' is an integer, which cannot be stored in an image") != std::string::npos);
     CHECK_FALSE(fs::exists(scratch.root / "i.exr"));

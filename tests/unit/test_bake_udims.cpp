@@ -100,7 +100,8 @@ TEST_CASE("udims: a shard bakes every N-th image tile") {
     Document doc = document(kTexcoordGraph);
     BakeOptions options;
     options.element = "g/out";
-    options.output = scratch.root / "uv.<UDIM>.png";
+    // EXR: the texture coordinates of tiles beyond 1001 exceed 1, which 8-bit pixels cannot hold.
+    options.output = scratch.root / "uv.<UDIM>.exr";
     options.width = options.height = 8;
     options.udims = std::vector<int>{1001, 1002, 1003};
     options.threads = 1;
@@ -108,11 +109,11 @@ TEST_CASE("udims: a shard bakes every N-th image tile") {
     options.shardCount = 2;
     BakeResult r = bake::bake(doc, standardLibraries(), options);
     REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
-    CHECK(scratch.files(scratch.root) == std::vector<std::string>{"uv.1002.png"});
+    CHECK(scratch.files(scratch.root) == std::vector<std::string>{"uv.1002.exr"});
     options.shardIndex = 0;
     r = bake::bake(doc, standardLibraries(), options);
     REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
-    CHECK(scratch.files(scratch.root) == std::vector<std::string>{"uv.1001.png", "uv.1002.png", "uv.1003.png"});
+    CHECK(scratch.files(scratch.root) == std::vector<std::string>{"uv.1001.exr", "uv.1002.exr", "uv.1003.exr"});
     options.shardIndex = 2;
     CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
 }

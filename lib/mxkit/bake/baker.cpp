@@ -388,8 +388,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
         if (item.type.empty()) item.type = compiled.program->outputs[0].type;
         item.constant = compiled.program->constantValue(0);
-        // A single bake asked for an image file: it is written even when the graph is uniform.
-        item.folded = !single && options.foldConstants && !item.constant.empty();
+        // A single bake asked for an image file: it is written even when the graph is uniform, unless the
+        // type cannot be an image (integer, boolean, matrices), whose uniform value is reported instead.
+        item.folded = options.foldConstants && !item.constant.empty() && !(single && isImageType(item.type));
         if (!item.folded && !isImageType(item.type)) {
             fail(makeError("bake/type",
                            item.constant.empty()
