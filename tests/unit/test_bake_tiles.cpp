@@ -205,7 +205,7 @@ TEST_CASE("bake: a single-output bake of a uniform graph writes its image, fille
         }
 }
 
-TEST_CASE("bake: a single-output bake of a uniform integer reports its value; unfolded, the type is the problem") {
+TEST_CASE("bake: a single-output bake of a uniform integer reports its value, and unfolded the type is the problem") {
     Document doc = document(R"(
   <nodegraph name="g">
     <constant name="c" type="integer"><input name="value" type="integer" value="3" /></constant>
