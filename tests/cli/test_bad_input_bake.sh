@@ -35,6 +35,12 @@ cat >"$CASE/missing_texture.mtlx" <<'XML'
   </image>
 </materialx>
 XML
+cat >"$CASE/negative.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <position name="p" type="vector3"/>
+</materialx>
+XML
 printf 'an existing image that must survive' >"$CASE/existing.png"
 cp "$SOURCE/tests/data/bake/multioutput.mtlx" "$SOURCE/tests/data/bake/custom_shader.mtlx" "$CASE/"
 
@@ -63,6 +69,11 @@ bake_bad "a missing texture" 1 "missing_texture.mtlx:4:5: error: image 'nothere.
   "$CASE/missing_texture.mtlx" tex -o "$CASE/out.png"
 bake_bad "a missing texture over an existing image" 1 "missing_texture.mtlx:4:5: error" "$CASE/missing_texture.mtlx" tex -o "$CASE/existing.png"
 [ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
+# A value 8-bit pixels cannot hold (the quad's negative positions) is refused, not clipped, and no half-made
+# file is left for the PNG library to complain about.
+bake_bad "a negative value into an 8-bit PNG" 1 "negative.mtlx:3:3: error: p \(a vector3\): texel \(0, 0\) channel 0 is -0.875.*\[bake/range\]" \
+  "$CASE/negative.mtlx" p -o "$CASE/out.png" --resolution 8
+grep -q libpng "$WORK/stderr" && fail "the PNG library complained: $(cat "$WORK/stderr")" || ok
 bake_bad "--geometry that is neither quad nor uv" 2 "--geometry must be quad or uv" "$CASE/good.mtlx" c --geometry sphere -o "$CASE/out.png"
 
 # --node-output: an output the node does not have, one without ELEMENT, one for a material.

@@ -113,6 +113,9 @@ struct ImageWriter::State {
     std::vector<float> strip;  // scanline formats: one row of tiles
     int stripRow = -1;
     bool outOfRange = false;
+    std::filesystem::path file;
+    image::WriteSpec out;
+    bool firstTileChecked = false;
 };
 
 namespace {
@@ -149,14 +152,20 @@ bool ImageWriter::open(const std::filesystem::path& file, const ImageSpecificati
     if (!spec.colorspace.empty()) out.colorspace = spec.colorspace == "srgb_texture" ? "sRGB" : spec.colorspace;
     out.attributes.emplace_back("Software", "mxbake");
     if (spec.format == ImageFormat::Jpeg) out.attributes.emplace_back("Compression", "jpeg:95");
-    std::string why;
-    s.output = image::openImageWriter(file, out, why);
-    if (!s.output) {
-        error = "cannot open '" + file.string() + "' for writing: " + why;
-        return false;
-    }
+    s.file = file;
+    s.out = std::move(out);
     if (!s.tiled) s.strip.assign(static_cast<std::size_t>(spec.width) * spec.tileSize * spec.channels, 0.0f);
-    return true;
+    return openOutput(s, error);
+}
+
+// An integer-depth file is opened once its first tile is known to be representable: a file opened and
+// abandoned before any pixel makes libpng complain on stderr about an image with no data.
+bool ImageWriter::openOutput(State& s, std::string& error) {
+    if (s.output || (isIntegerDepth(s.spec.depth) && !s.firstTileChecked)) return true;
+    std::string why;
+    s.output = image::openImageWriter(s.file, s.out, why);
+    if (!s.output) error = "cannot open '" + s.file.string() + "' for writing: " + why;
+    return s.output != nullptr;
 }
 
 bool ImageWriter::write(const Tile& tile, std::string& error) {
@@ -187,6 +196,8 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
             s.outOfRange = true;
             return false;
         }
+        s.firstTileChecked = true;
+        if (!openOutput(s, error)) return false;
     }
     if (s.tiled) {
         if (!s.output->writeTile(tile.x, tile.y, texels.data())) {

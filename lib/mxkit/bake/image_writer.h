@@ -62,6 +62,7 @@ public:
 
 private:
     struct State;
+    static bool openOutput(State& s, std::string& error);
     std::unique_ptr<State> state_;
 };
 
