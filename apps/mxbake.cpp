@@ -37,9 +37,10 @@ int main(int argc, char** argv) {
                  "mxbake"};
     std::string file, element, elementOutput, output, resolution, size, format, depth, udims = "auto", samples = "1",
                                                                                      threads = "0", nameTemplate, report,
-                                                                                     progress = "auto", shard;
+                                                                                     progress = "auto", shard,
+                                                                                     geometry = "quad";
     std::vector<std::string> paths;
-    bool noFold = false, quiet = false, verbose = false, noColor = false;
+    bool noFold = false, allowMissing = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
     app.add_option("ELEMENT", element, "A material, shader node, nodegraph output (graph/out) or node; default: every material");
     app.add_option("--node-output", elementOutput, "The output of a multi-output node ELEMENT to bake")->type_name("NAME");
@@ -49,11 +50,14 @@ int main(int argc, char** argv) {
     app.add_option("--format", format, "png, exr, tif or jpg (default: -o's extension for one image, else png)")->type_name("FMT");
     app.add_option("--depth", depth, "8, 16, half or float (default: 8, half for exr)")->type_name("D");
     app.add_option("--udims", udims, "auto, or a list of tiles: 1001,1002,...")->type_name("LIST");
+    app.add_option("--geometry", geometry, "quad: MaterialX's bake quad, position (2u-1, 2v-1, 0) (default); uv: position (u, v, 0)")
+        ->type_name("quad|uv");
     app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
     app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
                                            "(default $MATERIAL_$INPUT.$EXT, with .$UDIM before .$EXT for UDIMs)")->type_name("TEMPLATE");
     app.add_flag("--no-fold-constants", noFold, "Bake uniform inputs to images too, instead of constant values");
+    app.add_flag("--allow-missing", allowMissing, "Bake a texture that cannot be read as its node's default value (a warning)");
     app.add_option("--report", report, "Write a JSON report (schemas/bake-report.schema.json)")->type_name("FILE");
     app.add_option("--progress", progress, "auto (on a terminal), on or off")->type_name("WHEN");
     app.add_option("--shard", shard, "Bake only every N-th image tile starting at I (0 <= I < N)")->type_name("I/N");
@@ -75,6 +79,7 @@ int main(int argc, char** argv) {
     options.elementOutput = elementOutput;
     options.output = output;
     options.foldConstants = !noFold;
+    options.allowMissing = allowMissing;
     options.nameTemplate = nameTemplate;
     if (output.empty()) return usageError("no output: give -o PATH");
     if (!resolution.empty() && !size.empty()) return usageError("give --resolution or --size, not both");
@@ -103,6 +108,8 @@ int main(int argc, char** argv) {
         options.udims.emplace();
         for (const bake::UdimTile& t : *tiles) options.udims->push_back(t.udim);
     }
+    if (geometry == "uv") options.geometry = bake::BakeGeometry::Uv;
+    else if (geometry != "quad") return usageError("--geometry must be quad or uv, not '" + geometry + "'");
     if (!cli::parseInt(samples, options.samples) || options.samples < 1) return usageError("--samples '" + samples + "' is not a positive whole number");
     if (!cli::parseInt(threads, options.threads) || options.threads < 0) return usageError("--threads '" + threads + "' is not a whole number >= 0");
     if (!shard.empty()) {

@@ -128,3 +128,99 @@ TEST_CASE("bake: on 2 threads every tile of a many-tile image lands in its place
             CHECK(image.at(x, y, 1) == doctest::Approx(1.0 - (y + 0.5) / 200.0));
         }
 }
+
+TEST_CASE("bake: the default geometry is MaterialX's quad, --geometry uv the unit square, both at texel centres") {
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <position name="p" type="vector3" />
+    <normal name="n" type="vector3" />
+    <tangent name="t" type="vector3" />
+    <bitangent name="b" type="vector3" />
+    <output name="out" type="vector3" nodename="p" />
+    <output name="frame_n" type="vector3" nodename="n" />
+    <output name="frame_t" type="vector3" nodename="t" />
+    <output name="frame_b" type="vector3" nodename="b" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    for (BakeGeometry geometry : {BakeGeometry::Quad, BakeGeometry::Uv}) {
+        options.geometry = geometry;
+        BakeResult r = bakeGraph(doc, scratch.root / "p.exr", 4, 2, options);
+        REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+        Image image = readImage(scratch.root / "p.exr");
+        REQUIRE(image.channels == 3);
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 4; ++x) {
+                const double u = (x + 0.5) / 4.0, v = 1.0 - (y + 0.5) / 2.0;
+                INFO("texel " << x << "," << y << (geometry == BakeGeometry::Quad ? " quad" : " uv"));
+                CHECK(image.at(x, y, 0) == doctest::Approx(geometry == BakeGeometry::Quad ? 2 * u - 1 : u));
+                CHECK(image.at(x, y, 1) == doctest::Approx(geometry == BakeGeometry::Quad ? 2 * v - 1 : v));
+                CHECK(image.at(x, y, 2) == 0.0f);
+            }
+    }
+    // The frame of the quad, whichever geometry.
+    const std::pair<const char*, std::array<float, 3>> frames[] = {
+        {"g/frame_n", {0, 0, 1}}, {"g/frame_t", {1, 0, 0}}, {"g/frame_b", {0, 1, 0}}};
+    for (const auto& [output, axis] : frames) {
+        options.element = output;
+        options.output = scratch.root / "f.exr";
+        options.width = options.height = 2;
+        options.threads = 1;
+        options.foldConstants = false;
+        BakeResult r = bake::bake(doc, standardLibraries(), options);
+        REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+        Image image = readImage(scratch.root / "f.exr");
+        INFO(output);
+        for (int c = 0; c < 3; ++c) CHECK(image.at(1, 1, c) == axis[static_cast<std::size_t>(c)]);
+    }
+}
+
+TEST_CASE("bake: on the quad each UDIM tile spans [-1, 1] in position, as MaterialX draws one quad per tile") {
+    CHECK(bakePosition(BakeGeometry::Quad, 2.25f, 1.75f, 2, 1) == std::array<float, 3>{-0.5f, 0.5f, 0.0f});
+    CHECK(bakePosition(BakeGeometry::Uv, 2.25f, 1.75f, 2, 1) == std::array<float, 3>{2.25f, 1.75f, 0.0f});
+}
+
+TEST_CASE("bake: a single-output bake of a uniform graph writes its image, filled with the constant") {
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <constant name="c" type="color3"><input name="value" type="color3" value="0.25, 0.5, 1.0" /></constant>
+    <output name="out" type="color3" nodename="c" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    BakeResult r = bakeGraph(doc, scratch.root / "c.exr", 3, 2, options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.outputs.size() == 1);
+    CHECK_FALSE(r.outputs[0].folded);
+    CHECK(r.outputs[0].path == scratch.root / "c.exr");
+    Image image = readImage(scratch.root / "c.exr");
+    REQUIRE(image.width == 3);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x) {
+            CHECK(image.at(x, y, 0) == 0.25f);
+            CHECK(image.at(x, y, 1) == 0.5f);
+            CHECK(image.at(x, y, 2) == 1.0f);
+        }
+}
+
+TEST_CASE("bake: a single-output bake of a uniform integer reports its value, and unfolded the type is the problem") {
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <constant name="c" type="integer"><input name="value" type="integer" value="3" /></constant>
+    <output name="out" type="integer" nodename="c" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeResult folded = bakeGraph(doc, scratch.root / "i.exr", 2, 2);
+    REQUIRE_MESSAGE(folded.status == BakeResult::Status::Ok, messages(folded));
+    REQUIRE(folded.outputs.size() == 1);
+    CHECK(folded.outputs[0].folded);
+    CHECK(folded.outputs[0].value == "3");
+    BakeOptions options;
+    options.foldConstants = false;
+    BakeResult r = bakeGraph(doc, scratch.root / "i.exr", 2, 2, options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    CHECK(messages(r).find("'g/out' is an integer, which cannot be stored in an image") != std::string::npos);
+    CHECK_FALSE(fs::exists(scratch.root / "i.exr"));
+}

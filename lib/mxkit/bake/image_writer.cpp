@@ -3,7 +3,10 @@
 #include "mxkit/image/image_io.h"
 
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 
 namespace mxkit::bake {
@@ -109,7 +112,27 @@ struct ImageWriter::State {
     bool tiled = false;
     std::vector<float> strip;  // scanline formats: one row of tiles
     int stripRow = -1;
+    bool outOfRange = false;
+    std::filesystem::path file;
+    image::WriteSpec out;
+    bool firstTileChecked = false;
 };
+
+namespace {
+// The first texel (x, y, channel) inside `tile` whose value an integer depth with `levels` code values
+// cannot hold: one that would round outside [0, levels - 1], or NaN.
+std::optional<std::array<int, 3>> unrepresentable(const Tile& tile, const std::vector<float>& texels, int tileSize,
+                                                  double levels) {
+    const double half = 0.5 / (levels - 1.0);
+    for (int y = 0; y < tile.height; ++y)
+        for (int x = 0; x < tile.width; ++x)
+            for (int c = 0; c < tile.components; ++c) {
+                const float v = texels[(static_cast<std::size_t>(y) * tileSize + x) * tile.components + c];
+                if (!(v >= -half && v < 1.0 + half)) return std::array<int, 3>{tile.x + x, tile.y + y, c};
+            }
+    return std::nullopt;
+}
+}  // namespace
 
 ImageWriter::ImageWriter() : state_(std::make_unique<State>()) {}
 // An output never closed is abandoned by the image plugin, which removes what it had written.
@@ -129,14 +152,20 @@ bool ImageWriter::open(const std::filesystem::path& file, const ImageSpecificati
     if (!spec.colorspace.empty()) out.colorspace = spec.colorspace == "srgb_texture" ? "sRGB" : spec.colorspace;
     out.attributes.emplace_back("Software", "mxbake");
     if (spec.format == ImageFormat::Jpeg) out.attributes.emplace_back("Compression", "jpeg:95");
-    std::string why;
-    s.output = image::openImageWriter(file, out, why);
-    if (!s.output) {
-        error = "cannot open '" + file.string() + "' for writing: " + why;
-        return false;
-    }
+    s.file = file;
+    s.out = std::move(out);
     if (!s.tiled) s.strip.assign(static_cast<std::size_t>(spec.width) * spec.tileSize * spec.channels, 0.0f);
-    return true;
+    return openOutput(s, error);
+}
+
+// An integer-depth file is opened once its first tile is known to be representable: a file opened and
+// abandoned before any pixel makes libpng complain on stderr about an image with no data.
+bool ImageWriter::openOutput(State& s, std::string& error) {
+    if (s.output || (isIntegerDepth(s.spec.depth) && !s.firstTileChecked)) return true;
+    std::string why;
+    s.output = image::openImageWriter(s.file, s.out, why);
+    if (!s.output) error = "cannot open '" + s.file.string() + "' for writing: " + why;
+    return s.output != nullptr;
 }
 
 bool ImageWriter::write(const Tile& tile, std::string& error) {
@@ -152,6 +181,23 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
         eval::applyColorTransform(*s.spec.encode, planar.data(), planar.data(), 3, static_cast<int>(n), static_cast<int>(n));
         for (std::size_t t = 0; t < n; ++t)
             for (int c = 0; c < 3; ++c) texels[t * ch + c] = planar[c * n + t];
+    }
+    if (s.spec.encodeNormal)
+        for (std::size_t t = 0; t < texels.size(); t += static_cast<std::size_t>(ch))
+            for (int c = 0; c < std::min(ch, 3); ++c) texels[t + c] = 0.5f * texels[t + c] + 0.5f;
+    if (isIntegerDepth(s.spec.depth)) {
+        const double levels = s.spec.depth == BitDepth::Uint8 ? 256.0 : 65536.0;
+        if (auto at = unrepresentable(tile, texels, ts, levels)) {
+            const float v = texels[(static_cast<std::size_t>((*at)[1] - tile.y) * ts + ((*at)[0] - tile.x)) * ch + (*at)[2]];
+            error = fmt::format("texel ({}, {}) channel {} is {}{}, which {}-bit pixels cannot hold (they store [0, 1]); "
+                                "bake to --depth half or float (exr, tif), or remap the value in the graph",
+                                (*at)[0], (*at)[1], (*at)[2], v, s.spec.encode || s.spec.encodeNormal ? " once encoded" : "",
+                                bitDepthName(s.spec.depth));
+            s.outOfRange = true;
+            return false;
+        }
+        s.firstTileChecked = true;
+        if (!openOutput(s, error)) return false;
     }
     if (s.tiled) {
         if (!s.output->writeTile(tile.x, tile.y, texels.data())) {
@@ -176,6 +222,8 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
     }
     return true;
 }
+
+bool ImageWriter::outOfRange() const { return state_->outOfRange; }
 
 bool ImageWriter::close(std::string& error) {
     State& s = *state_;
