@@ -14,8 +14,14 @@ target_include_directories(mxkit PUBLIC
 # Debian ships them (libzip-dev, libssl-dev).
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+# Meshes to bake onto (lib/mxkit/mesh): OBJ through tinyobjloader's library, glTF through tinygltf's header,
+# whose implementation lib/mxkit/mesh/gltf_reader.cpp compiles without image decoding (so only the include
+# folder is taken, not Debian's prebuilt libtinygltf).
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+target_include_directories(mxkit SYSTEM PRIVATE $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mxkit PRIVATE pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json PkgConfig::LIBZIP
-                      PkgConfig::LIBCRYPTO ${CMAKE_DL_LIBS})
+                      PkgConfig::LIBCRYPTO tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})
 set_target_properties(mxkit PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   CXX_VISIBILITY_PRESET default)
