@@ -12,6 +12,7 @@
 #include "mxkit/bake/progress.h"
 #include "mxkit/bake/report.h"
 #include "mxkit/bake/udims.h"
+#include "mxkit/mesh/mesh.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/resolve/loader.h"
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     std::string file, element, elementOutput, output, resolution, size, format, depth, udims = "auto", samples = "1",
                                                                                      threads = "0", nameTemplate, report,
                                                                                      progress = "auto", shard;
+    std::string meshFile, uvSet = "0", padding = "4";
     std::vector<std::string> paths;
     bool noFold = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
     app.add_option("--format", format, "png, exr, tif or jpg (default: -o's extension for one image, else png)")->type_name("FMT");
     app.add_option("--depth", depth, "8, 16, half or float (default: 8, half for exr)")->type_name("D");
     app.add_option("--udims", udims, "auto, or a list of tiles: 1001,1002,...")->type_name("LIST");
+    app.add_option("--mesh", meshFile, "Bake onto this mesh's uv layout (.obj, .gltf, .glb) instead of a flat quad")
+        ->type_name("MESH");
+    app.add_option("--uv-set", uvSet, "The mesh's uv set to bake onto (default 0)")->type_name("N");
+    app.add_option("--padding", padding, "Texels of edge padding around the mesh's uv islands (default 4)")->type_name("N");
     app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
     app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
@@ -113,7 +119,19 @@ int main(int argc, char** argv) {
             return usageError("--shard '" + shard + "' is not I/N with 0 <= I < N");
     }
     if (progress != "auto" && progress != "on" && progress != "off") return usageError("--progress must be auto, on or off");
+    if (!cli::parseInt(padding, options.padding)) return usageError("--padding '" + padding + "' is not a whole number");
     if (auto problem = bake::checkBakeOptions(options)) return usageError(*problem);
+    std::optional<mesh::Mesh> bakeMesh;
+    if (!meshFile.empty()) {
+        mesh::MeshReadOptions meshOptions;
+        if (!cli::parseInt(uvSet, meshOptions.uvSet) || meshOptions.uvSet < 0)
+            return usageError("--uv-set '" + uvSet + "' is not a whole number >= 0");
+        meshOptions.udims = !options.udims || options.udims->size() > 1 || options.udims->front() != 1001;
+        mesh::MeshReadResult read = mesh::readMesh(meshFile, meshOptions);
+        if (!read.mesh) return usageError(read.error);
+        bakeMesh = std::move(read.mesh);
+        options.mesh = &*bakeMesh;
+    }
 
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) return usageError("'" + file + "' is not a readable file");

@@ -13,6 +13,7 @@
 #include "mxkit/bake/naming.h"
 #include "mxkit/bake/pending_files.h"
 #include "mxkit/bake/tile_renderer.h"
+#include "mxkit/bake/mesh_surface.h"
 #include "mxkit/bake/udims.h"
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/library_lookup.h"
@@ -175,6 +176,7 @@ std::optional<std::string> checkImageSize(int width, int height) {
 std::optional<std::string> checkBakeOptions(const BakeOptions& o) {
     if (auto size = checkImageSize(o.width, o.height)) return size;
     if (o.samples < 1 || o.samples > 64) return fmt::format("--samples {} is outside 1..64", o.samples);
+    if (o.padding < 0 || o.padding > 1024) return fmt::format("--padding {} is outside 0..1024", o.padding);
     if (o.threads < 0) return fmt::format("--threads {} is negative", o.threads);
     if (o.shardCount < 1 || o.shardIndex < 0 || o.shardIndex >= o.shardCount)
         return fmt::format("--shard {}/{} is not I/N with 0 <= I < N", o.shardIndex, o.shardCount);
@@ -357,7 +359,13 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         return usage(fmt::format("{} images cannot hold --depth {}", extensionOf(format), bitDepthName(depth)));
 
     UdimPlan plan;
-    if (options.udims) {
+    if (options.mesh && !options.udims) {
+        mesh::TileListResult fromMesh = mesh::meshTiles(*options.mesh);
+        if (!fromMesh.error.empty()) return usage("--mesh: " + fromMesh.error);
+        for (const mesh::UdimTile& t : fromMesh.tiles) plan.tiles.push_back(*udimTile(t.number()));
+        // One tile at 1001 is an ordinary image, as without a mesh.
+        plan.source = plan.tiles.size() == 1 && plan.tiles[0].udim == 1001 ? "default" : "mesh";
+    } else if (options.udims) {
         for (int n : *options.udims) plan.tiles.push_back(*udimTile(n));
         plan.source = "--udims";
     } else {
@@ -457,6 +465,12 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.udimV = job.tile.v;
         request.samples = options.samples;
         request.threads = threads;
+        std::optional<mesh::TexelMap> texels;
+        if (options.mesh) {
+            texels = mesh::rasterizeUv(*options.mesh, {job.tile.u, job.tile.v}, options.width, options.height,
+                                       options.padding);
+            request.surface = meshSurface(*options.mesh, *texels);
+        }
         bool ok = renderTiles(request, [&](const Tile& tile) {
             if (!writer.write(tile, error)) return false;
             ++tilesDone;

@@ -16,6 +16,7 @@
 
 #include "mxkit/bake/image_writer.h"
 #include "mxkit/library/library.h"
+#include "mxkit/mesh/mesh.h"
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/document.h"
 #include "mxkit/resolve/search_path.h"
@@ -36,6 +37,10 @@ struct BakeOptions {
     bool foldConstants = true;
     int shardIndex = 0, shardCount = 1;  // bake only the images/tiles i with i % count == index
     const SearchPath* searchPath = nullptr;
+    // A mesh to bake onto (mesh/mesh.h) instead of the unit plane: its UDIM tiles replace --udims auto,
+    // and `padding` rings of texels around its uv islands are filled (mesh/uv_raster.h).
+    const mesh::Mesh* mesh = nullptr;
+    int padding = 4;
     // Called on the baking thread after every tile written.
     std::function<void(std::size_t tilesDone, std::size_t tilesTotal)> progress;
 };

@@ -58,6 +58,32 @@ struct BatchGeometry {
     }
 };
 
+// A tile on a surface: only the texels that show a point are evaluated, in row-major order.
+void renderSurfaceTile(const RenderRequest& request, eval::Runtime& runtime, Tile& tile, int components) {
+    eval::GeometryBuffers buffers;
+    std::array<eval::EvalPoint, eval::kBatchSize> points;
+    int texelOf[eval::kBatchSize];
+    int count = 0;
+    auto flush = [&]() {
+        if (count == 0) return;
+        buffers.fill(points.data(), count);
+        runtime.run(buffers.batch(), count);
+        const float* out = runtime.output(request.output);
+        for (int lane = 0; lane < count; ++lane) {
+            float* dst = &tile.texels[static_cast<std::size_t>(texelOf[lane]) * components];
+            for (int c = 0; c < components; ++c) dst[c] = out[c * eval::kBatchSize + lane];
+        }
+        count = 0;
+    };
+    for (int ty = 0; ty < tile.height; ++ty)
+        for (int tx = 0; tx < tile.width; ++tx) {
+            if (!request.surface(tile.x + tx, tile.y + ty, points[static_cast<std::size_t>(count)])) continue;
+            texelOf[count++] = ty * request.grid.tileSize + tx;
+            if (count == eval::kBatchSize) flush();
+        }
+    flush();
+}
+
 void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeometry& geometry, Tile& tile) {
     const TileGrid& grid = request.grid;
     const int components = runtime.outputComponents(request.output);
@@ -68,6 +94,10 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
     tile.width = std::min(grid.tileSize, grid.width - tile.x);
     tile.height = std::min(grid.tileSize, grid.height - tile.y);
     tile.texels.assign(static_cast<std::size_t>(grid.tileSize) * grid.tileSize * components, 0.0f);
+    if (request.surface) {
+        renderSurfaceTile(request, runtime, tile, components);
+        return;
+    }
 
     const eval::GeometryBatch batch = geometry.batch(grid);
     const long total = static_cast<long>(tile.width) * tile.height * perTexel;

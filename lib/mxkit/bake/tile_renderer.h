@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mxkit/eval/context.h"
 #include "mxkit/eval/program.h"
 
 namespace mxkit::bake {
@@ -39,6 +40,11 @@ struct Tile {
     std::vector<float> texels;
 };
 
+// A surface sampled instead of the unit plane (a mesh bake, mesh_surface.h): fills the point texel (x, y)
+// shows and returns true, or returns false when the texel shows nothing (it is not evaluated and stays zero).
+// A surface gives one point per texel, so `samples` does not apply to it.
+using SurfacePoints = std::function<bool(int x, int y, eval::EvalPoint& point)>;
+
 struct RenderRequest {
     const eval::Program* program = nullptr;
     std::size_t output = 0;      // which program output
@@ -47,6 +53,7 @@ struct RenderRequest {
     int samples = 1;             // samples x samples stratified sample points per texel, averaged
     int threads = 1;
     int window = 0;              // tiles in flight; 0: 4 per thread
+    SurfacePoints surface;       // empty: the unit plane
 };
 
 // Receives tiles in index order; returns false to stop the render (a write failed).
