@@ -23,3 +23,7 @@ target_compile_definitions(mxkit_bench_bake_graph PRIVATE MXKIT_SOURCE_DIR="${PR
 
 # Times commands as new processes without a shell in the loop (cold_start.sh, lint.sh).
 add_executable(mxkit_bench_timeit timeit.cpp)
+
+# A 100k-triangle mesh baked at 2048x2048 with the math graph, and the uv rasterisation's share.
+add_executable(mxkit_bench_bake_mesh bake_mesh.cpp)
+target_link_libraries(mxkit_bench_bake_mesh PRIVATE mxkit::mxkit fmt::fmt)

@@ -18,6 +18,7 @@
 
 #include <unistd.h>
 
+#include "best_of.h"
 #include "math_graph.h"
 #include "mxkit/bake/baker.h"
 #include "mxkit/image/image_io.h"
@@ -51,17 +52,6 @@ bool handWrittenBake(const fs::path& file, int size, int threads) {
     spec.tile_width = spec.tile_height = kTile;
     if (!out->open(file.string(), spec)) return false;
     return out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
-}
-
-template <class F>
-double bestSeconds(int repeat, F&& f) {
-    double best = 1e30;
-    for (int r = 0; r < repeat; ++r) {
-        auto t0 = std::chrono::steady_clock::now();
-        if (!f()) return -1.0;
-        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    return best;
 }
 
 bool report(const bake::BakeResult& r) {
