@@ -434,6 +434,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     std::size_t tilesDone = 0;
     PendingFiles pending;
 
+    // A mesh bake's texel map of the last tile: outputs of one tile in a row share it.
+    std::optional<mesh::TexelMap> texels;
     for (const Job& job : mine) {
         const Item& item = items[job.item];
         auto start = std::chrono::steady_clock::now();
@@ -465,10 +467,10 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.udimV = job.tile.v;
         request.samples = options.samples;
         request.threads = threads;
-        std::optional<mesh::TexelMap> texels;
         if (options.mesh) {
-            texels = mesh::rasterizeUv(*options.mesh, {job.tile.u, job.tile.v}, options.width, options.height,
-                                       options.padding);
+            const mesh::UdimTile tile{job.tile.u, job.tile.v};
+            if (!texels || !(texels->tile == tile))
+                texels = mesh::rasterizeUv(*options.mesh, tile, options.width, options.height, options.padding);
             request.surface = meshSurface(*options.mesh, *texels);
         }
         bool ok = renderTiles(request, [&](const Tile& tile) {
