@@ -181,3 +181,69 @@ TEST_CASE("bake mesh: padding fills the rings around the islands, and uvs withou
     CHECK(messages(r).find("outside the UDIM range 1001..1999") != std::string::npos);
     CHECK_FALSE(fs::exists(scratch.root / "neg.exr"));
 }
+
+TEST_CASE("bake mesh: a normal encoded in the mesh's tangent space decodes back through normalmap") {
+    // D, a direction tilted off the surface normal along the frame, encoded as (D.T, D.B, D.N) / 2 + 1/2;
+    // normalmap reading the baked image at each covered texel rebuilds D from the same frame.
+    const char* kDirection = R"(
+    <tangent name="t" type="vector3" /><bitangent name="b" type="vector3" /><normal name="n" type="vector3" />
+    <multiply name="t5" type="vector3"><input name="in1" type="vector3" nodename="t" /><input name="in2" type="float" value="0.5" /></multiply>
+    <multiply name="b3" type="vector3"><input name="in1" type="vector3" nodename="b" /><input name="in2" type="float" value="-0.3" /></multiply>
+    <add name="nt" type="vector3"><input name="in1" type="vector3" nodename="n" /><input name="in2" type="vector3" nodename="t5" /></add>
+    <add name="ntb" type="vector3"><input name="in1" type="vector3" nodename="nt" /><input name="in2" type="vector3" nodename="b3" /></add>
+    <normalize name="d" type="vector3"><input name="in" type="vector3" nodename="ntb" /></normalize>)";
+    const std::string body = std::string("<nodegraph name=\"enc\">") + kDirection + R"(
+    <dotproduct name="x" type="float"><input name="in1" type="vector3" nodename="d" /><input name="in2" type="vector3" nodename="t" /></dotproduct>
+    <dotproduct name="y" type="float"><input name="in1" type="vector3" nodename="d" /><input name="in2" type="vector3" nodename="b" /></dotproduct>
+    <dotproduct name="z" type="float"><input name="in1" type="vector3" nodename="d" /><input name="in2" type="vector3" nodename="n" /></dotproduct>
+    <combine3 name="xyz" type="vector3"><input name="in1" type="float" nodename="x" /><input name="in2" type="float" nodename="y" /><input name="in3" type="float" nodename="z" /></combine3>
+    <multiply name="half" type="vector3"><input name="in1" type="vector3" nodename="xyz" /><input name="in2" type="float" value="0.5" /></multiply>
+    <add name="enc01" type="vector3"><input name="in1" type="vector3" nodename="half" /><input name="in2" type="float" value="0.5" /></add>
+    <output name="out" type="vector3" nodename="enc01" />
+  </nodegraph>
+  <nodegraph name="dir">)" + kDirection + R"(
+    <output name="out" type="vector3" nodename="d" />
+  </nodegraph>
+  <nodegraph name="dec">
+    <image name="img" type="vector3"><input name="file" type="filename" value="enc.exr" /></image>
+    <normalmap name="nm" type="vector3"><input name="in" type="vector3" nodename="img" /></normalmap>
+    <output name="out" type="vector3" nodename="nm" />
+  </nodegraph>
+)";
+    Scratch scratch;
+    // The sphere (generated tangents) and a quad with mirrored uvs (handedness -1).
+    mesh::Mesh mirrored;
+    mirrored.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    mirrored.uvSets = {{{0.875f, 0.125f}, {0.125f, 0.125f}, {0.125f, 0.875f}, {0.875f, 0.875f}}};
+    mirrored.triangles = {{0, 1, 2}, {0, 2, 3}};
+    mesh::Mesh sphere = meshharness::sphere();
+    for (mesh::Mesh* m : {&sphere, &mirrored}) {
+        REQUIRE_FALSE(mesh::finishMesh(*m, {}));
+        const Document doc = document(body, (scratch.root / "nm.mtlx").string());
+        bake::BakeOptions options;
+        options.element = "enc/out";
+        options.output = scratch.root / "enc.exr";
+        options.width = options.height = 32;
+        options.depth = bake::BitDepth::Float;
+        options.threads = 1;
+        options.mesh = m;
+        const bake::BakeResult r = bake::bake(doc, standardLibraries(), options);
+        REQUIRE_MESSAGE(r.status == bake::BakeResult::Status::Ok, messages(r));
+        eval::LibraryLookup lookup(doc, standardLibraries());
+        eval::CompileResult dec = eval::compile(doc, "dec/out", "", lookup), dir = eval::compile(doc, "dir/out", "", lookup);
+        REQUIRE(dec.program);
+        REQUIRE(dir.program);
+        const mesh::TexelMap map = mesh::rasterizeUv(*m, {}, 32, 32);
+        std::size_t checked = 0;
+        for (std::size_t i = 0; i < map.state.size(); ++i) {
+            if (map.state[i] != mesh::TexelState::Covered) continue;
+            const eval::EvalPoint p = bake::evalPointOf(
+                mesh::surfaceAt(*m, static_cast<std::uint32_t>(map.triangle[i]), map.b1[i], map.b2[i]), 32, 32);
+            const std::vector<float> decoded = eval::evaluateAt(*dec.program, p)[0], want = eval::evaluateAt(*dir.program, p)[0];
+            for (int c = 0; c < 3; ++c) CHECK(decoded[static_cast<std::size_t>(c)] == doctest::Approx(want[static_cast<std::size_t>(c)]).epsilon(1e-4));
+            ++checked;
+        }
+        CHECK(checked > 100);
+        if (m == &mirrored) CHECK(m->tangents[0][3] == -1.0f);
+    }
+}
