@@ -27,3 +27,7 @@ add_executable(mxkit_bench_timeit timeit.cpp)
 # mxdiff: the official libraries against a copy with one input default changed (docs/mxdiff.md).
 add_executable(mxkit_bench_diff diff_library.cpp)
 target_link_libraries(mxkit_bench_diff PRIVATE mxkit::mxkit fmt::fmt)
+
+# A 100k-triangle mesh baked at 2048x2048 with the math graph, and the uv rasterisation's share.
+add_executable(mxkit_bench_bake_mesh bake_mesh.cpp)
+target_link_libraries(mxkit_bench_bake_mesh PRIVATE mxkit::mxkit fmt::fmt)
