@@ -3,6 +3,7 @@
 #include "bake_harness.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "mxkit/bake/tile_renderer.h"
@@ -174,6 +175,63 @@ TEST_CASE("bake: the default geometry is MaterialX's quad, --geometry uv the uni
         INFO(output);
         for (int c = 0; c < 3; ++c) CHECK(image.at(1, 1, c) == axis[static_cast<std::size_t>(c)]);
     }
+}
+
+TEST_CASE("bake: a height of the quad's position differentiates as the same height of the texture coordinates") {
+    // On the quad the position moves 2 units per unit of uv: the neighbouring texel heighttonormal differences
+    // against must be that far along the tangent and bitangent, or position-driven normals come out flatter.
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <position name="p" type="vector3" />
+    <dotproduct name="ph" type="float">
+      <input name="in1" type="vector3" nodename="p" />
+      <input name="in2" type="vector3" value="0.3, 0.7, 0" />
+    </dotproduct>
+    <heighttonormal name="fromPosition" type="vector3">
+      <input name="in" type="float" nodename="ph" />
+      <input name="scale" type="float" value="1" />
+    </heighttonormal>
+    <texcoord name="tc" type="vector2" />
+    <convert name="tc3" type="vector3">
+      <input name="in" type="vector2" nodename="tc" />
+    </convert>
+    <multiply name="twice" type="vector3">
+      <input name="in1" type="vector3" nodename="tc3" />
+      <input name="in2" type="float" value="2" />
+    </multiply>
+    <subtract name="quad" type="vector3">
+      <input name="in1" type="vector3" nodename="twice" />
+      <input name="in2" type="float" value="1" />
+    </subtract>
+    <dotproduct name="th" type="float">
+      <input name="in1" type="vector3" nodename="quad" />
+      <input name="in2" type="vector3" value="0.3, 0.7, 0" />
+    </dotproduct>
+    <heighttonormal name="fromTexcoord" type="vector3">
+      <input name="in" type="float" nodename="th" />
+      <input name="scale" type="float" value="1" />
+    </heighttonormal>
+    <output name="out" type="vector3" nodename="fromPosition" />
+    <output name="expected" type="vector3" nodename="fromTexcoord" />
+  </nodegraph>)");
+    Scratch scratch;
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    options.foldConstants = false;
+    BakeResult r = bakeGraph(doc, scratch.root / "fromPosition.exr", 8, 8, options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    options.element = "g/expected";
+    options.output = scratch.root / "expected.exr";
+    options.width = options.height = 8;
+    options.threads = 1;
+    r = bake::bake(doc, standardLibraries(), options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    Image got = readImage(scratch.root / "fromPosition.exr"), expected = readImage(scratch.root / "expected.exr");
+    // The normal tilts: the test would pass trivially on a flat result.
+    CHECK(std::abs(expected.at(3, 3, 0) - 0.5f) > 1e-3f);
+    for (int y : {0, 3, 7})
+        for (int x : {0, 4, 7})
+            for (int c = 0; c < 3; ++c) CHECK(got.at(x, y, c) == doctest::Approx(expected.at(x, y, c)).epsilon(1e-4));
 }
 
 TEST_CASE("bake: on the quad each UDIM tile spans [-1, 1] in position, as MaterialX draws one quad per tile") {

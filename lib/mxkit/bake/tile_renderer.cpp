@@ -50,7 +50,7 @@ struct BatchGeometry {
         position[lane] = p[0];
         position[B + lane] = p[1];
     }
-    eval::GeometryBatch batch(const TileGrid& grid) const {
+    eval::GeometryBatch batch(const TileGrid& grid, BakeGeometry geometry) const {
         eval::GeometryBatch g;
         g.texcoord = texcoord.data();
         g.position = position.data();
@@ -62,6 +62,8 @@ struct BatchGeometry {
         g.texelSize[0] = texel[0];
         g.texelSize[1] = texel[1];
         g.footprint = true;  // texels of a grid: texture lookups filter over one texel
+        const float perUv = geometry == BakeGeometry::Quad ? 2.0f : 1.0f;  // bakePosition's scale
+        g.positionPerUv[0] = g.positionPerUv[1] = perUv;
         return g;
     }
 };
@@ -107,7 +109,7 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
         return;
     }
 
-    const eval::GeometryBatch batch = geometry.batch(grid);
+    const eval::GeometryBatch batch = geometry.batch(grid, request.geometry);
     const long total = static_cast<long>(tile.width) * tile.height * perTexel;
     // Sample points in a fixed order (texel row-major, then samples row-major), in batches of kBatchSize.
     for (long first = 0; first < total; first += eval::kBatchSize) {

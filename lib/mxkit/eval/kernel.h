@@ -55,6 +55,10 @@ struct GeometryBatch {
     // The size of one texel (or pixel footprint) in uv units, for nodes that filter or differentiate
     // (blur, heighttonormal, image filtering). A baker sets it from its resolution.
     float texelSize[2] = {1.0f / 1024.0f, 1.0f / 1024.0f};
+    // How far the position moves along the tangent (u) and bitangent (v) per unit of uv, for the shifted
+    // points of nodes that differentiate: 1 on the plane (u, v, 0), 2 on MaterialX's bake quad
+    // (2u - 1, 2v - 1, 0).
+    float positionPerUv[2] = {1.0f, 1.0f};
     // Whether the points are texels of a grid texelSize apart (a bake): texture lookups then filter over
     // the area between neighbouring points (MIP levels, anisotropy), as a GPU's derivatives make them do.
     // False for points on their own (mxeval): a lookup takes the full-resolution image at the point.

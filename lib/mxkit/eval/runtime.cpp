@@ -48,8 +48,8 @@ Runtime::Runtime(const Program& program) : program_(program), registers_(program
 
 void Runtime::shiftGeometry(const GeometryBatch& geometry, int count) {
     // Variant v moves the point one texel along u (v = 1) or v (v = 2): texcoord by the texel size, and
-    // position along the tangent or bitangent by the same amount (on the unit plane, exactly the point the
-    // neighbouring texel sees).
+    // position along the tangent or bitangent by what that texel step is in object space (on the plane or
+    // the bake quad, exactly the point the neighbouring texel sees).
     for (int v = 0; v < 2; ++v) {
         float* tc = shifted_[v].data();
         float* pos = tc + 2 * kBatchSize;
@@ -62,7 +62,7 @@ void Runtime::shiftGeometry(const GeometryBatch& geometry, int count) {
             for (int i = 0; i < count; ++i) {
                 float p = geometry.position ? geometry.position[c * kBatchSize + i] : 0.0f;
                 float d = dir ? dir[c * kBatchSize + i] : (c == v ? 1.0f : 0.0f);
-                pos[c * kBatchSize + i] = p + d * step;
+                pos[c * kBatchSize + i] = p + d * step * geometry.positionPerUv[v];
             }
         shiftedBatch_[v] = geometry;
         shiftedBatch_[v].texcoord = tc;
