@@ -167,9 +167,12 @@ TEST_CASE("connectionOf: each kind of connection") {
     CHECK(c.interfaceName == "gin");
     CHECK(compoundInterfaceInput(g, "gin") == &child(g, "gin"));
     CHECK(compoundInterfaceInput(g, "k") == nullptr);
+    // output= alone names an output of the document, never one of the enclosing graph (MaterialX's
+    // Input::getConnectedOutput asks the document only).
     c = of(g, "a", "in2");
-    CHECK(c.kind == Kind::DocumentOutput);
-    CHECK(c.output == &child(g, "o"));
+    CHECK(c.kind == Kind::Missing);
+    CHECK(std::string_view(c.attribute) == "output");
+    CHECK(c.name == "o");
 
     c = of(g, "broken", "in1");
     CHECK(c.kind == Kind::Missing);
@@ -203,6 +206,63 @@ TEST_CASE("connectionOf: each kind of connection") {
     c = connectionOf(child(g, "o"), g, root, nodes);
     CHECK(c.kind == Kind::Node);
     CHECK(c.node == &child(g, "m"));
+}
+
+TEST_CASE("connectionOf: attributes taken in MaterialX's Input::getConnectedNode order") {
+    Document doc = parse(R"(
+  <nodegraph name="G">
+    <constant name="k" type="float"/>
+    <output name="o" type="float" nodename="k"/>
+  </nodegraph>
+  <constant name="c" type="float"/>
+  <separate2 name="split" type="multioutput"/>
+  <nodegraph name="C">
+    <input name="wired" type="float" nodename="c"/>
+    <input name="held" type="float" value="1"/>
+    <constant name="inner" type="float"/>
+    <add name="a" type="float">
+      <input name="in1" type="float" nodename="inner" interfacename="wired"/>
+      <input name="in2" type="float" nodename="inner" interfacename="held"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+  <add name="both" type="float">
+    <input name="in1" type="float" nodename="c" nodegraph="G"/>
+    <input name="in2" type="float" nodename="c" nodegraph="NoGraph"/>
+  </add>
+  <add name="shadowed" type="float">
+    <input name="in1" type="float" nodename="split" output="outx"/>
+    <input name="in2" type="float" nodename="split" output="outy"/>
+  </add>
+  <output name="outx" type="float" nodename="c"/>
+)");
+    const Element& root = doc.root;
+    GraphNodes nodes;
+    auto of = [&](const Element& graph, std::string_view node, std::string_view input) {
+        return connectionOf(child(child(graph, node), input), graph, root, nodes);
+    };
+    using Kind = Connection::Kind;
+    // nodegraph= before nodename; a nodegraph= naming nothing yields to the nodename.
+    Connection c = of(root, "both", "in1");
+    CHECK(c.kind == Kind::GraphOutput);
+    CHECK(c.output == &child(child(root, "G"), "o"));
+    c = of(root, "both", "in2");
+    CHECK(c.kind == Kind::Node);
+    CHECK(c.node == &child(root, "c"));
+    // An output of the document named by output= comes before the nodename's node, which declares no
+    // <output> of that name.
+    c = of(root, "shadowed", "in1");
+    CHECK(c.kind == Kind::DocumentOutput);
+    CHECK(c.output == &child(root, "outx"));
+    c = of(root, "shadowed", "in2");
+    CHECK(c.kind == Kind::Node);
+    CHECK(c.outputName == "outy");
+    // An interface input wired outward comes before the nodename; one holding a value does not.
+    const Element& compound = child(root, "C");
+    CHECK(of(compound, "a", "in1").kind == Kind::Interface);
+    c = of(compound, "a", "in2");
+    CHECK(c.kind == Kind::Node);
+    CHECK(c.node == &child(compound, "inner"));
 }
 
 TEST_CASE("connectionOf: a library's nodegraph is one of the document's when the libraries are given") {

@@ -8,6 +8,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "mxkit/model/categories.h"
+
 namespace mxkit {
 
 std::optional<std::pair<int, int>> parseVersion(std::string_view version) {
@@ -28,18 +30,10 @@ namespace {
 
 // ---- The model as the steps see it ---------------------------------------------------------------------
 
-// Categories that are no node where they stand in a graph (the document root or a nodegraph); every other
-// element there is a node, as MaterialX makes any unregistered category a node.
-bool isNode(const Element& e) {
-    static const std::unordered_set<std::string_view> notNodes = {
-        "nodedef",  "nodegraph",     "opgraph",      "input",          "output",      "parameter",
-        "token",    "material",      "look",         "lookgroup",      "geominfo",    "implementation",
-        "typedef",  "backdrop",      "propertyset",  "variantset",     "collection",  "unitdef",
-        "unittypedef", "attributedef", "targetdef",  "geompropdef",    "materialassign", "shader",
-        "override", "materialinherit", "shaderref",  "bindinput",      "bindparam",   "bindtoken",
-        "member",   "visibility",    "propertysetassign", "variantassign", "comment",  "assign"};
-    return e.isElement() && e.category.find(':') == std::string::npos && !notNodes.count(e.category);
-}
+// Whether an element of a graph (the document root or a nodegraph) is a node: as in a 1.39 document
+// (model/categories.h), except for the categories only legacy documents hold, which the steps below
+// rewrite or remove.
+bool isNode(const Element& e) { return isNodeElement(e) && !(e.is("opgraph") || e.is("shader") || e.is("assign")); }
 
 bool isGraph(const Element& e) { return e.is("materialx") || e.is("nodegraph") || e.is("opgraph"); }
 

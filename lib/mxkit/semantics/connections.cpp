@@ -1,32 +1,42 @@
 #include "mxkit/semantics/connections.h"
 
 namespace mxkit {
+
 namespace {
 
-const Element* childOutput(const Element& parent, std::string_view name) {
-    for (const Element& c : parent.children)
-        if (c.isElement() && c.is("output") && c.name() == name) return &c;
-    return nullptr;
+using Index = std::unordered_map<const Element*, std::unordered_map<std::string_view, const Element*>>;
+
+// The child of `parent` with that name among those `keep` takes, from `index`, which takes in all of a
+// parent's on its first lookup.
+template <typename Keep>
+const Element* lookUp(Index& index, const Element& parent, std::string_view name, Keep keep) {
+    auto [it, inserted] = index.try_emplace(&parent);
+    if (inserted)
+        for (const Element& c : parent.children)
+            if (keep(c)) it->second.emplace(c.name(), &c);
+    auto found = it->second.find(name);
+    return found == it->second.end() ? nullptr : found->second;
 }
+
+bool isOutput(const Element& e) { return e.isElement() && e.is("output"); }
+bool isNodeGraph(const Element& e) { return e.isElement() && e.is("nodegraph"); }
 
 }  // namespace
 
 const Element* GraphNodes::find(const Element& graph, std::string_view name) const {
-    auto [it, inserted] = graphs_.try_emplace(&graph);
-    if (inserted)
-        for (const Element& c : graph.children)
-            if (isNodeElement(c)) it->second.emplace(c.name(), &c);
-    auto found = it->second.find(name);
-    return found == it->second.end() ? nullptr : found->second;
+    return lookUp(graphs_, graph, name, isNodeElement);
 }
 
 const Element* GraphNodes::nodeGraph(const Element& root, std::string_view name) const {
-    auto [it, inserted] = nodeGraphs_.try_emplace(&root);
-    if (inserted)
-        for (const Element& c : root.children)
-            if (c.isElement() && c.is("nodegraph")) it->second.emplace(c.name(), &c);
-    auto found = it->second.find(name);
-    return found == it->second.end() ? nullptr : found->second;
+    return lookUp(nodeGraphs_, root, name, isNodeGraph);
+}
+
+const Element* GraphNodes::output(const Element& parent, std::string_view name) const {
+    return lookUp(outputs_, parent, name, isOutput);
+}
+
+const Element* GraphNodes::interfaceInput(const Element& graph, std::string_view name) const {
+    return lookUp(interfaces_, graph, name, isInterfacePort);
 }
 
 Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
@@ -41,61 +51,93 @@ Connection connectionOf(const Element& port, const Element& graph, const Element
         else if (n.size() == 9 && n == "nodegraph") graphName = a.value;
         else if (n.size() == 13 && n == "interfacename") iface = a.value;
     }
+    if (nodename.empty() && graphName.empty() && iface.empty() && c.outputName.empty()) return c;
     auto missing = [&](const char* attribute, std::string_view name) {
         c.kind = Connection::Kind::Missing;
         c.attribute = attribute;
         c.name = name;
         return c;
     };
-    if (!nodename.empty()) {
-        c.node = nodes.find(graph, nodename);
-        if (c.node) {
-            c.kind = Connection::Kind::Node;
+    // A graph's own output is read by its nodename alone (MaterialX's PortElement::getConnectedNode); the
+    // rest of the order below is Input::getConnectedNode's.
+    const bool input = !port.is("output");
+    const Element* graphOutput = nullptr;  // what nodegraph= names, kept to report it when nothing else connects
+    // 1. An interface input that is itself connected (a compound graph's input wired to an outer node)
+    //    comes first; an interface input holding a value yields to nodename and nodegraph below.
+    if (input && !iface.empty() && (!nodename.empty() || !graphName.empty())) {
+        const Element* outer = nodes.interfaceInput(graph, iface);
+        if (outer && (outer->hasAttribute("nodename") || outer->hasAttribute("nodegraph"))) {
+            c.kind = Connection::Kind::Interface;
+            c.interfaceName = iface;
             return c;
         }
-        // A nodename naming a top-level nodegraph names its output, as nodegraph= would: MaterialX's
-        // PortElement::validate accepts it, and its test suite writes it (cascade_nodegraphs.mtlx).
-        if (!nodes.nodeGraph(root, nodename)) return missing("nodename", nodename);
-        graphName = nodename;
     }
+    // A nodename naming a top-level nodegraph, and no node, names its output as nodegraph= would: MaterialX's
+    // PortElement::validate accepts it, and its test suite writes it (cascade_nodegraphs.mtlx).
+    const Element* node = nodename.empty() ? nullptr : nodes.find(graph, nodename);
+    if (!node && !nodename.empty() && graphName.empty() && nodes.nodeGraph(root, nodename)) graphName = nodename;
+    // 2. nodegraph=: its output= (else its first output), before nodename (Input::getConnectedOutput).
     if (!graphName.empty()) {
         const Element* named = nodes.nodeGraph(root, graphName);
         if (!named && libraries) named = libraries->nodeGraph(graphName);
-        if (!named) return missing("nodegraph", graphName);
-        c.nodeGraph = named;
-        if (c.outputName.empty()) {
-            for (const Element& o : named->children)
-                if (o.isElement() && o.is("output")) {
-                    c.output = &o;
-                    break;
-                }
-        } else {
-            c.output = childOutput(*named, c.outputName);
+        if (named) {
+            c.nodeGraph = named;
+            if (c.outputName.empty()) {
+                for (const Element& o : named->children)
+                    if (o.isElement() && o.is("output")) {
+                        graphOutput = &o;
+                        break;
+                    }
+            } else {
+                graphOutput = nodes.output(*named, c.outputName);
+            }
+            if (graphOutput) {
+                c.output = graphOutput;
+                c.kind = Connection::Kind::GraphOutput;
+                return c;
+            }
         }
-        if (!c.output) return missing("output", c.outputName);
-        c.kind = Connection::Kind::GraphOutput;
+    }
+    // 3. Whatever else output= names when nodegraph= found none, an output of the document by that name
+    //    (Input::getConnectedOutput's last resort, also beside a nodename whose node declares no such
+    //    <output> child). Never the enclosing nodegraph's outputs.
+    if (input && !c.outputName.empty())
+        if (const Element* documentOutput = nodes.output(root, c.outputName);
+            documentOutput && !(node && nodes.output(*node, c.outputName))) {
+            c.nodeGraph = nullptr;
+            c.output = documentOutput;
+            c.kind = Connection::Kind::DocumentOutput;
+            return c;
+        }
+    // 4. nodename: a node of the port's graph.
+    if (node) {
+        c.nodeGraph = nullptr;
+        c.node = node;
+        c.kind = Connection::Kind::Node;
         return c;
     }
+    if (!graphName.empty() && graphName != nodename) {
+        if (!c.nodeGraph) return missing("nodegraph", graphName);
+        return missing("output", c.outputName);
+    }
+    if (!nodename.empty()) {
+        if (c.nodeGraph) return missing("output", c.outputName);
+        return missing("nodename", nodename);
+    }
+    // 5. interfacename: an input of the enclosing graph's interface.
     if (!iface.empty()) {
         c.kind = Connection::Kind::Interface;
         c.interfaceName = iface;
         return c;
     }
-    // An output alone names an output of the enclosing graph or the document; on a graph's own output it
-    // is no connection.
-    if (!c.outputName.empty() && &port != childOutput(graph, port.name())) {
-        c.output = childOutput(graph, c.outputName);
-        if (!c.output && &graph != &root) c.output = childOutput(root, c.outputName);
-        if (!c.output) return missing("output", c.outputName);
-        c.kind = Connection::Kind::DocumentOutput;
-        return c;
-    }
+    // output= alone on an input names nothing found above; on a graph's own output it is no connection.
+    if (input) return missing("output", c.outputName);
     return c;
 }
 
 const Element* compoundInterfaceInput(const Element& graph, std::string_view name) {
     for (const Element& c : graph.children)
-        if (c.isElement() && (c.is("input") || c.is("token")) && c.name() == name) return &c;
+        if (isInterfacePort(c) && c.name() == name) return &c;
     return nullptr;
 }
 

@@ -3,59 +3,15 @@
 // nodegraph, output, interfacename, value and defaultgeomprop that lint, eval, flatten and bake take
 // (docs/semantics.md, "What a port is connected to").
 
-#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 
 #include "mxkit/library/library.h"
+#include "mxkit/model/categories.h"
 #include "mxkit/model/element.h"
 
 namespace mxkit {
-
-namespace detail {
-inline bool oneOf(std::string_view c, std::initializer_list<std::string_view> names) {
-    for (std::string_view n : names)
-        if (c == n) return true;
-    return false;
-}
-}  // namespace detail
-
-// Categories that are never node instances, at a document's top level or inside a nodegraph. Asked for every
-// element a lint rule walks, several times per element and file: inline, and a switch on the length compares
-// a category with the few names of its length only.
-inline bool isNonNodeCategory(std::string_view c) {
-    using detail::oneOf;
-    bool listed = false;
-    switch (c.size()) {
-        case 4: listed = oneOf(c, {"unit", "look"}); break;
-        case 5: listed = oneOf(c, {"input", "token"}); break;
-        case 6: listed = oneOf(c, {"output", "member"}); break;
-        case 7:
-            listed = oneOf(c, {"nodedef", "typedef", "unitdef", "variant", "comment", "generic", "newline"});
-            break;
-        case 8: listed = oneOf(c, {"property", "geominfo", "geomprop", "backdrop", "material", "override"}); break;
-        case 9:
-            listed = oneOf(c, {"parameter", "nodegraph", "targetdef", "lookgroup", "shaderref", "bindinput",
-                            "bindparam", "bindtoken"});
-            break;
-        case 10: listed = oneOf(c, {"visibility", "variantset", "collection"}); break;
-        case 11: listed = oneOf(c, {"unittypedef", "geompropdef", "propertyset"}); break;
-        case 12: listed = oneOf(c, {"attributedef"}); break;
-        case 13: listed = oneOf(c, {"variantassign"}); break;
-        case 14: listed = oneOf(c, {"implementation", "materialassign", "propertyassign"}); break;
-        case 15: listed = oneOf(c, {"materialinherit"}); break;
-        case 17: listed = oneOf(c, {"propertysetassign"}); break;
-        default: break;
-    }
-    if (listed) return true;
-    // An XInclude, whatever its prefix ("xi:include").
-    std::size_t colon = c.find(':');
-    return colon != std::string_view::npos && c.substr(colon) == ":include";
-}
-
-inline bool isNodeElement(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }
-inline bool isGraphElement(const Element& e) { return e.is("nodegraph") || e.is("materialx"); }
 
 // The nodes of each graph by name, built on first use: tools look nodes up once per connection, and a
 // linear search per connection would make large graphs quadratic.
@@ -65,11 +21,17 @@ public:
     const Element* find(const Element& graph, std::string_view name) const;
     // The <nodegraph> child of `root` with that name, or null.
     const Element* nodeGraph(const Element& root, std::string_view name) const;
+    // The <output> child of `parent` (a graph, the document or a node) with that name, or null.
+    const Element* output(const Element& parent, std::string_view name) const;
+    // compoundInterfaceInput, indexed: a graph of thousands of nodes costs one lookup per interfacename.
+    const Element* interfaceInput(const Element& graph, std::string_view name) const;
 
 private:
     using ByName = std::unordered_map<std::string_view, const Element*>;
     mutable std::unordered_map<const Element*, ByName> graphs_;
     mutable std::unordered_map<const Element*, ByName> nodeGraphs_;
+    mutable std::unordered_map<const Element*, ByName> outputs_;
+    mutable std::unordered_map<const Element*, ByName> interfaces_;
 };
 
 // What a port (an input or output) names.
@@ -78,7 +40,7 @@ struct Connection {
         None,            // no connection attribute: the port holds a value, or falls back to a default
         Node,            // nodename: a node of the port's graph; outputName picks one of its outputs
         GraphOutput,     // nodegraph: an output of a top-level nodegraph (output=, else its first output)
-        DocumentOutput,  // output= alone: an output of the enclosing graph, else of the document
+        DocumentOutput,  // output=: an output of the document, when nodegraph= names none and no node declares it
         Interface,       // interfacename: an input of the enclosing graph's interface (interfaceInput())
         Missing,         // names something that is not there; `attribute` says which of the attributes
     };
@@ -95,16 +57,20 @@ struct Connection {
 };
 
 // What `port` names, as MaterialX's Input::getConnectedNode/getConnectedOutput read it. `graph` is where
-// nodename and output resolve: for a node's input, the graph holding the node; for a graph's output, the
-// graph itself; for a compound nodegraph's own input, the graph around that nodegraph. `root` is the
-// document root, where nodegraph= names resolve, and then among `libraries` when given (MaterialX imports
-// libraries into the document, so a library's nodegraph is one of the document's). Checked in MaterialX's
-// order: nodename, nodegraph, interfacename, output.
+// nodename and interfacename resolve: for a node's input, the graph holding the node; for a graph's output,
+// the graph itself; for a compound nodegraph's own input, the graph around that nodegraph. `root` is the
+// document root, where nodegraph= and output= names resolve, and then among `libraries` when given
+// (MaterialX imports libraries into the document, so a library's nodegraph is one of the document's).
+// For an input, in Input::getConnectedNode's order: an interfacename whose compound input is itself
+// connected; nodegraph= (its output=, else its first output); an output of the document named by output=
+// (unless the nodename's node declares that <output>); nodename; interfacename. output= never names an
+// output of the enclosing nodegraph. A graph's output is connected by nodename or nodegraph= only.
 Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
                         const LibrarySet* libraries = nullptr);
 
 // The input or token of a compound nodegraph's (or the document's) own interface that an interfacename
 // names; null when there is none. (A functional nodegraph's interface is its nodedef's inputs.)
+inline bool isInterfacePort(const Element& e) { return e.isElement() && (e.is("input") || e.is("token")); }
 const Element* compoundInterfaceInput(const Element& graph, std::string_view name);
 
 // What a port with no connection takes: its value; else its defaultgeomprop (a geometric node of that

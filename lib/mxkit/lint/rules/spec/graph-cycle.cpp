@@ -74,12 +74,8 @@ PortStep nextPort(const PortStep& at, const Element& root, NodeIndex& nodes) {
     switch (c.kind) {
         case Connection::Kind::GraphOutput:
             return {c.output, c.nodeGraph};
-        case Connection::Kind::DocumentOutput: {
-            // The output's own graph: the enclosing one when it holds it, else the document.
-            bool inGraph = false;
-            for (const Element& child : at.within->children) inGraph = inGraph || &child == c.output;
-            return {c.output, inGraph ? at.within : &root};
-        }
+        case Connection::Kind::DocumentOutput:
+            return {c.output, &root};
         case Connection::Kind::Interface:
             // Only an output's interfacename names its own graph's input; an input of a top-level nodegraph
             // with an interfacename is read around the graph, in the document.

@@ -34,7 +34,7 @@ void check(const LintContext& context, Findings& findings) {
                 findings.add(e, "output '" + name + "' is not an output of nodegraph '" + std::string(c.nodeGraph->name()) + "'",
                              at("output"));
             } else {
-                findings.add(e, "output '" + name + "' names no output of the enclosing graph or the document", at("output"));
+                findings.add(e, "output '" + name + "' names no output of the document", at("output"));
             }
             return;
         }
