@@ -94,6 +94,34 @@ TEST_CASE("compiler: a nodedef's inherited inputs are its interface, and their d
     CHECK(lookup.inputsOf(*nodedef)[1]->attribute("value") == "3");
 }
 
+TEST_CASE("compiler: a document's nodedef inheriting a library's resolves by category, with the base's outputs") {
+    // ND_offset_float declares no output and only in2's default: `out` and in1 are stdlib's ND_add_float's.
+    // The node sets in1, which only the base declares, and names no nodedef.
+    Document doc = parse(R"(
+  <nodedef name="ND_offset_float" node="offset" inherit="ND_add_float">
+    <input name="in2" type="float" value="5"/>
+  </nodedef>
+  <nodegraph name="NG_offset_float" nodedef="ND_offset_float">
+    <add name="a" type="float">
+      <input name="in1" type="float" interfacename="in1"/>
+      <input name="in2" type="float" interfacename="in2"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+  <offset name="by_category" type="float"><input name="in1" type="float" value="2"/></offset>
+)");
+    DocumentDefinitions definitions(doc, flattentest::embedded());
+    const Element* node = doc.root.findChild("by_category");
+    REQUIRE(node);
+    NodeDefResolution r = definitions.resolve(*node);
+    REQUIRE(r.nodedef);
+    CHECK(r.nodedef->name == "ND_offset_float");
+    std::vector<std::string> outputs;
+    for (const PortDef& o : definitions.allOutputs(*r.nodedef)) outputs.push_back(o.name);
+    CHECK(outputs == std::vector<std::string>{"out"});
+    CHECK(evaluate(doc, "by_category") == std::vector<std::vector<float>>{{7.0f}});
+}
+
 TEST_CASE("compiler: nodename naming a top-level nodegraph reads its output, each graph compiled once") {
     // As TestSuite/stdlib/nodegraphs/cascade_nodegraphs.mtlx writes it: a top-level output and a graph's
     // interface inputs connected to other nodegraphs' outputs.

@@ -129,24 +129,16 @@ class Compiler {
 public:
     Compiler(const Document& doc, const DefinitionLookup& defs, const CompileOptions& options)
         : doc_(doc), defs_(defs), options_(options) {}
-    // The first child of `container` with this name, as Element::findChild finds it; a container with many
-    // children is indexed on first use, so that a connection costs the same in a 20,000-node graph as in
-    // a small one (a scan per connection made large flat graphs quadratic).
-    const Element* childNamed(const Element& container, std::string_view name) {
-        if (container.children.size() < 32) return container.findChild(name);
-        auto [it, made] = childIndex_.try_emplace(&container);
-        if (made)
-            for (const Element& child : container.children)
-                if (child.isElement()) it->second.emplace(child.name(), &child);
-        auto found = it->second.find(name);
-        return found == it->second.end() ? nullptr : found->second;
-    }
-    // A nodedef's inputs with the inherited ones (DefinitionLookup::inputsOf), asked once per nodedef.
-    const std::vector<const Element*>& inputsOf(const Element& nodedef) {
-        auto [it, made] = nodedefInputs_.try_emplace(&nodedef);
-        if (made) it->second = defs_.inputsOf(nodedef);
+    // A nodedef's inputs, tokens and outputs with the inherited ones (DefinitionLookup::portsOf), asked
+    // once per nodedef.
+    const NodeDefPorts& portsOf(const Element& nodedef) {
+        auto [it, made] = nodedefPorts_.try_emplace(&nodedef);
+        if (made) it->second = defs_.portsOf(nodedef);
         return it->second;
     }
+    const std::vector<const Element*>& inputsOf(const Element& nodedef) { return portsOf(nodedef).inputs; }
+    // The names and types of a nodedef's outputs, inherited ones included.
+    std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types);
     const Element* inputOf(const Element& nodedef, std::string_view name) {
         for (const Element* input : inputsOf(nodedef))
             if (input->name() == name) return input;
@@ -252,15 +244,14 @@ private:
     std::set<std::pair<int, const Element*>> portsInProgress_;  // connection()'s ports, for cycles of ports
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
     std::uintptr_t stackLimit_ = 0;
-    std::map<const Element*, std::unordered_map<std::string_view, const Element*>> childIndex_;
-    std::unordered_map<const Element*, std::vector<const Element*>> nodedefInputs_;
+    std::unordered_map<const Element*, NodeDefPorts> nodedefPorts_;
     std::map<const Element*, const Scope*> graphScopes_;
     GraphNodes nodes_;
 };
 
-std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types) {
+std::vector<std::string> Compiler::outputNames(const Element& nodedef, std::vector<std::string>& types) {
     std::vector<std::string> names;
-    for (const Element* o : nodedef.childElements("output")) {
+    for (const Element* o : portsOf(nodedef).outputs) {
         names.emplace_back(o->name());
         types.emplace_back(o->type());
     }
@@ -431,8 +422,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
                 error("nodegraph '" + std::string(c.nodeGraph->name()) + "' has no output" + (name.empty() ? "" : " '" + name + "'"),
                       port.location, "eval/connection");
             else
-                error("'" + std::string(port.name()) + "' connects to output '" + name + "', which is not an output of " +
-                          scopeName() + " or of the document",
+                error("'" + std::string(port.name()) + "' connects to output '" + name + "', which is not an output of the document",
                       port.location, "eval/connection");
             return std::nullopt;
         }
@@ -443,12 +433,8 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         }
         case Connection::Kind::GraphOutput:
             return checkType(compileGraphOutput(*c.output, graphScope(*c.nodeGraph), depth + 1));
-        case Connection::Kind::DocumentOutput: {
-            // An output of this graph is read in this scope; one of the document in the document's.
-            bool own = false;
-            for (const Element& o : scope.container->children) own = own || &o == c.output;
-            return checkType(compileGraphOutput(*c.output, own ? scope : scopes_.front(), depth + 1));
-        }
+        case Connection::Kind::DocumentOutput:
+            return checkType(compileGraphOutput(*c.output, scopes_.front(), depth + 1));
         case Connection::Kind::Interface: break;
         case Connection::Kind::None:
             if (!port.hasAttribute("value")) {
@@ -481,8 +467,8 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         scope.interface[key] = *b;
         return checkType(b);
     }
-    const Element* graphInput = childNamed(*scope.container, iface);
-    if (!graphInput || (!graphInput->is("input") && !graphInput->is("token"))) {
+    const Element* graphInput = nodes_.interfaceInput(*scope.container, iface);
+    if (!graphInput) {
         error("interfacename '" + std::string(iface) + "' names no input of " + scopeName(), port.location, "eval/connection");
         return std::nullopt;
     }
@@ -799,7 +785,7 @@ std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Elem
     s.documentFile = graph.location.path();
     s.ns = defs_.namespaceOf(graph);
     // Interface tokens: the nodedef's defaults, overridden by the instance's own <token> values.
-    for (const Element* t : nodedef.childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
+    for (const Element* t : portsOf(nodedef).tokens) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
     if (instance)
         for (const Element* t : instance->childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
 

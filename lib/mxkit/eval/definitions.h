@@ -19,6 +19,10 @@ struct Implementation {
     const Element* element = nullptr;    // the <implementation> element, for messages
 };
 
+struct NodeDefPorts {
+    std::vector<const Element*> inputs, tokens, outputs;
+};
+
 class DefinitionLookup {
 public:
     virtual ~DefinitionLookup() = default;
@@ -32,9 +36,13 @@ public:
         return nodedefFor(node, why);
     }
     virtual const Element* findNodeDef(std::string_view name) const = 0;
-    // The <input>s of `nodedef` with those it inherits, its own replacing a base's of the same name
-    // (DocumentDefinitions::allInputs, as lint takes them). This default knows no inheritance.
-    virtual std::vector<const Element*> inputsOf(const Element& nodedef) const { return nodedef.childElements("input"); }
+    // The <input>s, <token>s and <output>s of `nodedef` with those it inherits, its own replacing a base's
+    // of the same name (DocumentDefinitions::allInputs and allOutputs, as lint takes them). This default
+    // knows no inheritance.
+    virtual NodeDefPorts portsOf(const Element& nodedef) const {
+        return {nodedef.childElements("input"), nodedef.childElements("token"), nodedef.childElements("output")};
+    }
+    std::vector<const Element*> inputsOf(const Element& nodedef) const { return portsOf(nodedef).inputs; }
     // How `nodedef` is implemented for `target` (following nodedef and target inheritance); nothing when
     // it is not.
     virtual std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const = 0;

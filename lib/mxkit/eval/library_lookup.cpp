@@ -17,13 +17,15 @@ const Element* LibraryLookup::nodedefIn(const Element& node, std::string_view ns
     return found ? found.nodedef->element : nullptr;
 }
 
-std::vector<const Element*> LibraryLookup::inputsOf(const Element& nodedef) const {
+NodeDefPorts LibraryLookup::portsOf(const Element& nodedef) const {
     DocumentDefinitions::Found record = definitions_.record(nodedef);
-    if (!record) return DefinitionLookup::inputsOf(nodedef);
-    std::vector<const Element*> inputs;
+    if (!record) return DefinitionLookup::portsOf(nodedef);
+    NodeDefPorts ports;
     for (const PortDef& port : definitions_.allInputs(*record.nodedef))
-        if (port.element && port.element->is("input")) inputs.push_back(port.element);
-    return inputs;
+        if (port.element) (port.element->is("input") ? ports.inputs : ports.tokens).push_back(port.element);
+    for (const PortDef& port : definitions_.allOutputs(*record.nodedef))
+        if (port.element) ports.outputs.push_back(port.element);
+    return ports;
 }
 
 std::optional<Implementation> LibraryLookup::implementationFor(const Element& nodedef, std::string_view target) const {

@@ -14,7 +14,7 @@ public:
     const Element* nodedefFor(const Element& node, std::string& why) const override;
     const Element* nodedefIn(const Element& node, std::string_view ns, std::string& why) const override;
     const Element* findNodeDef(std::string_view name) const override;
-    std::vector<const Element*> inputsOf(const Element& nodedef) const override;
+    NodeDefPorts portsOf(const Element& nodedef) const override;
     std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const override;
     const Element* findGeomPropDef(std::string_view name) const override;
     std::string_view namespaceOf(const Element& topLevel) const override;

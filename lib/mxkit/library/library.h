@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -147,8 +148,16 @@ public:
     // Every indexed nodedef, in load order.
     const std::vector<const NodeDef*>& nodeDefs() const { return nodeDefs_; }
     const NodeDef* nodeDef(std::string_view name) const;
+    // The record of one of this set's <nodedef> elements, under whatever name it was indexed (qualified by
+    // the namespace in force at it); null for an element this set did not index as a nodedef.
+    const NodeDef* nodeDefOf(const Element& element) const;
     // Nodedefs for a node category, in load order.
     std::vector<const NodeDef*> nodeDefsFor(std::string_view category) const;
+    // Lets this set's nodedefs inherit from those of `bases` (a document's nodedef from a library's, as
+    // MaterialX imports libraries into the document): a base this set does not define is looked up there,
+    // by inheritChain, allInputs, allOutputs, outputType, findInput and so resolveNodeDef. `bases` outlives
+    // this set.
+    void inheritFrom(const LibrarySet* bases) { bases_ = bases; }
     // The nodedef and those it inherits from, nearest first; stops at a missing base or a cycle.
     std::vector<const NodeDef*> inheritChain(const NodeDef& nodedef) const;
     // The inputs (and tokens) of a nodedef including inherited ones; its own override a base's.
@@ -190,7 +199,18 @@ private:
     void report(Severity severity, std::string code, std::string message, SourceLocation where,
                 std::vector<Diagnostic::Related> related = {});
 
+    // The base a nodedef's inherit= names: this set's nodedef of that name, else `bases_`'s.
+    const NodeDef* baseNodeDef(std::string_view name) const;
+
     LibraryOptions options_;
+    const LibrarySet* bases_ = nullptr;
+    // nodeDefOf's index, built on its first call: only the evaluator asks it, and a set can be shared by
+    // threads. (Behind a pointer: a set is moved, a once_flag cannot be.)
+    struct NodeDefsByElement {
+        std::once_flag built;
+        std::unordered_map<const Element*, const NodeDef*> map;
+    };
+    std::unique_ptr<NodeDefsByElement> nodeDefsByElement_ = std::make_unique<NodeDefsByElement>();
     std::vector<std::filesystem::path> roots_;
     std::vector<std::unique_ptr<LibraryFile>> files_;
     // Shared: a library file read for one set is the same immutable model in every later set, with the

@@ -30,16 +30,31 @@ const NodeDef* LibrarySet::nodeDef(std::string_view name) const {
     return it == byName_.end() ? nullptr : it->second.nodedef;
 }
 
+const NodeDef* LibrarySet::nodeDefOf(const Element& element) const {
+    NodeDefsByElement& index = *nodeDefsByElement_;
+    std::call_once(index.built, [&] {
+        index.map.reserve(nodeDefs_.size());
+        for (const NodeDef* nd : nodeDefs_) index.map.emplace(nd->element, nd);
+    });
+    auto it = index.map.find(&element);
+    return it == index.map.end() ? nullptr : it->second;
+}
+
 std::vector<const NodeDef*> LibrarySet::nodeDefsFor(std::string_view category) const {
     auto it = nodeDefsByCategory_.find(category);
     return it == nodeDefsByCategory_.end() ? std::vector<const NodeDef*>{} : it->second;
+}
+
+const NodeDef* LibrarySet::baseNodeDef(std::string_view name) const {
+    const NodeDef* nd = nodeDef(name);
+    return nd || !bases_ ? nd : bases_->nodeDef(name);
 }
 
 std::vector<const NodeDef*> LibrarySet::inheritChain(const NodeDef& nodedef) const {
     std::vector<const NodeDef*> chain{&nodedef};
     std::set<const NodeDef*> seen{&nodedef};
     for (const NodeDef* nd = &nodedef; !nd->inherit.empty();) {
-        nd = nodeDef(nd->inherit);
+        nd = baseNodeDef(nd->inherit);
         if (!nd || !seen.insert(nd).second) break;  // a missing base or a cycle is the linter's to report
         chain.push_back(nd);
     }
@@ -90,7 +105,7 @@ const PortDef* LibrarySet::findInput(const NodeDef& nodedef, std::string_view in
     for (int step = 0; nd && step < kShortChain; ++step) {
         for (const PortDef& port : nd->inputs)
             if (port.name == inputName) return &port;
-        nd = nd->inherit.empty() ? nullptr : nodeDef(nd->inherit);
+        nd = nd->inherit.empty() ? nullptr : baseNodeDef(nd->inherit);
     }
     if (!nd) return nullptr;
     for (const NodeDef* each : inheritChain(nodedef))

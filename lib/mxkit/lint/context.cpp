@@ -143,17 +143,7 @@ const std::vector<PortDef>& Definitions::allInputs(const NodeDef& nodedef) const
     return inputs;
 }
 
-std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const {
-    if (own().nodeDef(nodedef.name) == &nodedef) {
-        std::vector<PortDef> outputs = own().allOutputs(nodedef);
-        std::vector<const NodeDef*> chain = own().inheritChain(nodedef);
-        const NodeDef* last = chain.empty() ? &nodedef : chain.back();
-        if (outputs.empty() && !last->inherit.empty())
-            if (const NodeDef* base = libraries().nodeDef(last->inherit)) return libraries().allOutputs(*base);
-        return outputs;
-    }
-    return libraries().allOutputs(nodedef);
-}
+std::vector<PortDef> Definitions::allOutputs(const NodeDef& nodedef) const { return definitions_.allOutputs(nodedef); }
 
 const Element* Definitions::element(std::string_view name) const {
     if (const Element* e = own().element(name)) return e;

@@ -42,31 +42,21 @@ NodeDefResolution resolveNodeDef(const LibrarySet& own, const LibrarySet& librar
 }
 
 DocumentDefinitions::DocumentDefinitions(const Document& document, const LibrarySet& libraries)
-    : libraries_(&libraries), rootNamespace_(document.root.attribute("namespace")) {
+    : libraries_(&libraries) {
+    own_.inheritFrom(&libraries);
     own_.addDocument(document);
 }
 
 DocumentDefinitions::DocumentDefinitions(const Document& document, const LibrarySet& libraries, Borrow)
-    : libraries_(&libraries), rootNamespace_(document.root.attribute("namespace")) {
+    : libraries_(&libraries) {
+    own_.inheritFrom(&libraries);
     own_.addBorrowedDocument(document);
 }
 
 DocumentDefinitions::Found DocumentDefinitions::record(const Element& nodedef) const {
-    std::string_view name = nodedef.name();
-    auto same = [&](std::string_view candidate) -> Found {
-        Found found = nodeDef(candidate);
-        return found && found.nodedef->element == &nodedef ? found : Found{};
-    };
-    if (Found found = same(name)) return found;
-    if (name.find(':') != std::string_view::npos) return {};
-    // Qualified as document_index.cpp qualifies it: by the element's own namespace, else its file root's.
-    std::string_view ns = nodedef.attribute("namespace");
-    if (ns.empty()) {
-        const LibraryFile* file = libraries_->fileOf(&nodedef);
-        ns = file && file->document ? file->document->root.attribute("namespace") : std::string_view(rootNamespace_);
-    }
-    if (ns.empty()) return {};
-    return same(std::string(ns) + ":" + std::string(name));
+    if (const NodeDef* nd = own_.nodeDefOf(nodedef)) return {nd, &own_};
+    if (const NodeDef* nd = libraries_->nodeDefOf(nodedef)) return {nd, libraries_};
+    return {};
 }
 
 DocumentDefinitions::Found DocumentDefinitions::nodeDef(std::string_view name) const {
@@ -84,17 +74,14 @@ DocumentDefinitions::Found DocumentDefinitions::nodedefFor(const Element& node, 
     return {r.nodedef, own_.nodeDef(r.nodedef->name) == r.nodedef ? &own_ : libraries_};
 }
 
-std::vector<PortDef> DocumentDefinitions::allInputs(const NodeDef& nodedef) const {
-    if (own_.nodeDef(nodedef.name) != &nodedef) return libraries_->allInputs(nodedef);
-    std::vector<PortDef> inputs = own_.allInputs(nodedef);
-    std::vector<const NodeDef*> chain = own_.inheritChain(nodedef);
-    const NodeDef* last = chain.empty() ? &nodedef : chain.back();
-    if (!last->inherit.empty())
-        if (const NodeDef* base = libraries_->nodeDef(last->inherit))
-            for (const PortDef& p : libraries_->allInputs(*base))
-                if (std::none_of(inputs.begin(), inputs.end(), [&](const PortDef& q) { return q.name == p.name; }))
-                    inputs.push_back(p);
-    return inputs;
+const LibrarySet& DocumentDefinitions::setOf(const NodeDef& nodedef) const {
+    return own_.nodeDef(nodedef.name) == &nodedef ? own_ : *libraries_;
+}
+
+std::vector<PortDef> DocumentDefinitions::allInputs(const NodeDef& nodedef) const { return setOf(nodedef).allInputs(nodedef); }
+
+std::vector<PortDef> DocumentDefinitions::allOutputs(const NodeDef& nodedef) const {
+    return setOf(nodedef).allOutputs(nodedef);
 }
 
 const ImplementationDef* DocumentDefinitions::implementationFor(std::string_view nodedefName, std::string_view target) const {

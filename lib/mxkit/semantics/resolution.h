@@ -45,12 +45,15 @@ public:
         return resolveNodeDef(own_, *libraries_, node, target, ns);
     }
     Found nodeDef(std::string_view name) const;
-    // The record of a nodedef element of the document or the libraries: its name is the qualified one,
-    // which a namespace (the element's own, or its file's root's) makes differ from the name attribute.
+    // The record of a nodedef element of the document or the libraries (LibrarySet::nodeDefOf): its name
+    // is the qualified one, which a namespace (the element's own, or its file's root's) makes differ from
+    // the name attribute.
     Found record(const Element& nodedef) const;
-    // The inputs (and tokens) of a nodedef with the ones it inherits (LibrarySet::allInputs), its own
-    // replacing a base's; a document's nodedef may inherit from a library's, whose inputs then follow.
+    // The inputs (and tokens), and the outputs, of a nodedef with the ones it inherits
+    // (LibrarySet::allInputs), its own replacing a base's; a document's nodedef may inherit from a
+    // library's (the document's set inherits from the libraries: LibrarySet::inheritFrom).
     std::vector<PortDef> allInputs(const NodeDef& nodedef) const;
+    std::vector<PortDef> allOutputs(const NodeDef& nodedef) const;
     // The implementation of a nodedef for a target (LibrarySet::implementationFor), among the document's
     // own, then the libraries'.
     const ImplementationDef* implementationFor(std::string_view nodedefName, std::string_view target) const;
@@ -61,9 +64,10 @@ public:
     const LibrarySet& libraries() const { return *libraries_; }
 
 private:
+    const LibrarySet& setOf(const NodeDef& nodedef) const;  // own_ or the libraries, whichever holds it
+
     LibrarySet own_;
     const LibrarySet* libraries_;
-    std::string rootNamespace_;  // the document's
 };
 
 // A shader node a material uses: the node and the graph holding it (the document root, or the nodegraph
