@@ -157,7 +157,7 @@ TEST_CASE("substitution: malformed brackets are text, never tokens") {
     CHECK(substituteFilename("{4frame}", ctx).text == "{4frame}");
 }
 
-TEST_CASE("locateFile: absolute, beside the document, then the search path - URIs are not located") {
+TEST_CASE("locateReference: absolute, beside the document, then the search path - URIs are not located") {
     namespace fs = std::filesystem;
     fs::path root = fs::temp_directory_path() /
                     ("mxkit_filename_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
@@ -171,14 +171,14 @@ TEST_CASE("locateFile: absolute, beside the document, then the search path - URI
     sp.addPath(root / "lib");
     std::string docFile = (root / "doc" / "a.mtlx").string();
 
-    CHECK(locateFile((root / "lib" / "far.png").string(), docFile, sp) == root / "lib" / "far.png");
-    CHECK_FALSE(locateFile((root / "doc" / "far.png").string(), docFile, sp));  // absolute: no searching
-    CHECK(locateFile("near.png", docFile, sp) == root / "doc" / "near.png");
-    CHECK(locateFile("far.png", docFile, sp) == root / "lib" / "far.png");
-    CHECK_FALSE(locateFile("missing.png", docFile, sp));
-    CHECK_FALSE(locateFile("", docFile, sp));
-    CHECK_FALSE(locateFile("https://example.com/near.png", docFile, sp));
-    CHECK_FALSE(locateFile("cmsscheme:near.png", docFile, sp));
+    CHECK(locateReference((root / "lib" / "far.png").string(), docFile, sp).located == root / "lib" / "far.png");
+    CHECK_FALSE(locateReference((root / "doc" / "far.png").string(), docFile, sp).found());  // absolute: no searching
+    CHECK(locateReference("near.png", docFile, sp).located == root / "doc" / "near.png");
+    CHECK(locateReference("far.png", docFile, sp).located == root / "lib" / "far.png");
+    CHECK_FALSE(locateReference("missing.png", docFile, sp).found());
+    CHECK_FALSE(locateReference("", docFile, sp).found());
+    CHECK_FALSE(locateReference("https://example.com/near.png", docFile, sp).found());
+    CHECK_FALSE(locateReference("cmsscheme:near.png", docFile, sp).found());
     fs::remove_all(root);
 }
 

@@ -187,15 +187,4 @@ std::vector<FileTile> existingTiles(std::string_view pattern) {
     return tiles;
 }
 
-std::optional<std::filesystem::path> locateFile(std::string_view filename, const std::string& documentFile,
-                                                const SearchPath& searchPath) {
-    if (filename.empty() || isUri(filename)) return std::nullopt;
-    std::filesystem::path reference{std::string(filename)};
-    if (documentFile.empty()) return searchPath.find(reference);
-    // A document named without a directory ("a.mtlx") sits in the current directory, which the empty
-    // parent path stands for.
-    std::filesystem::path directory = std::filesystem::path(documentFile).parent_path();
-    return searchPath.find(reference, &directory);
-}
-
 }  // namespace mxkit

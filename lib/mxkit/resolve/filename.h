@@ -76,10 +76,4 @@ struct FileTile {
 // in the working directory.
 std::vector<FileTile> existingTiles(std::string_view pattern);
 
-// A resolved filename located on disk: absolute as it is, else relative to the directory of the document
-// holding the value (`documentFile`), else through the search path. Returns nothing when no file exists,
-// and for a URI ("https://...", "cmsscheme:..."), which names something other than a local file.
-std::optional<std::filesystem::path> locateFile(std::string_view filename, const std::string& documentFile,
-                                                const SearchPath& searchPath);
-
 }  // namespace mxkit

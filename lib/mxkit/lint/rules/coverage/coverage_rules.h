@@ -11,7 +11,7 @@
 #include <string>
 
 #include "mxkit/lint/context.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
 
 namespace mxkit::lint::coverage {
 
@@ -75,9 +75,9 @@ private:
 inline std::optional<std::string> readSource(const Element& implementation, const LintContext& context) {
     std::string_view file = implementation.attribute("file");
     if (file.empty()) return std::nullopt;
-    auto path = locateFile(file, context.raw->path(), *context.searchPath);
-    if (!path) return std::nullopt;
-    std::ifstream in(*path, std::ios::binary);
+    FileReference source = locateReference(std::string(file), context.raw->path(), *context.searchPath);
+    if (!source.found()) return std::nullopt;
+    std::ifstream in(source.located, std::ios::binary);
     if (!in) return std::nullopt;
     std::stringstream text;
     text << in.rdbuf();

@@ -1,6 +1,6 @@
 // layout/source-missing: an implementation's file= source that does not exist.
 #include "layout_rules.h"
-#include "mxkit/resolve/filename.h"
+#include "mxkit/semantics/file_reference.h"
 
 namespace mxkit::lint {
 namespace fs = std::filesystem;
@@ -10,7 +10,7 @@ void check(const LintContext& context, Findings& findings) {
     for (const Element* e : context.raw->root.childElements("implementation")) {
         const Attribute* file = e->findAttribute("file");
         if (!file || file->value.empty()) continue;
-        if (locateFile(file->value, context.raw->path(), *context.searchPath)) continue;
+        if (locateReference(file->value, context.raw->path(), *context.searchPath).found()) continue;
         findings.add(*e, "implementation '" + std::string(e->name()) + "': source file '" + file->value +
                              "' is found neither beside " + context.file.filename().string() + " nor on the search path",
                      &file->location);
