@@ -300,3 +300,29 @@ TEST_CASE("an included file's elements are read with its own XInclude prefix, no
     REQUIRE(g);
     CHECK(g->childElements("xi:include").size() == 1);
 }
+
+TEST_CASE("a legacy document's upgrade reaches what it includes, as MaterialX upgrades after importing") {
+    // MaterialX reads an included file (upgrading it from its own version), imports it, then upgrades the
+    // whole document from the document's version: the 1.38 -> 1.39 step turns the included file's
+    // channels= into a swizzle node though that file says 1.39. So does the 1.39 file b.mtlx, included
+    // by the 1.38 a.mtlx, included by the 1.39 top.mtlx.
+    TempTree t;
+    const std::string add = "  <constant name=\"k\" type=\"color3\"/>\n"
+                            "  <add name=\"sum\" type=\"color3\"><input name=\"in1\" type=\"color3\" nodename=\"k\" "
+                            "channels=\"bgr\"/></add>\n";
+    t.write("top.mtlx", mtlx(include("a.mtlx")));
+    t.write("a.mtlx", "<materialx version=\"1.38\">\n" + include("b.mtlx") + "</materialx>\n");
+    t.write("b.mtlx", mtlx(add));
+    LoadResult r = loadDocument(t / "top.mtlx", SearchPath());
+    REQUIRE(r.document);
+    const Element* sum = r.document->root.findChild("sum");
+    REQUIRE(sum);
+    const Element* in1 = sum->findChild("in1");
+    REQUIRE(in1);
+    CHECK_FALSE(in1->hasAttribute("channels"));
+    CHECK(in1->attribute("nodename") != "k");
+    // A 1.39 document's own includes are not upgraded again.
+    LoadResult direct = loadDocument(t / "b.mtlx", SearchPath());
+    REQUIRE(direct.document);
+    CHECK(direct.document->root.findChild("sum")->findChild("in1")->hasAttribute("channels"));
+}

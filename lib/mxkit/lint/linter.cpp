@@ -467,6 +467,10 @@ FileLint Linter::lintFile(const fs::path& file) {
     ReadResult read;
     if (!shared) read = readDocumentFromFile(file, options_.load.limits);
     // A legacy file is linted upgraded, as MaterialX reads it (a library's shared read is upgraded already).
+    // With XIncludes, expandIncludes upgrades the expanded document from the file as read, so that the
+    // file's steps reach what it includes; the file alone (`raw`) is upgraded here.
+    std::optional<Document> asRead;
+    if (read.document && hasIncludes(*read.document)) asRead = *read.document;
     UpgradeResult upgrade;
     if (read.document) upgrade = upgradeDocument(*read.document);
     if (shared && !shared->upgradedFrom.empty()) upgrade = {UpgradeStatus::Upgraded, shared->upgradedFrom, {}};
@@ -478,8 +482,8 @@ FileLint Linter::lintFile(const fs::path& file) {
         loaded.diagnostics = std::move(read.diagnostics);
         loaded.files.push_back(loaded.document->path());
     } else if (read.document) {
-        raw = *read.document;
-        loaded = expandIncludes(std::move(*read.document), searchPath, options_.load);
+        raw = std::move(*read.document);
+        loaded = expandIncludes(std::move(*asRead), searchPath, options_.load);
         loaded.diagnostics.insert(loaded.diagnostics.begin(), read.diagnostics.begin(), read.diagnostics.end());
     } else {
         loaded.diagnostics = read.diagnostics;

@@ -109,12 +109,14 @@ std::vector<Element> Expander::include(const Element& inc, const Document& from,
     }
     if (!read.document) return {};
     Document& included = *read.document;
-    upgradeDocument(included);  // each file from its own version, as MaterialX reads an included one
     for (Diagnostic& d : included.leniencies) result_.document->leniencies.push_back(d);
 
     chain.push_back({canonical, inc.location});
     expand(included, chain);
     chain.pop_back();
+    // Each file is upgraded from its own version once its own includes are in it, as MaterialX reads an
+    // included file: what that file includes takes its steps too.
+    upgradeDocument(included);
 
     std::vector<Element> children = std::move(included.root.children);
     for (const char* attr : kIncludedRootAttributes) {
@@ -169,6 +171,9 @@ LoadResult expandIncludes(Document document, const SearchPath& searchPath, const
     expander.seen.insert(top);
     std::vector<Expander::Step> chain{{top, {}}};
     expander.expand(*result.document, chain);
+    // The whole document, included elements with it, from the document's version (MaterialX's
+    // documentFromXml imports the includes, then upgrades the document).
+    upgradeDocument(*result.document);
     return result;
 }
 
@@ -180,7 +185,6 @@ LoadResult loadDocument(const std::filesystem::path& path, const SearchPath& sea
         result.diagnostics = std::move(read.diagnostics);
         return result;
     }
-    upgradeDocument(*read.document);
     LoadResult result = expandIncludes(std::move(*read.document), searchPath, options);
     result.diagnostics.insert(result.diagnostics.begin(), read.diagnostics.begin(), read.diagnostics.end());
     return result;

@@ -48,7 +48,10 @@ struct LoadResult {
 LoadResult loadDocument(const std::filesystem::path& path, const SearchPath& searchPath,
                         const LoadOptions& options = {});
 
-// Expands the XIncludes of a document already read (its path gives the directory relative references use).
+// Expands the XIncludes of a document already read (its path gives the directory relative references use),
+// then upgrades it (io/upgrade.h) from its version: included files are upgraded from their own versions
+// first, and a legacy document's steps reach what it includes, as in MaterialX. Give it the document as
+// read, not upgraded.
 LoadResult expandIncludes(Document document, const SearchPath& searchPath, const LoadOptions& options = {});
 
 // True for an include element: <xi:include>, or <P:include> where the document binds prefix P to the
