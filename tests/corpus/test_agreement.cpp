@@ -66,8 +66,6 @@ struct ExpectedFailure {
 const char* const kLama =
     "the material's shader takes a closure (BSDF/EDF) from Lama nodes: closures are not data, so there is no image to "
     "bake; MaterialX's baker cannot either (it copies such an input unbaked, naming a node its baked document lacks)";
-const char* const kSourceCode =
-    "the document's own nodedef has sourcecode implementations for the shader generators only; cpu runs none";
 const char* const kClipped =
     "an 8-bit PNG (mxbake's default) holds 0..1: a negative displacement or normal component is clipped, as in "
     "MaterialX's 8-bit bakes (which keep only normalmap nodes out of the image)";
@@ -89,9 +87,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sheen.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
-
-        {"TestSuite/stdlib/structs/struct_texcoord.mtlx", "*", kCompiles | kBakes, kSourceCode},
-        {"TestSuite/stdlib/structs/struct_texcoordGroup.mtlx", "*", kCompiles | kBakes, kSourceCode},
 
         {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
          "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},

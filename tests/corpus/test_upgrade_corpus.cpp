@@ -101,13 +101,6 @@ TEST_CASE("legacy corpus documents upgrade, lint clean, read back the same, and 
         options.searchPath = &searchPath;
         for (const std::string& path : evaluablePaths(*loaded.document)) {
             eval::CompileResult compiled = eval::compile(*loaded.document, path, "", lookup, options);
-            // Not an upgrade matter: the document's own nodedef has source implementations for the shading
-            // languages only, none for mxkit's CPU evaluator.
-            bool expectedToFail = name == "struct_texcoordGroup.mtlx" && path == "extractfirstsgroup";
-            if (expectedToFail) {
-                if (compiled.program) failures.push_back(name + ": " + path + " compiles now: drop it from the exceptions");
-                continue;
-            }
             if (!compiled.program) {
                 std::string why;
                 for (const Diagnostic& d : compiled.diagnostics) why += "\n  " + formatDiagnostic(d);

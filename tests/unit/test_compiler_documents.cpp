@@ -233,3 +233,42 @@ TEST_CASE("resolveNodeDef: inside a namespace the qualified name is tried first,
     // A name the namespace does not define falls back to the name as written.
     CHECK(resolved("m", "ns") == "ND_multiply_float");
 }
+
+TEST_CASE("compiler: struct values, their typedef defaults, and inline sourcecode reading a member") {
+    // As TestSuite/stdlib/structs/struct_texcoordGroup.mtlx: nodedefs implemented for the shading languages
+    // only, by sourcecode that reads a member of a struct input; the CPU reads the same member.
+    Document doc = parse(R"(
+  <typedef name="pair">
+    <member name="a" type="float" value="0.25"/>
+    <member name="b" type="vector2" value="0.5, 0.75"/>
+  </typedef>
+  <typedef name="nest">
+    <member name="p" type="pair"/>
+    <member name="q" type="float" value="4"/>
+  </typedef>
+  <nodedef name="ND_pick_pb" node="pick_pb">
+    <input name="in" type="nest"/>
+    <output name="out" type="vector2"/>
+  </nodedef>
+  <implementation name="IM_pick_pb_genglsl" nodedef="ND_pick_pb" target="genglsl" sourcecode="{{in}}.p.b"/>
+  <nodedef name="ND_pick_q" node="pick_q">
+    <input name="in" type="nest" value="{{1;2,3};5}"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <implementation name="IM_pick_q_genosl" nodedef="ND_pick_q" target="genosl" sourcecode=" {{in}}.q "/>
+  <nodedef name="ND_pick_bad" node="pick_bad">
+    <input name="in" type="nest"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <implementation name="IM_pick_bad_genglsl" nodedef="ND_pick_bad" target="genglsl" sourcecode="{{in}}.zz"/>
+  <pick_pb name="defaults" type="vector2"/>
+  <pick_pb name="given" type="vector2"><input name="in" type="nest" value="{{1;2,3};5}"/></pick_pb>
+  <pick_q name="q" type="float"/>
+  <pick_bad name="bad" type="float"/>
+)");
+    // A member with no default of its own takes its type's members' defaults.
+    CHECK(evaluate(doc, "defaults") == std::vector<std::vector<float>>{{0.5f, 0.75f}});
+    CHECK(evaluate(doc, "given") == std::vector<std::vector<float>>{{2.0f, 3.0f}});
+    CHECK(evaluate(doc, "q") == std::vector<std::vector<float>>{{5.0f}});
+    CHECK(compileError(doc, "bad").find("member 'zz'") != std::string::npos);
+}

@@ -1,5 +1,7 @@
 #include "mxkit/eval/compiler.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <deque>
 #include <exception>
@@ -125,10 +127,77 @@ struct NodeResult {
     }
 };
 
+// Adds the components of a value to `out` in register order: numbers as they are, a struct's members one
+// after the other.
+void appendComponents(const Value& value, std::vector<float>& out) {
+    out.insert(out.end(), value.floats.begin(), value.floats.end());
+    for (int i : value.integers) out.push_back(static_cast<float>(i));
+    for (const Value& member : value.members) appendComponents(member, out);
+}
+
+// An inline implementation whose sourcecode reads a member of an input ("{{in}}.st_0.ss"), or passes the
+// input on ("{{in}}"): what it computes is the same for every target, so the CPU evaluates it too.
+struct MemberAccess {
+    std::string input;
+    std::vector<std::string> members;
+};
+std::optional<MemberAccess> memberAccessOf(std::string_view code) {
+    auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    while (!code.empty() && isSpace(code.front())) code.remove_prefix(1);
+    while (!code.empty() && isSpace(code.back())) code.remove_suffix(1);
+    if (code.substr(0, 2) != "{{") return std::nullopt;
+    std::size_t close = code.find("}}");
+    if (close == std::string_view::npos || close == 2) return std::nullopt;
+    MemberAccess access{std::string(code.substr(2, close - 2)), {}};
+    auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    if (!std::all_of(access.input.begin(), access.input.end(), isWord)) return std::nullopt;
+    for (std::string_view rest = code.substr(close + 2); !rest.empty();) {
+        if (rest.front() != '.') return std::nullopt;
+        rest.remove_prefix(1);
+        std::size_t n = 0;
+        while (n < rest.size() && isWord(rest[n])) ++n;
+        if (n == 0) return std::nullopt;
+        access.members.emplace_back(rest.substr(0, n));
+        rest.remove_prefix(n);
+    }
+    return access;
+}
+
 class Compiler {
 public:
     Compiler(const Document& doc, const DefinitionLookup& defs, const CompileOptions& options)
-        : doc_(doc), defs_(defs), options_(options) {}
+        : doc_(doc), defs_(defs), options_(options), types_(defs.types()) {}
+    // Floats per value of `type`: registerComponents's for the built-in types; a struct (a <typedef> with
+    // members) holds its members' one after the other, in typedef order. -1 when it is not data.
+    int components(std::string_view type, int depth = 0) const {
+        int n = registerComponents(type);
+        if (n >= 0 || !types_ || depth > 32) return n;  // (a typedef that contains itself is no data)
+        const TypeDef* def = types_->find(type);
+        if (!def || def->members.empty()) return -1;
+        int total = 0;
+        for (const TypeMember& m : def->members) {
+            int k = components(m.type, depth + 1);
+            if (k <= 0) return -1;
+            total += k;
+        }
+        return total;
+    }
+    // What an input of `type` holds when neither it nor its nodedef gives a value: zero, and for a struct
+    // its typedef's member defaults (zero where a member has none).
+    std::vector<float> defaultValue(std::string_view type, int depth = 0) const {
+        const TypeDef* def = types_ && registerComponents(type) < 0 ? types_->find(type) : nullptr;
+        std::vector<float> value;
+        if (!def || depth > 32) return value;
+        for (const TypeMember& m : def->members) {
+            std::vector<float> member;
+            if (!m.value.empty())
+                if (ValueResult parsed = parseValue(m.type, m.value, types_)) appendComponents(*parsed.value, member);
+            if (member.empty()) member = defaultValue(m.type, depth + 1);
+            member.resize(static_cast<std::size_t>(std::max(0, components(m.type))), 0.0f);
+            value.insert(value.end(), member.begin(), member.end());
+        }
+        return value;
+    }
     // A nodedef's inputs, tokens and outputs with the inherited ones (DefinitionLookup::portsOf), asked
     // once per nodedef.
     const NodeDefPorts& portsOf(const Element& nodedef) {
@@ -144,6 +213,12 @@ public:
             if (input->name() == name) return input;
         return nullptr;
     }
+    // The member `access` reads of a nodedef's input, as a register of `type`: a constant's components, or a
+    // view of the input's register (a struct's members lie one after the other in it).
+    template <typename InstanceInput>
+    std::optional<Binding> readMember(const MemberAccess& access, const Element& nodedef, InstanceInput instanceInput,
+                                      const std::string& type, const std::string& path, const Element& node,
+                                      const Scope& scope, std::size_t depth);
     // The lowest stack address compileNode may reach (0: not known, no check).
     void limitStack(std::uintptr_t lowest) { stackLimit_ = lowest; }
 
@@ -179,7 +254,7 @@ private:
     }
     int newRegister(const std::string& type) {
         RegisterInfo r;
-        r.components = registerComponents(type);
+        r.components = components(type);
         r.offset = program_.registerFileFloats;
         r.type = type;
         program_.registerFileFloats += static_cast<std::size_t>(r.components) * kBatchSize;
@@ -247,7 +322,58 @@ private:
     std::unordered_map<const Element*, NodeDefPorts> nodedefPorts_;
     std::map<const Element*, const Scope*> graphScopes_;
     GraphNodes nodes_;
+    const TypeTable* types_ = nullptr;
 };
+
+template <typename InstanceInput>
+std::optional<Binding> Compiler::readMember(const MemberAccess& access, const Element& nodedef, InstanceInput instanceInput,
+                                            const std::string& type, const std::string& path, const Element& node,
+                                            const Scope& scope, std::size_t depth) {
+    const Element* ndInput = inputOf(nodedef, access.input);
+    if (!ndInput) {
+        error("the sourcecode of nodedef '" + std::string(nodedef.name()) + "' reads '" + access.input + "', which is not one of its inputs",
+              node.location, "eval/no-implementation");
+        return std::nullopt;
+    }
+    std::optional<Binding> in = bindInput(*ndInput, instanceInput(ndInput), scope, node, depth);
+    if (!in) return std::nullopt;
+    std::string memberType = in->type;
+    int offset = 0;
+    static const std::vector<TypeMember> noMembers;
+    for (const std::string& name : access.members) {
+        const TypeDef* def = types_ ? types_->find(memberType) : nullptr;
+        const TypeMember* found = nullptr;
+        for (const TypeMember& m : def ? def->members : noMembers) {
+            if (m.name == name) {
+                found = &m;
+                break;
+            }
+            offset += components(m.type);
+        }
+        if (!found) {
+            error("'" + path + "' reads member '" + name + "' of " + withArticle(memberType) + ", which has none of that name",
+                  node.location, "eval/type");
+            return std::nullopt;
+        }
+        memberType = found->type;
+    }
+    const int width = components(memberType);
+    if (in->reg < 0 || width <= 0 || width != components(type)) {
+        error("'" + path + "' reads " + withArticle(memberType) + " for its " + type + " output", node.location, "eval/type");
+        return std::nullopt;
+    }
+    const RegisterInfo base = program_.registers[static_cast<std::size_t>(in->reg)];
+    if (base.constant) {
+        auto first = program_.constants.begin() + static_cast<std::ptrdiff_t>(base.constantOffset + static_cast<std::size_t>(offset));
+        return registerBinding(constantRegister(type, std::vector<float>(first, first + width)));
+    }
+    RegisterInfo view = base;
+    view.components = width;
+    view.offset = base.offset + static_cast<std::size_t>(offset) * kBatchSize;
+    view.type = type;
+    program_.registers.push_back(view);
+    return registerBinding(static_cast<int>(program_.registers.size()) - 1);
+}
 
 std::vector<std::string> Compiler::outputNames(const Element& nodedef, std::vector<std::string>& types) {
     std::vector<std::string> names;
@@ -265,7 +391,7 @@ std::vector<std::string> Compiler::outputNames(const Element& nodedef, std::vect
 std::optional<Binding> Compiler::valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
                                               const Scope& scope) {
     std::string_view text = holder.attribute("value");
-    int comps = registerComponents(type);
+    int comps = components(type);
     if (comps == 0) {
         Binding b;
         b.type = type;
@@ -281,14 +407,14 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
         error("cannot evaluate a value of type '" + type + "': mxkit evaluates data types only", holder.location);
         return std::nullopt;
     }
-    ValueResult parsed = parseValue(type, text);
+    ValueResult parsed = parseValue(type, text, types_);
     if (!parsed) {
         error("bad " + type + " value '" + std::string(text) + "': " + (parsed.error ? parsed.error->message : ""),
               holder.location, "eval/value");
         return std::nullopt;
     }
-    std::vector<float> floats = parsed.value->floats;
-    for (int i : parsed.value->integers) floats.push_back(static_cast<float>(i));
+    std::vector<float> floats;
+    appendComponents(*parsed.value, floats);
     if (isColorManagedType(type)) toWorkingSpace(floats, comps, holder, path);
     Binding b;
     b.type = type;
@@ -533,7 +659,7 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
         return valueBinding(type, ndInput, path, scope);
     }
     if (d.kind == PortDefault::Kind::GeomProp) return geometricDefault(std::string(d.text), type, node.location, scope, depth);
-    int comps = registerComponents(type);
+    int comps = components(type);
     if (comps == 0) {
         Binding text;
         text.type = type;
@@ -543,7 +669,7 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
         error("input '" + std::string(ndInput.name()) + "' has type '" + type + "', which cannot be evaluated", node.location);
         return std::nullopt;
     }
-    return registerBinding(constantRegister(type, {}));
+    return registerBinding(constantRegister(type, defaultValue(type)));
 }
 
 bool Compiler::emit(Instruction ins, const std::vector<std::string>& outputTypes, std::vector<int>& outRegs) {
@@ -568,7 +694,7 @@ bool Compiler::emit(Instruction ins, const std::vector<std::string>& outputTypes
         std::vector<std::vector<float>> outData(outputTypes.size());
         std::vector<OutPort> outPorts(outputTypes.size());
         for (std::size_t o = 0; o < outputTypes.size(); ++o) {
-            int comps = registerComponents(outputTypes[o]);
+            int comps = components(outputTypes[o]);
             outData[o].assign(static_cast<std::size_t>(comps) * kBatchSize, 0.0f);
             outPorts[o] = {outData[o].data(), comps};
         }
@@ -638,14 +764,19 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
     std::vector<std::string> outTypes;
     std::vector<std::string> outNames = outputNames(*nodedef, outTypes);
     for (std::size_t i = 0; i < outTypes.size(); ++i) {
-        if (registerComponents(outTypes[i]) < 0) {
+        if (components(outTypes[i]) < 0) {
             error("'" + path + "' outputs " + outTypes[i] + ", which mxkit does not evaluate (closures and shaders are not data)",
                   node.location, "eval/not-data");
             return std::nullopt;
         }
     }
     std::optional<Implementation> impl = defs_.implementationFor(*nodedef, options_.target);
-    if (!impl) {
+    // Without one for the target, an inline implementation for another that reads a member of an input.
+    std::optional<MemberAccess> access;
+    if (!impl && outTypes.size() == 1)
+        if (std::optional<Implementation> any = defs_.implementationFor(*nodedef, {}); any && any->element)
+            access = memberAccessOf(any->element->attribute("sourcecode"));
+    if (!impl && !access) {
         error("nodedef '" + std::string(nodedef->name()) + "' of '" + path + "' has no implementation for target '" +
                   options_.target + "'",
               node.location, "eval/no-implementation");
@@ -667,7 +798,11 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
 
     NodeResult result;
     result.names = outNames;
-    if (impl->nodegraph) {
+    if (access) {
+        std::optional<Binding> member = readMember(*access, *nodedef, instanceInput, outTypes[0], path, node, scope, depth);
+        if (!member) return std::nullopt;
+        result.add(*member);
+    } else if (impl->nodegraph) {
         // The graph binds the interface inputs it reads, when it reads them.
         std::optional<NodeResult> expanded = expandGraph(*impl->nodegraph, *nodedef, &node, scope, depth);
         if (!expanded) return std::nullopt;
@@ -682,7 +817,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
         }
         std::vector<const Element*> ndInputs = inputsOf(*nodedef);
         bool text = false;
-        for (const std::string& t : outTypes) text = text || registerComponents(t) == 0;
+        for (const std::string& t : outTypes) text = text || components(t) == 0;
         if (text) {
             // A string or filename is known when the graph is compiled or not at all: a node that passes
             // one input on gives that input's text (located, with its colour space, for a filename).

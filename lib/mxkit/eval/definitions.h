@@ -10,6 +10,7 @@
 
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/element.h"
+#include "mxkit/model/types.h"
 
 namespace mxkit::eval {
 
@@ -49,6 +50,9 @@ public:
     // The namespace in force at a top-level element (a nodegraph whose nodes are compiled): its own, else
     // its file root's. This default knows the element's own only.
     virtual std::string_view namespaceOf(const Element& topLevel) const { return topLevel.attribute("namespace"); }
+    // The custom types (<typedef>s) the document and its libraries declare, or null when none are known:
+    // the members of a struct type, with their defaults.
+    virtual const TypeTable* types() const { return nullptr; }
     // A <geompropdef> by name (custom geometric properties), or null.
     virtual const Element* findGeomPropDef(std::string_view name) const { (void)name; return nullptr; }
 };

@@ -3,7 +3,9 @@
 namespace mxkit::eval {
 
 LibraryLookup::LibraryLookup(const Document& document, const LibrarySet& libraries)
-    : definitions_(document, libraries), documentNamespace_(document.root.attribute("namespace")) {}
+    : definitions_(document, libraries), documentNamespace_(document.root.attribute("namespace")), types_(&libraries.types()) {
+    for (const TypeDef& def : definitions_.own().typeDefs()) types_.add(def);
+}
 
 const Element* LibraryLookup::findNodeDef(std::string_view name) const {
     DocumentDefinitions::Found found = definitions_.nodeDef(name);

@@ -18,10 +18,12 @@ public:
     std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const override;
     const Element* findGeomPropDef(std::string_view name) const override;
     std::string_view namespaceOf(const Element& topLevel) const override;
+    const TypeTable* types() const override { return &types_; }
 
 private:
     DocumentDefinitions definitions_;
     std::string documentNamespace_;  // the document root's
+    TypeTable types_;                // the document's typedefs in front of the libraries'
 };
 
 }  // namespace mxkit::eval
