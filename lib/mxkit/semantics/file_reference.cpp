@@ -31,7 +31,10 @@ void locate(FileReference& r, const SearchPath& searchPath) {
     // A document read from no file has no folder of its own to look beside.
     const fs::path* beside = r.documentFile.empty() ? nullptr : &directory;
     if (r.kind == FileReference::Kind::File) {
-        if (std::optional<fs::path> found = searchPath.find(reference, beside)) r.located = absoluteNormal(*found);
+        // A name found in a folder is spelled lexically normal already (SearchPath::find): only a relative
+        // folder, or a name absolute as written, is made so here. (Lint asks this of every implementation.)
+        if (std::optional<fs::path> found = searchPath.find(reference, beside))
+            r.located = found->is_absolute() && !reference.is_absolute() ? std::move(*found) : absoluteNormal(*found);
     } else {
         for (const fs::path& candidate : searchPath.candidates(reference, beside)) {
             fs::path pattern = absoluteNormal(candidate);
