@@ -54,6 +54,9 @@ DocumentDefinitions::DocumentDefinitions(const Document& document, const Library
 }
 
 DocumentDefinitions::Found DocumentDefinitions::record(const Element& nodedef) const {
+    // Most nodedefs are indexed under their name as written; the index by element (built on its first use)
+    // answers for the rest, whose name a namespace qualifies.
+    if (Found found = nodeDef(nodedef.name()); found && found.nodedef->element == &nodedef) return found;
     if (const NodeDef* nd = own_.nodeDefOf(nodedef)) return {nd, &own_};
     if (const NodeDef* nd = libraries_->nodeDefOf(nodedef)) return {nd, libraries_};
     return {};
