@@ -94,6 +94,34 @@ TEST_CASE("compiler: a nodedef's inherited inputs are its interface, and their d
     CHECK(lookup.inputsOf(*nodedef)[1]->attribute("value") == "3");
 }
 
+TEST_CASE("compiler: a document's nodedef inheriting a library's resolves by category, with the base's outputs") {
+    // ND_offset_float declares no output and only in2's default: `out` and in1 are stdlib's ND_add_float's.
+    // The node sets in1, which only the base declares, and names no nodedef.
+    Document doc = parse(R"(
+  <nodedef name="ND_offset_float" node="offset" inherit="ND_add_float">
+    <input name="in2" type="float" value="5"/>
+  </nodedef>
+  <nodegraph name="NG_offset_float" nodedef="ND_offset_float">
+    <add name="a" type="float">
+      <input name="in1" type="float" interfacename="in1"/>
+      <input name="in2" type="float" interfacename="in2"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+  <offset name="by_category" type="float"><input name="in1" type="float" value="2"/></offset>
+)");
+    DocumentDefinitions definitions(doc, flattentest::embedded());
+    const Element* node = doc.root.findChild("by_category");
+    REQUIRE(node);
+    NodeDefResolution r = definitions.resolve(*node);
+    REQUIRE(r.nodedef);
+    CHECK(r.nodedef->name == "ND_offset_float");
+    std::vector<std::string> outputs;
+    for (const PortDef& o : definitions.allOutputs(*r.nodedef)) outputs.push_back(o.name);
+    CHECK(outputs == std::vector<std::string>{"out"});
+    CHECK(evaluate(doc, "by_category") == std::vector<std::vector<float>>{{7.0f}});
+}
+
 TEST_CASE("compiler: nodename naming a top-level nodegraph reads its output, each graph compiled once") {
     // As TestSuite/stdlib/nodegraphs/cascade_nodegraphs.mtlx writes it: a top-level output and a graph's
     // interface inputs connected to other nodegraphs' outputs.
@@ -204,4 +232,43 @@ TEST_CASE("resolveNodeDef: inside a namespace the qualified name is tried first,
     CHECK(resolved("b", "") == "ND_add_float");
     // A name the namespace does not define falls back to the name as written.
     CHECK(resolved("m", "ns") == "ND_multiply_float");
+}
+
+TEST_CASE("compiler: struct values, their typedef defaults, and inline sourcecode reading a member") {
+    // As TestSuite/stdlib/structs/struct_texcoordGroup.mtlx: nodedefs implemented for the shading languages
+    // only, by sourcecode that reads a member of a struct input; the CPU reads the same member.
+    Document doc = parse(R"(
+  <typedef name="pair">
+    <member name="a" type="float" value="0.25"/>
+    <member name="b" type="vector2" value="0.5, 0.75"/>
+  </typedef>
+  <typedef name="nest">
+    <member name="p" type="pair"/>
+    <member name="q" type="float" value="4"/>
+  </typedef>
+  <nodedef name="ND_pick_pb" node="pick_pb">
+    <input name="in" type="nest"/>
+    <output name="out" type="vector2"/>
+  </nodedef>
+  <implementation name="IM_pick_pb_genglsl" nodedef="ND_pick_pb" target="genglsl" sourcecode="{{in}}.p.b"/>
+  <nodedef name="ND_pick_q" node="pick_q">
+    <input name="in" type="nest" value="{{1;2,3};5}"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <implementation name="IM_pick_q_genosl" nodedef="ND_pick_q" target="genosl" sourcecode=" {{in}}.q "/>
+  <nodedef name="ND_pick_bad" node="pick_bad">
+    <input name="in" type="nest"/>
+    <output name="out" type="float"/>
+  </nodedef>
+  <implementation name="IM_pick_bad_genglsl" nodedef="ND_pick_bad" target="genglsl" sourcecode="{{in}}.zz"/>
+  <pick_pb name="defaults" type="vector2"/>
+  <pick_pb name="given" type="vector2"><input name="in" type="nest" value="{{1;2,3};5}"/></pick_pb>
+  <pick_q name="q" type="float"/>
+  <pick_bad name="bad" type="float"/>
+)");
+    // A member with no default of its own takes its type's members' defaults.
+    CHECK(evaluate(doc, "defaults") == std::vector<std::vector<float>>{{0.5f, 0.75f}});
+    CHECK(evaluate(doc, "given") == std::vector<std::vector<float>>{{2.0f, 3.0f}});
+    CHECK(evaluate(doc, "q") == std::vector<std::vector<float>>{{5.0f}});
+    CHECK(compileError(doc, "bad").find("member 'zz'") != std::string::npos);
 }

@@ -1,5 +1,7 @@
 #include "mxkit/eval/compiler.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <deque>
 #include <exception>
@@ -125,33 +127,98 @@ struct NodeResult {
     }
 };
 
+// Adds the components of a value to `out` in register order: numbers as they are, a struct's members one
+// after the other.
+void appendComponents(const Value& value, std::vector<float>& out) {
+    out.insert(out.end(), value.floats.begin(), value.floats.end());
+    for (int i : value.integers) out.push_back(static_cast<float>(i));
+    for (const Value& member : value.members) appendComponents(member, out);
+}
+
+// An inline implementation whose sourcecode reads a member of an input ("{{in}}.st_0.ss"), or passes the
+// input on ("{{in}}"): what it computes is the same for every target, so the CPU evaluates it too.
+struct MemberAccess {
+    std::string input;
+    std::vector<std::string> members;
+};
+std::optional<MemberAccess> memberAccessOf(std::string_view code) {
+    auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    while (!code.empty() && isSpace(code.front())) code.remove_prefix(1);
+    while (!code.empty() && isSpace(code.back())) code.remove_suffix(1);
+    if (code.substr(0, 2) != "{{") return std::nullopt;
+    std::size_t close = code.find("}}");
+    if (close == std::string_view::npos || close == 2) return std::nullopt;
+    MemberAccess access{std::string(code.substr(2, close - 2)), {}};
+    auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    if (!std::all_of(access.input.begin(), access.input.end(), isWord)) return std::nullopt;
+    for (std::string_view rest = code.substr(close + 2); !rest.empty();) {
+        if (rest.front() != '.') return std::nullopt;
+        rest.remove_prefix(1);
+        std::size_t n = 0;
+        while (n < rest.size() && isWord(rest[n])) ++n;
+        if (n == 0) return std::nullopt;
+        access.members.emplace_back(rest.substr(0, n));
+        rest.remove_prefix(n);
+    }
+    return access;
+}
+
 class Compiler {
 public:
     Compiler(const Document& doc, const DefinitionLookup& defs, const CompileOptions& options)
-        : doc_(doc), defs_(defs), options_(options) {}
-    // The first child of `container` with this name, as Element::findChild finds it; a container with many
-    // children is indexed on first use, so that a connection costs the same in a 20,000-node graph as in
-    // a small one (a scan per connection made large flat graphs quadratic).
-    const Element* childNamed(const Element& container, std::string_view name) {
-        if (container.children.size() < 32) return container.findChild(name);
-        auto [it, made] = childIndex_.try_emplace(&container);
-        if (made)
-            for (const Element& child : container.children)
-                if (child.isElement()) it->second.emplace(child.name(), &child);
-        auto found = it->second.find(name);
-        return found == it->second.end() ? nullptr : found->second;
+        : doc_(doc), defs_(defs), options_(options), types_(defs.types()) {}
+    // Floats per value of `type`: registerComponents's for the built-in types; a struct (a <typedef> with
+    // members) holds its members' one after the other, in typedef order. -1 when it is not data.
+    int components(std::string_view type, int depth = 0) const {
+        int n = registerComponents(type);
+        if (n >= 0 || !types_ || depth > 32) return n;  // (a typedef that contains itself is no data)
+        const TypeDef* def = types_->find(type);
+        if (!def || def->members.empty()) return -1;
+        int total = 0;
+        for (const TypeMember& m : def->members) {
+            int k = components(m.type, depth + 1);
+            if (k <= 0) return -1;
+            total += k;
+        }
+        return total;
     }
-    // A nodedef's inputs with the inherited ones (DefinitionLookup::inputsOf), asked once per nodedef.
-    const std::vector<const Element*>& inputsOf(const Element& nodedef) {
-        auto [it, made] = nodedefInputs_.try_emplace(&nodedef);
-        if (made) it->second = defs_.inputsOf(nodedef);
+    // What an input of `type` holds when neither it nor its nodedef gives a value: zero, and for a struct
+    // its typedef's member defaults (zero where a member has none).
+    std::vector<float> defaultValue(std::string_view type, int depth = 0) const {
+        const TypeDef* def = types_ && registerComponents(type) < 0 ? types_->find(type) : nullptr;
+        std::vector<float> value;
+        if (!def || depth > 32) return value;
+        for (const TypeMember& m : def->members) {
+            std::vector<float> member;
+            if (!m.value.empty())
+                if (ValueResult parsed = parseValue(m.type, m.value, types_)) appendComponents(*parsed.value, member);
+            if (member.empty()) member = defaultValue(m.type, depth + 1);
+            member.resize(static_cast<std::size_t>(std::max(0, components(m.type))), 0.0f);
+            value.insert(value.end(), member.begin(), member.end());
+        }
+        return value;
+    }
+    // A nodedef's inputs, tokens and outputs with the inherited ones (DefinitionLookup::portsOf), asked
+    // once per nodedef.
+    const NodeDefPorts& portsOf(const Element& nodedef) {
+        auto [it, made] = nodedefPorts_.try_emplace(&nodedef);
+        if (made) it->second = defs_.portsOf(nodedef);
         return it->second;
     }
+    const std::vector<const Element*>& inputsOf(const Element& nodedef) { return portsOf(nodedef).inputs; }
+    // The names and types of a nodedef's outputs, inherited ones included.
+    std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types);
     const Element* inputOf(const Element& nodedef, std::string_view name) {
         for (const Element* input : inputsOf(nodedef))
             if (input->name() == name) return input;
         return nullptr;
     }
+    // The member `access` reads of a nodedef's input, as a register of `type`: a constant's components, or a
+    // view of the input's register (a struct's members lie one after the other in it).
+    template <typename InstanceInput>
+    std::optional<Binding> readMember(const MemberAccess& access, const Element& nodedef, InstanceInput instanceInput,
+                                      const std::string& type, const std::string& path, const Element& node,
+                                      const Scope& scope, std::size_t depth);
     // The lowest stack address compileNode may reach (0: not known, no check).
     void limitStack(std::uintptr_t lowest) { stackLimit_ = lowest; }
 
@@ -187,7 +254,7 @@ private:
     }
     int newRegister(const std::string& type) {
         RegisterInfo r;
-        r.components = registerComponents(type);
+        r.components = components(type);
         r.offset = program_.registerFileFloats;
         r.type = type;
         program_.registerFileFloats += static_cast<std::size_t>(r.components) * kBatchSize;
@@ -252,15 +319,65 @@ private:
     std::set<std::pair<int, const Element*>> portsInProgress_;  // connection()'s ports, for cycles of ports
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
     std::uintptr_t stackLimit_ = 0;
-    std::map<const Element*, std::unordered_map<std::string_view, const Element*>> childIndex_;
-    std::unordered_map<const Element*, std::vector<const Element*>> nodedefInputs_;
+    std::unordered_map<const Element*, NodeDefPorts> nodedefPorts_;
     std::map<const Element*, const Scope*> graphScopes_;
     GraphNodes nodes_;
+    const TypeTable* types_ = nullptr;
 };
 
-std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::string>& types) {
+template <typename InstanceInput>
+std::optional<Binding> Compiler::readMember(const MemberAccess& access, const Element& nodedef, InstanceInput instanceInput,
+                                            const std::string& type, const std::string& path, const Element& node,
+                                            const Scope& scope, std::size_t depth) {
+    const Element* ndInput = inputOf(nodedef, access.input);
+    if (!ndInput) {
+        error("the sourcecode of nodedef '" + std::string(nodedef.name()) + "' reads '" + access.input + "', which is not one of its inputs",
+              node.location, "eval/no-implementation");
+        return std::nullopt;
+    }
+    std::optional<Binding> in = bindInput(*ndInput, instanceInput(ndInput), scope, node, depth);
+    if (!in) return std::nullopt;
+    std::string memberType = in->type;
+    int offset = 0;
+    static const std::vector<TypeMember> noMembers;
+    for (const std::string& name : access.members) {
+        const TypeDef* def = types_ ? types_->find(memberType) : nullptr;
+        const TypeMember* found = nullptr;
+        for (const TypeMember& m : def ? def->members : noMembers) {
+            if (m.name == name) {
+                found = &m;
+                break;
+            }
+            offset += components(m.type);
+        }
+        if (!found) {
+            error("'" + path + "' reads member '" + name + "' of " + withArticle(memberType) + ", which has none of that name",
+                  node.location, "eval/type");
+            return std::nullopt;
+        }
+        memberType = found->type;
+    }
+    const int width = components(memberType);
+    if (in->reg < 0 || width <= 0 || width != components(type)) {
+        error("'" + path + "' reads " + withArticle(memberType) + " for its " + type + " output", node.location, "eval/type");
+        return std::nullopt;
+    }
+    const RegisterInfo base = program_.registers[static_cast<std::size_t>(in->reg)];
+    if (base.constant) {
+        auto first = program_.constants.begin() + static_cast<std::ptrdiff_t>(base.constantOffset + static_cast<std::size_t>(offset));
+        return registerBinding(constantRegister(type, std::vector<float>(first, first + width)));
+    }
+    RegisterInfo view = base;
+    view.components = width;
+    view.offset = base.offset + static_cast<std::size_t>(offset) * kBatchSize;
+    view.type = type;
+    program_.registers.push_back(view);
+    return registerBinding(static_cast<int>(program_.registers.size()) - 1);
+}
+
+std::vector<std::string> Compiler::outputNames(const Element& nodedef, std::vector<std::string>& types) {
     std::vector<std::string> names;
-    for (const Element* o : nodedef.childElements("output")) {
+    for (const Element* o : portsOf(nodedef).outputs) {
         names.emplace_back(o->name());
         types.emplace_back(o->type());
     }
@@ -274,7 +391,7 @@ std::vector<std::string> outputNames(const Element& nodedef, std::vector<std::st
 std::optional<Binding> Compiler::valueBinding(const std::string& type, const Element& holder, const ElementPath& path,
                                               const Scope& scope) {
     std::string_view text = holder.attribute("value");
-    int comps = registerComponents(type);
+    int comps = components(type);
     if (comps == 0) {
         Binding b;
         b.type = type;
@@ -290,14 +407,14 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
         error("cannot evaluate a value of type '" + type + "': mxkit evaluates data types only", holder.location);
         return std::nullopt;
     }
-    ValueResult parsed = parseValue(type, text);
+    ValueResult parsed = parseValue(type, text, types_);
     if (!parsed) {
         error("bad " + type + " value '" + std::string(text) + "': " + (parsed.error ? parsed.error->message : ""),
               holder.location, "eval/value");
         return std::nullopt;
     }
-    std::vector<float> floats = parsed.value->floats;
-    for (int i : parsed.value->integers) floats.push_back(static_cast<float>(i));
+    std::vector<float> floats;
+    appendComponents(*parsed.value, floats);
     if (isColorManagedType(type)) toWorkingSpace(floats, comps, holder, path);
     Binding b;
     b.type = type;
@@ -431,8 +548,7 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
                 error("nodegraph '" + std::string(c.nodeGraph->name()) + "' has no output" + (name.empty() ? "" : " '" + name + "'"),
                       port.location, "eval/connection");
             else
-                error("'" + std::string(port.name()) + "' connects to output '" + name + "', which is not an output of " +
-                          scopeName() + " or of the document",
+                error("'" + std::string(port.name()) + "' connects to output '" + name + "', which is not an output of the document",
                       port.location, "eval/connection");
             return std::nullopt;
         }
@@ -443,12 +559,8 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         }
         case Connection::Kind::GraphOutput:
             return checkType(compileGraphOutput(*c.output, graphScope(*c.nodeGraph), depth + 1));
-        case Connection::Kind::DocumentOutput: {
-            // An output of this graph is read in this scope; one of the document in the document's.
-            bool own = false;
-            for (const Element& o : scope.container->children) own = own || &o == c.output;
-            return checkType(compileGraphOutput(*c.output, own ? scope : scopes_.front(), depth + 1));
-        }
+        case Connection::Kind::DocumentOutput:
+            return checkType(compileGraphOutput(*c.output, scopes_.front(), depth + 1));
         case Connection::Kind::Interface: break;
         case Connection::Kind::None:
             if (!port.hasAttribute("value")) {
@@ -481,8 +593,8 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
         scope.interface[key] = *b;
         return checkType(b);
     }
-    const Element* graphInput = childNamed(*scope.container, iface);
-    if (!graphInput || (!graphInput->is("input") && !graphInput->is("token"))) {
+    const Element* graphInput = nodes_.interfaceInput(*scope.container, iface);
+    if (!graphInput) {
         error("interfacename '" + std::string(iface) + "' names no input of " + scopeName(), port.location, "eval/connection");
         return std::nullopt;
     }
@@ -547,7 +659,7 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
         return valueBinding(type, ndInput, path, scope);
     }
     if (d.kind == PortDefault::Kind::GeomProp) return geometricDefault(std::string(d.text), type, node.location, scope, depth);
-    int comps = registerComponents(type);
+    int comps = components(type);
     if (comps == 0) {
         Binding text;
         text.type = type;
@@ -557,7 +669,7 @@ std::optional<Binding> Compiler::bindInput(const Element& ndInput, const Element
         error("input '" + std::string(ndInput.name()) + "' has type '" + type + "', which cannot be evaluated", node.location);
         return std::nullopt;
     }
-    return registerBinding(constantRegister(type, {}));
+    return registerBinding(constantRegister(type, defaultValue(type)));
 }
 
 bool Compiler::emit(Instruction ins, const std::vector<std::string>& outputTypes, std::vector<int>& outRegs) {
@@ -582,7 +694,7 @@ bool Compiler::emit(Instruction ins, const std::vector<std::string>& outputTypes
         std::vector<std::vector<float>> outData(outputTypes.size());
         std::vector<OutPort> outPorts(outputTypes.size());
         for (std::size_t o = 0; o < outputTypes.size(); ++o) {
-            int comps = registerComponents(outputTypes[o]);
+            int comps = components(outputTypes[o]);
             outData[o].assign(static_cast<std::size_t>(comps) * kBatchSize, 0.0f);
             outPorts[o] = {outData[o].data(), comps};
         }
@@ -652,14 +764,19 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
     std::vector<std::string> outTypes;
     std::vector<std::string> outNames = outputNames(*nodedef, outTypes);
     for (std::size_t i = 0; i < outTypes.size(); ++i) {
-        if (registerComponents(outTypes[i]) < 0) {
+        if (components(outTypes[i]) < 0) {
             error("'" + path + "' outputs " + outTypes[i] + ", which mxkit does not evaluate (closures and shaders are not data)",
                   node.location, "eval/not-data");
             return std::nullopt;
         }
     }
     std::optional<Implementation> impl = defs_.implementationFor(*nodedef, options_.target);
-    if (!impl) {
+    // Without one for the target, an inline implementation for another that reads a member of an input.
+    std::optional<MemberAccess> access;
+    if (!impl && outTypes.size() == 1)
+        if (std::optional<Implementation> any = defs_.implementationFor(*nodedef, {}); any && any->element)
+            access = memberAccessOf(any->element->attribute("sourcecode"));
+    if (!impl && !access) {
         error("nodedef '" + std::string(nodedef->name()) + "' of '" + path + "' has no implementation for target '" +
                   options_.target + "'",
               node.location, "eval/no-implementation");
@@ -681,7 +798,11 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
 
     NodeResult result;
     result.names = outNames;
-    if (impl->nodegraph) {
+    if (access) {
+        std::optional<Binding> member = readMember(*access, *nodedef, instanceInput, outTypes[0], path, node, scope, depth);
+        if (!member) return std::nullopt;
+        result.add(*member);
+    } else if (impl->nodegraph) {
         // The graph binds the interface inputs it reads, when it reads them.
         std::optional<NodeResult> expanded = expandGraph(*impl->nodegraph, *nodedef, &node, scope, depth);
         if (!expanded) return std::nullopt;
@@ -721,7 +842,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
             }
         }
         bool text = false;
-        for (const std::string& t : outTypes) text = text || registerComponents(t) == 0;
+        for (const std::string& t : outTypes) text = text || components(t) == 0;
         if (text) {
             // A string or filename is known when the graph is compiled or not at all: a node that passes
             // one input on gives that input's text (located, with its colour space, for a filename).
@@ -826,7 +947,7 @@ std::optional<NodeResult> Compiler::expandGraph(const Element& graph, const Elem
     s.documentFile = graph.location.path();
     s.ns = defs_.namespaceOf(graph);
     // Interface tokens: the nodedef's defaults, overridden by the instance's own <token> values.
-    for (const Element* t : nodedef.childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
+    for (const Element* t : portsOf(nodedef).tokens) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
     if (instance)
         for (const Element* t : instance->childElements("token")) s.tokens[std::string(t->name())] = std::string(t->attribute("value"));
 

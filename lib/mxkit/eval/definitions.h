@@ -10,6 +10,7 @@
 
 #include "mxkit/model/diagnostic.h"
 #include "mxkit/model/element.h"
+#include "mxkit/model/types.h"
 
 namespace mxkit::eval {
 
@@ -21,6 +22,10 @@ struct Implementation {
     // known. A native kernel takes that nodedef's ports, so a document redefining the nodedef under the same
     // name with other ports cannot use the kernel (the compiler refuses it: eval/kernel-interface).
     const Element* declaredFor = nullptr;
+};
+
+struct NodeDefPorts {
+    std::vector<const Element*> inputs, tokens, outputs;
 };
 
 class DefinitionLookup {
@@ -36,15 +41,22 @@ public:
         return nodedefFor(node, why);
     }
     virtual const Element* findNodeDef(std::string_view name) const = 0;
-    // The <input>s of `nodedef` with those it inherits, its own replacing a base's of the same name
-    // (DocumentDefinitions::allInputs, as lint takes them). This default knows no inheritance.
-    virtual std::vector<const Element*> inputsOf(const Element& nodedef) const { return nodedef.childElements("input"); }
+    // The <input>s, <token>s and <output>s of `nodedef` with those it inherits, its own replacing a base's
+    // of the same name (DocumentDefinitions::allInputs and allOutputs, as lint takes them). This default
+    // knows no inheritance.
+    virtual NodeDefPorts portsOf(const Element& nodedef) const {
+        return {nodedef.childElements("input"), nodedef.childElements("token"), nodedef.childElements("output")};
+    }
+    std::vector<const Element*> inputsOf(const Element& nodedef) const { return portsOf(nodedef).inputs; }
     // How `nodedef` is implemented for `target` (following nodedef and target inheritance); nothing when
     // it is not.
     virtual std::optional<Implementation> implementationFor(const Element& nodedef, std::string_view target) const = 0;
     // The namespace in force at a top-level element (a nodegraph whose nodes are compiled): its own, else
     // its file root's. This default knows the element's own only.
     virtual std::string_view namespaceOf(const Element& topLevel) const { return topLevel.attribute("namespace"); }
+    // The custom types (<typedef>s) the document and its libraries declare, or null when none are known:
+    // the members of a struct type, with their defaults.
+    virtual const TypeTable* types() const { return nullptr; }
     // A <geompropdef> by name (custom geometric properties), or null.
     virtual const Element* findGeomPropDef(std::string_view name) const { (void)name; return nullptr; }
 };
