@@ -98,7 +98,8 @@ public:
         return inner_.nodedefIn(node, ns, why);
     }
     const Element* findNodeDef(std::string_view name) const override { return inner_.findNodeDef(name); }
-    std::vector<const Element*> inputsOf(const Element& nodedef) const override { return inner_.inputsOf(nodedef); }
+    eval::NodeDefPorts portsOf(const Element& nodedef) const override { return inner_.portsOf(nodedef); }
+    const TypeTable* types() const override { return inner_.types(); }
     const Element* findGeomPropDef(std::string_view name) const override { return inner_.findGeomPropDef(name); }
     std::string_view namespaceOf(const Element& topLevel) const override { return inner_.namespaceOf(topLevel); }
     std::optional<eval::Implementation> implementationFor(const Element& nodedef, std::string_view target) const override {
