@@ -25,6 +25,8 @@ std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int u
     return {2.0f * (u - static_cast<float>(udimU)) - 1.0f, 2.0f * (v - static_cast<float>(udimV)) - 1.0f, 0.0f};
 }
 
+float bakePositionPerUv(BakeGeometry geometry) { return geometry == BakeGeometry::Uv ? 1.0f : 2.0f; }
+
 namespace {
 
 // Geometry of one batch on the plane z = 0: normal +Z, tangent +X, bitangent +Y; position by BakeGeometry.
@@ -62,8 +64,7 @@ struct BatchGeometry {
         g.texelSize[0] = texel[0];
         g.texelSize[1] = texel[1];
         g.footprint = true;  // texels of a grid: texture lookups filter over one texel
-        const float perUv = geometry == BakeGeometry::Quad ? 2.0f : 1.0f;  // bakePosition's scale
-        g.positionPerUv[0] = g.positionPerUv[1] = perUv;
+        g.positionPerUv[0] = g.positionPerUv[1] = bakePositionPerUv(geometry);
         return g;
     }
 };

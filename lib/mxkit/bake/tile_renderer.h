@@ -74,6 +74,8 @@ void samplePoint(const RenderRequest& request, int x, int y, int sx, int sy, flo
 
 // The object-space position of texture coordinate (u, v) on `geometry`, for the tile at (udimU, udimV).
 std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int udimU, int udimV);
+// How far bakePosition moves per unit of uv (EvalPoint/GeometryBatch::positionPerUv).
+float bakePositionPerUv(BakeGeometry geometry);
 
 // Renders every tile; false when the sink stopped it.
 bool renderTiles(const RenderRequest& request, const TileSink& sink);

@@ -23,6 +23,7 @@ GeometryBatch GeometryBuffers::batch() const {
     g.texelSize[0] = texelSize[0];
     g.texelSize[1] = texelSize[1];
     g.footprint = footprint;
+    g.positionPerUv[0] = g.positionPerUv[1] = positionPerUv;
     return g;
 }
 
@@ -51,6 +52,7 @@ int GeometryBuffers::fill(const EvalPoint* points, int count) {
         time = points[0].time;
         texelSize = texelSizeOf(points[0].resolution[0], points[0].resolution[1]);
         footprint = points[0].footprint;
+        positionPerUv = points[0].positionPerUv;
     }
     return count;
 }

@@ -27,6 +27,9 @@ struct EvalPoint {
     // Whether the point stands for a texel of that image (a bake): texture lookups then filter over one
     // texel of it, as the bake's do (GeometryBatch::footprint). False: a lookup takes the image at the point.
     bool footprint = false;
+    // How far the position moves per unit of uv along the tangent and bitangent (GeometryBatch::positionPerUv):
+    // 1 on the plane (u, v, 0), 2 on the bake quad (bake::bakePositionPerUv).
+    float positionPerUv = 1.0f;
 };
 
 // The size of one texel in uv units in a width x height image: what GeometryBatch::texelSize holds.
@@ -42,6 +45,7 @@ struct GeometryBuffers {
     float frame = 1.0f, time = 0.0f;
     std::array<float, 2> texelSize = texelSizeOf(1024, 1024);
     bool footprint = false;
+    float positionPerUv = 1.0f;
     // Lays out up to kBatchSize points; returns how many were taken.
     int fill(const EvalPoint* points, int count);
 };
