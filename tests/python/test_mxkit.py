@@ -185,11 +185,19 @@ class FlattenBakeTest(Scratch):
         self.assertFalse(os.path.exists(out))
 
     def test_bake_one_output_to_an_image(self):
-        out = os.path.join(self.dir, "g.png")
+        # The graph's red passes 1 at some texels: a float image holds it.
+        out = os.path.join(self.dir, "g.exr")
         result = mxkit.bake(GRAPH, out, "g/out", resolution=8)
         self.assertEqual(len(result["outputs"]), 1)
         self.assertEqual(os.path.realpath(result["outputs"][0]["path"]), os.path.realpath(out))
         self.assertTrue(os.path.exists(out))
+
+    def test_a_value_an_8_bit_image_cannot_hold_raises_and_writes_nothing(self):
+        out = os.path.join(self.dir, "g.png")
+        with self.assertRaises(mxkit.BakeError) as caught:
+            mxkit.bake(GRAPH, out, "g/out", resolution=8)
+        self.assertIn("bake/range", str(caught.exception))
+        self.assertFalse(os.path.exists(out))
 
     def test_bake_errors_raise_and_write_nothing(self):
         out = os.path.join(self.dir, "u.png")

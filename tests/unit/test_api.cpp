@@ -212,10 +212,11 @@ TEST_CASE("flattenFile and bakeFile write what mxflatten and mxbake write") {
     mxkit::BakeSettings settings;
     settings.element = "g/out";
     settings.width = settings.height = 8;
-    mxkit::Baking baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "out.png", settings, libraries);
+    // The graph's red passes 1 at some texels: a float image holds it (8 bits would refuse it, bake/range).
+    mxkit::Baking baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "out.exr", settings, libraries);
     REQUIRE(baked.ok);
     REQUIRE(baked.outputs.size() == 1);
-    CHECK(fs::exists(dir / "out.png"));
+    CHECK(fs::exists(dir / "out.exr"));
 
     // Every material of a document, into a folder, with the baked document beside the images.
     mxkit::BakeSettings materials;

@@ -223,7 +223,7 @@ TEST_CASE("library package: broken one way at a time, mxlint reports it in the f
     }
 }
 
-TEST_CASE("library package: its definitions file may include the package's files, not others; its manifest's library is checked") {
+TEST_CASE("library package: its definitions file may include the package's files, not others, and its manifest's library is checked") {
     TempTree tree;
     package(studiolib(), tree / "pkg");
     // Re-state an edited file in the manifest, so that only the edit's own finding remains.
