@@ -41,13 +41,16 @@ int main(int argc, char** argv) {
                  "  mxeval --test TESTFILE...         JSON test files (schemas/mxeval-tests.schema.json)",
                  "mxeval"};
     std::vector<std::string> positional, paths, libraries, sets;
-    std::string output, uv, position, normal, resolution, size, format = "text";
+    std::string output, uv, position, normal, resolution, size, format = "text", geometry = "uv";
     float frame = 1.0f, time = 0.0f;
     bool json = false, test = false, quiet = false, verbose = false, noColor = false, noDefaultLibraries = false;
     app.add_option("ARGS", positional, "FILE ELEMENT, or test files with --test");
     app.add_option("--output", output, "The output of a multi-output node to print")->type_name("NAME");
     app.add_option("--uv", uv, "Texture coordinate of the point (default 0.5,0.5)")->type_name("U,V");
-    app.add_option("--position", position, "Position of the point (default (u, v, 0): a unit plane)")->type_name("X,Y,Z");
+    app.add_option("--position", position, "Position of the point (default: on --geometry at --uv)")->type_name("X,Y,Z");
+    app.add_option("--geometry", geometry, "uv: the plane (u, v, 0) (default); quad: mxbake's default quad, position "
+                                           "(2u-1, 2v-1, 0), derivatives stepping as its texels do")
+        ->type_name("uv|quad");
     app.add_option("--normal", normal, "Normal at the point (default 0,0,1)")->type_name("X,Y,Z");
     app.add_option("--resolution", resolution, "Evaluate as a texel of an N x N bake: derivative and filtering nodes "
                                                "step 1/N, texture lookups filter over 1/N (default: derivatives step "
@@ -164,6 +167,11 @@ int main(int argc, char** argv) {
         }
         settings.normal = {v[0], v[1], v[2]};
     }
+    if (geometry != "uv" && geometry != "quad") {
+        fmt::print(stderr, "mxeval: error: --geometry is uv or quad, not '{}'\nRun 'mxeval --help' for usage.\n", geometry);
+        return cli::kExitUsage;
+    }
+    settings.geometry = geometry == "quad" ? EvalSettings::Geometry::BakeQuad : EvalSettings::Geometry::Plane;
     if (!resolution.empty() && !size.empty()) {
         fmt::print(stderr, "mxeval: error: give --resolution or --size, not both\n");
         return cli::kExitUsage;

@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "mxkit/bake/baker.h"
+#include "mxkit/bake/tile_renderer.h"
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
@@ -106,11 +107,10 @@ Libraries::Libraries(const LibrarySettings& settings) {
     rootOptions.useDefaultLibraries = settings.useDefaultLibraries;
     Diagnostics problems;
     for (const std::filesystem::path& folder : settings.folders) {
-        std::error_code ec;
-        if (std::filesystem::is_directory(folder, ec))
+        if (isLibraryRoot(folder))  // a folder, or a library package archive (.zip, .mtlz)
             rootOptions.extraRoots.push_back(folder);
         else
-            problems.push_back(error("library/not-a-folder", "library folder '" + folder.string() + "' is not a folder"));
+            problems.push_back(error("library/not-a-folder", "library '" + folder.string() + "' is not a folder or an archive"));
     }
     for (const std::filesystem::path& root : libraryRoots(rootOptions)) searchPath.addLibraryRoot(root);
     LibraryOptions libraryOptions;
@@ -272,7 +272,10 @@ Evaluation evaluate(const std::filesystem::path& file, std::string_view element,
 
     eval::EvalPoint point;
     point.uv = settings.uv;
-    point.position = settings.position;
+    const bake::BakeGeometry surface =
+        settings.geometry == EvalSettings::Geometry::BakeQuad ? bake::BakeGeometry::Quad : bake::BakeGeometry::Uv;
+    point.position = settings.position ? *settings.position : bake::bakePosition(surface, settings.uv[0], settings.uv[1], 0, 0);
+    point.positionPerUv = bake::bakePositionPerUv(surface);
     point.normal = settings.normal;
     point.frame = settings.frame;
     point.time = settings.time;

@@ -147,7 +147,10 @@ LintReport lintString(std::string_view text, const std::filesystem::path& file, 
 struct EvalSettings {
     std::string output;
     std::array<float, 2> uv{0.5f, 0.5f};
-    std::optional<std::array<float, 3>> position;  // default: (u, v, 0), a unit plane
+    std::optional<std::array<float, 3>> position;  // default: on `geometry` at uv
+    // The surface the point lies on: the plane (u, v, 0), or mxbake's default quad (2u - 1, 2v - 1, 0), whose
+    // position also moves twice as far per texel for derivative nodes (docs/mxbake.md, "Sampling").
+    enum class Geometry { Plane, BakeQuad } geometry = Geometry::Plane;
     std::array<float, 3> normal{0.0f, 0.0f, 1.0f};
     float frame = 1.0f;
     float time = 0.0f;

@@ -314,12 +314,12 @@ for xy in "0 0" "3 5" "7 7"; do
   uv=$(texel_uv "$1" "$2" 8 8)
   run "baked normal at $uv" mxeval "$WORK/read_normal.mtlx" img --uv "$uv"
   baked=$out
-  run "mxeval --resolution 8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --position "$(texel_pos "$1" "$2" 8 8)" --resolution 8
+  run "mxeval --resolution 8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --geometry quad --resolution 8
   expect_rc 0
   close "$out" "$baked" 0.00001 && ok || fail "mxeval $out, baked $baked"
-  run "mxeval --size 8x8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --position "$(texel_pos "$1" "$2" 8 8)" --size 8x8
+  run "mxeval --size 8x8 at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --geometry quad --size 8x8
   close "$out" "$baked" 0.00001 && ok || fail "mxeval --size $out, baked $baked"
-  run "mxeval at the default resolution at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --position "$(texel_pos "$1" "$2" 8 8)"
+  run "mxeval at the default resolution at $uv" mxeval "$BAKEDATA/heighttonormal.mtlx" NG_bumps/out --uv "$uv" --geometry quad
   close "$out" "$baked" 0.001 || differs=1
 done
 [ "$differs" = 1 ] && ok || fail "heighttonormal gives the same at 1024 as at 8: the resolution is not exercised"

@@ -75,6 +75,11 @@ expect_rc 2
 expect_err "--uv takes U,V"
 run "--position with words" mxeval "$DATA/graph.mtlx" g/out --position a,b,c
 expect_rc 2
+run "--geometry quad puts the point on mxbake's quad" mxeval "$DATA/graph.mtlx" g/out --geometry quad --uv 0.25,0.75
+expect_rc 0
+run "--geometry with an unknown surface" mxeval "$DATA/graph.mtlx" g/out --geometry sphere
+expect_rc 2
+expect_err "--geometry is uv or quad, not 'sphere'"
 run "only a file" mxeval "$DATA/graph.mtlx"
 expect_rc 2
 expect_err "give FILE and ELEMENT"

@@ -130,7 +130,7 @@ class EvaluateTest(Scratch):
         missing = os.path.join(self.dir, "studio")
         with self.assertRaises(mxkit.EvalError) as caught:
             mxkit.evaluate(GRAPH, "top", libraries=[missing])
-        self.assertIn(f"'{missing}' is not a folder", str(caught.exception))
+        self.assertIn(f"'{missing}' is not a folder or an archive", str(caught.exception))
 
     def test_missing_libraries_raise_libraries_not_found(self):
         mxkit.set_libraries_folder(os.path.join(self.dir, "none"))
