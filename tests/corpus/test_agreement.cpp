@@ -494,11 +494,7 @@ void checkBakes(const DocumentSweep& d, Tally& t) {
             }
             const bake::RenderRequest grid = texelGrid(o.udim);
             for (auto [x, y] : {std::pair{0, 0}, {7, 0}, {3, 4}, {0, 7}, {7, 7}}) {
-                eval::EvalPoint p;
-                p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
-                p.footprint = true;      // and texture lookups filter over one
-                bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
-                p.position = bake::bakePosition(grid.geometry, p.uv[0], p.uv[1], grid.udimU, grid.udimV);
+                const eval::EvalPoint p = bake::texelPoint(grid, x, y);  // as the bake evaluates the texel
                 std::vector<float> want = eval::evaluateAt(*c.program, p).at(0);
                 std::vector<float> got;
                 for (int k = 0; k < read.image->channels; ++k) got.push_back(read.image->at(x, y, k));
@@ -567,11 +563,7 @@ void checkRoundTrip(const DocumentSweep& d, Tally& t) {
             const bake::RenderRequest grid = texelGrid(o.udim);
             for (int texel = 0; texel < 64; ++texel) {
                 const int x = texel % 8, y = texel / 8;
-                eval::EvalPoint p;
-                p.resolution = {8, 8};  // the bake's: derivatives (heighttonormal) step one texel of it
-                p.footprint = true;      // and texture lookups filter over one
-                bake::samplePoint(grid, x, y, 0, 0, p.uv[0], p.uv[1]);
-                p.position = bake::bakePosition(grid.geometry, p.uv[0], p.uv[1], grid.udimU, grid.udimV);
+                const eval::EvalPoint p = bake::texelPoint(grid, x, y);  // as the bake evaluates the texel
                 std::vector<float> got = eval::evaluateAt(*compiled.program, p).at(0), expected;
                 for (int k = 0; k < want.image->channels; ++k) expected.push_back(want.image->at(x, y, k));
                 bool near = got.size() == expected.size();

@@ -48,11 +48,9 @@ std::vector<float> valueAt(const Document& doc, const std::string& path, const C
     std::string why;
     for (const Diagnostic& d : compiled.diagnostics) why += formatDiagnostic(d) + "\n";
     REQUIRE_MESSAGE(compiled.program, path << ": " << why);
-    eval::EvalPoint p;
-    p.uv = {(static_cast<float>(x) + 0.5f) / kSide, 1.0f - (static_cast<float>(y) + 0.5f) / kSide};
-    p.position = bake::bakePosition(bake::BakeGeometry::Quad, p.uv[0], p.uv[1], 0, 0);
-    p.resolution = {kSide, kSide};
-    return eval::evaluateAt(*compiled.program, p).at(0);
+    bake::RenderRequest grid;
+    grid.grid = {kSide, kSide};
+    return eval::evaluateAt(*compiled.program, bake::texelPoint(grid, x, y)).at(0);
 }
 
 // Bakes the materials of `source` into `folder`, checks that the baked document lints clean, and returns

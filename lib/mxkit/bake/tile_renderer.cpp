@@ -27,6 +27,18 @@ std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int u
 
 float bakePositionPerUv(BakeGeometry geometry) { return geometry == BakeGeometry::Uv ? 1.0f : 2.0f; }
 
+eval::EvalPoint texelPoint(const RenderRequest& request, int x, int y) {
+    eval::EvalPoint p;
+    RenderRequest centre = request;
+    centre.samples = 1;
+    samplePoint(centre, x, y, 0, 0, p.uv[0], p.uv[1]);
+    p.position = bakePosition(request.geometry, p.uv[0], p.uv[1], request.udimU, request.udimV);
+    p.positionPerUv = bakePositionPerUv(request.geometry);
+    p.resolution = {request.grid.width, request.grid.height};
+    p.footprint = true;
+    return p;
+}
+
 namespace {
 
 // Geometry of one batch on the plane z = 0: normal +Z, tangent +X, bitangent +Y; position by BakeGeometry.

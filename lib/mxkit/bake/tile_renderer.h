@@ -77,6 +77,10 @@ std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int u
 // How far bakePosition moves per unit of uv (EvalPoint/GeometryBatch::positionPerUv).
 float bakePositionPerUv(BakeGeometry geometry);
 
+// The evaluation point texel (x, y) of the request's grid is baked at (its centre): uv, position, the position
+// step, the grid as resolution and the texel footprint. Evaluating it on its own gives the baked texel.
+eval::EvalPoint texelPoint(const RenderRequest& request, int x, int y);
+
 // Renders every tile; false when the sink stopped it.
 bool renderTiles(const RenderRequest& request, const TileSink& sink);
 
