@@ -11,6 +11,7 @@ eval::EvalPoint evalPointOf(const mesh::SurfaceSample& sample, int width, int he
     p.bitangent = sample.bitangent;
     p.geomcolor = sample.color;
     p.resolution = {width, height};
+    p.footprint = true;  // texels of a grid in uv, as on the quad: texture lookups filter over one
     return p;
 }
 
