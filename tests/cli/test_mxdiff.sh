@@ -111,13 +111,26 @@ run "--documents lists the nodes using a breaking change" mxdiff --no-look --doc
 expect_rc 1
 expect_out "^  used by .*uses.mtlx:3:3: p1$"
 
+# Library packages (mxflatten --package), archives included, compare as library folders do.
+mkdir -p "$WORK/v2" && cp -r "$SOURCE/examples/libraries/studiolib" "$WORK/v2/"
+sed -i 's/value="1.0, 0.85, 0.7"/value="1.0, 0.8, 0.7"/' "$WORK/v2/studiolib/studiolib_defs.mtlx"
+run "package the library" mxflatten --package "$WORK/v1.zip" "$SOURCE/examples/libraries/studiolib"
+expect_rc 0
+run "package its next version" mxflatten --package "$WORK/v2.mtlz" "$WORK/v2/studiolib"
+expect_rc 0
+run "two library archives" mxdiff --no-look "$WORK/v1.zip" "$WORK/v2.mtlz"
+expect_out "v2.mtlz/studiolib/studiolib_defs.mtlx:14:5: look: the default of input 'tint' of ND_studio_tint_color3 changes from '1.0,0.85,0.7' to '1.0,0.8,0.7'"
+run "an archive against itself" mxdiff --no-look "$WORK/v1.zip" "$WORK/v1.zip"
+expect_rc 0
+expect_no_out "input-"
+
 # Bad input.
 run "one version only" mxdiff "$DATA/kinds/old.mtlx"
 expect_rc 2
 expect_err "give OLD and NEW"
 run "a version that does not exist" mxdiff "$DATA/kinds/old.mtlx" "$WORK/none.mtlx"
 expect_rc 2
-expect_err "is neither a .mtlx file nor a library folder"
+expect_err "is neither a .mtlx file, a library folder nor a library archive"
 printf '<materialx version="1.39"><nodedef name="x"' > "$WORK/broken.mtlx"
 run "a version that is not XML" mxdiff "$DATA/kinds/old.mtlx" "$WORK/broken.mtlx"
 expect_rc 2

@@ -7,9 +7,9 @@
 namespace mxkit::diff {
 namespace {
 
+// A library folder or a library package archive (.zip, .mtlz) is a root, as for --library; else one file.
 void addPath(LibrarySet& set, const std::filesystem::path& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) set.addRoot(path);
+    if (isLibraryRoot(path)) set.addRoot(path);
     else set.addFile(path);
 }
 
@@ -37,9 +37,8 @@ SourceLocation LibraryVersion::shown(const SourceLocation& location) const {
 std::optional<LibraryVersion> loadVersion(const std::filesystem::path& path, std::string label,
                                           const VersionOptions& options, Diagnostics& diagnostics) {
     std::error_code ec;
-    bool folder = std::filesystem::is_directory(path, ec);
-    if (!folder && !std::filesystem::is_regular_file(path, ec)) {
-        diagnostics.push_back(noLibrary("'" + path.string() + "' is neither a .mtlx file nor a library folder"));
+    if (!isLibraryRoot(path) && !std::filesystem::is_regular_file(path, ec)) {
+        diagnostics.push_back(noLibrary("'" + path.string() + "' is neither a .mtlx file, a library folder nor a library archive"));
         return std::nullopt;
     }
     LibraryVersion version;
