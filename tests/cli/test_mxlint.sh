@@ -217,4 +217,7 @@ expect_rc 0
 run "the embedded libraries and examples lint without errors" mxlint --no-config "$SOURCE/libraries" "$SOURCE/examples"
 expect_rc 0
 expect_err "0 error\(s\)"
+run "-o into a folder that does not exist names the file" mxlint "$SOURCE/examples" -o "$WORK/no/such/folder/report.sarif" --format sarif
+expect_rc 2
+expect_err "mxlint: error: cannot write '$WORK/no/such/folder/report.sarif': No such file or directory"
 finish

@@ -143,7 +143,7 @@ DocumentText writeDocumentToString(const Document& document, const WriteOptions&
 
 std::optional<Diagnostic> writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
     auto fail = [&](const std::string& what) {
-        return Diagnostic{Severity::Error, "io/write", "cannot write: " + what,
+        return Diagnostic{Severity::Error, "io/write", "cannot write '" + path.string() + "': " + what,
                           SourceLocation{std::make_shared<const std::string>(path.string()), 0, 0}, {}};
     };
     std::filesystem::path dir = path.parent_path();
