@@ -220,4 +220,16 @@ expect_err "0 error\(s\)"
 run "-o into a folder that does not exist names the file" mxlint "$SOURCE/examples" -o "$WORK/no/such/folder/report.sarif" --format sarif
 expect_rc 2
 expect_err "mxlint: error: cannot write '$WORK/no/such/folder/report.sarif': No such file or directory"
+mkdir -p "$WORK/dangling"
+cp "$SOURCE/examples/materials/brick_tiles.mtlx" "$WORK/dangling/b.mtlx"
+ln -s "$WORK/nowhere" "$WORK/dangling/a_link.mtlx"
+run "a dangling link in a folder does not end the walk" mxlint --no-config "$WORK/dangling"
+expect_rc 1
+expect_err "2 file\\(s\\) checked, 1 error"
+expect_out "a_link.mtlx"
+mkdir -p "$WORK/latin1"
+cp "$SOURCE/examples/materials/brick_tiles.mtlx" "$WORK/latin1/$(printf 'caf\351.mtlx')"
+run "a file name that is not UTF-8 in a JSON report" mxlint --no-config --format json "$WORK/latin1"
+expect_rc 0
+expect_out '"files"'
 finish

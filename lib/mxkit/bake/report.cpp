@@ -47,7 +47,7 @@ std::string formatBakeReport(const BakeResult& result, const ReportContext& cont
     nlohmann::ordered_json missing = nlohmann::ordered_json::array();
     for (const Diagnostic& d : result.missing) missing.push_back({{"message", d.message}, {"location", d.location.str()}});
     report["missing"] = std::move(missing);
-    return report.dump(2) + "\n";
+    return report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace mxkit::bake

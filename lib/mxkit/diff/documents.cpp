@@ -24,7 +24,8 @@ std::vector<std::filesystem::path> documentFiles(const std::vector<std::filesyst
         }
         std::vector<std::filesystem::path> found;
         for (auto it = std::filesystem::recursive_directory_iterator(p, ec); !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
-            if (it->is_regular_file(ec) && it->path().extension() == ".mtlx") found.push_back(it->path());
+            if (std::error_code entryError; it->is_regular_file(entryError) && it->path().extension() == ".mtlx")
+                found.push_back(it->path());
         std::sort(found.begin(), found.end());
         files.insert(files.end(), found.begin(), found.end());
     }

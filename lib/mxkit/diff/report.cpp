@@ -60,7 +60,7 @@ std::string json(const DiffReport& report) {
     }
     Summary s = summarize(report.changes);
     root["summary"] = {{"breaking", s.breaking}, {"look", s.look}, {"compatible", s.compatible}};
-    return root.dump(2) + "\n";
+    return root.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::vector<lint::Finding> findings(const DiffReport& report) {

@@ -22,7 +22,7 @@ std::string manifestToJson(const Manifest& manifest) {
         root["library"] = {{"name", manifest.library->name}, {"nodedefs", std::move(defs)}, {"targets", targets}};
     }
     if (!manifest.tool.empty()) root["tool"] = manifest.tool;
-    return root.dump(2) + "\n";
+    return root.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace mxkit

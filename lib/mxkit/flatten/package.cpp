@@ -135,7 +135,7 @@ std::optional<Diagnostic> putInPlace(const fs::path& staging, const Destination&
         std::vector<ArchiveMember> members{{first, staging / first}};
         std::vector<std::string> rest;
         for (auto it = fs::recursive_directory_iterator(staging, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-            if (!it->is_directory(ec)) rest.push_back(it->path().lexically_relative(staging).generic_string());
+            if (std::error_code entryError; !it->is_directory(entryError)) rest.push_back(it->path().lexically_relative(staging).generic_string());
         std::sort(rest.begin(), rest.end());
         for (const std::string& name : rest)
             if (name != first) members.push_back({name, staging / name});

@@ -61,7 +61,7 @@ std::string formatBaseline(const std::vector<Finding>& findings, ProjectPaths& p
     root["findings"] = nlohmann::ordered_json::array();
     for (const BaselineEntry& e : entries)
         root["findings"].push_back({{"file", e.file}, {"rule", e.rule}, {"element", e.element}, {"message", e.message}});
-    return root.dump(2) + "\n";
+    return root.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 BaselineResult parseBaseline(std::string_view text, const std::filesystem::path& file) {

@@ -198,7 +198,8 @@ Collected collectFiles(const std::vector<std::string>& inputs, const CollectOpti
                  !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
                 const fs::path& path = it->path();
                 std::string name = path.filename().string();
-                bool folder = it->is_directory(ec);
+                std::error_code entryError;  // a dangling link must not end the walk
+                bool folder = it->is_directory(entryError);
                 bool skip = options.respectIgnores && !name.empty() && name[0] == '.';
                 if (!skip && ignored && !ignored->empty()) {
                     std::string relative = path.lexically_relative(input).generic_string();
@@ -243,7 +244,8 @@ Collected collectFiles(const std::vector<std::string>& inputs, const CollectOpti
                 fs::path folder = fs::path(input).parent_path().empty() ? fs::path(".") : fs::path(input).parent_path();
                 std::vector<fs::path> found;
                 for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-                    if (it->path().extension() == ".mtlx" && !it->is_directory(ec)) found.push_back(it->path());
+                    if (std::error_code entryError; it->path().extension() == ".mtlx" && !it->is_directory(entryError))
+                        found.push_back(it->path());
                 std::sort(found.begin(), found.end());
                 out.files.insert(out.files.end(), found.begin(), found.end());
             } else {

@@ -84,7 +84,7 @@ std::string json(const LintReport& report) {
         root["diagnostics"].push_back(std::move(item));
     }
     root["summary"] = summary(report);
-    return root.dump(2) + "\n";
+    return root.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 const char* sarifLevel(Severity s) {
@@ -184,7 +184,7 @@ std::string gitlab(const LintReport& report) {
                           {"location", {{"path", d.location.file ? paths(d.location.path()) : std::string()},
                                         {"lines", {{"begin", d.location.known() ? d.location.line : 1}}}}}});
     }
-    return issues.dump(2) + "\n";
+    return issues.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 // JUnit: one test case per file linted, failed when it has error-level findings (the findings in the
@@ -300,7 +300,7 @@ std::string formatSarif(std::string_view tool, const std::vector<RuleDescription
         {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},
         {"version", "2.1.0"},
         {"runs", ordered_json::array({run})}};
-    return document.dump(2) + "\n";
+    return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string formatGithub(const std::vector<Finding>& findings, const std::filesystem::path& root) {
