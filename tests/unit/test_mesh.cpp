@@ -7,6 +7,8 @@
 #include "mesh_harness.h"
 #include "mxkit/mesh/mesh.h"
 #include "mxkit/mesh/vec.h"
+#include <fstream>
+#include <iterator>
 #include "temp_tree.h"
 
 using namespace mxkit::mesh;
@@ -95,6 +97,35 @@ TEST_CASE("mesh: the uv set is chosen with uvSet and must exist") {
     CHECK(twoSets.uvSet == 1);
     CHECK(twoSets.uvs()[1][0] == 1.0f - twoSets.uvSets[0][1][0]);
     CHECK(twoSets.tangents[0][3] == -1.0f);  // the mirrored second set's tangents
+}
+
+TEST_CASE("mesh: hostile indices, counts and hierarchies are errors, not reads out of bounds or hangs") {
+    mxkit_test::TempTree dir;
+    // tinyobjloader only warns about a face index past the end.
+    CHECK(contains(readError(dir.write("far.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 99/3\n")),
+                   "names a vertex, uv or normal that the file does not have"));
+    CHECK(contains(readError(dir.write("faruv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/7 3/1\n")),
+                   "names a vertex, uv or normal that the file does not have"));
+    // An `mtllib` opens nothing: a missing material file is no error, and none is read.
+    CHECK(readMesh(dir.write("mtl.obj", "mtllib /nonexistent/x.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                        "f 1/1 2/2 3/3\n")).mesh);
+    auto gltfWith = [&](const std::string& name, const std::string& from, const std::string& to) {
+        meshharness::writeGltf(meshharness::cube(), dir / (name + ".gltf"));
+        std::ifstream in(dir / (name + ".gltf"));
+        std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::size_t at = json.find(from);
+        REQUIRE(at != std::string::npos);
+        json.replace(at, from.size(), to);
+        return dir.write(name + ".gltf", json);
+    };
+    // A count whose byte size wraps around: refused before anything is allocated or read.
+    const std::string huge = readError(gltfWith("huge", "\"componentType\":5125,\"count\":", "\"componentType\":5125,\"count\":4611686018427387905,\"x\":"));
+    CHECK((contains(huge, "more than mxkit reads") || contains(huge, "beyond its buffer") || contains(huge, "cannot read glTF")));
+    // A node reached twice (two children naming the same node) is refused rather than walked per path.
+    CHECK(contains(readError(gltfWith("shared", "\"nodes\":[{\"mesh\":0}]", "\"nodes\":[{\"children\":[1,1]},{\"mesh\":0}]")),
+                   "has more than one parent"));
+    // A buffer view past the list.
+    CHECK_FALSE(readMesh(gltfWith("view", "{\"bufferView\":1,", "{\"bufferView\":9,")).mesh);
 }
 
 TEST_CASE("mesh: bad input is a clear error naming the file") {

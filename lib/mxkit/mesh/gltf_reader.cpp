@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 
 #include "mxkit/mesh/readers.h"
 
@@ -78,7 +79,31 @@ struct Reader {
     Mesh& mesh;
     std::size_t uvSetCount = 0;
     bool haveNormals = true, haveTangents = true, haveColors = false;
+    std::set<int> visited{};  // the nodes walked (node())
     bool first = true;
+
+    // Where accessor `acc`'s elements of `elementBytes` bytes lie in its buffer, every bound checked by
+    // subtraction (a count or offset from the file cannot wrap a sum); an error when they do not fit, or when
+    // the accessor holds more elements than any mesh mxkit reads may.
+    std::optional<std::string> span(const tinygltf::Accessor& acc, int index, std::size_t elementBytes,
+                                    const unsigned char*& first, std::size_t& stride) const {
+        if (acc.count > kMaxVertices * 3) return fmt::format("accessor {} holds {} elements, more than mxkit reads", index, acc.count);
+        if (acc.bufferView < 0 || static_cast<std::size_t>(acc.bufferView) >= model.bufferViews.size())
+            return fmt::format("accessor {} names buffer view {}, which does not exist", index, acc.bufferView);
+        const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
+        if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
+            return fmt::format("buffer view {} names buffer {}, which does not exist", acc.bufferView, view.buffer);
+        const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+        stride = view.byteStride ? view.byteStride : elementBytes;
+        if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset ||
+            acc.byteOffset > view.byteLength || stride < elementBytes)
+            return fmt::format("accessor {} reads beyond its buffer", index);
+        const std::size_t room = view.byteLength - acc.byteOffset;  // bytes from the first element to the view's end
+        if (acc.count > 0 && (elementBytes > room || acc.count - 1 > (room - elementBytes) / stride))
+            return fmt::format("accessor {} reads beyond its buffer", index);
+        first = data.data() + view.byteOffset + acc.byteOffset;
+        return std::nullopt;
+    }
 
     // The accessor's elements as `components` floats each (normalised integers mapped to 0..1).
     std::optional<std::string> floats(int index, int components, std::vector<float>& out) const {
@@ -89,21 +114,17 @@ struct Reader {
         if (tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(acc.type)) != components)
             return fmt::format("accessor {} has {} components, expected {}", index,
                                tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(acc.type)), components);
+        if (acc.count > kMaxVertices * 3) return fmt::format("accessor {} holds {} elements, more than mxkit reads", index, acc.count);
         out.assign(acc.count * static_cast<std::size_t>(components), 0.0f);
         if (acc.bufferView < 0) return std::nullopt;  // all zeros, as the format says
-        const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(acc.bufferView));
-        const tinygltf::Buffer& buffer = model.buffers.at(static_cast<std::size_t>(view.buffer));
         const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(acc.componentType));
         if (size <= 0) return fmt::format("accessor {} has an unknown component type", index);
         const std::size_t elementBytes = static_cast<std::size_t>(size) * static_cast<std::size_t>(components);
-        const std::size_t stride = view.byteStride ? view.byteStride : elementBytes;
-        const std::size_t start = view.byteOffset + acc.byteOffset;
-        if (acc.count > 0 &&
-            (start + stride * (acc.count - 1) + elementBytes > view.byteOffset + view.byteLength ||
-             view.byteOffset + view.byteLength > buffer.data.size()))
-            return fmt::format("accessor {} reads beyond its buffer", index);
+        const unsigned char* first = nullptr;
+        std::size_t stride = 0;
+        if (auto problem = span(acc, index, elementBytes, first, stride)) return problem;
         for (std::size_t e = 0; e < acc.count; ++e) {
-            const unsigned char* p = buffer.data.data() + start + e * stride;
+            const unsigned char* p = first + e * stride;
             for (int c = 0; c < components; ++c) {
                 const unsigned char* q = p + static_cast<std::size_t>(c) * static_cast<std::size_t>(size);
                 float v = 0.0f;
@@ -135,19 +156,14 @@ struct Reader {
         const tinygltf::Accessor& acc = model.accessors[static_cast<std::size_t>(index)];
         if (acc.type != TINYGLTF_TYPE_SCALAR || acc.bufferView < 0 || acc.sparse.isSparse)
             return fmt::format("index accessor {} is not a plain scalar accessor", index);
-        const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(acc.bufferView));
-        const tinygltf::Buffer& buffer = model.buffers.at(static_cast<std::size_t>(view.buffer));
         const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(acc.componentType));
         if (size != 1 && size != 2 && size != 4) return fmt::format("index accessor {} has a bad type", index);
-        const std::size_t stride = view.byteStride ? view.byteStride : static_cast<std::size_t>(size);
-        const std::size_t start = view.byteOffset + acc.byteOffset;
-        if (acc.count > 0 && (start + stride * (acc.count - 1) + static_cast<std::size_t>(size) >
-                                  view.byteOffset + view.byteLength ||
-                              view.byteOffset + view.byteLength > buffer.data.size()))
-            return fmt::format("index accessor {} reads beyond its buffer", index);
+        const unsigned char* first = nullptr;
+        std::size_t stride = 0;
+        if (auto problem = span(acc, index, static_cast<std::size_t>(size), first, stride)) return problem;
         out.resize(acc.count);
         for (std::size_t e = 0; e < acc.count; ++e) {
-            const unsigned char* q = buffer.data.data() + start + e * stride;
+            const unsigned char* q = first + e * stride;
             std::uint32_t v = 0;
             if (size == 1) v = *q;
             if (size == 2) {
@@ -257,6 +273,9 @@ struct Reader {
     std::optional<std::string> node(int index, const Matrix& parent, int depth) {
         if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size() || depth > 256)
             return fmt::format("node {} does not exist or the node hierarchy has a cycle", index);
+        // glTF gives a node one parent: a node reached twice is a malformed (or hostile) hierarchy, whose
+        // shared children would otherwise be walked once per path, exponentially many times.
+        if (!visited.insert(index).second) return fmt::format("node {} has more than one parent", index);
         const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(index)];
         const Matrix world = multiply(parent, localMatrix(n));
         if (n.mesh >= 0) {

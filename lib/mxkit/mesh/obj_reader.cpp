@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
+#include <fstream>
+#include <sstream>
 #include <unordered_map>
 
 #include "mxkit/mesh/readers.h"
@@ -37,9 +39,14 @@ std::optional<std::string> readObj(const std::filesystem::path& path, const Mesh
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = true;
-    config.mtl_search_path = "";  // materials are the document's business, not the mesh's
+    // Parsed from memory with no material text: an `mtllib` line opens nothing (materials are the document's
+    // business, not the mesh's; ParseFromFile would read the .mtl files beside the mesh).
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::string("cannot read OBJ: the file cannot be opened");
+    std::ostringstream text;
+    text << in.rdbuf();
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path.string(), config))
+    if (!reader.ParseFromString(text.str(), std::string(), config))
         return fmt::format("cannot read OBJ: {}", oneLine(reader.Error().empty() ? "unknown error" : reader.Error()));
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
 
@@ -72,6 +79,13 @@ std::optional<std::string> readObj(const std::filesystem::path& path, const Mesh
                 if (fresh) {
                     if (mesh.positions.size() >= limits.maxVertices)
                         return fmt::format("the mesh has more vertices than the limit of {}", limits.maxVertices);
+                    // tinyobjloader only warns about a face index past the end of its list: check each.
+                    if (key.v < 0 || static_cast<std::size_t>(key.v) >= attrib.vertices.size() / 3 || key.vt < 0 ||
+                        static_cast<std::size_t>(key.vt) >= attrib.texcoords.size() / 2 ||
+                        (fileNormals && (key.vn < 0 || static_cast<std::size_t>(key.vn) >= attrib.normals.size() / 3)) ||
+                        (colors && static_cast<std::size_t>(key.v) >= attrib.colors.size() / 3))
+                        return fmt::format("face {} names a vertex, uv or normal that the file does not have",
+                                           mesh.triangles.size() + 1);
                     const std::size_t v = static_cast<std::size_t>(key.v), t = static_cast<std::size_t>(key.vt);
                     mesh.positions.push_back(
                         {attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]});
