@@ -178,7 +178,7 @@ TEST_CASE("bake mesh: padding fills the rings around the islands, and uvs withou
     REQUIRE_FALSE(mesh::finishMesh(negative, {}));
     const bake::BakeResult r = bakeOnto(negative, scratch.root / "neg.exr", 8, 8);
     CHECK(r.status == bake::BakeResult::Status::Usage);
-    CHECK(messages(r).find("outside the UDIM range 1001..1999") != std::string::npos);
+    CHECK(messages(r).find("outside the UDIM range 1001..1100") != std::string::npos);
     CHECK_FALSE(fs::exists(scratch.root / "neg.exr"));
 }
 

@@ -21,6 +21,8 @@ TEST_CASE("udims: tile 1001 + i + 10 j starts at u = i, v = j") {
     CHECK(udimTile(1020)->u == 9);  // the last tile of the second row
     CHECK(udimTile(1020)->v == 1);
     CHECK_FALSE(udimTile(10001));
+    CHECK(udimTile(1100)->v == 9);  // the last tile textures are read from
+    CHECK_FALSE(udimTile(1101));    // beyond it a lookup would read nothing
 }
 
 TEST_CASE("udims: lists are sorted and checked") {

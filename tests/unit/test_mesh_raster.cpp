@@ -153,8 +153,12 @@ TEST_CASE("mesh raster: the UDIM tiles are the unit squares the triangles cover"
     // A quad ending exactly on u = 1 stays in 1001.
     CHECK(meshTiles(finished(quad(0.0f, 1.0f))).tiles == std::vector<UdimTile>{{0, 0}});
     // uvs below 0 or beyond u = 10 have no UDIM.
-    CHECK(meshTiles(finished(quad(-0.5f, 0.5f))).error.find("outside the UDIM range 1001..1999") != std::string::npos);
+    CHECK(meshTiles(finished(quad(-0.5f, 0.5f))).error.find("outside the UDIM range 1001..1100") != std::string::npos);
     CHECK_FALSE(meshTiles(finished(quad(9.0f, 10.5f))).error.empty());
+    // Nor v from 10 on: UDIM 1101 and beyond are tiles no texture lookup reads (resolve/filename.h).
+    Mesh high = quad(0.25f, 0.75f);
+    for (auto& t : high.uvSets[0]) t[1] += 10.0f;
+    CHECK(meshTiles(finished(high)).error.find("outside the UDIM range 1001..1100") != std::string::npos);
 }
 
 TEST_CASE("mesh raster: OBJ and glTF of the same sphere rasterise to the same texels") {

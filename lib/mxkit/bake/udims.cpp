@@ -5,12 +5,13 @@
 #include <set>
 
 #include "mxkit/model/value.h"
+#include "mxkit/resolve/filename.h"
 #include "mxkit/semantics/file_reference.h"
 
 namespace mxkit::bake {
 
 std::optional<UdimTile> udimTile(int udim) {
-    if (udim < 1001 || udim > 9999) return std::nullopt;
+    if (udim < kFirstUdim || udim > kLastUdim) return std::nullopt;  // the tiles textures are read from
     UdimTile t;
     t.udim = udim;
     t.u = (udim - 1001) % 10;

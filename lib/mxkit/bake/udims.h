@@ -21,7 +21,7 @@ struct UdimTile {
     int u = 0, v = 0;  // integer uv offset of the tile
 };
 
-// The tile of a UDIM number; nothing for numbers outside 1001..9999.
+// The tile of a UDIM number; nothing for numbers outside 1001..1100 (kFirstUdim..kLastUdim).
 std::optional<UdimTile> udimTile(int udim);
 
 // "1001,1002, 1011" -> tiles, sorted and without duplicates; nothing (and `error` set) on a bad entry.

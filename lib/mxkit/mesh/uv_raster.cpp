@@ -6,6 +6,7 @@
 #include <set>
 
 #include "mxkit/mesh/vec.h"
+#include "mxkit/resolve/filename.h"
 
 namespace mxkit::mesh {
 
@@ -88,10 +89,9 @@ TileListResult meshTiles(const Mesh& mesh) {
         // Tiles floor(lo) .. ceil(hi) - 1: a bound lying exactly on an integer does not reach the next tile.
         const int u0 = static_cast<int>(std::floor(lo[0])), u1 = static_cast<int>(std::ceil(hi[0])) - 1;
         const int v0 = static_cast<int>(std::floor(lo[1])), v1 = static_cast<int>(std::ceil(hi[1])) - 1;
-        if (u0 < 0 || v0 < 0 || u1 > 9 || v1 > 99) {
-            result.error = fmt::format("triangle {} has uvs outside the UDIM range 1001..1999 (u in 0..10, v in "
-                                       "0..100): u {}..{}, v {}..{}",
-                                       t, lo[0], hi[0], lo[1], hi[1]);
+        if (u0 < 0 || v0 < 0 || u1 >= kUdimTilesPerSide || v1 >= kUdimTilesPerSide) {
+            result.error = fmt::format("triangle {} has uvs outside the UDIM range {}..{} (u and v in 0..{}): u {}..{}, v {}..{}",
+                                       t, kFirstUdim, kLastUdim, kUdimTilesPerSide, lo[0], hi[0], lo[1], hi[1]);
             return result;
         }
         for (int v = v0; v <= std::max(v0, v1); ++v)

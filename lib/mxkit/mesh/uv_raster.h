@@ -35,7 +35,7 @@ struct UdimTile {
 
 struct TileListResult {
     std::vector<UdimTile> tiles;  // ascending by UDIM number
-    std::string error;            // when the uvs leave the UDIM range 1001..1999
+    std::string error;            // when the uvs leave the UDIM range 1001..1100 (resolve/filename.h)
 };
 
 // The UDIM tiles the mesh's triangles cover: every unit square a triangle's uv bounds overlap with

@@ -176,10 +176,10 @@ bool isTilePattern(std::string_view filename) {
 std::vector<FileTile> existingTiles(std::string_view pattern) {
     std::vector<FileTile> tiles;
     if (!isTilePattern(pattern)) return tiles;
-    for (int i = 0; i < 100; ++i) {
+    for (int i = 0; i < kUdimTilesPerSide * kUdimTilesPerSide; ++i) {
         SubstitutionContext tile;
-        tile.udim = udimOfTile(i % 10, i / 10);
-        tile.uvTile = std::make_pair(i % 10 + 1, i / 10 + 1);
+        tile.udim = udimOfTile(i % kUdimTilesPerSide, i / kUdimTilesPerSide);
+        tile.uvTile = std::make_pair(i % kUdimTilesPerSide + 1, i / kUdimTilesPerSide + 1);
         std::filesystem::path file = substituteFilename(pattern, tile).text;
         std::error_code ec;
         if (std::filesystem::is_regular_file(file, ec)) tiles.push_back({*tile.udim, std::move(file)});

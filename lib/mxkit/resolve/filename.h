@@ -64,6 +64,11 @@ bool isUriReference(std::string_view filename);
 // Whether a filename holds <UDIM> or <UVTILE>, and so names a set of tiles.
 bool isTilePattern(std::string_view filename);
 
+// The UDIM tiles mxkit reads, bakes and rasterises onto: u and v tiles 0 to 9, UDIMs 1001 to 1100. One range
+// for tiled textures (existingTiles), bake tiles (bake/udims.h) and mesh tiles (mesh/uv_raster.h).
+inline constexpr int kUdimTilesPerSide = 10;
+inline constexpr int kFirstUdim = 1001, kLastUdim = 1000 + kUdimTilesPerSide * kUdimTilesPerSide;
+
 // One tile of a tiled filename that exists on disk.
 struct FileTile {
     int udim = 1001;
