@@ -310,15 +310,15 @@ LookDiff compareLooks(const LibraryVersion& oldVersion, const LibraryVersion& ne
         ++result.evaluated;
         for (const auto& [output, delta] : deltas) {
             if (!(delta > options.tolerance)) continue;
-            const PortDef* port = nullptr;
+            const Element* port = nullptr;  // allOutputs gives a copy: keep the element, not a pointer into it
             for (const PortDef& p : ns.allOutputs(n))
-                if (p.name == output) port = &p;
+                if (p.name == output) port = p.element;
             Change c;
             c.kind = "look-changed";
             c.impact = Impact::Look;
             c.nodedef = newName;
             c.element = newName + "/" + output;
-            c.location = newVersion.shown((port && port->element ? port->element : n.element)->location);
+            c.location = newVersion.shown((port ? port : n.element)->location);
             c.lookDelta = delta;
             c.message = fmt::format("output '{}' of {} evaluates differently in {} and {}", output, newName,
                                     oldVersion.label, newVersion.label);
