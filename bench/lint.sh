@@ -39,7 +39,10 @@ if [ -d "$corpus" ]; then
   # mxlint lints files on every core by default (--threads 0); one thread is the like-for-like figure.
   against_xmllint 'mxlint (embedded libraries):' --no-config "$corpus"
   against_xmllint 'mxlint (embedded, 1 thread):' --no-config --threads 1 "$corpus"
-  against_xmllint 'mxlint (official libraries):' --no-config --no-default-libraries --library "$corpus/libraries" "$corpus"
+  # The corpus keeps MaterialX's libraries under materialx/libraries (its README); older layouts at the top.
+  official="$corpus/materialx/libraries"
+  [ -d "$official" ] || official="$corpus/libraries"
+  against_xmllint 'mxlint (official libraries):' --no-config --no-default-libraries --library "$official" "$corpus"
 fi
 
 small="$here/../tests/data/lint/spec/duplicate-name.mtlx"
