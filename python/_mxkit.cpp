@@ -148,11 +148,12 @@ PYBIND11_MODULE(_mxkit, m) {
           [](const fs::path& file, const std::string& element, const std::string& output, std::array<float, 2> uv,
              std::optional<std::array<float, 3>> position, std::array<float, 3> normal, float frame, float time,
              std::array<int, 2> resolution, const std::vector<std::string>& overrides, bool useDefault,
-             const std::vector<fs::path>& folders, const std::vector<fs::path>& searchPaths) {
+             const std::vector<fs::path>& folders, const std::vector<fs::path>& searchPaths, bool bakeQuad) {
               py::dict out;
               const mxkit::Libraries* libraries = usableLibraries(useDefault, folders, searchPaths, out);
               if (!libraries) return out;
               mxkit::EvalSettings s;
+              s.geometry = bakeQuad ? mxkit::EvalSettings::Geometry::BakeQuad : mxkit::EvalSettings::Geometry::Plane;
               s.output = output;
               s.uv = uv;
               s.position = position;

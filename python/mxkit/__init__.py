@@ -153,16 +153,21 @@ def lint_string(text, file="string.mtlx", *, select=None, ignore=(), targets=(),
 
 
 def evaluate(file, element, uv=(0.5, 0.5), output=None, *, position=None, normal=(0.0, 0.0, 1.0), frame=1.0,
-             time=0.0, resolution=1024, set=None, default_libraries=True, libraries=None, search_path=None):
+             time=0.0, resolution=1024, set=None, geometry="uv", default_libraries=True, libraries=None,
+             search_path=None):
     """The value of ``element`` ("n1", "graph1/n1", "graph1/out") of ``file`` at a point, as mxeval gives it:
     a float, int or bool, or a tuple for a vector or colour. A multi-output node without ``output`` gives a
-    dict of its outputs. ``set`` overrides inputs: {"node.input": "value"}. Raises EvalError."""
+    dict of its outputs. ``set`` overrides inputs: {"node.input": "value"}. ``geometry="quad"`` puts the point
+    on mxbake's bake quad, as mxeval --geometry quad does. Raises EvalError."""
     if isinstance(resolution, int):
         resolution = (resolution, resolution)
+    if geometry not in ("uv", "quad"):
+        raise ValueError(f"geometry is 'uv' or 'quad', not {geometry!r}")
     overrides = [f"{k}={v}" for k, v in (set or {}).items()]
     result = _mxkit.evaluate(os.fspath(file), element, output or "", tuple(uv),
                              None if position is None else tuple(position), tuple(normal), frame, time,
-                             tuple(resolution), overrides, default_libraries, _paths(libraries), _paths(search_path))
+                             tuple(resolution), overrides, default_libraries, _paths(libraries), _paths(search_path),
+                             geometry == "quad")
     diagnostics = _diagnostics(result["diagnostics"])
     if not result["ok"]:
         _raise(EvalError, f"cannot evaluate '{element}'", diagnostics)

@@ -113,6 +113,16 @@ class EvaluateTest(Scratch):
         self.assertEqual(set(outputs), {"outx", "outy"})
         self.assertAlmostEqual(mxkit.evaluate(GRAPH, "g/parts", uv=(0.25, 0.75), output="outy"), 0.75)
 
+    def test_geometry_quad_is_the_point_mxbake_bakes(self):
+        path = self.write("p.mtlx", '<?xml version="1.0"?>\n<materialx version="1.39">\n'
+                                    '  <position name="p" type="vector3" />\n</materialx>\n')
+        for geometry, want in (("uv", (0.25, 0.75, 0.0)), ("quad", (-0.5, 0.5, 0.0))):
+            got = mxkit.evaluate(path, "p", uv=(0.25, 0.75), geometry=geometry)
+            for g, w in zip(got, want):
+                self.assertAlmostEqual(g, w, places=6)
+        with self.assertRaises(ValueError):
+            mxkit.evaluate(path, "p", geometry="sphere")
+
     def test_errors_raise_with_file_line_col(self):
         with self.assertRaises(mxkit.EvalError) as caught:
             mxkit.evaluate(GRAPH, "unknown")
