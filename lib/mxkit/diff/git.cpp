@@ -1,30 +1,20 @@
 #include "mxkit/diff/git.h"
 
-#include <cstdio>
 #include <fstream>
 #include <random>
-#include <sys/wait.h>
 #include <vector>
+
+#include "mxkit/io/program.h"
 
 namespace mxkit::diff {
 namespace {
 
-std::string shellQuoted(const std::string& word) {
-    std::string out = "'";
-    for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-// Runs a command, its standard error kept apart; false when it cannot start or exits with non-zero.
-bool run(const std::string& command, std::string& output) {
-    output.clear();
-    std::FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
-    if (!pipe) return false;
-    char buffer[65536];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-    int status = ::pclose(pipe);
-    return status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+// Runs git with `arguments`; false when it cannot start or exits with non-zero.
+bool runGit(const std::string& git, const std::filesystem::path& repository, std::vector<std::string> arguments, std::string& output) {
+    arguments.insert(arguments.begin(), {git, "-C", repository.string()});
+    ProgramRun run = runProgram(arguments);
+    output = std::move(run.output);
+    return run.succeeded();
 }
 
 std::string trimmed(std::string s) {
@@ -60,13 +50,13 @@ Extracted extractAtRevision(const std::string& revision, const std::filesystem::
     std::filesystem::path absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
     std::filesystem::path folder = std::filesystem::is_directory(absolute, ec) ? absolute : absolute.parent_path();
     std::string top;
-    if (!run(git + " -C " + shellQuoted(folder.string()) + " rev-parse --show-toplevel", top)) {
+    if (!runGit(git, folder, {"rev-parse", "--show-toplevel"}, top)) {
         result.error = "'" + path.string() + "' is not in a git working tree";
         return result;
     }
     std::filesystem::path repository = trimmed(top);
     std::string ignored;
-    if (!run(git + " -C " + shellQuoted(repository.string()) + " rev-parse --verify --quiet " + shellQuoted(revision + "^{commit}"), ignored)) {
+    if (!runGit(git, repository, {"rev-parse", "--verify", "--quiet", "--end-of-options", revision + "^{commit}"}, ignored)) {
         result.error = "'" + revision + "' is no revision of the repository at '" + repository.string() + "'";
         return result;
     }
@@ -75,8 +65,7 @@ Extracted extractAtRevision(const std::string& revision, const std::filesystem::
     if (inRepository == ".") inRepository.clear();
     std::string listing;
     std::string spec = inRepository.empty() ? std::string(".") : inRepository;
-    if (!run(git + " -C " + shellQuoted(repository.string()) + " ls-tree -r -z --name-only " + shellQuoted(revision) + " -- " + shellQuoted(spec),
-             listing)) {
+    if (!runGit(git, repository, {"ls-tree", "-r", "-z", "--name-only", "--end-of-options", revision, "--", spec}, listing)) {
         result.error = "git could not list '" + spec + "' at '" + revision + "'";
         return result;
     }
@@ -93,7 +82,7 @@ Extracted extractAtRevision(const std::string& revision, const std::filesystem::
     }
     for (const std::string& file : files) {
         std::string content;
-        if (!run(git + " -C " + shellQuoted(repository.string()) + " show " + shellQuoted(revision + ":" + file), content)) {
+        if (!runGit(git, repository, {"show", "--end-of-options", revision + ":" + file}, content)) {
             result.error = "git could not show '" + revision + ":" + file + "'";
             return result;
         }

@@ -4,17 +4,13 @@
 #include <fstream>
 #include <set>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fmt/core.h>
 
 #include "mxkit/archive/archive.h"
+#include "mxkit/io/program.h"
 #include "mxkit/lint/package.h"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -55,50 +51,18 @@ void fail(Collected& out, std::string message) {
 // tracked file is linted even when a .gitignore pattern matches it, as git itself treats it. None when git
 // cannot be run or fails here (a note says so).
 std::optional<std::set<std::string>> gitIgnored(const fs::path& folder, std::vector<std::string>& notes) {
-    int pipeFds[2];
-    if (::pipe(pipeFds) != 0) return std::nullopt;
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, pipeFds[0]);
-    posix_spawn_file_actions_addclose(&actions, pipeFds[1]);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    std::string dir = folder.string();
-    std::vector<std::string> args{"git", "-C", dir, "ls-files", "-z", "--others", "--ignored", "--exclude-standard", "--directory"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    int spawned = posix_spawnp(&pid, "git", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(pipeFds[1]);
-    std::string output;
-    if (spawned == 0) {
-        char buffer[65536];
-        for (ssize_t n; (n = ::read(pipeFds[0], buffer, sizeof buffer)) != 0;) {
-            if (n < 0) {
-                if (errno == EINTR) continue;
-                break;
-            }
-            output.append(buffer, static_cast<std::size_t>(n));
-        }
-    }
-    ::close(pipeFds[0]);
-    int status = 0;
-    if (spawned == 0)
-        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-    bool ran = spawned == 0 && WIFEXITED(status);
-    if (!ran || WEXITSTATUS(status) == 127) {
+    ProgramRun git = runProgram({"git", "-C", folder.string(), "ls-files", "-z", "--others", "--ignored", "--exclude-standard", "--directory"});
+    if (!git.started) {
         notes.push_back(fmt::format("'{}' is in a git work tree, but git cannot be run: .gitignore is not applied "
                                     "(exclude globs still are)", folder.string()));
         return std::nullopt;
     }
-    if (WEXITSTATUS(status) != 0) {
+    if (git.exitCode != 0) {
         notes.push_back(fmt::format("git could not list the ignored files below '{}' (is the repository owned by "
                                     "someone else? see git's safe.directory): .gitignore is not applied", folder.string()));
         return std::nullopt;
     }
+    const std::string& output = git.output;
     std::set<std::string> ignored;
     for (std::size_t start = 0; start < output.size();) {
         std::size_t end = output.find('\0', start);
