@@ -74,4 +74,19 @@ if [ "$(id -u)" -ne 0 ]; then
   cmp -s "$FIXLIB/fixlib_defs.mtlx" "$WORK/readonly/fixlib_defs.mtlx" && ok || fail "the file must be unchanged"
 fi
 chmod u+w "$WORK/readonly"
+
+# All files or none: when one of the files a rename touches cannot be written (here: over the file-size
+# limit, which holds for root too), no file changes, not even those that could be written.
+cp -r "$FIXLIB" "$WORK/partial"
+printf '<!-- %s -->\n' "$(head -c 3000 /dev/zero | tr '\0' x)" >> "$WORK/partial/fixlib_ng.mtlx"
+cp -r "$WORK/partial" "$WORK/partial.orig"
+current="--fix with one file that cannot be written: exit 2"
+(trap '' XFSZ; ulimit -f 2; "$BIN/mxlint" --no-config --fix "$WORK/partial" </dev/null >"$WORK/stdout" 2>"$WORK/stderr")
+rc=$?
+err=$(cat "$WORK/stderr")
+expect_rc 2
+expect_err "fixlib_ng.mtlx"
+expect_err "no file was changed"
+diff -r "$WORK/partial.orig" "$WORK/partial" >/dev/null && ok || fail "every file must be unchanged: $(diff -r "$WORK/partial.orig" "$WORK/partial" | head -5)"
+echo "$err" | grep -q "^mxlint: wrote" && fail "no file may be reported written" || ok
 finish

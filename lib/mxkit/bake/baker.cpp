@@ -11,7 +11,7 @@
 
 #include "mxkit/bake/baked_document.h"
 #include "mxkit/bake/naming.h"
-#include "mxkit/bake/pending_files.h"
+#include "mxkit/io/pending_files.h"
 #include "mxkit/bake/tile_renderer.h"
 #include "mxkit/bake/mesh_surface.h"
 #include "mxkit/bake/udims.h"

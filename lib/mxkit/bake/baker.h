@@ -5,7 +5,7 @@
 // A bake is planned before anything is written: every program is compiled first, names are checked for
 // clashes, then the images are rendered tile by tile (tile_renderer.h), streamed to temporary files
 // (image_writer.h) and renamed over their destinations together only when all of them succeeded
-// (pending_files.h). A failed bake therefore leaves existing files untouched and no partial file behind.
+// (io/pending_files.h). A failed bake therefore leaves existing files untouched and no partial file behind.
 
 #include <cstdint>
 #include <filesystem>

@@ -6,7 +6,7 @@
 #include <fmt/core.h>
 
 #include "mxkit/bake/image_writer.h"
-#include "mxkit/bake/pending_files.h"
+#include "mxkit/io/pending_files.h"
 #include "mxkit/bake/tile_renderer.h"
 #include "mxkit/diff/look.h"
 
@@ -60,7 +60,7 @@ void paste(Picture& into, const Picture& from, int left, int top) {
 }
 
 // Writes an 8-bit PNG through the baker's image writer, tile by tile, to a pending (temporary) file.
-bool writePng(bake::PendingFiles& pending, const std::filesystem::path& destination, Picture picture, std::string& error) {
+bool writePng(PendingFiles& pending, const std::filesystem::path& destination, Picture picture, std::string& error) {
     for (float& v : picture.rgb) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
     bake::ImageSpecification spec;
     spec.width = picture.width;
@@ -147,7 +147,7 @@ ImagesResult writeLookImages(const std::vector<Change>& changes, const std::map<
     }
     if (rows.empty()) return result;
 
-    bake::PendingFiles pending;
+    PendingFiles pending;
     std::string error;
     std::string index = "# mxdiff look changes\n\nEach nodedef over uv [0,1]² with the inputs that differ most, OLD | NEW | difference "
                         "(scaled so that its largest component is white); contact_sheet.png has one row per change.\n\n"

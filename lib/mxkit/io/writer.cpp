@@ -1,12 +1,6 @@
 #include "mxkit/io/writer.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <random>
-#include <unistd.h>
+#include "mxkit/io/pending_files.h"
 
 namespace mxkit {
 namespace {
@@ -142,45 +136,9 @@ DocumentText writeDocumentToString(const Document& document, const WriteOptions&
 }
 
 std::optional<Diagnostic> writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
-    auto fail = [&](const std::string& what) {
-        return Diagnostic{Severity::Error, "io/write", "cannot write '" + path.string() + "': " + what,
-                          SourceLocation{std::make_shared<const std::string>(path.string()), 0, 0}, {}};
-    };
-    std::filesystem::path dir = path.parent_path();
-    if (dir.empty()) dir = ".";
-    std::random_device rd;
-    std::string tmpName = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
-    std::filesystem::path tmp = dir / tmpName;
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0) return fail(std::strerror(errno));
-    const char* p = contents.data();
-    std::size_t left = contents.size();
-    while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            int err = errno;
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            return fail(std::strerror(err));
-        }
-        p += n;
-        left -= static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        int err = errno;
-        ::unlink(tmp.c_str());
-        return fail(std::strerror(err));
-    }
-    // Keep an existing file's permissions.
-    struct stat st;
-    if (::stat(path.c_str(), &st) == 0) ::chmod(tmp.c_str(), st.st_mode & 07777);
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        int err = errno;
-        ::unlink(tmp.c_str());
-        return fail(std::strerror(err));
-    }
-    return std::nullopt;
+    PendingFiles pending;
+    if (std::optional<Diagnostic> failed = pending.writeText(path, contents)) return failed;
+    return pending.commit();
 }
 
 std::optional<Diagnostic> writeDocumentToFile(const Document& document, const std::filesystem::path& path,

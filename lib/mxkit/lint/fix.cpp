@@ -11,6 +11,7 @@
 
 #include <fmt/core.h>
 
+#include "mxkit/io/pending_files.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/lint/linter.h"
@@ -273,14 +274,29 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
                                                  d.location.column, d.message));
     }
 
+    // All files or none: a rename written to its definition but not to a reference would break the
+    // reference, so one failed write leaves every file as it was.
+    PendingFiles pending;
+    std::vector<std::string> written;
     for (auto& [file, edit] : edits) {
         result.changes.push_back({file, edit.before, edit.after});
         if (!options.write) continue;
-        if (auto error = writeFileAtomically(file, edit.after)) {
+        if (auto error = pending.writeText(file, edit.after)) {
             result.errors.push_back(*error);
             continue;
         }
-        result.written.push_back(fmt::format("wrote {} ({} change(s))", displayPath(file.string()), edit.count));
+        written.push_back(fmt::format("wrote {} ({} change(s))", displayPath(file.string()), edit.count));
+    }
+    if (options.write && !edits.empty()) {
+        if (written.size() != edits.size()) {
+            pending.discard();
+            result.errors.push_back(fixError("fix/unwritten", fmt::format("no file was changed: {} of the {} files to fix could not be written",
+                                                                       edits.size() - written.size(), edits.size())));
+        } else if (std::optional<Diagnostic> failed = pending.commit()) {
+            result.errors.push_back(*failed);  // a rename in a folder already written to: very rare
+        } else {
+            result.written = std::move(written);
+        }
     }
     return result;
 }
