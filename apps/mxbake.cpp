@@ -9,10 +9,10 @@
 
 #include "common/cli.h"
 #include "mxkit/bake/baker.h"
+#include "mxkit/bake/prepare.h"
 #include "mxkit/bake/progress.h"
 #include "mxkit/bake/report.h"
 #include "mxkit/bake/udims.h"
-#include "mxkit/mesh/mesh.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/resolve/loader.h"
 
@@ -87,7 +87,6 @@ int main(int argc, char** argv) {
     options.foldConstants = !noFold;
     options.allowMissing = allowMissing;
     options.nameTemplate = nameTemplate;
-    if (output.empty()) return usageError("no output: give -o PATH");
     if (!resolution.empty() && !size.empty()) return usageError("give --resolution or --size, not both");
     if (!resolution.empty()) {
         int n = 0;
@@ -98,15 +97,6 @@ int main(int argc, char** argv) {
         if (!cli::parseImageSize(size, options.width, options.height))
             return usageError("--size '" + size + "' is not WxH with positive whole numbers");
     }
-    if (auto problem = bake::checkImageSize(options.width, options.height)) return usageError(*problem);
-    if (!format.empty()) {
-        options.format = bake::parseImageFormat(format);
-        if (!options.format) return usageError("unknown --format '" + format + "' (png, exr, tif, jpg)");
-    }
-    if (!depth.empty()) {
-        options.depth = bake::parseBitDepth(depth);
-        if (!options.depth) return usageError("unknown --depth '" + depth + "' (8, 16, half, float)");
-    }
     if (udims != "auto") {
         std::string why;
         auto tiles = bake::parseUdimList(udims, why);
@@ -116,29 +106,22 @@ int main(int argc, char** argv) {
     }
     if (geometry == "uv") options.geometry = bake::BakeGeometry::Uv;
     else if (geometry != "quad") return usageError("--geometry must be quad or uv, not '" + geometry + "'");
-    if (!cli::parseInt(samples, options.samples) || options.samples < 1) return usageError("--samples '" + samples + "' is not a positive whole number");
-    if (!cli::parseInt(threads, options.threads) || options.threads < 0) return usageError("--threads '" + threads + "' is not a whole number >= 0");
+    if (!cli::parseInt(samples, options.samples)) return usageError("--samples '" + samples + "' is not a positive whole number");
+    if (!cli::parseInt(threads, options.threads)) return usageError("--threads '" + threads + "' is not a whole number >= 0");
     if (!shard.empty()) {
         std::size_t slash = shard.find('/');
         if (slash == std::string::npos || !cli::parseInt(shard.substr(0, slash), options.shardIndex) ||
-            !cli::parseInt(shard.substr(slash + 1), options.shardCount) || options.shardCount < 1 || options.shardIndex < 0 ||
-            options.shardIndex >= options.shardCount)
+            !cli::parseInt(shard.substr(slash + 1), options.shardCount))
             return usageError("--shard '" + shard + "' is not I/N with 0 <= I < N");
     }
     if (progress != "auto" && progress != "on" && progress != "off") return usageError("--progress must be auto, on or off");
     if (!cli::parseInt(padding, options.padding)) return usageError("--padding '" + padding + "' is not a whole number");
-    if (auto problem = bake::checkBakeOptions(options)) return usageError(*problem);
-    std::optional<mesh::Mesh> bakeMesh;
-    if (!meshFile.empty()) {
-        mesh::MeshReadOptions meshOptions;
-        if (!cli::parseInt(uvSet, meshOptions.uvSet) || meshOptions.uvSet < 0)
-            return usageError("--uv-set '" + uvSet + "' is not a whole number >= 0");
-        meshOptions.udims = !options.udims || options.udims->size() > 1 || options.udims->front() != 1001;
-        mesh::MeshReadResult read = mesh::readMesh(meshFile, meshOptions);
-        if (!read.mesh) return usageError(read.error);
-        bakeMesh = std::move(read.mesh);
-        options.mesh = &*bakeMesh;
-    }
+    int uvSetNumber = 0;
+    if (!cli::parseInt(uvSet, uvSetNumber)) return usageError("--uv-set '" + uvSet + "' is not a whole number >= 0");
+    // The values' ranges, the format and depth and the mesh: checked as the C++ API checks them (bake/prepare.h).
+    bake::PreparedBake prepared = bake::prepareBake({std::move(options), format, depth, meshFile, uvSetNumber});
+    if (prepared.error) return usageError(*prepared.error);
+    options = std::move(prepared.options);
 
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) return usageError("'" + file + "' is not a readable file");

@@ -7,11 +7,10 @@
 
 #include "common/cli.h"
 #include "mxkit/eval/library_lookup.h"
-#include "mxkit/eval/overrides.h"
 #include "mxkit/eval/test_file.h"
 #include "mxkit/lint/report_junit.h"
 #include "mxkit/model/value.h"
-#include "mxkit/mxkit.h"
+#include "mxkit/eval.h"
 
 using namespace mxkit;
 
@@ -192,13 +191,11 @@ int main(int argc, char** argv) {
     settings.footprint = !resolution.empty() || !size.empty();
     settings.frame = frame;
     settings.time = time;
-    for (const std::string& s : sets) {
-        if (!eval::parseInputOverride(s)) {
-            fmt::print(stderr, "mxeval: error: --set takes NODE.INPUT=VALUE, not '{}'\n", s);
-            return cli::kExitUsage;
-        }
-    }
     settings.overrides = sets;
+    if (std::optional<Diagnostic> refused = checkEvalSettings(settings)) {
+        fmt::print(stderr, "mxeval: error: {}\n", refused->message);
+        return cli::kExitUsage;
+    }
     std::error_code ec;
     if (!std::filesystem::exists(positional[0], ec)) {
         fmt::print(stderr, "mxeval: error: '{}' does not exist\n", positional[0]);

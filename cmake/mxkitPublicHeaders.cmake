@@ -2,9 +2,9 @@
 # and nothing else (rule internals, evaluator and reader details stay in the source tree).
 #
 # MXKIT_PUBLIC_HEADERS (a cache list, paths relative to lib/, e.g. "mxkit/mxkit.h;mxkit/lint.h") names the
-# public headers. Left empty, it is derived: the facade headers that exist among mxkit/mxkit.h and
-# mxkit/{lint,eval,bake,flatten,diff}.h; while there are none, the headers the tools in apps/ include (the
-# API the shipped tools are written against). tests/cli/test_install.sh compiles each installed header alone.
+# public headers. Left empty, they are the API's headers (docs/api.md): mxkit/libraries.h, one header per
+# capability, mxkit/{lint,eval,bake,flatten,diff}.h, and the umbrella mxkit/mxkit.h.
+# tests/cli/test_install.sh checks the installed list and compiles each installed header alone.
 
 set(MXKIT_PUBLIC_HEADERS "" CACHE STRING
     "Public headers of libmxkit (relative to lib/); installed with what they include. Empty: derived")
@@ -32,29 +32,15 @@ function(mxkit_header_closure out root)
   set(${out} ${seen} PARENT_SCOPE)
 endfunction()
 
-# mxkit_public_header_roots(<out-var>): MXKIT_PUBLIC_HEADERS, or the derived list described above.
+# mxkit_public_header_roots(<out-var>): MXKIT_PUBLIC_HEADERS, or the API's headers.
 function(mxkit_public_header_roots out)
   if(MXKIT_PUBLIC_HEADERS)
     set(${out} ${MXKIT_PUBLIC_HEADERS} PARENT_SCOPE)
     return()
   endif()
   set(roots)
-  foreach(facade mxkit lint eval bake flatten diff)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/lib/mxkit/${facade}.h)
-      list(APPEND roots mxkit/${facade}.h)
-    endif()
+  foreach(header mxkit libraries lint eval bake flatten diff)
+    list(APPEND roots mxkit/${header}.h)
   endforeach()
-  if(NOT roots)
-    file(GLOB_RECURSE app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.h)
-    foreach(source IN LISTS app_sources)
-      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-      file(STRINGS ${source} includes REGEX "^[ \t]*#[ \t]*include[ \t]+\"mxkit/[^\"]+\"")
-      foreach(line IN LISTS includes)
-        string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]+\"(mxkit/[^\"]+)\".*$" "\\1" included "${line}")
-        list(APPEND roots ${included})
-      endforeach()
-    endforeach()
-  endif()
-  list(REMOVE_DUPLICATES roots)
   set(${out} ${roots} PARENT_SCOPE)
 endfunction()

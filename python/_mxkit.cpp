@@ -1,5 +1,5 @@
 // The compiled half of the Python module `mxkit` (docs/python.md): each function calls one function of the
-// C++ facade (mxkit/mxkit.h) and hands back plain Python values — dicts, lists, tuples. mxkit/__init__.py
+// C++ facade (mxkit/mxkit.h, every capability header) and hands back plain Python values — dicts, lists, tuples. mxkit/__init__.py
 // turns them into the module's objects and raises its exceptions; nothing is worked out here twice.
 
 #include <pybind11/pybind11.h>
@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <tuple>
+#include <type_traits>
 
 #include "mxkit/mxkit.h"
 
@@ -153,7 +154,7 @@ PYBIND11_MODULE(_mxkit, m) {
               const mxkit::Libraries* libraries = usableLibraries(useDefault, folders, searchPaths, out);
               if (!libraries) return out;
               mxkit::EvalSettings s;
-              s.geometry = bakeQuad ? mxkit::EvalSettings::Geometry::BakeQuad : mxkit::EvalSettings::Geometry::Plane;
+              s.geometry = bakeQuad ? mxkit::Geometry::BakeQuad : mxkit::Geometry::Plane;
               s.output = output;
               s.uv = uv;
               s.position = position;
@@ -240,20 +241,36 @@ PYBIND11_MODULE(_mxkit, m) {
           });
 
     m.def("bake",
-          [](const fs::path& file, const fs::path& output, const std::string& element, int width, int height,
-             const std::string& format, int samples, int threads, bool foldConstants, bool useDefault,
+          [](const fs::path& file, const fs::path& output, const py::dict& settings, bool useDefault,
              const std::vector<fs::path>& folders, const std::vector<fs::path>& searchPaths) {
               py::dict out;
               const mxkit::Libraries* libraries = usableLibraries(useDefault, folders, searchPaths, out);
               if (!libraries) return out;
+              // The keys are BakeSettings' fields as mxkit/__init__.py names them; a missing one keeps its default.
               mxkit::BakeSettings s;
-              s.element = element;
-              s.width = width;
-              s.height = height;
-              s.format = format;
-              s.samples = samples;
-              s.threads = threads;
-              s.foldConstants = foldConstants;
+              auto take = [&settings](const char* key, auto& field) {
+                  if (settings.contains(key)) field = settings[key].cast<std::decay_t<decltype(field)>>();
+              };
+              take("element", s.element);
+              take("node_output", s.nodeOutput);
+              take("width", s.width);
+              take("height", s.height);
+              take("format", s.format);
+              take("depth", s.depth);
+              take("udims", s.udims);
+              bool uvGeometry = false;
+              take("uv_geometry", uvGeometry);
+              s.geometry = uvGeometry ? mxkit::Geometry::Plane : mxkit::Geometry::BakeQuad;
+              take("mesh", s.mesh);
+              take("uv_set", s.uvSet);
+              take("padding", s.padding);
+              take("samples", s.samples);
+              take("threads", s.threads);
+              take("name", s.nameTemplate);
+              take("fold_constants", s.foldConstants);
+              take("allow_missing", s.allowMissing);
+              take("shard_index", s.shardIndex);
+              take("shard_count", s.shardCount);
               mxkit::Baking b;
               {
                   py::gil_scoped_release unlocked;
@@ -265,9 +282,52 @@ PYBIND11_MODULE(_mxkit, m) {
               for (const mxkit::BakedImage& o : b.outputs)
                   outputs.append(py::dict(py::arg("material") = o.material, py::arg("input") = o.input,
                                           py::arg("type") = o.type, py::arg("folded") = o.folded,
-                                          py::arg("value") = o.value, py::arg("path") = o.path.string()));
+                                          py::arg("value") = o.value, py::arg("path") = o.path.string(),
+                                          py::arg("width") = o.width, py::arg("height") = o.height,
+                                          py::arg("udim") = o.udim, py::arg("colorspace") = o.colorspace));
               out["outputs"] = outputs;
               out["document"] = b.document ? py::object(py::str(b.document->string())) : py::none();
               return out;
           });
+
+    m.def("diff", [](const fs::path& oldVersion, const fs::path& newVersion, bool looks, std::uint32_t seed, bool useDefault) {
+        mxkit::DiffSettings s;
+        s.looks = looks;
+        s.seed = seed;
+        s.useDefaultLibraries = useDefault;
+        mxkit::LibraryDiff d;
+        {
+            py::gil_scoped_release unlocked;
+            d = mxkit::diffLibraries(oldVersion, newVersion, s);
+        }
+        py::dict out;
+        out["ok"] = d.ok;
+        out["diagnostics"] = diagnosticList(d.diagnostics);
+        py::list changes;
+        for (const mxkit::LibraryChange& c : d.changes) {
+            const char* impact = c.impact == mxkit::ChangeImpact::Breaking ? "breaking"
+                                 : c.impact == mxkit::ChangeImpact::Look   ? "look"
+                                                                           : "compatible";
+            py::dict change;
+            change["kind"] = c.kind;
+            change["impact"] = impact;
+            change["nodedef"] = c.nodedef;
+            change["element"] = c.element;
+            change["old"] = c.oldValue ? py::object(py::str(*c.oldValue)) : py::none();
+            change["new"] = c.newValue ? py::object(py::str(*c.newValue)) : py::none();
+            change["file"] = c.location.path();
+            change["line"] = c.location.line;
+            change["column"] = c.location.column;
+            change["message"] = c.message;
+            change["look_delta"] = c.lookDelta ? py::object(py::float_(*c.lookDelta)) : py::none();
+            changes.append(change);
+        }
+        out["changes"] = changes;
+        out["breaking"] = d.breaking;
+        out["look"] = d.look;
+        out["compatible"] = d.compatible;
+        out["evaluated"] = d.evaluated;
+        return out;
+    });
 }
+

@@ -20,6 +20,10 @@ file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.
 add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
 target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# test_api_agreement.cpp runs the tools to compare them with the C++ API.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_api_agreement.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS MXKIT_TOOLS_DIR="$<TARGET_FILE_DIR:mxlint>")
+add_dependencies(mxkit_unit_tests mxlint mxbake mxeval mxdiff)
 doctest_discover_tests(mxkit_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${MXKIT_TEST_ENV}")
 # ctest takes a ';' in a test case's name as a list separator: the case becomes two entries whose filters
 # match no test case, and it is never run (while "passing"). Names must not hold one.

@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <string>
 
-#include <mxkit/mxkit.h>
+// One header per capability (mxkit/mxkit.h would include them all).
+#include <mxkit/eval.h>
+#include <mxkit/lint.h>
 
 int main(int argc, char** argv) {
     if (argc != 3 && argc != 5) {

@@ -1,6 +1,6 @@
-"""mxkit for Python: lint, evaluate, flatten and bake MaterialX documents (docs/python.md).
+"""mxkit for Python: lint, evaluate, flatten and bake MaterialX documents, compare libraries (docs/python.md).
 
-Every function calls mxkit's C++ library (the same code as mxlint, mxeval, mxflatten and mxbake), loading
+Every function calls mxkit's C++ library (the same code as mxlint, mxeval, mxflatten, mxbake and mxdiff), loading
 the embedded standard libraries from beside libmxkit unless told otherwise. Failures raise an ``Error``
 subclass whose message starts with the first error's ``file:line:col`` and whose ``diagnostics`` holds
 every diagnostic.
@@ -12,8 +12,8 @@ from dataclasses import asdict, dataclass
 from . import _mxkit
 
 __all__ = [
-    "Diagnostic", "Error", "ReadError", "LintError", "EvalError", "FlattenError", "BakeError",
-    "read", "lint", "lint_string", "evaluate", "flatten", "bake", "nodedef",
+    "Diagnostic", "Error", "ReadError", "LintError", "EvalError", "FlattenError", "BakeError", "DiffError",
+    "read", "lint", "lint_string", "evaluate", "flatten", "bake", "diff", "nodedef",
     "version", "materialx_version", "libraries_folder", "set_libraries_folder", "__version__",
 ]
 
@@ -70,6 +70,10 @@ class FlattenError(Error):
 
 class BakeError(Error):
     """Nothing was baked (a failed bake writes no file)."""
+
+
+class DiffError(Error):
+    """A version of the library could not be read."""
 
 
 def _diagnostics(dicts):
@@ -207,16 +211,48 @@ def flatten(input, output, *, keep_unused=False, flatten_graphs=False, absolute_
     return diagnostics
 
 
-def bake(file, output, element=None, *, resolution=1024, format=None, samples=1, threads=0, fold_constants=True,
-         default_libraries=True, libraries=None, search_path=None):
-    """Bake as mxbake does: every material of ``file`` into the folder ``output`` (with a baked document),
-    or one node or "graph/out" ``element`` into the image file ``output``. ``resolution`` is N or (W, H).
-    Returns a dict: ``outputs`` (one dict per image or folded constant), ``document`` (the baked document
-    or None), ``diagnostics``. Raises BakeError, and then writes nothing."""
+def bake(file, output, element=None, *, resolution=1024, node_output=None, format=None, depth=None, udims=None,
+         geometry="quad", mesh=None, uv_set=0, padding=4, samples=1, threads=0, name=None, fold_constants=True,
+         allow_missing=False, shard=None, default_libraries=True, libraries=None, search_path=None):
+    """Bake as mxbake does, with its options (its flag in brackets): every material of ``file`` into the
+    folder ``output`` (with a baked document), or one node or "graph/out" ``element`` into the image file
+    ``output``. ``resolution`` is N or (W, H) [--resolution, --size]; ``node_output`` [--node-output],
+    ``format`` "png"/"exr"/"tif"/"jpg" [--format], ``depth`` "8"/"16"/"half"/"float" [--depth], ``udims`` a
+    list of tiles, None for auto [--udims], ``geometry`` "quad" or "uv" [--geometry], ``mesh`` an .obj, .gltf
+    or .glb to bake onto with ``uv_set`` and ``padding`` [--mesh, --uv-set, --padding], ``samples`` [--samples],
+    ``threads`` [--threads], ``name`` the image name template [--name], ``fold_constants``
+    [--no-fold-constants], ``allow_missing`` [--allow-missing], ``shard`` (I, N) [--shard I/N]. The options
+    are checked as mxbake checks them. Returns a dict: ``outputs`` (one dict per image or folded constant),
+    ``document`` (the baked document or None), ``diagnostics``. Raises BakeError, and then writes nothing."""
     width, height = (resolution, resolution) if isinstance(resolution, int) else resolution
-    result = _mxkit.bake(os.fspath(file), os.fspath(output), element or "", width, height, format or "", samples,
-                         threads, fold_constants, default_libraries, _paths(libraries), _paths(search_path))
+    if geometry not in ("uv", "quad"):
+        raise ValueError(f"geometry is 'uv' or 'quad', not {geometry!r}")
+    shard_index, shard_count = (0, 1) if shard is None else shard
+    settings = {
+        "element": element or "", "node_output": node_output or "", "width": width, "height": height,
+        "format": format or "", "depth": "" if depth is None else str(depth), "udims": list(udims or ()),
+        "uv_geometry": geometry == "uv", "mesh": "" if mesh is None else os.fspath(mesh), "uv_set": uv_set,
+        "padding": padding, "samples": samples, "threads": threads, "name": name or "",
+        "fold_constants": fold_constants, "allow_missing": allow_missing, "shard_index": shard_index,
+        "shard_count": shard_count,
+    }
+    result = _mxkit.bake(os.fspath(file), os.fspath(output), settings, default_libraries, _paths(libraries),
+                         _paths(search_path))
     diagnostics = _diagnostics(result["diagnostics"])
     if not result["ok"]:
         _raise(BakeError, f"cannot bake '{os.fspath(file)}'", diagnostics)
     return {"outputs": result["outputs"], "document": result["document"], "diagnostics": diagnostics}
+
+
+def diff(old, new, *, looks=True, seed=1, default_libraries=True):
+    """Compare two versions of a node library (.mtlx files, library folders or packages) as mxdiff OLD NEW
+    does. Returns a dict: ``changes`` (one dict per change: kind, impact "breaking"/"look"/"compatible",
+    nodedef, element, old, new, file, line, column, message, look_delta), the counts ``breaking``, ``look``,
+    ``compatible`` and ``evaluated``, and ``diagnostics`` (what could not be compared). ``looks=False`` is
+    --no-look. Raises DiffError when a version cannot be read."""
+    result = _mxkit.diff(os.fspath(old), os.fspath(new), looks, seed, default_libraries)
+    diagnostics = _diagnostics(result["diagnostics"])
+    if not result["ok"]:
+        _raise(DiffError, f"cannot compare '{os.fspath(old)}' with '{os.fspath(new)}'", diagnostics)
+    return {"changes": result["changes"], "breaking": result["breaking"], "look": result["look"],
+            "compatible": result["compatible"], "evaluated": result["evaluated"], "diagnostics": diagnostics}

@@ -10,6 +10,10 @@ nm -D --defined-only --demangle "$lib" | sed 's/^[0-9a-f]* [A-Za-z] //' >"$WORK/
 current="libmxkit exports symbols"
 [ "$(wc -l <"$WORK/symbols")" -gt 100 ] && ok || fail "only $(wc -l <"$WORK/symbols") exported symbols"
 grep -q '^mxkit::lint::Linter::lintFile' "$WORK/symbols" && ok || fail "mxkit::lint::Linter::lintFile is not exported"
+for call in 'mxkit::lintFiles(' 'mxkit::evaluate(' 'mxkit::checkEvalSettings(' 'mxkit::flattenFile(' 'mxkit::bakeFile(' \
+            'mxkit::diffLibraries(' 'mxkit::Libraries::Libraries('; do
+  grep -qF "$call" "$WORK/symbols" && ok || fail "the public call $call is not exported"
+done
 grep -q '^typeinfo for mxkit::' "$WORK/symbols" && ok || fail "no typeinfo of mxkit's classes is exported"
 grep -q '^vtable for mxkit::' "$WORK/symbols" && ok || fail "no vtable of mxkit's classes is exported"
 

@@ -33,16 +33,23 @@ size=$(du -sk "$prefix" | cut -f1)
 # Sanitized builds' binaries are several times larger; the figure is for the normal build.
 [ -n "${MXKIT_CONSUMER_FLAGS:-}" ] || [ "$size" -lt 20000 ] && ok || fail "the install takes ${size} KiB"
 
-# Headers: the public ones and what they include, all found in the install alone (one translation unit
-# including every installed header); no rule internals.
+# Headers: one per capability over the shared libraries.h, the umbrella mxkit.h, and what they include;
+# exactly those, each compiling alone against the install; no internals.
+current="the installed headers are the public ones"
+(cd "$prefix/include" && find mxkit -name '*.h' | sort) >"$WORK/installed"
+printf '%s\n' mxkit/bake.h mxkit/diff.h mxkit/eval.h mxkit/flatten.h mxkit/libraries.h mxkit/lint.h \
+  mxkit/model/diagnostic.h mxkit/model/source_location.h mxkit/mxkit.h mxkit/version.h >"$WORK/expected"
+diff "$WORK/expected" "$WORK/installed" >"$WORK/stderr" && ok || fail "installed headers differ: $(tr '\n' ' ' <"$WORK/stderr")"
 current="no internals installed"
-for internal in lint/rules lint/linter.h eval/compiler.h io/reader.h; do
+for internal in lint/rules lint/linter.h eval/compiler.h io/reader.h bake/baker.h bake/prepare.h diff/diff.h api_error.h; do
   [ ! -e "$prefix/include/mxkit/$internal" ] && ok || fail "include/mxkit/$internal is installed"
 done
-current="the installed headers need no header that is not installed"
-(cd "$prefix/include" && find mxkit -name '*.h' | sort | sed 's/.*/#include "&"/') >"$WORK/headers.cpp"
-c++ -std=c++17 -fsyntax-only -Wall -Wextra -I "$prefix/include" "$WORK/headers.cpp" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
-expect_rc 0
+while read -r header; do
+  current="$header compiles alone against the install"
+  printf '#include "%s"\n#include "%s"\n' "$header" "$header" >"$WORK/header.cpp"
+  c++ -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -I "$prefix/include" "$WORK/header.cpp" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+  expect_rc 0
+done <"$WORK/installed"
 
 # The installed tool runs from anywhere and uses the installed libraries, not the source tree.
 current="installed mxlint"

@@ -218,6 +218,71 @@ class FlattenBakeTest(Scratch):
         with self.assertRaises(mxkit.BakeError):
             mxkit.bake(GRAPH, out, "g/out", resolution=8, format="gif")
 
+    def test_bake_takes_mxbakes_options(self):
+        multi = os.path.join(DATA, "bake", "multioutput.mtlx")
+        out = os.path.join(self.dir, "y.png")
+        result = mxkit.bake(multi, out, "parts", node_output="outy", resolution=(4, 2), depth=16)
+        self.assertEqual(result["outputs"][0]["type"], "float")
+        self.assertEqual((result["outputs"][0]["width"], result["outputs"][0]["height"]), (4, 2))
+        tiles = mxkit.bake(GRAPH, os.path.join(self.dir, "t.<UDIM>.exr"), "g/out", resolution=4, udims=[1001, 1002],
+                           shard=(1, 2))
+        self.assertEqual([o["udim"] for o in tiles["outputs"]], [1002])
+        self.assertTrue(os.path.exists(os.path.join(self.dir, "t.1002.exr")))
+        marble = os.path.join(DATA, "..", "..", "examples", "materials", "marble.mtlx")
+        named = mxkit.bake(marble, os.path.join(self.dir, "named"), resolution=4, name="$INPUT-of-$MATERIAL.$EXT")
+        images = [os.path.basename(o["path"]) for o in named["outputs"] if not o["folded"]]
+        self.assertTrue(images and all(i.endswith("-of-M_marble.png") for i in images))
+        mesh = self.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                                      "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n")
+        onto = mxkit.bake(GRAPH, os.path.join(self.dir, "mesh.exr"), "g/out", resolution=4, mesh=mesh, padding=1,
+                          samples=2, threads=1)
+        self.assertEqual(len(onto["outputs"]), 1)
+        # geometry="uv" bakes positions (u, v, 0), which an 8-bit image holds; the quad's negative ones it refuses.
+        position = self.write("p.mtlx", '<?xml version="1.0"?>\n<materialx version="1.39">\n'
+                                        '  <position name="p" type="vector3" />\n</materialx>\n')
+        mxkit.bake(position, os.path.join(self.dir, "uv.png"), "p", resolution=2, geometry="uv")
+        with self.assertRaises(mxkit.BakeError):
+            mxkit.bake(position, os.path.join(self.dir, "quad.png"), "p", resolution=2)
+
+    def test_bake_options_are_refused_as_mxbake_refuses_them(self):
+        out = os.path.join(self.dir, "x.jpg")
+        with self.assertRaises(mxkit.BakeError) as caught:
+            mxkit.bake(GRAPH, out, "g/out", format="jpg", depth="16")
+        self.assertIn("jpg images cannot hold --depth 16 [bake/options]", str(caught.exception))
+        # The format the file name gives is checked by the baker, for mxbake too.
+        with self.assertRaises(mxkit.BakeError) as caught:
+            mxkit.bake(GRAPH, out, "g/out", depth="16")
+        self.assertIn("jpg images cannot hold --depth 16 [bake/usage]", str(caught.exception))
+        with self.assertRaises(mxkit.BakeError) as caught:
+            mxkit.bake(GRAPH, out, "g/out", mesh=os.path.join(self.dir, "quad.obj"), uv_set=-1)
+        self.assertIn("--uv-set -1 is negative", str(caught.exception))
+        with self.assertRaises(ValueError):
+            mxkit.bake(GRAPH, out, "g/out", geometry="sphere")
+        self.assertFalse(os.path.exists(out))
+
+
+class DiffTest(unittest.TestCase):
+    def test_changes_between_two_versions(self):
+        kinds = os.path.join(DATA, "diff", "kinds")
+        result = mxkit.diff(os.path.join(kinds, "old.mtlx"), os.path.join(kinds, "new.mtlx"), looks=False)
+        self.assertGreater(result["breaking"], 0)
+        self.assertEqual(result["breaking"] + result["look"] + result["compatible"], len(result["changes"]))
+        removed = [c for c in result["changes"] if c["kind"] == "input-removed"]
+        self.assertTrue(removed)
+        self.assertEqual(removed[0]["impact"], "breaking")
+        self.assertGreater(removed[0]["line"], 0)
+
+    def test_looks_are_evaluated(self):
+        look = os.path.join(DATA, "diff", "look")
+        result = mxkit.diff(os.path.join(look, "old.mtlx"), os.path.join(look, "new.mtlx"))
+        self.assertGreater(result["evaluated"], 0)
+        deltas = [c["look_delta"] for c in result["changes"] if c["kind"] == "look-changed"]
+        self.assertTrue(deltas and all(d > 0 for d in deltas))
+
+    def test_a_version_that_cannot_be_read_raises(self):
+        with self.assertRaises(mxkit.DiffError):
+            mxkit.diff(os.path.join(DATA, "diff", "nowhere.mtlx"), GRAPH)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,4 +1,5 @@
-// The public C++ API (mxkit/mxkit.h): each call gives what the tool built on the same module gives.
+// The public C++ API (mxkit/mxkit.h and the capability headers it includes): each call gives what the tool
+// built on the same module gives.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -130,7 +131,19 @@ TEST_CASE("evaluate reports bad input as diagnostics with their place") {
     e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "top", bad, libraries);
     CHECK_FALSE(e.ok);
     REQUIRE(e.diagnostics.size() == 1);
-    CHECK(e.diagnostics[0].code == "eval/override");
+    CHECK(e.diagnostics[0].code == "eval/settings");
+    CHECK(e.diagnostics[0].message == "--set takes NODE.INPUT=VALUE, not 'no-dot-here'");
+    // mxeval refuses the same settings with the same words before it evaluates (checkEvalSettings).
+    REQUIRE(mxkit::checkEvalSettings(bad));
+    CHECK(mxkit::checkEvalSettings(bad)->message == e.diagnostics[0].message);
+    CHECK_FALSE(mxkit::checkEvalSettings({}));
+
+    mxkit::EvalSettings flat;
+    flat.resolution = {0, 16};
+    e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "top", flat, libraries);
+    CHECK_FALSE(e.ok);
+    REQUIRE(e.diagnostics.size() == 1);
+    CHECK(e.diagnostics[0].message == "the resolution 0x16 is not positive");
 
     e = mxkit::evaluate(kData / "eval" / "does-not-exist.mtlx", "top", {}, libraries);
     CHECK_FALSE(e.ok);
@@ -238,6 +251,165 @@ TEST_CASE("flattenFile and bakeFile write what mxflatten and mxbake write") {
     CHECK_FALSE(baked.ok);
     CHECK_FALSE(fs::exists(dir / "out2.png"));
     fs::remove_all(dir);
+}
+
+TEST_CASE("bakeFile takes mxbake's options: node output, depth, udims, geometry, mesh, name, shard") {
+    mxkit::Libraries libraries;
+    fs::path dir = scratchFolder("bake-options");
+    mxkit::BakeSettings settings;
+    settings.width = settings.height = 4;
+
+    // --node-output, --depth: one output of a multi-output node, as 16-bit.
+    settings.element = "parts";
+    settings.nodeOutput = "outy";
+    settings.depth = "16";
+    mxkit::Baking baked = mxkit::bakeFile(kData / "bake" / "multioutput.mtlx", dir / "y.png", settings, libraries);
+    REQUIRE(baked.ok);
+    REQUIRE(baked.outputs.size() == 1);
+    CHECK(baked.outputs[0].type == "float");
+    CHECK(baked.outputs[0].width == 4);
+    CHECK(fs::exists(dir / "y.png"));
+
+    // --udims: one image per tile.
+    settings = {};
+    settings.width = settings.height = 4;
+    settings.element = "g/out";
+    settings.udims = {1001, 1002};
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "tile.<UDIM>.exr", settings, libraries);
+    REQUIRE(baked.ok);
+    REQUIRE(baked.outputs.size() == 2);
+    CHECK(baked.outputs[0].udim == 1001);
+    CHECK(baked.outputs[1].udim == 1002);
+    CHECK(fs::exists(dir / "tile.1002.exr"));
+
+    // --shard 1/2 of those two tiles bakes the second only.
+    settings.shardIndex = 1;
+    settings.shardCount = 2;
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "shard.<UDIM>.exr", settings, libraries);
+    REQUIRE(baked.ok);
+    REQUIRE(baked.outputs.size() == 1);
+    CHECK(baked.outputs[0].udim == 1002);
+
+    // --name: a material's images named by the template.
+    settings = {};
+    settings.width = settings.height = 4;
+    settings.nameTemplate = "$INPUT-of-$MATERIAL.$EXT";
+    fs::path marble = fs::path(MXKIT_TEST_DATA).parent_path().parent_path() / "examples" / "materials" / "marble.mtlx";
+    baked = mxkit::bakeFile(marble, dir / "named", settings, libraries);
+    REQUIRE(baked.ok);
+    bool named = false;
+    for (const mxkit::BakedImage& o : baked.outputs)
+        if (!o.folded) named = named || o.path.filename() == o.input + "-of-M_marble.png";
+    CHECK(named);
+
+    // --mesh with --uv-set and --padding: the mesh's uv layout; a uv set it lacks is refused as mxbake refuses it.
+    std::ofstream(dir / "quad.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                                       "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+    settings = {};
+    settings.width = settings.height = 4;
+    settings.element = "g/out";
+    settings.mesh = dir / "quad.obj";
+    settings.padding = 1;
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "mesh.exr", settings, libraries);
+    REQUIRE(baked.ok);
+    CHECK(fs::exists(dir / "mesh.exr"));
+    settings.uvSet = 3;
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "mesh3.exr", settings, libraries);
+    CHECK_FALSE(baked.ok);
+    REQUIRE(baked.diagnostics.size() == 1);
+    CHECK(baked.diagnostics[0].code == "bake/options");
+    CHECK(baked.diagnostics[0].message.find("uv set 3 does not exist") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "mesh3.exr"));
+
+    // --geometry uv: the position is (u, v, 0) instead of the quad's (2u - 1, 2v - 1, 0).
+    std::ofstream(dir / "position.mtlx") << "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
+                                            "  <position name=\"p\" type=\"vector3\" />\n</materialx>\n";
+    settings = {};
+    settings.width = settings.height = 2;
+    settings.element = "p";
+    settings.geometry = mxkit::Geometry::Plane;
+    CHECK(mxkit::bakeFile(dir / "position.mtlx", dir / "uv.png", settings, libraries).ok);
+    settings.geometry = mxkit::Geometry::BakeQuad;  // negative positions: 8 bits refuse them (bake/range)
+    baked = mxkit::bakeFile(dir / "position.mtlx", dir / "quad.png", settings, libraries);
+    CHECK_FALSE(baked.ok);
+    CHECK_FALSE(fs::exists(dir / "quad.png"));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("bakeFile refuses the options mxbake refuses, with its messages, before reading anything") {
+    mxkit::Libraries libraries;
+    auto refusal = [&](const mxkit::BakeSettings& settings) {
+        mxkit::Baking baked = mxkit::bakeFile("/nonexistent/never-read.mtlx", "/nonexistent/out.png", settings, libraries);
+        REQUIRE_FALSE(baked.ok);
+        REQUIRE(baked.diagnostics.size() == 1);
+        CHECK(baked.diagnostics[0].code == "bake/options");
+        return baked.diagnostics[0].message;
+    };
+    mxkit::BakeSettings s;
+    s.format = "gif";
+    CHECK(refusal(s) == "unknown --format 'gif' (png, exr, tif, jpg)");
+    s = {};
+    s.depth = "12";
+    CHECK(refusal(s) == "unknown --depth '12' (8, 16, half, float)");
+    s = {};
+    s.format = "jpg";
+    s.depth = "16";
+    CHECK(refusal(s) == "jpg images cannot hold --depth 16");
+    s = {};
+    s.samples = 0;
+    CHECK(refusal(s) == "--samples 0 is outside 1..64");
+    s = {};
+    s.threads = -2;
+    CHECK(refusal(s) == "--threads -2 is negative");
+    s = {};
+    s.udims = {1001, 999};
+    CHECK(refusal(s) == "999 is not a UDIM tile number");
+    s = {};
+    s.shardIndex = 2;
+    s.shardCount = 2;
+    CHECK(refusal(s) == "--shard 2/2 is not I/N with 0 <= I < N");
+    s = {};
+    s.width = 0;
+    CHECK(refusal(s).find("is not positive") != std::string::npos);
+    s = {};
+    s.nodeOutput = "outx";
+    CHECK(refusal(s) == "--node-output outx needs the ELEMENT whose output it is");
+    s = {};
+    s.mesh = "/nonexistent/mesh.obj";
+    s.uvSet = -1;
+    CHECK(refusal(s) == "--uv-set -1 is negative");
+}
+
+TEST_CASE("diffLibraries compares two versions of a library as mxdiff does") {
+    mxkit::DiffSettings settings;
+    settings.looks = false;
+    mxkit::LibraryDiff d = mxkit::diffLibraries(kData / "diff" / "kinds" / "old.mtlx", kData / "diff" / "kinds" / "new.mtlx", settings);
+    REQUIRE(d.ok);
+    REQUIRE(!d.changes.empty());
+    CHECK(d.breaking + d.look + d.compatible == d.changes.size());
+    CHECK(d.breaking > 0);
+    CHECK(d.evaluated == 0);
+    bool removed = false;
+    for (const mxkit::LibraryChange& c : d.changes) {
+        CHECK(!c.kind.empty());
+        CHECK(!c.message.empty());
+        if (c.kind == "input-removed") {
+            removed = true;
+            CHECK(c.impact == mxkit::ChangeImpact::Breaking);
+            CHECK(c.location.known());
+        }
+    }
+    CHECK(removed);
+
+    // Looks: the nodedefs whose implementation changed are evaluated.
+    mxkit::LibraryDiff look = mxkit::diffLibraries(kData / "diff" / "look" / "old.mtlx", kData / "diff" / "look" / "new.mtlx");
+    REQUIRE(look.ok);
+    CHECK(look.evaluated > 0);
+    CHECK(look.look > 0);
+
+    mxkit::LibraryDiff missing = mxkit::diffLibraries(kData / "diff" / "nowhere.mtlx", kData / "diff" / "kinds" / "new.mtlx");
+    CHECK_FALSE(missing.ok);
+    CHECK(hasErrors(missing.diagnostics));
 }
 
 TEST_CASE("version names libmxkit's release and MaterialX's") {

@@ -220,6 +220,7 @@ std::optional<std::string> checkBakeOptions(const BakeOptions& o) {
         return fmt::format("--node-output {} needs the ELEMENT whose output it is", o.elementOutput);
     if (o.format && o.depth && !formatSupports(*o.format, *o.depth))
         return fmt::format("{} images cannot hold --depth {}", extensionOf(*o.format), bitDepthName(*o.depth));
+    if (o.udims && o.udims->empty()) return std::string("--udims names no tile");
     if (o.udims)
         for (int n : *o.udims)
             if (!udimTile(n)) return fmt::format("{} is not a UDIM tile number", n);

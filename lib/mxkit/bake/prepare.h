@@ -1,0 +1,32 @@
+#pragma once
+// A bake's options as they are given, mxbake's flags or the C++ facade's BakeSettings (mxkit/bake.h), checked
+// and completed by one function: both ways in accept and refuse the same things with the same messages.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "mxkit/bake/baker.h"
+#include "mxkit/mesh/mesh.h"
+
+namespace mxkit::bake {
+
+struct BakeRequest {
+    BakeOptions options;          // everything but what is named below
+    std::string format, depth;    // "png", "exr", "tif", "jpg"; "8", "16", "half", "float"; empty: the defaults
+    std::filesystem::path mesh;   // a mesh to bake onto (.obj, .gltf, .glb); empty: the quad
+    int uvSet = 0;                // the mesh's uv set
+};
+
+struct PreparedBake {
+    BakeOptions options;               // checked (checkBakeOptions); options.mesh points at `mesh`
+    std::unique_ptr<mesh::Mesh> mesh;  // the mesh read, when one was named
+    std::optional<std::string> error;  // why the request is refused; then nothing else is set
+};
+
+// Parses the format and depth, checks the options (checkBakeOptions), then reads the mesh, whose uvs must
+// stay in tile 1001 unless the bake covers other tiles (BakeOptions::udims).
+PreparedBake prepareBake(BakeRequest request);
+
+}  // namespace mxkit::bake
