@@ -66,9 +66,7 @@ int main(int argc, char** argv) {
             return usage("'" + folder + "' is not a folder or an archive");
     for (const std::string* target : {&output, &packageDir}) {
         if (target->empty()) continue;
-        fs::path parent = fs::absolute(*target, ec).lexically_normal();
-        if (!parent.has_filename()) parent = parent.parent_path();
-        if (!fs::is_directory(parent.parent_path(), ec)) return usage("the folder of '" + *target + "' does not exist");
+        if (std::optional<std::string> problem = checkOutputFolder(*target)) return usage(*problem);
     }
 
     if (!cli::librariesFound("mxflatten", !noDefaultLibraries)) return cli::kExitUsage;

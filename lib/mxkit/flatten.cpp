@@ -1,5 +1,6 @@
 #include "mxkit/flatten.h"
 
+#include "mxkit/api_error.h"
 #include "mxkit/flatten/flatten.h"
 
 namespace mxkit {
@@ -9,6 +10,10 @@ namespace mxkit {
 Flattening flattenFile(const std::filesystem::path& input, const std::filesystem::path& output,
                        const FlattenSettings& settings, const Libraries& libraries) {
     Flattening result;
+    if (std::optional<std::string> problem = checkOutputFolder(output)) {
+        result.diagnostics.push_back(apiError("flatten/output", *problem));
+        return result;
+    }
     FlattenOptions options;
     options.keepUnused = settings.keepUnused;
     options.flattenGraphs = settings.flattenGraphs;

@@ -221,6 +221,13 @@ TEST_CASE("flattenFile and bakeFile write what mxflatten and mxbake write") {
     REQUIRE(flat.ok);
     CHECK(fs::exists(dir / "flat.mtlx"));
     CHECK(mxkit::readDocument(dir / "flat.mtlx", libraries).elements.size() == 5);
+    // An output folder that does not exist is refused before anything is read, as mxflatten refuses it.
+    flat = mxkit::flattenFile(kData / "eval" / "graph.mtlx", dir / "missing" / "flat.mtlx", {}, libraries);
+    CHECK_FALSE(flat.ok);
+    REQUIRE(flat.diagnostics.size() == 1);
+    CHECK(flat.diagnostics[0].code == "flatten/output");
+    CHECK(flat.diagnostics[0].message == "the folder of '" + (dir / "missing" / "flat.mtlx").string() + "' does not exist");
+    CHECK(flat.files.empty());
 
     mxkit::BakeSettings settings;
     settings.element = "g/out";

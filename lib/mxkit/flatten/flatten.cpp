@@ -26,6 +26,14 @@ FlattenResult flattenDocument(const fs::path& input, const SearchPath& searchPat
     return result;
 }
 
+std::optional<std::string> checkOutputFolder(const fs::path& output) {
+    std::error_code ec;
+    fs::path target = fs::absolute(output, ec).lexically_normal();
+    if (!target.has_filename()) target = target.parent_path();  // "out/" names the folder out
+    if (fs::is_directory(target.parent_path(), ec)) return std::nullopt;
+    return "the folder of '" + output.string() + "' does not exist";
+}
+
 std::optional<Diagnostic> writeFlattened(Document document, const fs::path& output, PathStyle paths) {
     std::error_code ec;
     fs::path folder = fs::absolute(output, ec).parent_path();

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mxkit/flatten/filenames.h"
@@ -36,5 +37,9 @@ FlattenResult flattenDocument(const std::filesystem::path& input, const SearchPa
 // Writes a flattened document to `output` atomically, its filenames relative to the output's folder or
 // absolute. `output` may be the input itself.
 std::optional<Diagnostic> writeFlattened(Document document, const std::filesystem::path& output, PathStyle paths);
+
+// Nothing when the folder that `output` (a file, or a package folder) would be written into exists; else the
+// message. mxflatten refuses its -o and --package with it, flattenFile its output, before reading anything.
+std::optional<std::string> checkOutputFolder(const std::filesystem::path& output);
 
 }  // namespace mxkit
