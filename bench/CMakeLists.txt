@@ -31,3 +31,7 @@ target_link_libraries(mxkit_bench_diff PRIVATE mxkit::mxkit fmt::fmt)
 # A 100k-triangle mesh baked at 2048x2048 with the math graph, and the uv rasterisation's share.
 add_executable(mxkit_bench_bake_mesh bake_mesh.cpp)
 target_link_libraries(mxkit_bench_bake_mesh PRIVATE mxkit::mxkit fmt::fmt)
+
+# The tiled EXR and MIP-mapped .tx that bench/texture_memory.sh measures beside a PNG.
+add_executable(mxkit_bench_texture_file texture_file.cpp)
+target_link_libraries(mxkit_bench_texture_file PRIVATE PkgConfig::OpenImageIO)

@@ -2,6 +2,7 @@
 // (see lib/mxkit/image/image_io.h for why it is a plugin).
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/color.h>
 #include <OpenImageIO/texture.h>
@@ -13,6 +14,7 @@
 #include <mutex>
 #include <system_error>
 
+#include "mipmapped_input.h"
 #include "mxkit/image/image_io.h"
 #include "mxkit/model/colorspaces.h"
 
@@ -325,6 +327,7 @@ TextureOpenResult openTextureWithOiio(const std::filesystem::path& file, const s
     int subimage = 0;
     std::vector<int> channels;
     int width = 0, height = 0;
+    bool makeMipLevels = false;
     {
         auto in = OIIO::ImageInput::open(path);
         if (!in) {
@@ -334,6 +337,7 @@ TextureOpenResult openTextureWithOiio(const std::filesystem::path& file, const s
         if (!selectChannels(*in, layer, subimage, channels, result.error)) return result;
         width = in->spec().width;
         height = in->spec().height;
+        makeMipLevels = mxkit::oiio::wantsMipLevels(*in, subimage);
         if (*std::max_element(channels.begin(), channels.end()) - *std::min_element(channels.begin(), channels.end()) >= 16) {
             result.error = "the layer's channels are too far apart in the file";
             return result;
@@ -341,6 +345,8 @@ TextureOpenResult openTextureWithOiio(const std::filesystem::path& file, const s
     }
     OIIO::TextureSystem& ts = textureSystem();
     const OIIO::ustring name(path);
+    // Only the first reference to a name decides how the cache reads it (ImageCache::add_file).
+    if (makeMipLevels) ts.imagecache()->add_file(name, &mxkit::oiio::createMipMappedInput);
     OIIO::TextureSystem::TextureHandle* handle = ts.get_texture_handle(name, ts.get_perthread_info());
     if (!handle) {
         result.error = ts.geterror();
@@ -350,10 +356,12 @@ TextureOpenResult openTextureWithOiio(const std::filesystem::path& file, const s
     auto texture = std::make_shared<OiioTexture>(name, handle, subimage, channels);
     texture->width = width;
     texture->height = height;
-    // The header is not the pixels: one lookup reads the first tile (all of a PNG), so that a file that
-    // breaks off after its header is reported now rather than sampled as the fallback in silence.
+    // The header is not the pixels: a lookup at a point reads a tile of the full-resolution level, and one
+    // over the whole image the coarsest level (for a file without MIP levels: every row of it), so that a
+    // file that breaks off after its header is reported now rather than sampled as the fallback in silence.
     float probe[4];
-    if (!texture->sample(Lookup{}, Footprint{0.5f, 0.5f}, probe)) {
+    if (!texture->sample(Lookup{}, Footprint{0.5f, 0.5f}, probe) ||
+        !texture->sample(Lookup{}, Footprint{0.5f, 0.5f, 1.0f, 0.0f, 0.0f, 1.0f}, probe)) {
         result.error = "its texels cannot be read";
         return result;
     }
