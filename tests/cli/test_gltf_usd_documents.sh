@@ -26,7 +26,7 @@ expect_out "^outa: 0.75$"
 run "gltf_image with a missing texture: its default and a warning" mxeval "$DOC" image_orm
 expect_rc 0
 expect_out "^1, 0.5, 0$"
-expect_err "gltf_textured.mtlx:[0-9]+:[0-9]+: warning: image 'textures/orm.png' is not found.*\[eval/image\]"
+expect_err "gltf_textured.mtlx:[0-9]+:[0-9]+: warning: image 'textures/orm.png' is not found.*\[eval/missing-texture\]"
 
 run "gltf_image: the default times the factor" mxeval "$DOC" image_emission
 expect_out "^0.1, 0.2, 0.3$"

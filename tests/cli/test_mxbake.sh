@@ -112,6 +112,27 @@ expect_err "notex.mtlx:4:5: warning: image 'nothere.png' is not found"
 grep -q '"status": "ok"' "$WORK/notex.json" && ok || fail "the report does not say ok"
 grep -A3 '"missing"' "$WORK/notex.json" | grep -q "nothere.png" && ok || fail "the report of --allow-missing does not list the missing texture"
 
+# A file that exists but is no image, read through tiledimage's library graph: the same, at the user's input.
+printf 'not a PNG' >"$WORK/garbage.png"
+cat >"$WORK/garbage.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <tiledimage name="tex" type="color3">
+    <input name="uvtiling" type="vector2" value="2, 2" />
+    <input name="file" type="filename" value="garbage.png" />
+  </tiledimage>
+</materialx>
+XML
+run "an unreadable texture fails the bake" mxbake "$WORK/garbage.mtlx" tex -o "$WORK/garbage_out.png" --resolution 4 --report "$WORK/garbage.json"
+expect_rc 1
+expect_err "garbage.mtlx:5:5: error: cannot read image '[^']*garbage.png'.*--allow-missing.*\[bake/missing-texture\]"
+[ ! -e "$WORK/garbage_out.png" ] && ok || fail "an image was written despite the unreadable texture"
+grep -A3 '"missing"' "$WORK/garbage.json" | grep -q '"location": ".*garbage.mtlx:5:5"' && ok || fail "the report does not place the unreadable texture at its input"
+grep -A3 '"missing"' "$WORK/garbage.json" | grep -q "using the default" && fail "the report's missing entry says the default is used" || ok
+run "--allow-missing bakes an unreadable texture's default" mxbake "$WORK/garbage.mtlx" tex -o "$WORK/garbage_out.png" --resolution 4 --allow-missing
+expect_rc 0
+expect_err "garbage.mtlx:5:5: warning: cannot read image .*\[eval/missing-texture\]"
+
 # UDIMs: one image per tile, and a shard takes every N-th tile.
 run "bake UDIM tiles" mxbake "$MAT/marble.mtlx" -o "$WORK/udim" --resolution 16 --udims 1001,1002
 expect_rc 0

@@ -120,4 +120,19 @@ expect_out "^0.5, 0.25, 0.125$"
 run "two space-separated components for a vector3" mxeval "$DATA/separators.mtlx" too_few
 expect_rc 1
 expect_err "separators.mtlx:13:5: error: bad vector3 value '1 2': vector3 needs 3 components, got 2"
+
+# A texture that cannot be read: mxeval warns at the input naming it and evaluates the default (exit 0).
+cat > "$WORK/notex.mtlx" <<'EOF'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <tiledimage name="tex" type="color3">
+    <input name="file" type="filename" value="nothere.png" />
+    <input name="default" type="color3" value="0.25, 0.5, 1" />
+  </tiledimage>
+</materialx>
+EOF
+run "a missing texture evaluates its default, with a warning" mxeval "$WORK/notex.mtlx" tex
+expect_rc 0
+expect_out "^0.25, 0.5, 1$"
+expect_err "notex.mtlx:4:5: warning: image 'nothere.png' is not found .*; using the default value \[eval/missing-texture\]"
 finish

@@ -9,6 +9,7 @@
 #include "corpus.h"
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
+#include "mxkit/eval/texture.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/library/library.h"
@@ -70,7 +71,7 @@ TEST_CASE("the test suite's grid.png texture documents evaluate to the image") {
             eval::CompileResult compiled = eval::compile(doc, elementPath, "", lookup, options);
             REQUIRE_MESSAGE(compiled.program, where);
             for (const Diagnostic& d : compiled.diagnostics)
-                CHECK_MESSAGE(d.code != "eval/image", where << ": " << d.message);
+                CHECK_MESSAGE((d.code != "eval/image" && !eval::isMissingTexture(d)), where << ": " << d.message);
             std::vector<std::vector<float>> first;
             bool varies = false, finite = true;
             for (const eval::EvalPoint& p : points) {

@@ -2,6 +2,11 @@
 // existing files untouched, no temporary files left behind.
 #include "bake_harness.h"
 
+#include <nlohmann/json.hpp>
+
+#include "mxkit/bake/report.h"
+#include "mxkit/eval/texture.h"
+
 using namespace mxkit;
 using namespace mxkit::bake;
 using namespace bakeharness;
@@ -170,4 +175,48 @@ TEST_CASE("bake failures: a texture that cannot be read is an error at its node,
     CHECK(allowed.missing[0].severity == Severity::Warning);
     CHECK(messages(allowed).find("warning: image 'nothere.png' is not found") != std::string::npos);
     CHECK(allowed.document);
+}
+
+TEST_CASE("bake failures: a texture file that is not an image, read through a library graph, is an error at "
+          "the user's input; the report lists it") {
+    Scratch scratch;
+    std::ofstream(scratch.root / "garbage.png", std::ios::binary) << "not a PNG at all";
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <tiledimage name="tex" type="color3">
+      <input name="file" type="filename" value="garbage.png" />
+      <input name="uvtiling" type="vector2" value="2, 2" />
+    </tiledimage>
+    <output name="out" type="color3" nodename="tex" />
+  </nodegraph>)", (scratch.root / "mat.mtlx").string());
+    BakeOptions options;
+    options.element = "g/out";
+    options.output = scratch.root / "out.png";
+    options.width = options.height = 4;
+    options.threads = 1;
+    BakeResult r = bake::bake(doc, standardLibraries(), options);
+    CHECK(r.status == BakeResult::Status::Failed);
+    INFO(messages(r));
+    // The file input's line in the user's document (the image node reading it is in NG_tiledimage).
+    CHECK(messages(r).find("mat.mtlx:6:7: error: cannot read image '") != std::string::npos);
+    CHECK(messages(r).find("[bake/missing-texture]") != std::string::npos);
+    REQUIRE(r.missing.size() == 1);
+    CHECK(r.missing[0].code == eval::kMissingTextureCode);
+    CHECK_FALSE(fs::exists(scratch.root / "out.png"));
+
+    // The report's entry: the file and why, at the input, without what the evaluator would do instead.
+    const auto report = nlohmann::json::parse(formatBakeReport(r, ReportContext{"mat.mtlx", "mxbake", 0.0, 1}));
+    REQUIRE(report["missing"].size() == 1);
+    const std::string message = report["missing"][0]["message"];
+    CHECK(message.find("garbage.png") != std::string::npos);
+    CHECK(message.find("using the default value") == std::string::npos);
+    CHECK(report["missing"][0]["location"].get<std::string>().find("mat.mtlx:6:7") != std::string::npos);
+    CHECK(report["status"] == "failed");
+
+    options.allowMissing = true;
+    BakeResult allowed = bake::bake(doc, standardLibraries(), options);
+    REQUIRE_MESSAGE(allowed.status == BakeResult::Status::Ok, messages(allowed));
+    CHECK(messages(allowed).find("mat.mtlx:6:7: warning: cannot read image '") != std::string::npos);
+    CHECK(messages(allowed).find("[eval/missing-texture]") != std::string::npos);
+    REQUIRE(allowed.missing.size() == 1);
 }

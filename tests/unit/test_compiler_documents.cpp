@@ -200,7 +200,7 @@ TEST_CASE("compiler: a string or filename from a dot or a constant is folded int
     REQUIRE(compiled.program);
     bool warned = false;
     for (const Diagnostic& d : compiled.diagnostics)
-        warned = warned || (d.code == "eval/image" && d.message.find("no_such_image.png") != std::string::npos);
+        warned = warned || (d.code == "eval/missing-texture" && d.message.find("no_such_image.png") != std::string::npos);
     CHECK(warned);
     CHECK(eval::evaluateAt(*compiled.program, {}) == std::vector<std::vector<float>>{{0.75f}});
     // Text has no value per point: as an output of its own it is an error, as is a number passed as a filename.

@@ -16,6 +16,7 @@
 #include "mxkit/bake/mesh_surface.h"
 #include "mxkit/bake/udims.h"
 #include "mxkit/eval/compiler.h"
+#include "mxkit/eval/texture.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/flatten/filenames.h"
 #include "mxkit/flatten/inline_includes.h"
@@ -80,20 +81,10 @@ struct Item {
     std::optional<std::size_t> sharesWith;
 };
 
-// Whether the evaluator's diagnostic says that an image file could not be read (not found, unreadable, no
-// UDIM tile, not a local file, unresolved tokens), so that it evaluates the node's default: the texture
-// loaders say so with the eval/image code and a message ending in what they use instead.
-bool isUnreadTexture(const Diagnostic& d) {
-    return d.severity == Severity::Warning && d.code == "eval/image" &&
-           (d.message.find("using the default value") != std::string::npos ||
-            d.message.find("gets the default value") != std::string::npos);
-}
-
-// The evaluator's warning as the bake's error: the default is not used, unless --allow-missing.
-std::string bakeErrorOf(std::string message) {
-    for (const char* tail : {"; using the default value", "; its tile gets the default value"})
-        if (auto at = message.rfind(tail); at != std::string::npos) message.erase(at);
-    return message + "; a bake needs its textures (--allow-missing bakes the default value instead)";
+// The evaluator's warning that a texture cannot be read, as the bake's error: the default is not used,
+// unless --allow-missing.
+std::string bakeErrorOf(const Diagnostic& missing) {
+    return eval::missingTextureProblem(missing) + "; a bake needs its textures (--allow-missing bakes the default value instead)";
 }
 
 // Whether `input` of `shader` takes a world-space normal: its nodedef input defaults to the geometric
@@ -362,14 +353,14 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         }
         eval::CompileResult compiled = eval::compile(document, path, output, lookup, compileOptions);
         for (Diagnostic& d : compiled.diagnostics) {
-            if (isUnreadTexture(d)) {
+            if (eval::isMissingTexture(d)) {
                 // A node shared by several programs reports its file once.
                 if (!reportedMissing.insert(d.location.str() + "\n" + d.message).second) continue;
                 result.missing.push_back(d);
                 if (!options.allowMissing) {
                     d.severity = Severity::Error;
                     d.code = "bake/missing-texture";
-                    d.message = bakeErrorOf(d.message);
+                    d.message = bakeErrorOf(d);
                 }
             }
             if (d.severity == Severity::Error) result.status = BakeResult::Status::Failed;

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mxkit/eval/texture.h"
+
 namespace mxkit::bake {
 
 std::string formatBakeReport(const BakeResult& result, const ReportContext& context) {
@@ -45,7 +47,8 @@ std::string formatBakeReport(const BakeResult& result, const ReportContext& cont
     }
     report["diagnostics"] = std::move(diagnostics);
     nlohmann::ordered_json missing = nlohmann::ordered_json::array();
-    for (const Diagnostic& d : result.missing) missing.push_back({{"message", d.message}, {"location", d.location.str()}});
+    for (const Diagnostic& d : result.missing)
+        missing.push_back({{"message", eval::missingTextureProblem(d)}, {"location", d.location.str()}});
     report["missing"] = std::move(missing);
     return report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "mxkit/eval/colorspace.h"
+#include "mxkit/eval/texture.h"
 #include "mxkit/model/value.h"
 #include "mxkit/model/wording.h"
 #include "mxkit/semantics/file_reference.h"
@@ -428,27 +429,24 @@ std::string Compiler::locatedFile(const Element& holder, const ElementPath& path
     FileReference ref = resolveFileReference(path, options_.searchPath ? *options_.searchPath : none, scope.tokens,
                                              scope.documentFile);
     colorspace = ref.colorspace;
-    auto warn = [&](std::string message) {
-        result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/image", std::move(message), holder.location, {}});
-    };
+    auto missing = [&](std::string problem) { result_.diagnostics.push_back(missingTexture(std::move(problem), holder.location)); };
     switch (ref.kind) {
         case FileReference::Kind::Empty: return {};
         case FileReference::Kind::Uri:
-            warn("'" + ref.resolved + "' is not a local file; using the default value");
+            missing("'" + ref.resolved + "' is not a local file");
             return {};
         case FileReference::Kind::Open:
-            warn("file '" + ref.resolved + "' has tokens with no value (" +
-                 (ref.unresolved.empty() ? std::string("host or geometry tokens") : ref.unresolved.front()) +
-                 "); using the default value");
+            missing("file '" + ref.resolved + "' has tokens with no value (" +
+                    (ref.unresolved.empty() ? std::string("host or geometry tokens") : ref.unresolved.front()) + ")");
             return {};
         case FileReference::Kind::File:
         case FileReference::Kind::Tiles: break;
     }
     if (ref.found()) return ref.located.string();
     std::string folder = std::filesystem::path(ref.documentFile).parent_path().string();
-    warn(std::string(ref.kind == FileReference::Kind::Tiles ? "no tile (1001 to 1100) of image '" : "image '") +
-         ref.resolved + "' " + (ref.kind == FileReference::Kind::Tiles ? "exists" : "is not found") + " (looked beside '" +
-         (folder.empty() ? std::string(".") : folder) + "', then on the search path); using the default value");
+    missing(std::string(ref.kind == FileReference::Kind::Tiles ? "no tile (1001 to 1100) of image '" : "image '") +
+            ref.resolved + "' " + (ref.kind == FileReference::Kind::Tiles ? "exists" : "is not found") + " (looked beside '" +
+            (folder.empty() ? std::string(".") : folder) + "', then on the search path)");
     return {};
 }
 

@@ -31,6 +31,28 @@ TexcoordFootprint texcoordFootprint(const GeometryBatch* geometry, const InPort&
 }
 
 namespace {
+constexpr std::string_view kUsingTheDefault = "; using the default value";
+}  // namespace
+
+Diagnostic missingTexture(std::string problem, const SourceLocation& where) {
+    return Diagnostic{Severity::Warning, kMissingTextureCode, std::move(problem) + std::string(kUsingTheDefault), where, {}};
+}
+
+bool isMissingTexture(const Diagnostic& d) { return d.code == kMissingTextureCode; }
+
+std::string missingTextureProblem(const Diagnostic& d) {
+    std::string_view message = d.message;
+    if (message.size() >= kUsingTheDefault.size() &&
+        message.substr(message.size() - kUsingTheDefault.size()) == kUsingTheDefault)
+        message.remove_suffix(kUsingTheDefault.size());
+    return std::string(message);
+}
+
+namespace {
+
+void missing(Diagnostics* diagnostics, const SourceLocation& where, std::string problem) {
+    if (diagnostics) diagnostics->push_back(missingTexture(std::move(problem), where));
+}
 
 void warn(Diagnostics* diagnostics, const SourceLocation& where, std::string message) {
     if (diagnostics) diagnostics->push_back(Diagnostic{Severity::Warning, "eval/image", std::move(message), where, {}});
@@ -157,7 +179,7 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
     if (!isTilePattern(filename)) {
         image::TextureOpenResult opened = image::openTexture(filename, options.layer);
         if (!opened.file) {
-            warn(diagnostics, where, "cannot read image '" + filename + "': " + opened.error + "; using the default value");
+            missing(diagnostics, where, "cannot read image '" + filename + "': " + opened.error);
             return texture;
         }
         texture.files_.push_back(std::move(opened.file));
@@ -176,9 +198,9 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
         texture.tileIndex_[static_cast<std::size_t>(tile.udim - 1001)] = static_cast<std::int16_t>(texture.files_.size());
         texture.files_.push_back(std::move(opened.file));
     }
-    for (const std::string& f : failures) warn(diagnostics, where, f + "; its tile gets the default value");
+    for (std::string& f : failures) missing(diagnostics, where, std::move(f) + " (a tile of '" + filename + "')");
     if (texture.files_.empty() && failures.empty())
-        warn(diagnostics, where, "no tile of image '" + filename + "' (1001 to 1100) exists; using the default value");
+        missing(diagnostics, where, "no tile of image '" + filename + "' (1001 to 1100) exists");
     return texture;
 }
 

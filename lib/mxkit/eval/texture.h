@@ -50,6 +50,20 @@ struct TexcoordFootprint {
 TexcoordFootprint texcoordFootprint(const GeometryBatch* geometry, const InPort& texcoord, const InPort* shiftedU,
                                     const InPort* shiftedV, int lane);
 
+// A texture file that cannot be read — not found, not a local file, tokens with no value, not an image,
+// truncated, no such layer, no tile of a UDIM set, an unreadable tile — is said by one diagnostic, whoever
+// finds out (the compiler locating the file, a kernel opening it): a warning at the input naming the file,
+// the node then giving its default. The tools tell it by its code, never by its words: mxbake makes it an
+// error unless --allow-missing and lists it in its report's `missing`; mxeval prints it and evaluates on.
+inline constexpr const char* kMissingTextureCode = "eval/missing-texture";
+
+// The warning for `problem` ("image 'a.png' is not found (...)"), at `where`.
+Diagnostic missingTexture(std::string problem, const SourceLocation& where);
+bool isMissingTexture(const Diagnostic& d);
+// What could not be read and why, without what the evaluator does instead: for a tool that does not
+// evaluate the default (mxbake's error).
+std::string missingTextureProblem(const Diagnostic& d);
+
 struct TextureOptions {
     std::string layer;
     // Convert the filtered RGB from `sourceColorspace` to `targetColorspace` (as MaterialX converts an
