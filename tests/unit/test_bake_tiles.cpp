@@ -83,6 +83,57 @@ TEST_CASE("bake: --samples N averages N x N stratified samples per texel") {
     CHECK(readImage(scratch.root / "four.exr").at(0, 0, 1) == doctest::Approx(0.3125));
 }
 
+TEST_CASE("bake: with --samples N each sample's texture lookup filters over its own cell, not the texel") {
+    // A 16 x 16 checker of 2 x 2-texel cells, 0 and 1, baked at 8 x 8: each baked texel covers one cell.
+    // One sample per texel has a footprint of 2 image texels: MIP level 1 (8 x 8, each texel one cell's
+    // average, 0 or 1) at its texel centre, the cell's value. 2 x 2 samples sit at the image's texel centres
+    // (2X + 0.5, 2X + 1.5), each with a footprint of one image texel: level 0 at its texel centres, the
+    // cell's value again — as sharp as one sample. With the texel's footprint instead, each sample would read
+    // level 1 a quarter texel off its centre: 0.75² + 0.25² = 0.625 of the cell's value and 0.375 of its
+    // neighbours', so a 1 would bake as 0.625.
+    // 4 x 4 samples, half an image texel apart, magnify level 0: per axis the samples at 2X + 0.25 and
+    // 2X + 1.75 take a quarter of the texel across the cell's edge, those at 2X + 0.75 and 2X + 1.25 none, so
+    // the weight inside the cell averages w = 0.875 per axis. The diagonal neighbour has the cell's value:
+    // a 1 bakes as w² + (1 - w)² = 0.78125, a 0 as 2 w (1 - w) = 0.21875.
+    Scratch scratch;
+    std::vector<float> checker;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) checker.push_back(static_cast<float>((x / 2 + y / 2) % 2));
+    mxkit::image::WriteSpec spec;
+    spec.width = spec.height = 16;
+    spec.channels = 1;
+    spec.channelNames = {"Y"};
+    spec.depth = mxkit::image::PixelDepth::Float;
+    std::string error;
+    auto writer = mxkit::image::openImageWriter(scratch.root / "checker.exr", spec, error);
+    REQUIRE_MESSAGE(writer, error);
+    REQUIRE(writer->writeRows(0, 16, checker.data()));
+    REQUIRE_MESSAGE(writer->close(), writer->error());
+    Document doc = document(R"(
+  <nodegraph name="g">
+    <image name="tex" type="float"><input name="file" type="filename" value="checker.exr" /></image>
+    <output name="out" type="float" nodename="tex" />
+  </nodegraph>)", (scratch.root / "checker.mtlx").string());
+    BakeOptions options;
+    options.depth = BitDepth::Float;
+    for (int samples : {1, 2, 4}) {
+        CAPTURE(samples);
+        options.samples = samples;
+        const fs::path out = scratch.root / ("baked" + std::to_string(samples) + ".exr");
+        BakeResult r = bakeGraph(doc, out, 8, 8, options);
+        REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+        const auto baked = readImage(out);
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x) {
+                CAPTURE(x);
+                CAPTURE(y);
+                const float cell = static_cast<float>((x + y) % 2);
+                const float expected = samples < 4 ? cell : (cell == 1.0f ? 0.78125f : 0.21875f);
+                CHECK(baked.at(x, y, 0) == doctest::Approx(expected).epsilon(1e-3));
+            }
+    }
+}
+
 TEST_CASE("bake: the same pixels, bit for bit, with 1 and 2 threads") {
     // The pixels as decoded, not the files: TIFF and OpenEXR files carry the time they were written
     // (OpenImageIO's DateTime), and two bakes a second apart differ there.

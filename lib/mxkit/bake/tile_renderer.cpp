@@ -64,7 +64,10 @@ struct BatchGeometry {
         position[lane] = p[0];
         position[B + lane] = p[1];
     }
-    eval::GeometryBatch batch(const TileGrid& grid, BakeGeometry geometry) const {
+    // `samples` per side: the points are then a grid `samples` times as fine, and texture lookups filter
+    // over one sub-sample's cell and differentiating nodes step one sub-sample, as a bake at `samples`
+    // times the resolution box-filtered down would.
+    eval::GeometryBatch batch(const TileGrid& grid, BakeGeometry geometry, int samples) const {
         eval::GeometryBatch g;
         g.texcoord = texcoord.data();
         g.position = position.data();
@@ -73,9 +76,9 @@ struct BatchGeometry {
         g.bitangent = bitangent.data();
         g.geomcolor = geomcolor.data();
         const std::array<float, 2> texel = eval::texelSizeOf(grid.width, grid.height);
-        g.texelSize[0] = texel[0];
-        g.texelSize[1] = texel[1];
-        g.footprint = true;  // texels of a grid: texture lookups filter over one texel
+        g.texelSize[0] = texel[0] / static_cast<float>(samples);
+        g.texelSize[1] = texel[1] / static_cast<float>(samples);
+        g.footprint = true;  // points of a grid: texture lookups filter over the cell between them
         g.positionPerUv[0] = g.positionPerUv[1] = bakePositionPerUv(geometry);
         return g;
     }
@@ -122,7 +125,7 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
         return;
     }
 
-    const eval::GeometryBatch batch = geometry.batch(grid, request.geometry);
+    const eval::GeometryBatch batch = geometry.batch(grid, request.geometry, request.samples);
     const long total = static_cast<long>(tile.width) * tile.height * perTexel;
     // Sample points in a fixed order (texel row-major, then samples row-major), in batches of kBatchSize.
     for (long first = 0; first < total; first += eval::kBatchSize) {
