@@ -430,15 +430,31 @@ bool knows(const OIIO::ColorConfig& config, const std::string& name) {
     return false;
 }
 
+// One configuration at a time, and its error state is not for several threads.
+std::mutex colorConfigMutex;
+
+std::string describe(const OIIO::ColorConfig& config) { return "the OpenColorIO config '" + config.configname() + "' ($OCIO)"; }
+
+ConfigColorSpace findConfigColorSpaceWithOiio(const std::string& name) {
+    std::lock_guard<std::mutex> lock(colorConfigMutex);
+    ConfigColorSpace result;
+    OIIO::ColorConfig& config = colorConfig(result.error);
+    if (!result.error.empty()) {
+        result.error = "$OCIO's '" + std::string(std::getenv("OCIO")) + "' cannot be read: " + result.error;
+        return result;
+    }
+    result.config = describe(config);
+    result.known = knows(config, name);
+    return result;
+}
+
 ColorProcessorResult colorProcessorWithOiio(const std::string& source, const std::string& target) {
     ColorProcessorResult result;
-    static std::mutex mutex;  // one configuration at a time, and its error state is not for several threads
-    std::lock_guard<std::mutex> lock(mutex);
+    std::lock_guard<std::mutex> lock(colorConfigMutex);
     std::string unreadable;
     OIIO::ColorConfig& config = colorConfig(unreadable);
     const bool ocio = std::getenv("OCIO") && *std::getenv("OCIO") && unreadable.empty();
-    const std::string configName =
-        ocio ? "the OpenColorIO config '" + config.configname() + "' ($OCIO)" : std::string("OpenImageIO's built-in colour names");
+    const std::string configName = ocio ? describe(config) : std::string("OpenImageIO's built-in colour names");
     // The name that is not MaterialX's is the one the user meant the configuration for: checked first.
     const bool sourceIsMaterialX = mxkit::isStandardColorSpace(source);
     const std::string* order[2] = {sourceIsMaterialX ? &target : &source, sourceIsMaterialX ? &source : &target};
@@ -468,8 +484,9 @@ ColorProcessorResult colorProcessorWithOiio(const std::string& source, const std
     return result;
 }
 
-const Backend kBackend{&readWithOiio, &openWithOiio, &tilesSupported, &openTextureWithOiio, &colorProcessorWithOiio};
+const Backend kBackend{&readWithOiio,        &openWithOiio,           &tilesSupported, &openTextureWithOiio,
+                       &colorProcessorWithOiio, &findConfigColorSpaceWithOiio};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v2() { return &kBackend; }
+extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v3() { return &kBackend; }

@@ -1,7 +1,7 @@
 #pragma once
 // A small OpenColorIO config written by a test, and $OCIO pointing at it while the test runs: "lin" is
-// the reference space, "doubled" holds half the reference's values (its to_reference doubles them), and
-// the roles name "lin". The previous $OCIO comes back, and the file goes, at the end.
+// the reference space, "doubled" (alias "twice") holds half the reference's values (its to_reference
+// doubles them), and the roles name "lin". The previous $OCIO comes back, and the file goes, at the end.
 
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +28,7 @@ struct Config {
                "displays:\n  screen:\n    - !<View> {name: raw, colorspace: lin}\n"
                "colorspaces:\n"
                "  - !<ColorSpace>\n    name: lin\n    family: test\n"
-               "  - !<ColorSpace>\n    name: doubled\n    family: test\n"
+               "  - !<ColorSpace>\n    name: doubled\n    family: test\n    aliases: [twice]\n"
                "    to_reference: !<MatrixTransform> {matrix: [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1]}\n";
         if (const char* was = std::getenv("OCIO")) {
             previous = was;

@@ -35,9 +35,9 @@ const Loaded& loaded() {
             return;
         }
         using Entry = const Backend* (*)();
-        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v2"));
+        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v3"));
         if (!entry) {
-            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v2)";
+            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v3)";
             return;
         }
         result.backend = entry();  // the handle stays open for the life of the process
@@ -113,6 +113,14 @@ ColorProcessorResult colorProcessor(const std::string& source, const std::string
     if (!l.backend)
         return ColorProcessorResult{nullptr, "no colour configuration for '" + source + "' to '" + target + "': " + l.error};
     return l.backend->colorProcessor(source, target);
+}
+
+ConfigColorSpace findConfigColorSpace(const std::string& name) {
+    const char* ocio = std::getenv("OCIO");
+    if (!ocio || !*ocio) return {};
+    const Loaded& l = loaded();
+    if (!l.backend) return ConfigColorSpace{false, {}, l.error};
+    return l.backend->findConfigColorSpace(name);
 }
 
 }  // namespace mxkit::image

@@ -146,11 +146,21 @@ struct ColorProcessorResult {
 // The conversion from one colour space of the configuration to another.
 ColorProcessorResult colorProcessor(const std::string& source, const std::string& target);
 
+// Whether the colour configuration colorProcessor converts with has a colour space, alias or role named
+// `name`. Only an OpenColorIO config counts: without $OCIO (unset or empty) nothing is looked up and the
+// image plugin is not loaded.
+struct ConfigColorSpace {
+    bool known = false;
+    std::string config;  // "the OpenColorIO config 'name' ($OCIO)"; empty without one
+    std::string error;   // why there is no configuration to look in: $OCIO's file cannot be read, no plugin
+};
+ConfigColorSpace findConfigColorSpace(const std::string& name);
+
 // Whether the image plugin can be loaded here; `why` says what went wrong when not.
 bool available(std::string* why = nullptr);
 
 // ---------------------------------------------------------------------------------------------------------
-// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v2, with C linkage).
+// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v3, with C linkage).
 struct Backend {
     ReadResult (*read)(const std::filesystem::path& path, const std::string& layer);
     std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
@@ -159,6 +169,7 @@ struct Backend {
     bool (*supportsTiles)(const std::string& formatOrFile);
     TextureOpenResult (*openTexture)(const std::filesystem::path& path, const std::string& layer);
     ColorProcessorResult (*colorProcessor)(const std::string& source, const std::string& target);
+    ConfigColorSpace (*findConfigColorSpace)(const std::string& name);
 };
 
 }  // namespace mxkit::image
