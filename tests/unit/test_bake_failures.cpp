@@ -178,7 +178,7 @@ TEST_CASE("bake failures: a texture that cannot be read is an error at its node,
 }
 
 TEST_CASE("bake failures: a texture file that is not an image, read through a library graph, is an error at "
-          "the user's input; the report lists it") {
+          "the user's input, and the report lists it") {
     Scratch scratch;
     std::ofstream(scratch.root / "garbage.png", std::ios::binary) << "not a PNG at all";
     Document doc = document(R"(
