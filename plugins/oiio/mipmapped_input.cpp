@@ -3,6 +3,7 @@
 #include <OpenImageIO/half.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -13,7 +14,8 @@ namespace mxkit::oiio {
 namespace {
 
 constexpr int kTile = 64;
-// Level 3 and coarser: at most 1/64 of the full level's texels.
+// Level 3 and coarser (at most 1/64 of the full level's texels) are kept whole once made; levels 1 and 2
+// are made a tile at a time.
 constexpr int kSmallLevel = 3;
 
 // The file's values as floats, as OpenImageIO converts them (unsigned integers to [0, 1]), with the common
@@ -49,6 +51,20 @@ int levelCount(int width, int height) {
 // 2i + 1, and for the last of an odd width also the one left over.
 int spanBegin(int i) { return 2 * i; }
 int spanEnd(int i, int to, int from) { return i == to - 1 ? from : std::min(from, 2 * i + 2); }
+
+// Adds to out[i - outFirst] (i in [outFirst, outEnd), a level `to` texels wide) the average of the texels
+// of one row of the level above (`from` wide) that texel i spans; `row` starts at texel rowFirst.
+void averageColumns(const float* row, int rowFirst, float* out, int outFirst, int outEnd, int to, int from, int nch) {
+    for (int i = outFirst; i < outEnd; ++i) {
+        const int b = spanBegin(i), e = spanEnd(i, to, from);
+        const float weight = 1.0f / static_cast<float>(e - b);
+        for (int c = 0; c < nch; ++c) {
+            float s = 0.0f;
+            for (int k = b; k < e; ++k) s += row[static_cast<std::size_t>((k - rowFirst) * nch + c)];
+            out[static_cast<std::size_t>((i - outFirst) * nch + c)] += s * weight;
+        }
+    }
+}
 
 class MipMappedInput final : public OIIO::ImageInput {
 public:
@@ -130,7 +146,8 @@ public:
                             band_.row(y + r, sub.base.width, pb) + pb * static_cast<std::size_t>(x), pb * static_cast<std::size_t>(cols));
             return true;
         }
-        if (!level.made && !makeLevels(subimage, miplevel)) return false;
+        if (miplevel < kSmallLevel) return makeTile(subimage, miplevel, x, y, cols, rows, out);
+        if (!level.made && !makeSmallLevels(subimage)) return false;
         for (int r = 0; r < rows; ++r)
             std::memcpy(out + pb * static_cast<std::size_t>(r * kTile),
                         level.pixels.data() + pb * (static_cast<std::size_t>(y + r) * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x)),
@@ -188,33 +205,73 @@ private:
         return true;
     }
 
-    // One pass down the full-resolution rows, averaging level by level, keeping levels [from, the first
-    // one already made), and any coarser level of at most 1/64 of the full level's texels on the way (a few
-    // per cent of the file's size: the probe at open makes them, and a bake's first lookups find them).
-    bool makeLevels(int subimage, int from) {
+    // A tile of level 1 or 2, from the block of full-resolution texels it averages (at most 256 x 256, and
+    // the odd rows and columns folded in at the edges): those levels are a quarter and a sixteenth of the
+    // file, too much to keep whole for a large one. Tiles of one row share the band of rows they read.
+    bool makeTile(int subimage, int miplevel, int x, int y, int cols, int rows, unsigned char* out) {
+        const Subimage& sub = subimages_[static_cast<std::size_t>(subimage)];
+        const int nch = sub.base.nchannels;
+        // The texel ranges of each level the tile is made from, up to the full-resolution one.
+        std::vector<std::array<int, 4>> range(static_cast<std::size_t>(miplevel) + 1);  // x0, x1, y0, y1
+        range[static_cast<std::size_t>(miplevel)] = {x, x + cols, y, y + rows};
+        for (int m = miplevel; m > 0; --m) {
+            const Level& level = sub.levels[static_cast<std::size_t>(m)];
+            const Level& above = sub.levels[static_cast<std::size_t>(m - 1)];
+            const auto& r = range[static_cast<std::size_t>(m)];
+            range[static_cast<std::size_t>(m - 1)] = {spanBegin(r[0]), spanEnd(r[1] - 1, level.width, above.width),
+                                                      spanBegin(r[2]), spanEnd(r[3] - 1, level.height, above.height)};
+        }
+        const auto& full = range[0];
+        if (!readRows(subimage, full[2], full[3] - full[2])) return false;
+        std::vector<float> block(static_cast<std::size_t>(full[1] - full[0]) * static_cast<std::size_t>(full[3] - full[2]) *
+                                 static_cast<std::size_t>(nch));
+        const std::size_t pb = sub.pixelBytes;
+        for (int r = full[2]; r < full[3]; ++r)
+            toFloat(sub.format, band_.row(r, sub.base.width, pb) + pb * static_cast<std::size_t>(full[0]),
+                    block.data() + static_cast<std::size_t>(r - full[2]) * static_cast<std::size_t>(full[1] - full[0]) *
+                                       static_cast<std::size_t>(nch),
+                    (full[1] - full[0]) * nch);
+        for (int m = 1; m <= miplevel; ++m) {
+            const Level& level = sub.levels[static_cast<std::size_t>(m)];
+            const Level& above = sub.levels[static_cast<std::size_t>(m - 1)];
+            const auto& in = range[static_cast<std::size_t>(m - 1)];
+            const auto& to = range[static_cast<std::size_t>(m)];
+            const int inWidth = in[1] - in[0], width = to[1] - to[0];
+            std::vector<float> next(static_cast<std::size_t>(width) * static_cast<std::size_t>(to[3] - to[2]) *
+                                    static_cast<std::size_t>(nch), 0.0f);
+            for (int j = to[2]; j < to[3]; ++j) {
+                float* dst = next.data() + static_cast<std::size_t>(j - to[2]) * static_cast<std::size_t>(width * nch);
+                const int rb = spanBegin(j), re = spanEnd(j, level.height, above.height);
+                for (int row = rb; row < re; ++row) {
+                    const float* src = block.data() + static_cast<std::size_t>(row - in[2]) * static_cast<std::size_t>(inWidth * nch);
+                    averageColumns(src, in[0], dst, to[0], to[1], level.width, above.width, nch);
+                }
+                for (int k = 0; k < width * nch; ++k) dst[k] /= static_cast<float>(re - rb);
+            }
+            block = std::move(next);
+        }
+        for (int r = 0; r < rows; ++r)
+            OIIO::convert_pixel_values(OIIO::TypeFloat, block.data() + static_cast<std::size_t>(r * cols * nch), sub.format,
+                                       out + pb * static_cast<std::size_t>(r * kTile), cols * nch);
+        return true;
+    }
+
+    // Levels kSmallLevel and coarser, in one pass down the full-resolution rows averaging level by level.
+    bool makeSmallLevels(int subimage) {
         Subimage& sub = subimages_[static_cast<std::size_t>(subimage)];
         const int nch = sub.base.nchannels;
         const int count = static_cast<int>(sub.levels.size());
-        int end = from;  // the levels asked for: [from, end)
-        while (end < count && !sub.levels[static_cast<std::size_t>(end)].made) ++end;
-        std::vector<bool> keep(static_cast<std::size_t>(count), false);
-        int upTo = 1;  // one past the last level to make
-        for (int m = 1; m < count; ++m) {
-            keep[static_cast<std::size_t>(m)] = !sub.levels[static_cast<std::size_t>(m)].made && ((m >= from && m < end) || m >= kSmallLevel);
-            if (keep[static_cast<std::size_t>(m)]) upTo = m + 1;
+        for (int m = kSmallLevel; m < count; ++m) {
+            Level& l = sub.levels[static_cast<std::size_t>(m)];
+            l.pixels.assign(sub.pixelBytes * static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height), 0);
         }
-        for (int m = 1; m < count; ++m)
-            if (keep[static_cast<std::size_t>(m)]) {
-                Level& l = sub.levels[static_cast<std::size_t>(m)];
-                l.pixels.assign(sub.pixelBytes * static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height), 0);
-            }
-        // Per level 1 .. upTo - 1: the sum of the rows of its current row so far, and which row that is.
+        // Per level 1 .. count - 1: the sum of the rows of its current row so far, and which row that is.
         struct Reduction {
             std::vector<float> sum;
             int row = 0, rowsIn = 0;
         };
-        std::vector<Reduction> reductions(static_cast<std::size_t>(upTo));
-        for (int m = 1; m < upTo; ++m)
+        std::vector<Reduction> reductions(static_cast<std::size_t>(count));
+        for (int m = 1; m < count; ++m)
             reductions[static_cast<std::size_t>(m)].sum.assign(
                 static_cast<std::size_t>(sub.levels[static_cast<std::size_t>(m)].width) * static_cast<std::size_t>(nch), 0.0f);
         std::vector<float> in(static_cast<std::size_t>(sub.base.width) * static_cast<std::size_t>(nch));
@@ -224,26 +281,18 @@ private:
             const Level& above = sub.levels[static_cast<std::size_t>(m - 1)];
             const Level& level = sub.levels[static_cast<std::size_t>(m)];
             Reduction& r = reductions[static_cast<std::size_t>(m)];
-            for (int i = 0; i < level.width; ++i) {
-                const int b = spanBegin(i), e = spanEnd(i, level.width, above.width);
-                const float weight = 1.0f / static_cast<float>(e - b);
-                for (int c = 0; c < nch; ++c) {
-                    float s = 0.0f;
-                    for (int k = b; k < e; ++k) s += row[static_cast<std::size_t>(k * nch + c)];
-                    r.sum[static_cast<std::size_t>(i * nch + c)] += s * weight;
-                }
-            }
+            averageColumns(row, 0, r.sum.data(), 0, level.width, level.width, above.width, nch);
             ++r.rowsIn;
             if (r.rowsIn < spanEnd(r.row, level.height, above.height) - spanBegin(r.row)) return;
             for (float& v : r.sum) v /= static_cast<float>(r.rowsIn);
-            if (keep[static_cast<std::size_t>(m)]) {
+            if (m >= kSmallLevel) {
                 Level& kept = sub.levels[static_cast<std::size_t>(m)];
                 OIIO::convert_pixel_values(OIIO::TypeFloat, r.sum.data(), sub.format,
                                            kept.pixels.data() + sub.pixelBytes * static_cast<std::size_t>(r.row) *
                                                                     static_cast<std::size_t>(level.width),
                                            level.width * nch);
             }
-            if (m + 1 < upTo) self(self, m + 1, r.sum.data());
+            if (m + 1 < count) self(self, m + 1, r.sum.data());
             std::fill(r.sum.begin(), r.sum.end(), 0.0f);
             r.rowsIn = 0;
             ++r.row;
@@ -258,8 +307,7 @@ private:
                 feed(feed, 1, in.data());
             }
         }
-        for (int m = 1; m < count; ++m)
-            if (keep[static_cast<std::size_t>(m)]) sub.levels[static_cast<std::size_t>(m)].made = true;
+        for (int m = kSmallLevel; m < count; ++m) sub.levels[static_cast<std::size_t>(m)].made = true;
         return true;
     }
 

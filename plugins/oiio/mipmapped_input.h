@@ -6,12 +6,13 @@
 // scanline file into tiles by reading it through its reader, which for some formats holds a decoded copy of
 // the whole image. A 4096² file then costs 70 to 150 MB to bake from, whatever the cache's limit.
 //
-// This reader gives the cache the same texture for a few MB: tiles of the full-resolution level come from a
-// band of the file's rows (64 at a time, in the file's own pixel type); a coarser level is made when the
-// cache first asks for one of its tiles, in one pass down the file's rows that averages 2 x 2 texels level
-// by level (an odd last row or column is averaged into the one before it) and keeps only the levels from the
-// one asked for to the coarsest not made yet, in the file's pixel type. Levels finer than any asked for are
-// never kept. The cache's limit (max_memory_MB) then bounds the rest.
+// This reader gives the cache the same texture for a few MB. Each level averages 2 x 2 texels of the one
+// above (an odd last row or column averaged into the one before it). Tiles of the full-resolution level
+// come from a band of the file's rows (64 at a time, in the file's own pixel type). Levels 3 and coarser,
+// at most 1/48 of the file together, are made whole in one pass down the file's rows when the cache first
+// asks for one of their tiles, and kept in the file's pixel type. Levels 1 and 2, a quarter and a sixteenth
+// of the file, are made a tile at a time from the block of full-resolution rows the tile averages (128 or
+// 256 of them, shared by the tiles of one row). The cache's limit (max_memory_MB) then bounds the rest.
 
 #include <OpenImageIO/imageio.h>
 
