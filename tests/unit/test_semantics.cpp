@@ -9,7 +9,9 @@
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/lint/context.h"
+#include "mxkit/model/qualified_name.h"
 #include "mxkit/semantics/connections.h"
+#include "mxkit/semantics/inheritance.h"
 #include "mxkit/semantics/resolution.h"
 
 #include "../resolution_agreement.h"
@@ -208,6 +210,98 @@ TEST_CASE("connectionOf: each kind of connection") {
     CHECK(c.node == &child(g, "m"));
 }
 
+TEST_CASE("connectionOf: nodegraph= names a nodegraph nested in the port's graph first, then a top-level one") {
+    // MaterialX's PortElement::getConnectedOutput looks in the scope of the port's node (its graph) before
+    // the document root.
+    Document doc = parse(R"(
+  <nodegraph name="inner">
+    <constant name="top_k" type="float"/>
+    <output name="o" type="float" nodename="top_k"/>
+  </nodegraph>
+  <nodegraph name="outer">
+    <nodegraph name="inner">
+      <constant name="nested_k" type="float"/>
+      <output name="o" type="float" nodename="nested_k"/>
+    </nodegraph>
+    <add name="a" type="float">
+      <input name="in1" type="float" nodegraph="inner" output="o"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+  <add name="b" type="float">
+    <input name="in1" type="float" nodegraph="inner" output="o"/>
+  </add>
+)");
+    const Element& root = doc.root;
+    const Element& outer = child(root, "outer");
+    GraphNodes nodes;
+    Connection c = connectionOf(child(child(outer, "a"), "in1"), outer, root, nodes);
+    REQUIRE(c.kind == Connection::Kind::GraphOutput);
+    CHECK(c.nodeGraph == &child(outer, "inner"));
+    CHECK(c.output == &child(child(outer, "inner"), "o"));
+    c = connectionOf(child(child(root, "b"), "in1"), root, root, nodes);
+    REQUIRE(c.kind == Connection::Kind::GraphOutput);
+    CHECK(c.nodeGraph == &child(root, "inner"));
+}
+
+TEST_CASE("connectionOf: a compound nodegraph's input names a node around the graph, else one of its own") {
+    // MaterialX's Input::getConnectedNode ends with PortElement::getConnectedNode, which looks among the
+    // nodes of the graph holding the port: for a nodegraph's own input, the nodegraph itself.
+    Document doc = parse(R"(
+  <constant name="outside" type="float"/>
+  <nodegraph name="G">
+    <input name="from_outside" type="float" nodename="outside"/>
+    <input name="from_inside" type="float" nodename="inside"/>
+    <input name="nowhere" type="float" nodename="nosuch"/>
+    <constant name="inside" type="float"/>
+    <constant name="outside" type="float"/>
+    <output name="o" type="float" nodename="inside"/>
+  </nodegraph>
+)");
+    const Element& root = doc.root;
+    const Element& g = child(root, "G");
+    GraphNodes nodes;
+    Connection c = connectionOf(child(g, "from_outside"), root, root, nodes, nullptr, &g);
+    REQUIRE(c.kind == Connection::Kind::Node);
+    CHECK(c.node == &child(root, "outside"));
+    c = connectionOf(child(g, "from_inside"), root, root, nodes, nullptr, &g);
+    REQUIRE(c.kind == Connection::Kind::Node);
+    CHECK(c.node == &child(g, "inside"));
+    CHECK(connectionOf(child(g, "nowhere"), root, root, nodes, nullptr, &g).kind == Connection::Kind::Missing);
+    // Without the nodegraph, only the nodes around it.
+    CHECK(connectionOf(child(g, "from_inside"), root, root, nodes).kind == Connection::Kind::Missing);
+}
+
+TEST_CASE("qualifyName: the definition index and qualifiedName qualify names alike, as MaterialX does") {
+    // One rule (model/qualified_name.h) for both: the index that files definitions under their qualified
+    // names and the semantic layer that asks for them.
+    CHECK(qualifyName("ns", "x") == "ns:x");
+    CHECK(qualifyName("ns", "ns:x") == "ns:x");
+    CHECK(qualifyName("ns", "other:x") == "ns:other:x");  // getQualifiedName qualifies another's name again
+    CHECK(qualifyName("", "x") == "x");
+    CHECK(qualifyName("ns", "") == "");
+    Document doc = parse(R"(
+  <nodedef name="ND_a" node="a" namespace="ns"><output name="out" type="float"/></nodedef>
+  <nodedef name="ns:ND_b" node="ns:b" namespace="ns"><output name="out" type="float"/></nodedef>
+  <nodedef name="ND_c" node="other:c" namespace="ns" inherit="other:ND_base"><output name="out" type="float"/></nodedef>
+)");
+    LibrarySet set;
+    set.addBorrowedDocument(doc);
+    std::size_t checked = 0;
+    for (const Element* nodedef : doc.root.childElements("nodedef")) {
+        const NodeDef* record = set.nodeDefOf(*nodedef);
+        REQUIRE(record);
+        const ElementPath path{&doc.root, nodedef};
+        CHECK(record->name == qualifiedName(path, nodedef->name()));
+        CHECK(record->node == qualifiedName(path, nodedef->attribute("node")));
+        CHECK(record->inherit == qualifiedName(path, nodedef->attribute("inherit")));
+        CHECK(set.nodeDef(qualifiedName(path, nodedef->name())) == record);
+        ++checked;
+    }
+    CHECK(checked == 3);
+    CHECK(set.nodeDef("ns:ND_c")->node == "ns:other:c");
+}
+
 TEST_CASE("connectionOf: attributes taken in MaterialX's Input::getConnectedNode order") {
     Document doc = parse(R"(
   <nodegraph name="G">
@@ -367,6 +461,24 @@ TEST_CASE("compiler: a compound nodegraph input with no value leaves the input r
     CHECK(evaluate(doc, "G/out") == std::vector<std::vector<float>>{{0.5f}});
     // extract's "in" has no defaultgeomprop: its default is zero.
     CHECK(evaluate(doc, "G/v") == std::vector<std::vector<float>>{{0.0f}});
+}
+
+TEST_CASE("compiler: a compound nodegraph input names a node around the graph, else one of the graph's own") {
+    Document doc = parse(R"(
+  <constant name="k" type="float"><input name="value" type="float" value="2"/></constant>
+  <nodegraph name="G">
+    <input name="outside" type="float" nodename="k"/>
+    <input name="inside" type="float" nodename="own"/>
+    <constant name="own" type="float"><input name="value" type="float" value="0.25"/></constant>
+    <constant name="k" type="float"><input name="value" type="float" value="7"/></constant>
+    <add name="a" type="float">
+      <input name="in1" type="float" interfacename="outside"/>
+      <input name="in2" type="float" interfacename="inside"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+)");
+    CHECK(evaluate(doc, "G/out") == std::vector<std::vector<float>>{{2.25f}});
 }
 
 TEST_CASE("compiler: an input with output= alone reads the document's output of that name") {

@@ -460,3 +460,32 @@ TEST_CASE("upgrade: a large graph of channels upgrades node for node") {
     CHECK(children[2 * kNodes]->name() == "a" + std::to_string(kNodes - 1));
     CHECK(children[2 * kNodes]->findChild("in1")->attribute("nodename") == children[2 * kNodes - 1]->name());
 }
+
+TEST_CASE("upgrade 1.38: a port's upstream node is found as the semantic layer reads connections") {
+    // The upgrade reads nodename, nodegraph and output with the semantic layer's reading
+    // (model/connection.h): output= alone names the document's output, and nodegraph= a nodegraph nested
+    // in the port's graph first. Both reach a float node here, so channels="x" on a float input goes.
+    checkUpgrade("1.38",
+                 R"(<constant name="c" type="float"><input name="value" type="float" value="0.5"/></constant>
+                    <output name="o" type="float" nodename="c"/>
+                    <add name="a" type="float"><input name="in1" type="float" output="o" channels="x"/></add>
+                    <nodegraph name="outer">
+                      <nodegraph name="inner">
+                        <constant name="k" type="float"><input name="value" type="float" value="0.5"/></constant>
+                        <output name="o" type="float" nodename="k"/>
+                      </nodegraph>
+                      <add name="b" type="float"><input name="in1" type="float" nodegraph="inner" output="o" channels="x"/></add>
+                      <output name="out" type="float" nodename="b"/>
+                    </nodegraph>)",
+                 R"(<constant name="c" type="float"><input name="value" type="float" value="0.5"/></constant>
+                    <output name="o" type="float" nodename="c"/>
+                    <add name="a" type="float"><input name="in1" type="float" output="o"/></add>
+                    <nodegraph name="outer">
+                      <nodegraph name="inner">
+                        <constant name="k" type="float"><input name="value" type="float" value="0.5"/></constant>
+                        <output name="o" type="float" nodename="k"/>
+                      </nodegraph>
+                      <add name="b" type="float"><input name="in1" type="float" nodegraph="inner" output="o"/></add>
+                      <output name="out" type="float" nodename="b"/>
+                    </nodegraph>)");
+}

@@ -602,7 +602,15 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     // (where the graph's fileprefix and tokens apply), or a defaultgeomprop; else it leaves the input that
     // reads it to its own default.
     const Scope& outer = scope.parent ? *scope.parent : scope;
-    if (connectionOf(*graphInput, *outer.container, doc_.root, nodes_).kind != Connection::Kind::None) {
+    const Element* compound = &outer == &scope ? nullptr : scope.container;
+    Connection outward = connectionOf(*graphInput, *outer.container, doc_.root, nodes_, nullptr, compound);
+    if (compound && outward.kind == Connection::Kind::Node && nodes_.find(*outer.container, outward.node->name()) != outward.node) {
+        // A nodename that names no node around the graph names one of the graph's own, in its own scope.
+        std::optional<NodeResult> r = compileNode(*outward.node, scope, depth + 1);
+        if (!r) return std::nullopt;
+        return checkType(pickOutput(*r, *outward.node, *graphInput, scope.prefix));
+    }
+    if (outward.kind != Connection::Kind::None) {
         bool inner = false;
         std::optional<Binding> b = connection(*graphInput, outer, type, depth + 1, inner);
         if (inner || !b) return b;

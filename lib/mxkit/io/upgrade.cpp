@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mxkit/model/categories.h"
+#include "mxkit/model/connection.h"
 
 namespace mxkit {
 
@@ -235,27 +236,37 @@ void forEachGraph(Element& root, Visit&& visit) {
         if (c.isElement() && (c.is("nodegraph") || c.is("opgraph"))) forEachGraph(c, visit);
 }
 
-// The node a port takes its value from, followed through a nodegraph output; null when it is not wired to
-// a node of the document (a value, an interface input, or a name that is not there). `edit` is the port's
-// graph.
-const Element* connectedNode(const Element& port, GraphEdit& edit, const Element& root) {
-    if (port.hasAttribute("nodegraph")) {
-        const Element* ng = childOf(root, "nodegraph", port.attribute("nodegraph"));
-        if (!ng) return nullptr;
-        const Element* out = port.hasAttribute("output") ? childOf(*ng, "output", port.attribute("output")) : nullptr;
-        if (!out)
-            for (const Element& c : ng->children)
-                if (c.isElement() && c.is("output")) {
-                    out = &c;
-                    break;
-                }
-        if (!out) return nullptr;
-        for (const Element& c : ng->children)
-            if (isNode(c) && c.name() == out->attribute("nodename")) return &c;
-        return nullptr;
+// The names a port of the graph being rewritten names, for resolveConnection (model/connection.h): nodes
+// among the graph's children and the nodes waiting to be added.
+struct EditScope {
+    GraphEdit& edit;
+    const Element& root;
+
+    const Element* node(std::string_view name) const { return edit.node(name); }
+    const Element* ownNode(std::string_view) const { return nullptr; }
+    const Element* nodeGraph(std::string_view name) const {
+        const Element* nested = &edit.graph == &root ? nullptr : childOf(edit.graph, "nodegraph", name);
+        return nested ? nested : childOf(root, "nodegraph", name);
     }
-    std::string_view nodeName = port.attribute("nodename");
-    return nodeName.empty() ? nullptr : edit.node(nodeName);
+    const Element* output(const Element& parent, std::string_view name) const { return childOf(parent, "output", name); }
+    const Element* documentOutput(std::string_view name) const { return childOf(root, "output", name); }
+    const Element* interfaceInput(std::string_view name) const { return childOf(edit.graph, "input", name); }
+};
+
+// The node a port takes its value from, as the semantic layer reads its attributes (MaterialX's
+// Input::getConnectedNode), followed through a nodegraph's or the document's output to the node behind
+// it; null when it is not wired to a node (a value, an interface input, or a name that is not there).
+// `edit` is the port's graph.
+const Element* connectedNode(const Element& port, GraphEdit& edit, const Element& root) {
+    Connection c = resolveConnection(port, EditScope{edit, root});
+    if (c.kind == Connection::Kind::Node) return c.node;
+    if (c.kind != Connection::Kind::GraphOutput && c.kind != Connection::Kind::DocumentOutput) return nullptr;
+    const Element& graph = c.nodeGraph ? *c.nodeGraph : root;
+    std::string_view behind = c.output->attribute("nodename");
+    if (&graph == &edit.graph) return edit.node(behind);
+    for (const Element& n : graph.children)
+        if (isNode(n) && n.name() == behind) return &n;
+    return nullptr;
 }
 
 // Ports of `graph` wired to the node of that name: its nodes' inputs and its outputs.

@@ -1,24 +1,20 @@
 // Building a DocumentIndex: the definition records of one document's top-level elements.
 #include "mxkit/library/document_index.h"
 
+#include "mxkit/model/qualified_name.h"
 #include "mxkit/resolve/loader.h"
 
 namespace mxkit {
 namespace {
 
-std::string qualify(const std::string& prefix, std::string_view name) {
-    if (name.empty() || prefix.empty() || name.find(':') != std::string_view::npos) return std::string(name);
-    return prefix + ":" + std::string(name);
-}
-
 NodeDef nodeDefOf(const Element& element, std::string name, const std::string& ns) {
     NodeDef nd;
     nd.element = &element;
     nd.name = std::move(name);
-    nd.node = qualify(ns, element.attribute("node"));
+    nd.node = qualifyName(ns, element.attribute("node"));
     nd.version = std::string(element.attribute("version"));
     nd.isDefaultVersion = element.attribute("isdefaultversion") == "true";
-    nd.inherit = qualify(ns, element.attribute("inherit"));
+    nd.inherit = qualifyName(ns, element.attribute("inherit"));
     nd.target = std::string(element.attribute("target"));
     nd.inputs.reserve(element.children.size());
     for (const Element& child : element.children) {
@@ -65,8 +61,8 @@ std::shared_ptr<const DocumentIndex> indexDocument(const Document& document) {
         DocumentIndex::Entry entry;
         entry.element = &element;
         std::string_view name = element.name();
-        if (!name.empty() && !ns.empty() && name.find(':') == std::string_view::npos)
-            name = index->qualifiedNames.emplace_back(qualify(ns, name));
+        if (!ns.empty() && !name.empty() && !isQualifiedBy(ns, name))
+            name = index->qualifiedNames.emplace_back(qualifyName(ns, name));
         entry.name = name;
 
         if (element.is("nodedef")) {
@@ -77,7 +73,7 @@ std::shared_ptr<const DocumentIndex> indexDocument(const Document& document) {
                                                 : ImplementationDef::Kind::Implementation;
             impl.element = &element;
             impl.name = std::string(name);
-            impl.nodedef = qualify(ns, element.attribute("nodedef"));
+            impl.nodedef = qualifyName(ns, element.attribute("nodedef"));
             impl.target = std::string(element.attribute("target"));
             entry.implementation = &impl;
         } else if (element.is("typedef")) {

@@ -39,100 +39,35 @@ const Element* GraphNodes::interfaceInput(const Element& graph, std::string_view
     return lookUp(interfaces_, graph, name, isInterfacePort);
 }
 
+namespace {
+
+// The names connectionOf resolves, for resolveConnection.
+struct IndexedScope {
+    const Element& graph;
+    const Element& root;
+    const GraphNodes& nodes;
+    const LibrarySet* libraries;
+    const Element* compound;
+
+    const Element* node(std::string_view name) const { return nodes.find(graph, name); }
+    const Element* ownNode(std::string_view name) const { return compound ? nodes.find(*compound, name) : nullptr; }
+    // PortElement::getConnectedOutput's scope first (the graph holding the port's node), then the root.
+    const Element* nodeGraph(std::string_view name) const {
+        const Element* named = &graph == &root ? nullptr : nodes.nodeGraph(graph, name);
+        if (!named) named = nodes.nodeGraph(root, name);
+        if (!named && libraries) named = libraries->nodeGraph(name);
+        return named;
+    }
+    const Element* output(const Element& parent, std::string_view name) const { return nodes.output(parent, name); }
+    const Element* documentOutput(std::string_view name) const { return nodes.output(root, name); }
+    const Element* interfaceInput(std::string_view name) const { return nodes.interfaceInput(graph, name); }
+};
+
+}  // namespace
+
 Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
-                        const LibrarySet* libraries) {
-    // The four attributes in one pass over the port's: lint asks this of every port, in several rules.
-    std::string_view nodename, graphName, iface;
-    Connection c;
-    for (const Attribute& a : port.attributes) {
-        std::string_view n = a.name;
-        if (n.size() == 6 && n == "output") c.outputName = a.value;
-        else if (n.size() == 8 && n == "nodename") nodename = a.value;
-        else if (n.size() == 9 && n == "nodegraph") graphName = a.value;
-        else if (n.size() == 13 && n == "interfacename") iface = a.value;
-    }
-    if (nodename.empty() && graphName.empty() && iface.empty() && c.outputName.empty()) return c;
-    auto missing = [&](const char* attribute, std::string_view name) {
-        c.kind = Connection::Kind::Missing;
-        c.attribute = attribute;
-        c.name = name;
-        return c;
-    };
-    // A graph's own output is read by its nodename alone (MaterialX's PortElement::getConnectedNode); the
-    // rest of the order below is Input::getConnectedNode's.
-    const bool input = !port.is("output");
-    const Element* graphOutput = nullptr;  // what nodegraph= names, kept to report it when nothing else connects
-    // 1. An interface input that is itself connected (a compound graph's input wired to an outer node)
-    //    comes first; an interface input holding a value yields to nodename and nodegraph below.
-    if (input && !iface.empty() && (!nodename.empty() || !graphName.empty())) {
-        const Element* outer = nodes.interfaceInput(graph, iface);
-        if (outer && (outer->hasAttribute("nodename") || outer->hasAttribute("nodegraph"))) {
-            c.kind = Connection::Kind::Interface;
-            c.interfaceName = iface;
-            return c;
-        }
-    }
-    // A nodename naming a top-level nodegraph, and no node, names its output as nodegraph= would: MaterialX's
-    // PortElement::validate accepts it, and its test suite writes it (cascade_nodegraphs.mtlx).
-    const Element* node = nodename.empty() ? nullptr : nodes.find(graph, nodename);
-    if (!node && !nodename.empty() && graphName.empty() && nodes.nodeGraph(root, nodename)) graphName = nodename;
-    // 2. nodegraph=: its output= (else its first output), before nodename (Input::getConnectedOutput).
-    if (!graphName.empty()) {
-        const Element* named = nodes.nodeGraph(root, graphName);
-        if (!named && libraries) named = libraries->nodeGraph(graphName);
-        if (named) {
-            c.nodeGraph = named;
-            if (c.outputName.empty()) {
-                for (const Element& o : named->children)
-                    if (o.isElement() && o.is("output")) {
-                        graphOutput = &o;
-                        break;
-                    }
-            } else {
-                graphOutput = nodes.output(*named, c.outputName);
-            }
-            if (graphOutput) {
-                c.output = graphOutput;
-                c.kind = Connection::Kind::GraphOutput;
-                return c;
-            }
-        }
-    }
-    // 3. Whatever else output= names when nodegraph= found none, an output of the document by that name
-    //    (Input::getConnectedOutput's last resort, also beside a nodename whose node declares no such
-    //    <output> child). Never the enclosing nodegraph's outputs.
-    if (input && !c.outputName.empty())
-        if (const Element* documentOutput = nodes.output(root, c.outputName);
-            documentOutput && !(node && nodes.output(*node, c.outputName))) {
-            c.nodeGraph = nullptr;
-            c.output = documentOutput;
-            c.kind = Connection::Kind::DocumentOutput;
-            return c;
-        }
-    // 4. nodename: a node of the port's graph.
-    if (node) {
-        c.nodeGraph = nullptr;
-        c.node = node;
-        c.kind = Connection::Kind::Node;
-        return c;
-    }
-    if (!graphName.empty() && graphName != nodename) {
-        if (!c.nodeGraph) return missing("nodegraph", graphName);
-        return missing("output", c.outputName);
-    }
-    if (!nodename.empty()) {
-        if (c.nodeGraph) return missing("output", c.outputName);
-        return missing("nodename", nodename);
-    }
-    // 5. interfacename: an input of the enclosing graph's interface.
-    if (!iface.empty()) {
-        c.kind = Connection::Kind::Interface;
-        c.interfaceName = iface;
-        return c;
-    }
-    // output= alone on an input names nothing found above; on a graph's own output it is no connection.
-    if (input) return missing("output", c.outputName);
-    return c;
+                        const LibrarySet* libraries, const Element* compound) {
+    return resolveConnection(port, IndexedScope{graph, root, nodes, libraries, compound});
 }
 
 const Element* compoundInterfaceInput(const Element& graph, std::string_view name) {

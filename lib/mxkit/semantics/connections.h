@@ -9,6 +9,7 @@
 
 #include "mxkit/library/library.h"
 #include "mxkit/model/categories.h"
+#include "mxkit/model/connection.h"
 #include "mxkit/model/element.h"
 
 namespace mxkit {
@@ -19,8 +20,9 @@ class GraphNodes {
 public:
     // The node child of `graph` with that name, or null (an input or output of that name is no node).
     const Element* find(const Element& graph, std::string_view name) const;
-    // The <nodegraph> child of `root` with that name, or null.
-    const Element* nodeGraph(const Element& root, std::string_view name) const;
+    // The <nodegraph> child of `parent` (the document root, or a graph holding nested ones) with that name,
+    // or null.
+    const Element* nodeGraph(const Element& parent, std::string_view name) const;
     // The <output> child of `parent` (a graph, the document or a node) with that name, or null.
     const Element* output(const Element& parent, std::string_view name) const;
     // compoundInterfaceInput, indexed: a graph of thousands of nodes costs one lookup per interfacename.
@@ -34,39 +36,16 @@ private:
     mutable std::unordered_map<const Element*, ByName> interfaces_;
 };
 
-// What a port (an input or output) names.
-struct Connection {
-    enum class Kind {
-        None,            // no connection attribute: the port holds a value, or falls back to a default
-        Node,            // nodename: a node of the port's graph; outputName picks one of its outputs
-        GraphOutput,     // nodegraph: an output of a top-level nodegraph (output=, else its first output)
-        DocumentOutput,  // output=: an output of the document, when nodegraph= names none and no node declares it
-        Interface,       // interfacename: an input of the enclosing graph's interface (interfaceInput())
-        Missing,         // names something that is not there; `attribute` says which of the attributes
-    };
-    Kind kind = Kind::None;
-    const Element* node = nullptr;       // Node
-    const Element* nodeGraph = nullptr;  // GraphOutput: the nodegraph named
-    const Element* output = nullptr;     // GraphOutput, DocumentOutput: the output connected to
-    std::string_view outputName;         // the output= attribute, empty when absent
-    std::string_view interfaceName;      // Interface
-    const char* attribute = nullptr;     // Missing: "nodename", "nodegraph" or "output"
-    std::string_view name;               // Missing: the name that names nothing; empty (with attribute
-                                         // "output" and nodeGraph set) when nodegraph= without output=
-                                         // names a nodegraph that has no output at all
-};
-
-// What `port` names, as MaterialX's Input::getConnectedNode/getConnectedOutput read it. `graph` is where
-// nodename and interfacename resolve: for a node's input, the graph holding the node; for a graph's output,
-// the graph itself; for a compound nodegraph's own input, the graph around that nodegraph. `root` is the
-// document root, where nodegraph= and output= names resolve, and then among `libraries` when given
-// (MaterialX imports libraries into the document, so a library's nodegraph is one of the document's).
-// For an input, in Input::getConnectedNode's order: an interfacename whose compound input is itself
-// connected; nodegraph= (its output=, else its first output); an output of the document named by output=
-// (unless the nodename's node declares that <output>); nodename; interfacename. output= never names an
-// output of the enclosing nodegraph. A graph's output is connected by nodename or nodegraph= only.
+// What `port` names (model/connection.h: resolveConnection, the order MaterialX's
+// Input::getConnectedNode/getConnectedOutput read the attributes in). `graph` is where nodename and
+// interfacename resolve: for a node's input, the graph holding the node; for a graph's output, the graph
+// itself; for a compound nodegraph's own input, the graph around that nodegraph (and `compound`, when given,
+// is that nodegraph: a nodename that names no node around it names one of its own nodes, as MaterialX falls
+// back to). nodegraph= names a nodegraph nested in `graph`, else one of the document root `root`, else one
+// of `libraries` when given (MaterialX imports libraries into the document, so a library's nodegraph is one
+// of the document's); output= alone names an output of the document.
 Connection connectionOf(const Element& port, const Element& graph, const Element& root, const GraphNodes& nodes,
-                        const LibrarySet* libraries = nullptr);
+                        const LibrarySet* libraries = nullptr, const Element* compound = nullptr);
 
 // The input or token of a compound nodegraph's (or the document's) own interface that an interfacename
 // names; null when there is none. (A functional nodegraph's interface is its nodedef's inputs.)

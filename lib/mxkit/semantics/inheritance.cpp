@@ -1,5 +1,7 @@
 #include "mxkit/semantics/inheritance.h"
 
+#include "mxkit/model/qualified_name.h"
+
 namespace mxkit {
 
 std::string_view inheritedAttribute(const ElementPath& path, std::string_view attribute) {
@@ -14,11 +16,7 @@ std::string_view activeGeomPrefix(const ElementPath& path) { return inheritedAtt
 std::string_view activeNamespace(const ElementPath& path) { return inheritedAttribute(path, "namespace"); }
 
 std::string qualifiedName(const ElementPath& path, std::string_view name) {
-    std::string_view ns = activeNamespace(path);
-    if (ns.empty() || name.empty()) return std::string(name);
-    if (name.size() > ns.size() && name.compare(0, ns.size(), ns) == 0 && name[ns.size()] == ':')
-        return std::string(name);
-    return std::string(ns) + ":" + std::string(name);
+    return qualifyName(activeNamespace(path), name);
 }
 
 }  // namespace mxkit

@@ -1,7 +1,9 @@
 #include "mxkit/semantics/resolution.h"
 
 #include <algorithm>
+#include <set>
 
+#include "mxkit/model/qualified_name.h"
 #include "mxkit/semantics/connections.h"
 
 namespace mxkit {
@@ -10,8 +12,8 @@ NodeDefResolution resolveNodeDef(const LibrarySet& own, const LibrarySet& librar
                                  std::string_view target, std::string_view ns) {
     // The name qualified by the namespace in force, or empty when that is the name as written.
     auto qualified = [&](std::string_view name) {
-        if (ns.empty() || name.find(':') != std::string_view::npos) return std::string();
-        return std::string(ns) + ":" + std::string(name);
+        if (ns.empty() || isQualifiedBy(ns, name)) return std::string();
+        return qualifyName(ns, name);
     };
     if (node.hasAttribute("nodedef")) {
         // An explicit nodedef= may name a library nodedef from a document that defines others.

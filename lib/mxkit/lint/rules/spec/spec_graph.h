@@ -57,10 +57,12 @@ void forEachPort(const Document& document, Visit&& visit) {
     });
 }
 
-// What a port of the linted document is connected to (semantics/connections.h).
+// What a port of the linted document is connected to (semantics/connections.h); a compound nodegraph's own
+// input may name one of the graph's own nodes.
 inline Connection connectionOf(const LintContext& context, const Port& port) {
+    const Element* compound = port.graph != port.owner && port.owner->is("nodegraph") ? port.owner : nullptr;
     return mxkit::connectionOf(*port.element, *port.graph, context.document->root, context.shared<NodeIndex>(),
-                               &context.definitions->libraries());
+                               &context.definitions->libraries(), compound);
 }
 
 // The document's top-level nodegraph of that name, else a library's.
