@@ -400,3 +400,40 @@ TEST_CASE("a set moved from keeps nothing of the set it was moved to") {
     CHECK(from.nodeDefsFor("a").size() == 1);
     CHECK(from.nodeDef("ND_a2"));
 }
+
+TEST_CASE("a legacy library file's upgrade reaches the files it includes, as MaterialX upgrades after importing") {
+    TempTree t;
+    // The included file states 1.39, but the 1.38 file including it is upgraded with its elements in it:
+    // 1.38's channels= becomes nodes there too. On its own, the included file keeps what it says.
+    fs::path included = t.write("lib/lib_ng.mtlx",
+                                "  <nodegraph name=\"NG_a\" nodedef=\"ND_a\">\n"
+                                "    <constant name=\"k\" type=\"color3\"/>\n"
+                                "    <add name=\"a\" type=\"float\"><input name=\"in1\" type=\"float\" nodename=\"k\" channels=\"r\"/></add>\n"
+                                "    <output name=\"out\" type=\"float\" nodename=\"a\"/>\n"
+                                "  </nodegraph>\n");
+    fs::path legacy = t.root / "lib" / "lib_defs.mtlx";
+    std::ofstream(legacy) << "<?xml version=\"1.0\"?>\n<materialx version=\"1.38\">\n"
+                             "  <nodedef name=\"ND_a\" node=\"a\"><output name=\"out\" type=\"float\"/></nodedef>\n"
+                             "  <xi:include href=\"lib_ng.mtlx\"/>\n"
+                             "</materialx>\n";
+    auto channelsOf = [](const LibrarySet& set) {
+        const Element* graph = set.nodeGraph("NG_a");
+        REQUIRE(graph);
+        const Element* add = graph->findChild("a");
+        REQUIRE(add);
+        return std::string(add->findChild("in1")->attribute("channels"));
+    };
+    LibrarySet upgraded;
+    REQUIRE(upgraded.addFile(legacy));
+    CHECK(channelsOf(upgraded).empty());
+    CHECK(upgraded.nodeGraph("NG_a")->findChild("a")->findChild("in1")->attribute("nodename") != "k");
+    // The file read alone (its shared read, which the first set also took) is the file as it says.
+    LibrarySet alone;
+    REQUIRE(alone.addFile(included));
+    CHECK(channelsOf(alone) == "r");
+    // A current file including it changes nothing either.
+    fs::path current = t.write("other/other_defs.mtlx", "  <xi:include href=\"../lib/lib_ng.mtlx\"/>\n");
+    LibrarySet through;
+    REQUIRE(through.addFile(current));
+    CHECK(channelsOf(through) == "r");
+}

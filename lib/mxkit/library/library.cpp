@@ -230,7 +230,7 @@ void LibrarySet::addIndexedDocument(const Document& doc, std::shared_ptr<const D
 
 void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                           const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain,
-                          const FileTree* archive) {
+                          const FileTree* archive, const std::vector<std::string>& includers) {
     // (An archive's entry exists on no disk: its name is normal already, and nothing is resolved.)
     std::filesystem::path canonical = archive ? file.lexically_normal() : canonicalPath(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
@@ -242,6 +242,21 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
         diagnostics_.push_back(std::move(d));
     }
     if (!read.document) return;
+    // What a legacy file includes takes that file's upgrade too: MaterialX reads the included file (upgrading
+    // it from its own version), imports it and then upgrades the including document from its version, the
+    // imported elements with it. So the included file is upgraded once more from each legacy includer's
+    // version, the innermost first. (A copy: the shared read is the file as it means on its own.)
+    if (!includers.empty()) {
+        Document upgraded = *read.document;
+        for (auto version = includers.rbegin(); version != includers.rend(); ++version) {
+            upgraded.root.setAttribute("version", *version);
+            upgradeDocument(upgraded);
+        }
+        read.document = std::make_shared<const Document>(std::move(upgraded));
+        libraryRead.index = indexDocument(*read.document);
+    }
+    std::vector<std::string> legacy = includers;  // for this file's own includes
+    if (!read.upgradedFrom.empty()) legacy.push_back(read.upgradedFrom);
 
     auto entry = std::make_unique<LibraryFile>();
     entry->path = file;
@@ -308,7 +323,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
                    "'" + href + "' is already being loaded: the library's includes form a cycle", child.location);
             continue;
         }
-        loadFile(*target, root, child.location, chain, targetArchive);
+        loadFile(*target, root, child.location, chain, targetArchive, legacy);
     }
     chain.pop_back();
 }

@@ -195,9 +195,10 @@ public:
 private:
     // `archive`: the root is that archive, and `file` names one of its entries (its includes are looked
     // for in it first).
+    // `includers` are the legacy versions of the files that include this one, outermost first.
     void loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                   const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain,
-                  const FileTree* archive = nullptr);
+                  const FileTree* archive = nullptr, const std::vector<std::string>& includers = {});
     // addDocument and addBorrowedDocument: a file of the set with no path of its own to load.
     void addIndexedDocument(const Document& document, std::shared_ptr<const DocumentIndex> index);
     // Files entry `entry` of `index` in the set's indexes, unless its name is taken.
