@@ -69,9 +69,6 @@ const char* const kLama =
 const char* const kClipped =
     "an 8-bit PNG (mxbake's default) holds 0..1: a negative value (a displacement, an emission below 0) is "
     "refused (bake/range) where MaterialX's 8-bit bakes clip it";
-const char* const kMaterialNode =
-    "a material node of the document's own nodedef (a material nodegraph) names no shader for mxbake to bake: the "
-    "baked document keeps a node nothing defines";
 
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
@@ -104,11 +101,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
          "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
 
-        {"TestSuite/stdlib/definition/surfacematerial_definition.mtlx", "*", kRoundTrips, kMaterialNode},
-        {"TestSuite/stdlib/materials/material_node_discovery.mtlx", "*", kRoundTrips, kMaterialNode},
-        {"TestSuite/stdlib/nodegraphs/top_level_input.mtlx", "surfacematerial", kRoundTrips,
-         "mxbake does not follow a shader input's interfacename= to a top-level <input>: the baked document keeps "
-         "interfacename= naming an input it does not hold"},
         {"TestSuite/pbrlib/displacement/displaced_material.mtlx", "*", kRoundTrips, kClipped},
         {"TestSuite/stdlib/definition/definition_with_enum_interface.mtlx", "Mtl", kRoundTrips, kClipped},
     };

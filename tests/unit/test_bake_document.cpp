@@ -58,6 +58,19 @@ const Element* inputOf(const Element& node, std::string_view name) {
     return nullptr;
 }
 
+// The baked document of a material bake that bakes one input (`input` of `material`), read back.
+Document bakedWithOneImage(const Document& doc, const fs::path& folder, const std::string& material, const std::string& input) {
+    BakeResult r = bakeMaterial(doc, folder);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.outputs.size() == 1);
+    CHECK(r.outputs[0].material == material);
+    CHECK(r.outputs[0].input == input);
+    REQUIRE(r.document);
+    ReadResult baked = readDocumentFromFile(*r.document);
+    REQUIRE(baked.document);
+    return std::move(*baked.document);
+}
+
 }  // namespace
 
 TEST_CASE("bake document: graph inputs become images, uniform ones constants, the rest stay") {
@@ -344,15 +357,8 @@ TEST_CASE("bake document: a shader inside a nodegraph bakes, and the baked mater
   <surfacematerial name="M_top" type="material">
     <input name="surfaceshader" type="surfaceshader" nodename="SR" />
   </surfacematerial>)", (scratch.root / "mat.mtlx").string());
-    BakeResult r = bakeMaterial(doc, scratch.root / "out");
-    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
-    REQUIRE(r.outputs.size() == 1);
-    CHECK(r.outputs[0].material == "M");
-    CHECK(r.outputs[0].input == "specular_roughness");
-    REQUIRE(r.document);
-    ReadResult baked = readDocumentFromFile(*r.document);
-    REQUIRE(baked.document);
-    const Element* material = baked.document->root.findChild("M");
+    Document baked = bakedWithOneImage(doc, scratch.root / "out", "M", "specular_roughness");
+    const Element* material = baked.root.findChild("M");
     REQUIRE(material);
     const Element* input = material->findChild("surfaceshader");
     REQUIRE(input);
@@ -360,9 +366,71 @@ TEST_CASE("bake document: a shader inside a nodegraph bakes, and the baked mater
     // The nested shader takes another name than the top-level SR, which keeps its own.
     std::string nested(input->attribute("nodename"));
     CHECK(nested != "SR");
-    const Element* shader = baked.document->root.findChild(nested);
+    const Element* shader = baked.root.findChild(nested);
     REQUIRE(shader);
     CHECK(shader->findChild("base")->attribute("value") == "0.5");
     CHECK(shader->findChild("specular_roughness")->hasAttribute("nodename"));
-    CHECK(baked.document->root.findChild("M_top")->findChild("surfaceshader")->attribute("nodename") == "SR");
+    CHECK(baked.root.findChild("M_top")->findChild("surfaceshader")->attribute("nodename") == "SR");
+}
+
+TEST_CASE("bake document: a material of the document's own nodedef bakes the shader of its implementation graph") {
+    // surfacematerial_definition.mtlx's shape: the material node has no inputs, its nodedef's graph holds a
+    // surfacematerial and its shader. The baked document states a surfacematerial of the material's name.
+    Scratch scratch;
+    Document doc = document(R"(
+  <nodedef name="ND_mymaterial" node="mymaterial">
+    <output name="out" type="material" />
+  </nodedef>
+  <nodegraph name="NG_mymaterial" nodedef="ND_mymaterial">
+    <texcoord name="uv" type="vector2" />
+    <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+    <standard_surface name="SR" type="surfaceshader">
+      <input name="specular_roughness" type="float" nodename="u" />
+      <input name="base" type="float" value="0.5" />
+    </standard_surface>
+    <surfacematerial name="inner" type="material">
+      <input name="surfaceshader" type="surfaceshader" nodename="SR" />
+    </surfacematerial>
+    <output name="out" type="material" nodename="inner" />
+  </nodegraph>
+  <mymaterial name="M" type="material" />)", (scratch.root / "mat.mtlx").string());
+    Document baked = bakedWithOneImage(doc, scratch.root / "out", "M", "specular_roughness");
+    const Element* material = baked.root.findChild("M");
+    REQUIRE(material);
+    CHECK(material->category == "surfacematerial");
+    const Element* input = material->findChild("surfaceshader");
+    REQUIRE(input);
+    const Element* shader = baked.root.findChild(input->attribute("nodename"));
+    REQUIRE(shader);
+    CHECK(shader->category == "standard_surface");
+    CHECK(shader->findChild("base")->attribute("value") == "0.5");
+    CHECK(shader->findChild("specular_roughness")->hasAttribute("nodename"));
+    CHECK(baked.root.childElements("mymaterial").empty());
+    CHECK(baked.root.childElements("nodegraph").empty());
+}
+
+TEST_CASE("bake document: a top-level shader's interfacename reads the document's top-level input") {
+    // top_level_input.mtlx's shape: the value of the top-level input is the shader's; one connected to a
+    // node is baked like any connected input.
+    Scratch scratch;
+    Document doc = document(R"(
+  <input name="tint" type="color3" value="0, 0, 1" />
+  <texcoord name="uv" type="vector2" />
+  <extract name="u" type="float"><input name="in" type="vector2" nodename="uv" /><input name="index" type="integer" value="0" /></extract>
+  <input name="rough" type="float" nodename="u" />
+  <standard_surface name="SR" type="surfaceshader">
+    <input name="base_color" type="color3" interfacename="tint" />
+    <input name="specular_roughness" type="float" interfacename="rough" />
+  </standard_surface>)" + kMaterialM, (scratch.root / "mat.mtlx").string());
+    Document baked = bakedWithOneImage(doc, scratch.root / "out", "M", "specular_roughness");
+    const Element* shader = baked.root.findChild("SR");
+    REQUIRE(shader);
+    const Element* base = shader->findChild("base_color");
+    REQUIRE(base);
+    CHECK_FALSE(base->hasAttribute("interfacename"));
+    CHECK(base->attribute("value") == "0, 0, 1");
+    const Element* rough = shader->findChild("specular_roughness");
+    REQUIRE(rough);
+    CHECK_FALSE(rough->hasAttribute("interfacename"));
+    CHECK(rough->hasAttribute("nodename"));
 }

@@ -531,6 +531,50 @@ TEST_CASE("materialShaders: through nodename and nodegraph outputs, each shader 
     CHECK(shaders[0].graph == &child(doc.root, "G"));
 }
 
+TEST_CASE("materialShaders: a material of the document's own nodedef has its implementation graph's shaders") {
+    // surfacematerial_definition.mtlx's shape: the material node has no inputs; its nodegraph's material
+    // output reaches a surfacematerial, whose shader is the material's (MaterialX's getShaderNodes).
+    Document doc = parse(R"(
+  <nodedef name="ND_mymaterial" node="mymaterial">
+    <output name="out" type="material"/>
+  </nodedef>
+  <nodegraph name="NG_mymaterial" nodedef="ND_mymaterial">
+    <standard_surface name="front" type="surfaceshader"/>
+    <surfacematerial name="inner" type="material">
+      <input name="surfaceshader" type="surfaceshader" nodename="front"/>
+    </surfacematerial>
+    <output name="out" type="material" nodename="inner"/>
+  </nodegraph>
+  <mymaterial name="m" type="material"/>
+  <output name="out" type="material" nodename="m"/>
+  <mymaterial name="set" type="material">
+    <input name="unknown" type="float" value="1"/>
+  </mymaterial>
+)");
+    DocumentDefinitions definitions(doc, libraries(), DocumentDefinitions::Borrow{});
+    const Element& graph = child(doc.root, "NG_mymaterial");
+    // Without the definitions there is no graph to look into.
+    CHECK(materialShaders(child(doc.root, "m"), doc.root).empty());
+    std::vector<MaterialShader> shaders = materialShaders(child(doc.root, "m"), doc.root, nullptr, &definitions);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(graph, "front"));
+    CHECK(shaders[0].graph == &graph);
+    CHECK(shaders[0].material == &child(graph, "inner"));
+    CHECK(shaders[0].materialGraph == &graph);
+    CHECK(shaders[0].input == &child(child(graph, "inner"), "surfaceshader"));
+    // A material node with an input of its own is read by its inputs alone, as MaterialX does.
+    CHECK(materialShaders(child(doc.root, "set"), doc.root, nullptr, &definitions).empty());
+    // A material-typed output stands for the material behind it.
+    shaders = materialShaders(child(doc.root, "out"), doc.root, nullptr, &definitions);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(graph, "front"));
+    CHECK(shaders[0].material == &child(graph, "inner"));
+    // The inner material node, asked in its own graph, names the same shader.
+    shaders = materialShaders(child(graph, "inner"), doc.root, nullptr, nullptr, &graph);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(graph, "front"));
+}
+
 TEST_CASE("lint, eval and flatten resolve every node of tests/data to the same nodedef") {
     SearchPath searchPath;
     for (const std::filesystem::path& root : libraries().roots()) searchPath.addLibraryRoot(root);

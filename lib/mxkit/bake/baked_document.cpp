@@ -30,7 +30,7 @@ bool isConnectionAttribute(const std::string& name) {
 
 }  // namespace
 
-Document makeBakedDocument(const Document& source, const std::vector<const Element*>& materials,
+Document makeBakedDocument(const Document& source, const std::vector<BakedMaterial>& materials,
                            const std::vector<BakedShader>& shaders, const std::string& workingColorspace) {
     Document doc;
     doc.root = makeElement("materialx");
@@ -40,7 +40,7 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
 
     std::set<std::string> taken;
     for (const BakedShader& s : shaders) taken.insert(std::string(s.shader->name()));
-    for (const Element* m : materials) taken.insert(std::string(m->name()));
+    for (const BakedMaterial& m : materials) taken.insert(m.name);
     // Every shader goes to the top level: the source's top-level shaders keep their names, and one from a
     // nodegraph keeps its own unless another shader has it.
     std::map<const Element*, std::string> names;
@@ -72,14 +72,16 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                 Element copy = *in;
                 ElementPath from{&source.root, s.shader, in};
                 std::string_view interfacename = in->attribute("interfacename");
-                if (s.graph && !interfacename.empty()) {
-                    // The shader leaves its graph: the input takes what the interface input holds (one that
-                    // is connected was baked); with nothing there, the input goes and its default applies.
-                    const Element* iface = compoundInterfaceInput(*s.graph, interfacename);
+                const bool viaInterface = !interfacename.empty();
+                if (viaInterface) {
+                    // The shader leaves its graph, or the document's interface (its top-level inputs) is
+                    // not carried over: the input takes what the interface input holds (one that is
+                    // connected was baked); with nothing there, the input goes and its default applies.
+                    const Element* iface = compoundInterfaceInput(s.graph ? *s.graph : source.root, interfacename);
                     if (!iface || !iface->hasAttribute("value")) continue;
                     copy.removeAttribute("interfacename");
                     copy.setAttribute("value", iface->attribute("value"));
-                    from = {&source.root, s.graph, iface};
+                    from = s.graph ? ElementPath{&source.root, s.graph, iface} : ElementPath{&source.root, iface};
                 }
                 std::string_view space = activeColorSpace(from);
                 if (eval::isColorManagedType(in->type()) && copy.hasAttribute("value") && !space.empty() &&
@@ -88,7 +90,7 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
                     // none is converted) stays unconverted under the working space the baked document states;
                     // an interface input's value keeps the space it had in its graph, inherited no longer.
                     if (source.root.attribute("colorspace").empty()) copy.setAttribute("colorspace", workingColorspace);
-                    else if (from[1] == s.graph) copy.setAttribute("colorspace", space);
+                    else if (viaInterface) copy.setAttribute("colorspace", space);
                 }
                 shader.addChild(std::move(copy));
                 continue;
@@ -132,13 +134,16 @@ Document makeBakedDocument(const Document& source, const std::vector<const Eleme
         }
         doc.root.addChild(std::move(shader));
     }
-    for (const Element* m : materials) {
-        Element material = makeElement(m->category);
-        for (const Attribute& a : m->attributes) material.setAttribute(a.name, a.value);
+    for (const BakedMaterial& m : materials) {
+        if (!m.node) continue;
+        Element material = makeElement(m.node->category);
+        for (const Attribute& a : m.node->attributes) material.setAttribute(a.name, a.value);
+        material.setAttribute("name", m.name);
         // Each input reaches its shader by name now, wherever the source reached it from.
         std::map<const Element*, const Element*> shaderOf;
-        for (const MaterialShader& ms : materialShaders(*m, source.root)) shaderOf[ms.input] = ms.shader;
-        for (const Element* in : m->childElements("input")) {
+        for (const MaterialShader& ms : materialShaders(*m.node, source.root, nullptr, nullptr, m.graph))
+            shaderOf[ms.input] = ms.shader;
+        for (const Element* in : m.node->childElements("input")) {
             Element copy = *in;
             auto found = shaderOf.find(in);
             if (found != shaderOf.end() && names.count(found->second)) {

@@ -32,11 +32,20 @@ struct BakedShader {
     std::vector<BakedInput> inputs;   // the inputs that were connected to graphs
 };
 
+// A material to carry over: its name, and the material node of `source` whose inputs name its shaders
+// (the material itself, or the material node of the graph implementing its nodedef), with that node's graph
+// (null for the document root).
+struct BakedMaterial {
+    std::string name;
+    const Element* node = nullptr;
+    const Element* graph = nullptr;
+};
+
 // `materials` are the source materials to carry over (their inputs name shaders among `shaders`).
 // `workingColorspace` is the space the bake took colours from (the source's colorspace, lin_rec709 when it
 // has none); the baked document states it, so that a reader decodes srgb_texture images into that space
 // (a document with no colorspace gets no colour transforms in MaterialX).
-Document makeBakedDocument(const Document& source, const std::vector<const Element*>& materials,
+Document makeBakedDocument(const Document& source, const std::vector<BakedMaterial>& materials,
                            const std::vector<BakedShader>& shaders, const std::string& workingColorspace);
 
 }  // namespace mxkit::bake

@@ -119,11 +119,13 @@ struct Job {
 
 // What the connection of an input of a shader in `graph` (the document root, or a top-level nodegraph)
 // asks to compile: (element path, output); nothing when it is not connected to a node, a nodegraph output or
-// an output of the document or the graph (semantics/connections.h). An input connected to the graph's
-// interface asks for what that interface input is connected to, at the document's level; an interface
-// input holding a value is taken over by makeBakedDocument.
+// an output of the document or the graph (semantics/connections.h). An input connected to the interface of
+// its graph (a compound nodegraph's inputs, or the document's top-level inputs) asks for what that interface
+// input is connected to, at the document's level, as MaterialX follows an interface input only when it
+// names a node or nodegraph itself; an interface input holding a value is taken over by makeBakedDocument.
 std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& graph,
-                                                                 const Element& root, const GraphNodes& nodes) {
+                                                                 const Element& root, const GraphNodes& nodes,
+                                                                 bool throughInterface = true) {
     std::string prefix = &graph == &root ? std::string() : std::string(graph.name()) + "/";
     Connection c = connectionOf(input, graph, root, nodes);
     switch (c.kind) {
@@ -136,9 +138,9 @@ std::optional<std::pair<std::string, std::string>> compileTarget(const Element& 
             return std::pair{(inGraph ? prefix : std::string()) + std::string(c.output->name()), std::string()};
         }
         case Connection::Kind::Interface:
-            if (&graph == &root) return std::nullopt;
-            if (const Element* iface = compoundInterfaceInput(graph, c.interfaceName))
-                return compileTarget(*iface, root, root, nodes);
+            if (!throughInterface) return std::nullopt;
+            if (const Element* iface = nodes.interfaceInput(graph, c.interfaceName))
+                return compileTarget(*iface, root, root, nodes, false);
             return std::nullopt;
         default: return std::nullopt;
     }
@@ -162,6 +164,11 @@ Document takenFromSource(const Document& source, const std::vector<const Element
     taken.root = makeElement("materialx");
     for (const Attribute& a : source.root.attributes) taken.root.setAttribute(a.name, a.value);
     for (const Element* e : source.root.childElements()) {
+        // The document's own interface (top-level inputs), which a top-level shader's interfacename reads.
+        if (isInterfacePort(*e)) {
+            taken.root.addChild(*e);
+            continue;
+        }
         // A core library file the source XIncluded is loaded by every reader anyway (as mxflatten drops
         // such includes). Only the library roots tell: a TestSuite folder named pbrlib/ holds none, so the
         // path is made absolute, not taken as written.
@@ -275,19 +282,27 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             items.push_back(std::move(item));
         }
     }
-    for (const Element* m : materials) {
-        std::vector<const Element*> unresolved;
-        for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved))
-            shaders.push_back(Shader{std::string(m->name()), s.shader, s.graph});
-        for (const Element* in : unresolved)
-            fail(makeError("bake/no-shader", fmt::format("material '{}': its input '{}' names no shader node", m->name(), in->name()),
-                           in->location));
-    }
-
     // The baked document relies on the standard libraries and carries the document's own definitions that
     // its shaders need (takenFromSource, carryDefinitions); a shader whose nodedef only a studio library
     // (--library) has, or that has none, cannot be carried over.
     const DocumentDefinitions& definitions = lookup.definitions();
+    // The material node whose inputs name each material's shaders: the material itself, or for a material of
+    // a nodedef the document implements with a graph, the material node inside that graph. (Found through
+    // definitions indexing the document itself, so that what they give is the document's elements.)
+    std::vector<std::pair<const Element*, const Element*>> materialNodes;  // (node, its graph)
+    const DocumentDefinitions inPlace(document, libraries, DocumentDefinitions::Borrow{});
+    for (const Element* m : materials) {
+        std::vector<const Element*> unresolved;
+        std::pair<const Element*, const Element*> node{m, &document.root};
+        for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved, &inPlace)) {
+            shaders.push_back(Shader{std::string(m->name()), s.shader, s.graph});
+            if (node.first == m) node = {s.material, s.materialGraph};
+        }
+        materialNodes.push_back(node);
+        for (const Element* in : unresolved)
+            fail(makeError("bake/no-shader", fmt::format("material '{}': its input '{}' names no shader node", m->name(), in->name()),
+                           in->location));
+    }
     bool ownShaders = false;
     std::set<const Element*> rejected;
     for (const auto& [name, shader, graph] : shaders) {
@@ -322,9 +337,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
                 // An interface input with only a defaultgeomprop stands for a geometric node, which nothing
                 // here bakes; leaving it out would give the shader its nodedef default instead.
                 Connection c = connectionOf(*in, *graph, document.root, nodes);
-                const Element* iface = c.kind == Connection::Kind::Interface && graph != &document.root
-                                           ? compoundInterfaceInput(*graph, c.interfaceName)
-                                           : nullptr;
+                const Element* iface =
+                    c.kind == Connection::Kind::Interface ? nodes.interfaceInput(*graph, c.interfaceName) : nullptr;
                 if (iface && defaultOf(*iface).kind == PortDefault::Kind::GeomProp)
                     fail(makeError("bake/interface",
                                    fmt::format("shader '{}': input '{}' reads interface input '{}' of nodegraph '{}', which "
@@ -587,10 +601,21 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             const Element* copy = graph == &document.root ? shader : graph;
             if (seen.insert(copy).second) copies.push_back(copy);
         }
-        copies.insert(copies.end(), materials.begin(), materials.end());
+        for (const auto& [node, graph] : materialNodes) {
+            const Element* copy = graph == &document.root ? node : graph;
+            if (seen.insert(copy).second) copies.push_back(copy);
+        }
         Document taken = takenFromSource(document, copies, ownShaders, searchPath, result.diagnostics);
-        std::vector<const Element*> takenMaterials;
-        for (const Element* m : materials) takenMaterials.push_back(taken.root.findChild(m->name()));
+        // Each material as the baked document states it: named as the source's, the node and inputs of the
+        // material node that names its shaders (a surfacematerial for one of the document's own material
+        // nodedefs, whose node the baked document does not define).
+        std::vector<BakedMaterial> takenMaterials;
+        for (std::size_t i = 0; i < materials.size(); ++i) {
+            const auto& [node, graph] = materialNodes[i];
+            const Element* holder = graph == &document.root ? &taken.root : taken.root.findChild(graph->name());
+            takenMaterials.push_back({std::string(materials[i]->name()), holder ? holder->findChild(node->name()) : nullptr,
+                                      graph == &document.root ? nullptr : holder});
+        }
         std::vector<BakedShader> baked;
         seen.clear();
         for (const auto& [name, shader, graph] : shaders) {

@@ -107,7 +107,7 @@ Diagnostics markAffected(std::vector<Change>& changes, const InterfaceDiff& inte
         for (const Element& child : root.children) {
             if (!isNodeElement(child) || child.type() != "material") continue;
             std::set<const Element*> reached;
-            for (const MaterialShader& shader : materialShaders(child, root))
+            for (const MaterialShader& shader : materialShaders(child, root, nullptr, &definitions))
                 walker.upstream(*shader.shader, shader.graph ? *shader.graph : root, reached);
             std::set<Change*> hit;
             for (const Element* node : reached) {

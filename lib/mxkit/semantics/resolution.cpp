@@ -103,33 +103,100 @@ bool isShaderType(std::string_view type) {
     return type.size() > 6 && type.substr(type.size() - 6) == "shader";
 }
 
-std::vector<MaterialShader> materialShaders(const Element& material, const Element& root,
-                                            std::vector<const Element*>* unresolved) {
-    std::vector<MaterialShader> shaders;
+namespace {
+
+struct ShaderSearch {
+    const Element& root;
+    std::vector<const Element*>* unresolved;
+    const DocumentDefinitions* definitions;
     GraphNodes nodes;
-    for (const Element& input : material.children) {
-        if (!input.isElement() || !input.is("input") || !isShaderType(input.type())) continue;
-        Connection c = connectionOf(input, root, root, nodes);
-        MaterialShader found{&input, nullptr, &root};
-        if (c.kind == Connection::Kind::Node) {
-            found.shader = c.node;
-        } else if (c.kind == Connection::Kind::GraphOutput || c.kind == Connection::Kind::DocumentOutput) {
-            // The node behind the output, in the output's own graph.
-            const Element& graph = c.kind == Connection::Kind::GraphOutput ? *c.nodeGraph : root;
-            Connection behind = connectionOf(*c.output, graph, root, nodes);
-            if (behind.kind == Connection::Kind::Node) {
-                found.shader = behind.node;
-                found.graph = &graph;
-            }
+    std::vector<MaterialShader> shaders;
+    std::set<const Element*> visited;  // material nodes whose shaders were taken, against a cycle of graphs
+
+    void material(const Element& node, const Element& graph) {
+        if (!visited.insert(&node).second) return;
+        if (node.is("output")) {
+            // A material-typed output stands for the material node behind it (as MaterialX's renderable
+            // material discovery takes it).
+            if (const Element* behind = nodeBehind(node, graph); behind && behind->type() == "material")
+                material(*behind, *behindGraph);
+            return;
         }
+        bool anyInput = false;
+        for (const Element& input : node.children) {
+            if (!input.isElement() || !input.is("input")) continue;
+            anyInput = true;
+            if (isShaderType(input.type())) shaderOf(input, node, graph);
+        }
+        if (!anyInput && definitions) implementation(node);
+    }
+
+    // The node `port` is connected to: by nodename in `graph`, or through a nodegraph's (or the document's)
+    // output to the node behind it, in the output's own graph (left in behindGraph).
+    const Element* behindGraph = nullptr;
+    const Element* nodeBehind(const Element& port, const Element& graph) {
+        Connection c = connectionOf(port, graph, root, nodes);
+        behindGraph = &graph;
+        if (c.kind == Connection::Kind::Node) return c.node;
+        if (c.kind != Connection::Kind::GraphOutput && c.kind != Connection::Kind::DocumentOutput) return nullptr;
+        const Element& outputGraph = c.kind == Connection::Kind::GraphOutput ? *c.nodeGraph : root;
+        Connection behind = connectionOf(*c.output, outputGraph, root, nodes);
+        behindGraph = &outputGraph;
+        return behind.kind == Connection::Kind::Node ? behind.node : nullptr;
+    }
+
+    void shaderOf(const Element& input, const Element& node, const Element& graph) {
+        MaterialShader found{&input, nodeBehind(input, graph), behindGraph, &node, &graph};
         if (!found.shader) {
-            if (c.kind != Connection::Kind::None && unresolved) unresolved->push_back(&input);
-            continue;
+            if (connectionOf(input, graph, root, nodes).kind != Connection::Kind::None && unresolved)
+                unresolved->push_back(&input);
+            return;
         }
         bool seen = std::any_of(shaders.begin(), shaders.end(), [&](const MaterialShader& s) { return s.shader == found.shader; });
         if (!seen) shaders.push_back(found);
     }
-    return shaders;
+
+    // getShaderNodes' fallback for a material node without inputs: the material nodes its implementation
+    // graph's material-typed outputs reach, upstream through the graph's nodes.
+    void implementation(const Element& node) {
+        std::string why;
+        DocumentDefinitions::Found found = definitions->nodedefFor(node, why);
+        if (!found) return;
+        const ImplementationDef* impl = definitions->implementationFor(found.nodedef->name, {});
+        if (!impl || impl->kind != ImplementationDef::Kind::NodeGraph) return;
+        const Element& graph = *impl->element;
+        std::set<const Element*> reached;
+        std::vector<const Element*> pending;
+        for (const PortDef& out : definitions->allOutputs(*found.nodedef)) {
+            if (out.type != "material") continue;
+            const Element* graphOutput = nodes.output(graph, out.name);
+            if (!graphOutput) continue;
+            Connection c = connectionOf(*graphOutput, graph, root, nodes);
+            if (c.kind == Connection::Kind::Node) pending.push_back(c.node);
+        }
+        while (!pending.empty()) {
+            const Element* upstream = pending.back();
+            pending.pop_back();
+            if (!reached.insert(upstream).second) continue;
+            if (upstream->type() == "material") material(*upstream, graph);
+            // Depth first, inputs in their order (MaterialX's GraphIterator): the first on top of the stack.
+            for (auto in = upstream->children.rbegin(); in != upstream->children.rend(); ++in) {
+                if (!in->isElement() || !in->is("input")) continue;
+                Connection c = connectionOf(*in, graph, root, nodes);
+                if (c.kind == Connection::Kind::Node) pending.push_back(c.node);
+            }
+        }
+    }
+};
+
+}  // namespace
+
+std::vector<MaterialShader> materialShaders(const Element& material, const Element& root,
+                                            std::vector<const Element*>* unresolved,
+                                            const DocumentDefinitions* definitions, const Element* graph) {
+    ShaderSearch search{root, unresolved, definitions, {}, {}, {}};
+    search.material(material, graph ? *graph : root);
+    return std::move(search.shaders);
 }
 
 }  // namespace mxkit

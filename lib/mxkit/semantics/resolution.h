@@ -71,19 +71,27 @@ private:
 };
 
 // A shader node a material uses: the node and the graph holding it (the document root, or the nodegraph
-// whose output the material's input connects to), with the material input that reaches it.
+// whose output the material's input connects to), with the material input that reaches it and the material
+// node holding that input: the material asked about, or a material node of its implementation graph.
 struct MaterialShader {
     const Element* input = nullptr;
     const Element* shader = nullptr;
     const Element* graph = nullptr;
+    const Element* material = nullptr;       // the node holding `input`
+    const Element* materialGraph = nullptr;  // the graph holding `material`
 };
 // The shader nodes of a material node (surfacematerial, volumematerial, ...), as MaterialX's
 // getShaderNodes gives them: for each of its shader-typed inputs, in order, the node it is connected to
 // (by nodename in the material's graph, or through a nodegraph's output to the node behind it), each node
-// once. `root` is the document root holding the material. An input that names nothing is left out here
-// (spec/invalid-connection reports it); `unresolved` receives it when given.
+// once. `root` is the document root; `graph` the graph holding the material (the root when null). An input
+// that names nothing is left out here (spec/invalid-connection reports it); `unresolved` receives it when
+// given. A material node with no input at all, of a nodedef implemented by a nodegraph (a material of the
+// document's own definition), has the shaders of the material nodes upstream of that graph's material
+// outputs, when `definitions` are given to find the graph.
 std::vector<MaterialShader> materialShaders(const Element& material, const Element& root,
-                                            std::vector<const Element*>* unresolved = nullptr);
+                                            std::vector<const Element*>* unresolved = nullptr,
+                                            const DocumentDefinitions* definitions = nullptr,
+                                            const Element* graph = nullptr);
 // Whether a type is a shader type (surfaceshader, volumeshader, displacementshader, lightshader, ...).
 bool isShaderType(std::string_view type);
 
