@@ -75,14 +75,19 @@ TEST_CASE("indexDocument: the document's namespace qualifies names, node categor
         "<nodedef name=\"ND_m\" node=\"m\" inherit=\"ND_base\"><output name=\"out\" type=\"color3\"/></nodedef>"
         "<nodedef name=\"other:ND_q\" node=\"q\"><output name=\"out\" type=\"float\"/></nodedef>"
         "<implementation name=\"IM_m\" nodedef=\"ND_m\"/>"
-        "<nodedef name=\"ND_legacy\" node=\"legacy\" type=\"vector3\"/>",
+        "<nodedef name=\"ND_legacy\" node=\"legacy\" type=\"vector3\"/>"
+        "<nodedef name=\"studio:ND_r\" node=\"studio:r\"><output name=\"out\" type=\"float\"/></nodedef>",
         " namespace=\"studio\"");
     auto index = indexDocument(doc);
-    REQUIRE(index->entries.size() == 4);
+    REQUIRE(index->entries.size() == 5);
+    CHECK(index->entries[4].name == "studio:ND_r");
+    CHECK(index->entries[4].nodedef->node == "studio:r");
     CHECK(index->entries[0].name == "studio:ND_m");
     CHECK(index->entries[0].nodedef->node == "studio:m");
     CHECK(index->entries[0].nodedef->inherit == "studio:ND_base");
-    CHECK(index->entries[1].name == "other:ND_q");  // already qualified: left as written
+    // Qualified as MaterialX's importLibrary renames an imported element (getQualifiedName): a name prefixed
+    // by another namespace is qualified again, one prefixed by its own is left as written.
+    CHECK(index->entries[1].name == "studio:other:ND_q");
     CHECK(index->entries[2].implementation->nodedef == "studio:ND_m");
     // Before 1.38 a nodedef could give its single output's type on itself.
     const NodeDef& legacy = *index->entries[3].nodedef;
