@@ -9,7 +9,9 @@
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/lint/context.h"
+#include "mxkit/model/qualified_name.h"
 #include "mxkit/semantics/connections.h"
+#include "mxkit/semantics/inheritance.h"
 #include "mxkit/semantics/resolution.h"
 
 #include "../resolution_agreement.h"
@@ -208,6 +210,98 @@ TEST_CASE("connectionOf: each kind of connection") {
     CHECK(c.node == &child(g, "m"));
 }
 
+TEST_CASE("connectionOf: nodegraph= names a nodegraph nested in the port's graph first, then a top-level one") {
+    // MaterialX's PortElement::getConnectedOutput looks in the scope of the port's node (its graph) before
+    // the document root.
+    Document doc = parse(R"(
+  <nodegraph name="inner">
+    <constant name="top_k" type="float"/>
+    <output name="o" type="float" nodename="top_k"/>
+  </nodegraph>
+  <nodegraph name="outer">
+    <nodegraph name="inner">
+      <constant name="nested_k" type="float"/>
+      <output name="o" type="float" nodename="nested_k"/>
+    </nodegraph>
+    <add name="a" type="float">
+      <input name="in1" type="float" nodegraph="inner" output="o"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+  <add name="b" type="float">
+    <input name="in1" type="float" nodegraph="inner" output="o"/>
+  </add>
+)");
+    const Element& root = doc.root;
+    const Element& outer = child(root, "outer");
+    GraphNodes nodes;
+    Connection c = connectionOf(child(child(outer, "a"), "in1"), outer, root, nodes);
+    REQUIRE(c.kind == Connection::Kind::GraphOutput);
+    CHECK(c.nodeGraph == &child(outer, "inner"));
+    CHECK(c.output == &child(child(outer, "inner"), "o"));
+    c = connectionOf(child(child(root, "b"), "in1"), root, root, nodes);
+    REQUIRE(c.kind == Connection::Kind::GraphOutput);
+    CHECK(c.nodeGraph == &child(root, "inner"));
+}
+
+TEST_CASE("connectionOf: a compound nodegraph's input names a node around the graph, else one of its own") {
+    // MaterialX's Input::getConnectedNode ends with PortElement::getConnectedNode, which looks among the
+    // nodes of the graph holding the port: for a nodegraph's own input, the nodegraph itself.
+    Document doc = parse(R"(
+  <constant name="outside" type="float"/>
+  <nodegraph name="G">
+    <input name="from_outside" type="float" nodename="outside"/>
+    <input name="from_inside" type="float" nodename="inside"/>
+    <input name="nowhere" type="float" nodename="nosuch"/>
+    <constant name="inside" type="float"/>
+    <constant name="outside" type="float"/>
+    <output name="o" type="float" nodename="inside"/>
+  </nodegraph>
+)");
+    const Element& root = doc.root;
+    const Element& g = child(root, "G");
+    GraphNodes nodes;
+    Connection c = connectionOf(child(g, "from_outside"), root, root, nodes, nullptr, &g);
+    REQUIRE(c.kind == Connection::Kind::Node);
+    CHECK(c.node == &child(root, "outside"));
+    c = connectionOf(child(g, "from_inside"), root, root, nodes, nullptr, &g);
+    REQUIRE(c.kind == Connection::Kind::Node);
+    CHECK(c.node == &child(g, "inside"));
+    CHECK(connectionOf(child(g, "nowhere"), root, root, nodes, nullptr, &g).kind == Connection::Kind::Missing);
+    // Without the nodegraph, only the nodes around it.
+    CHECK(connectionOf(child(g, "from_inside"), root, root, nodes).kind == Connection::Kind::Missing);
+}
+
+TEST_CASE("qualifyName: the definition index and qualifiedName qualify names alike, as MaterialX does") {
+    // One rule (model/qualified_name.h) for both: the index that files definitions under their qualified
+    // names and the semantic layer that asks for them.
+    CHECK(qualifyName("ns", "x") == "ns:x");
+    CHECK(qualifyName("ns", "ns:x") == "ns:x");
+    CHECK(qualifyName("ns", "other:x") == "ns:other:x");  // getQualifiedName qualifies another's name again
+    CHECK(qualifyName("", "x") == "x");
+    CHECK(qualifyName("ns", "") == "");
+    Document doc = parse(R"(
+  <nodedef name="ND_a" node="a" namespace="ns"><output name="out" type="float"/></nodedef>
+  <nodedef name="ns:ND_b" node="ns:b" namespace="ns"><output name="out" type="float"/></nodedef>
+  <nodedef name="ND_c" node="other:c" namespace="ns" inherit="other:ND_base"><output name="out" type="float"/></nodedef>
+)");
+    LibrarySet set;
+    set.addBorrowedDocument(doc);
+    std::size_t checked = 0;
+    for (const Element* nodedef : doc.root.childElements("nodedef")) {
+        const NodeDef* record = set.nodeDefOf(*nodedef);
+        REQUIRE(record);
+        const ElementPath path{&doc.root, nodedef};
+        CHECK(record->name == qualifiedName(path, nodedef->name()));
+        CHECK(record->node == qualifiedName(path, nodedef->attribute("node")));
+        CHECK(record->inherit == qualifiedName(path, nodedef->attribute("inherit")));
+        CHECK(set.nodeDef(qualifiedName(path, nodedef->name())) == record);
+        ++checked;
+    }
+    CHECK(checked == 3);
+    CHECK(set.nodeDef("ns:ND_c")->node == "ns:other:c");
+}
+
 TEST_CASE("connectionOf: attributes taken in MaterialX's Input::getConnectedNode order") {
     Document doc = parse(R"(
   <nodegraph name="G">
@@ -369,6 +463,24 @@ TEST_CASE("compiler: a compound nodegraph input with no value leaves the input r
     CHECK(evaluate(doc, "G/v") == std::vector<std::vector<float>>{{0.0f}});
 }
 
+TEST_CASE("compiler: a compound nodegraph input names a node around the graph, else one of the graph's own") {
+    Document doc = parse(R"(
+  <constant name="k" type="float"><input name="value" type="float" value="2"/></constant>
+  <nodegraph name="G">
+    <input name="outside" type="float" nodename="k"/>
+    <input name="inside" type="float" nodename="own"/>
+    <constant name="own" type="float"><input name="value" type="float" value="0.25"/></constant>
+    <constant name="k" type="float"><input name="value" type="float" value="7"/></constant>
+    <add name="a" type="float">
+      <input name="in1" type="float" interfacename="outside"/>
+      <input name="in2" type="float" interfacename="inside"/>
+    </add>
+    <output name="out" type="float" nodename="a"/>
+  </nodegraph>
+)");
+    CHECK(evaluate(doc, "G/out") == std::vector<std::vector<float>>{{2.25f}});
+}
+
 TEST_CASE("compiler: an input with output= alone reads the document's output of that name") {
     Document doc = parse(R"(
   <constant name="k" type="float"><input name="value" type="float" value="0.25"/></constant>
@@ -417,6 +529,50 @@ TEST_CASE("materialShaders: through nodename and nodegraph outputs, each shader 
     REQUIRE(shaders.size() == 1);
     CHECK(shaders[0].shader == &child(child(doc.root, "G"), "inner"));
     CHECK(shaders[0].graph == &child(doc.root, "G"));
+}
+
+TEST_CASE("materialShaders: a material of the document's own nodedef has its implementation graph's shaders") {
+    // surfacematerial_definition.mtlx's shape: the material node has no inputs; its nodegraph's material
+    // output reaches a surfacematerial, whose shader is the material's (MaterialX's getShaderNodes).
+    Document doc = parse(R"(
+  <nodedef name="ND_mymaterial" node="mymaterial">
+    <output name="out" type="material"/>
+  </nodedef>
+  <nodegraph name="NG_mymaterial" nodedef="ND_mymaterial">
+    <standard_surface name="front" type="surfaceshader"/>
+    <surfacematerial name="inner" type="material">
+      <input name="surfaceshader" type="surfaceshader" nodename="front"/>
+    </surfacematerial>
+    <output name="out" type="material" nodename="inner"/>
+  </nodegraph>
+  <mymaterial name="m" type="material"/>
+  <output name="out" type="material" nodename="m"/>
+  <mymaterial name="set" type="material">
+    <input name="unknown" type="float" value="1"/>
+  </mymaterial>
+)");
+    DocumentDefinitions definitions(doc, libraries(), DocumentDefinitions::Borrow{});
+    const Element& graph = child(doc.root, "NG_mymaterial");
+    // Without the definitions there is no graph to look into.
+    CHECK(materialShaders(child(doc.root, "m"), doc.root).empty());
+    std::vector<MaterialShader> shaders = materialShaders(child(doc.root, "m"), doc.root, nullptr, &definitions);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(graph, "front"));
+    CHECK(shaders[0].graph == &graph);
+    CHECK(shaders[0].material == &child(graph, "inner"));
+    CHECK(shaders[0].materialGraph == &graph);
+    CHECK(shaders[0].input == &child(child(graph, "inner"), "surfaceshader"));
+    // A material node with an input of its own is read by its inputs alone, as MaterialX does.
+    CHECK(materialShaders(child(doc.root, "set"), doc.root, nullptr, &definitions).empty());
+    // A material-typed output stands for the material behind it.
+    shaders = materialShaders(child(doc.root, "out"), doc.root, nullptr, &definitions);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(graph, "front"));
+    CHECK(shaders[0].material == &child(graph, "inner"));
+    // The inner material node, asked in its own graph, names the same shader.
+    shaders = materialShaders(child(graph, "inner"), doc.root, nullptr, nullptr, &graph);
+    REQUIRE(shaders.size() == 1);
+    CHECK(shaders[0].shader == &child(graph, "front"));
 }
 
 TEST_CASE("lint, eval and flatten resolve every node of tests/data to the same nodedef") {
