@@ -55,4 +55,8 @@ file(GLOB_RECURSE MXKIT_CPU_KERNELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libr
 target_sources(mxkit PRIVATE ${MXKIT_CPU_KERNELS})
 # Kernels are the evaluator's inner loops (components outside, lanes inside, a lane count known only at run
 # time); -O2's cheap vectoriser leaves such loops scalar, so they are built at -O3 whatever the build type.
-set_source_files_properties(${MXKIT_CPU_KERNELS} PROPERTIES COMPILE_OPTIONS "-O3")
+# -fno-trapping-math lets floor() and compare-and-select vectorise (no kernel reads floating-point exception
+# flags; the values computed are the same). Loops compiled for wider instruction sets at run time
+# (eval/simd.h) must round as the baseline does: -ffp-contract=off keeps a multiply and an add from being
+# fused into an FMA, which the x86-64 baseline never has (so it changes nothing there).
+set_source_files_properties(${MXKIT_CPU_KERNELS} PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math;-ffp-contract=off")

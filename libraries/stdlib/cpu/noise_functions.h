@@ -25,11 +25,13 @@ inline V2 scale(V2 a, float s) { return {a.x * s, a.y * s}; }
 inline V3 scale(V3 a, float s) { return {s * a.x, s * a.y, s * a.z}; }
 
 // floor() as a lattice index. Out-of-range coordinates (beyond +-2^31) saturate instead of being undefined.
+// Written with selects, not branches, so that a loop over lanes calling it vectorises (eval/simd.h).
 inline int lattice(float x) {
-    float f = std::floor(x);
-    if (!(f > -2147483648.0f)) return INT32_MIN;  // also catches NaN
-    if (f >= 2147483648.0f) return INT32_MAX;
-    return static_cast<int>(f);
+    const float f = std::floor(x);
+    const bool low = !(f > -2147483648.0f);  // also NaN
+    const bool high = f >= 2147483648.0f;
+    const int i = static_cast<int>(low || high ? 0.0f : f);
+    return low ? INT32_MIN : (high ? INT32_MAX : i);
 }
 
 inline u32 rotl(u32 x, int k) { return (x << k) | (x >> (32 - k)); }
@@ -139,19 +141,19 @@ inline float perlin(V3 p) {
     return kScale3d * r;
 }
 
-// Vector Perlin noise: the same lattice hash, one byte of it per channel.
+// Vector Perlin noise: the same lattice hash, one byte of it per channel. (The channels are written out
+// rather than looped over, so that a loop over lanes around it stays one loop and vectorises.)
 inline V3 perlinVec(V2 p) {
     int X = lattice(p.x), Y = lattice(p.y);
     float fx = p.x - static_cast<float>(X), fy = p.y - static_cast<float>(Y);
     const u32 h[4] = {hash(X, Y), hash(X + 1, Y), hash(X, Y + 1), hash(X + 1, Y + 1)};
     float u = fade(fx), v = fade(fy);
-    float out[3];
-    for (int c = 0; c < 3; ++c) {
-        out[c] = kScale2d * bilerp(gradient(channelByte(h[0], c), fx, fy), gradient(channelByte(h[1], c), fx - 1.0f, fy),
-                                   gradient(channelByte(h[2], c), fx, fy - 1.0f),
-                                   gradient(channelByte(h[3], c), fx - 1.0f, fy - 1.0f), u, v);
-    }
-    return {out[0], out[1], out[2]};
+    auto channel = [&](int c) {
+        return kScale2d * bilerp(gradient(channelByte(h[0], c), fx, fy), gradient(channelByte(h[1], c), fx - 1.0f, fy),
+                                 gradient(channelByte(h[2], c), fx, fy - 1.0f),
+                                 gradient(channelByte(h[3], c), fx - 1.0f, fy - 1.0f), u, v);
+    };
+    return {channel(0), channel(1), channel(2)};
 }
 
 inline V3 perlinVec(V3 p) {
@@ -161,29 +163,31 @@ inline V3 perlinVec(V3 p) {
     const u32 h[8] = {hash(X, Y, Z),     hash(X + 1, Y, Z),     hash(X, Y + 1, Z),     hash(X + 1, Y + 1, Z),
                       hash(X, Y, Z + 1), hash(X + 1, Y, Z + 1), hash(X, Y + 1, Z + 1), hash(X + 1, Y + 1, Z + 1)};
     float u = fade(fx), v = fade(fy), w = fade(fz);
-    float out[3];
-    for (int c = 0; c < 3; ++c) {
-        out[c] = kScale3d * trilerp(gradient(channelByte(h[0], c), fx, fy, fz), gradient(channelByte(h[1], c), gx, fy, fz),
-                                    gradient(channelByte(h[2], c), fx, gy, fz), gradient(channelByte(h[3], c), gx, gy, fz),
-                                    gradient(channelByte(h[4], c), fx, fy, gz), gradient(channelByte(h[5], c), gx, fy, gz),
-                                    gradient(channelByte(h[6], c), fx, gy, gz), gradient(channelByte(h[7], c), gx, gy, gz),
-                                    u, v, w);
-    }
-    return {out[0], out[1], out[2]};
+    auto channel = [&](int c) {
+        return kScale3d * trilerp(gradient(channelByte(h[0], c), fx, fy, fz), gradient(channelByte(h[1], c), gx, fy, fz),
+                                  gradient(channelByte(h[2], c), fx, gy, fz), gradient(channelByte(h[3], c), gx, gy, fz),
+                                  gradient(channelByte(h[4], c), fx, fy, gz), gradient(channelByte(h[5], c), gx, fy, gz),
+                                  gradient(channelByte(h[6], c), fx, gy, gz), gradient(channelByte(h[7], c), gx, gy, gz),
+                                  u, v, w);
+    };
+    return {channel(0), channel(1), channel(2)};
 }
 
 // Fractal (fBm) sums of Perlin noise: `octaves` layers, each `lacunarity` times finer and `diminish` times
-// weaker than the previous one.
+// weaker than the previous one. fractalOctave is one layer, so that a loop over lanes can run the octaves
+// outside and the lanes inside with the same operations.
+template <class P, class S, class Noise>
+inline void fractalOctave(P& p, S& sum, float& amplitude, float lacunarity, float diminish, Noise noise) {
+    sum = add(sum, scale(noise(p), amplitude));
+    amplitude *= diminish;
+    p = scale(p, lacunarity);
+}
+
 template <class P, class Noise>
 inline auto fractalSum(P p, int octaves, float lacunarity, float diminish, Noise noise) {
     decltype(noise(p)) sum{};
     float amplitude = 1.0f;
-    for (int i = 0; i < octaves; ++i) {
-        auto n = noise(p);
-        sum = add(sum, scale(n, amplitude));
-        amplitude *= diminish;
-        p = scale(p, lacunarity);
-    }
+    for (int i = 0; i < octaves; ++i) fractalOctave(p, sum, amplitude, lacunarity, diminish, noise);
     return sum;
 }
 
@@ -225,77 +229,107 @@ struct WorleyResult {
     float nearest[3];  // the nearest feature point, absolute (2D uses x, y)
 };
 
+// Inserts d into the sorted dist; isNearest when it became the first. Selects instead of branches (as
+// lattice()), with the outcome of the if/else-if chain it stands for: d < dist[0] shifts all three, else
+// d < dist[1] shifts two, else d < dist[2] replaces the last (a NaN changes nothing).
 inline void keepSmallest(float d, float (&dist)[3], bool& isNearest) {
-    isNearest = false;
-    if (d < dist[0]) {
-        dist[2] = dist[1];
-        dist[1] = dist[0];
-        dist[0] = d;
-        isNearest = true;
-    } else if (d < dist[1]) {
-        dist[2] = dist[1];
-        dist[1] = d;
-    } else if (d < dist[2]) {
-        dist[2] = d;
-    }
+    const bool first = d < dist[0], second = d < dist[1], third = d < dist[2];
+    const float d0 = dist[0], d1 = dist[1], d2 = dist[2];
+    dist[2] = first || second ? d1 : (third ? d : d2);
+    dist[1] = first ? d0 : (second ? d : d1);
+    dist[0] = first ? d : d0;
+    isNearest = first;
 }
 
-inline WorleyResult worley(V2 p, float jitter, Metric metric) {
-    int X = lattice(p.x), Y = lattice(p.y);
-    V2 local{p.x - static_cast<float>(X), p.y - static_cast<float>(Y)};
-    WorleyResult r{{1e6f, 1e6f, 1e6f}, {0.0f, 0.0f, 0.0f}};
-    V2 minOffset{0.0f, 0.0f};
-    for (int x = -1; x <= 1; ++x) {
-        for (int y = -1; y <= 1; ++y) {
-            V3 rnd = cell3(x + X, y + Y);
-            V2 feature{static_cast<float>(x) + ((rnd.x - 0.5f) * jitter + 0.5f),
-                       static_cast<float>(y) + ((rnd.y - 0.5f) * jitter + 0.5f)};
-            V2 d{feature.x - local.x, feature.y - local.y};
-            float dist;
-            if (metric == Metric::Manhattan) dist = std::fabs(d.x) + std::fabs(d.y);
-            else if (metric == Metric::Chebyshev) dist = std::fmax(std::fabs(d.x), std::fabs(d.y));
-            else dist = d.x * d.x + d.y * d.y;
-            bool nearest;
-            keepSmallest(dist, r.dist, nearest);
-            if (nearest) minOffset = d;
-        }
-    }
+inline float distance(V2 d, Metric metric) {
+    if (metric == Metric::Manhattan) return std::fabs(d.x) + std::fabs(d.y);
+    if (metric == Metric::Chebyshev) return std::fmax(std::fabs(d.x), std::fabs(d.y));
+    return d.x * d.x + d.y * d.y;
+}
+inline float distance(V3 d, Metric metric) {
+    if (metric == Metric::Manhattan) return std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+    if (metric == Metric::Chebyshev) return std::fmax(std::fmax(std::fabs(d.x), std::fabs(d.y)), std::fabs(d.z));
+    return d.x * d.x + d.y * d.y + d.z * d.z;
+}
+
+inline V2 select(bool c, V2 a, V2 b) { return {c ? a.x : b.x, c ? a.y : b.y}; }
+inline V3 select(bool c, V3 a, V3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
+
+// The point's cell and its position inside it, as worley() sees them.
+struct WorleyCell2 {
+    int X, Y;
+    V2 local;
+};
+struct WorleyCell3 {
+    int X, Y, Z;
+    V3 local;
+};
+inline WorleyCell2 worleyCell(V2 p) {
+    const int X = lattice(p.x), Y = lattice(p.y);
+    return {X, Y, {p.x - static_cast<float>(X), p.y - static_cast<float>(Y)}};
+}
+inline WorleyCell3 worleyCell(V3 p) {
+    const int X = lattice(p.x), Y = lattice(p.y), Z = lattice(p.z);
+    return {X, Y, Z, {p.x - static_cast<float>(X), p.y - static_cast<float>(Y), p.z - static_cast<float>(Z)}};
+}
+
+// One neighbour (x, y) / (x, y, z), each in -1..1, of worley()'s search: its feature point's distance kept
+// in `dist`, its offset in `minOffset` when it is the nearest so far. A loop over lanes can run the
+// neighbours outside and the lanes inside with the same operations.
+inline void worleyNeighbour(const WorleyCell2& cell, int x, int y, float jitter, Metric metric, float (&dist)[3],
+                            V2& minOffset) {
+    V3 rnd = cell3(x + cell.X, y + cell.Y);
+    V2 feature{static_cast<float>(x) + ((rnd.x - 0.5f) * jitter + 0.5f), static_cast<float>(y) + ((rnd.y - 0.5f) * jitter + 0.5f)};
+    V2 d{feature.x - cell.local.x, feature.y - cell.local.y};
+    bool nearest;
+    keepSmallest(distance(d, metric), dist, nearest);
+    minOffset = select(nearest, d, minOffset);
+}
+inline void worleyNeighbour(const WorleyCell3& cell, int x, int y, int z, float jitter, Metric metric, float (&dist)[3],
+                            V3& minOffset) {
+    V3 rnd = cell3(x + cell.X, y + cell.Y, z + cell.Z);
+    V3 feature{static_cast<float>(x) + ((rnd.x - 0.5f) * jitter + 0.5f), static_cast<float>(y) + ((rnd.y - 0.5f) * jitter + 0.5f),
+               static_cast<float>(z) + ((rnd.z - 0.5f) * jitter + 0.5f)};
+    V3 d{feature.x - cell.local.x, feature.y - cell.local.y, feature.z - cell.local.z};
+    bool nearest;
+    keepSmallest(distance(d, metric), dist, nearest);
+    minOffset = select(nearest, d, minOffset);
+}
+
+// The search's result: Euclidean distances are square roots of what was compared; the nearest feature point
+// absolute.
+inline WorleyResult worleyFinish(const float (&dist)[3], V2 minOffset, V2 p, Metric metric) {
+    WorleyResult r{{dist[0], dist[1], dist[2]}, {minOffset.x + p.x, minOffset.y + p.y, 0.0f}};
     if (metric == Metric::Euclidean)
         for (float& d : r.dist) d = std::sqrt(d);
-    r.nearest[0] = minOffset.x + p.x;
-    r.nearest[1] = minOffset.y + p.y;
     return r;
+}
+inline WorleyResult worleyFinish(const float (&dist)[3], V3 minOffset, V3 p, Metric metric) {
+    WorleyResult r{{dist[0], dist[1], dist[2]}, {minOffset.x + p.x, minOffset.y + p.y, minOffset.z + p.z}};
+    if (metric == Metric::Euclidean)
+        for (float& d : r.dist) d = std::sqrt(d);
+    return r;
+}
+
+inline constexpr float kWorleyFar = 1e6f;  // the distances before any neighbour is seen
+
+inline WorleyResult worley(V2 p, float jitter, Metric metric) {
+    const WorleyCell2 cell = worleyCell(p);
+    float dist[3] = {kWorleyFar, kWorleyFar, kWorleyFar};
+    V2 minOffset{0.0f, 0.0f};
+    for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y) worleyNeighbour(cell, x, y, jitter, metric, dist, minOffset);
+    return worleyFinish(dist, minOffset, p, metric);
 }
 
 inline WorleyResult worley(V3 p, float jitter, Metric metric) {
-    int X = lattice(p.x), Y = lattice(p.y), Z = lattice(p.z);
-    V3 local{p.x - static_cast<float>(X), p.y - static_cast<float>(Y), p.z - static_cast<float>(Z)};
-    WorleyResult r{{1e6f, 1e6f, 1e6f}, {0.0f, 0.0f, 0.0f}};
+    const WorleyCell3 cell = worleyCell(p);
+    float dist[3] = {kWorleyFar, kWorleyFar, kWorleyFar};
     V3 minOffset{0.0f, 0.0f, 0.0f};
-    for (int x = -1; x <= 1; ++x) {
-        for (int y = -1; y <= 1; ++y) {
-            for (int z = -1; z <= 1; ++z) {
-                V3 rnd = cell3(x + X, y + Y, z + Z);
-                V3 feature{static_cast<float>(x) + ((rnd.x - 0.5f) * jitter + 0.5f),
-                           static_cast<float>(y) + ((rnd.y - 0.5f) * jitter + 0.5f),
-                           static_cast<float>(z) + ((rnd.z - 0.5f) * jitter + 0.5f)};
-                V3 d{feature.x - local.x, feature.y - local.y, feature.z - local.z};
-                float dist;
-                if (metric == Metric::Manhattan) dist = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
-                else if (metric == Metric::Chebyshev) dist = std::fmax(std::fmax(std::fabs(d.x), std::fabs(d.y)), std::fabs(d.z));
-                else dist = d.x * d.x + d.y * d.y + d.z * d.z;
-                bool nearest;
-                keepSmallest(dist, r.dist, nearest);
-                if (nearest) minOffset = d;
-            }
-        }
-    }
-    if (metric == Metric::Euclidean)
-        for (float& d : r.dist) d = std::sqrt(d);
-    r.nearest[0] = minOffset.x + p.x;
-    r.nearest[1] = minOffset.y + p.y;
-    r.nearest[2] = minOffset.z + p.z;
-    return r;
+    for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y)
+            for (int z = -1; z <= 1; ++z) worleyNeighbour(cell, x, y, z, jitter, metric, dist, minOffset);
+    return worleyFinish(dist, minOffset, p, metric);
 }
 
 }  // namespace mxkit::stdlib::noise

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <type_traits>
 
 #include "mxkit/eval/kernel.h"
+#include "mxkit/eval/simd.h"
 #include "noise_functions.h"
 
 namespace mxkit::stdlib {
@@ -36,89 +38,211 @@ constexpr V3 kFractalW3{19.0f, 193.0f, 17.0f};
 inline V2 offset(V2 p, V2 o) { return {p.x + o.x, p.y + o.y}; }
 inline V3 offset(V3 p, V3 o) { return {p.x + o.x, p.y + o.y, p.z + o.z}; }
 
-// Unscaled noise value of every output component at one point, the shape of the result following the
-// official per-type functions: 1 = scalar noise, 2 = the first two channels of the vector noise, 3 = vector
-// noise, 4 = vector noise plus the scalar noise at an offset point.
-template <class P>
-inline void perlinComponents(P p, int comps, P wOffset, float (&out)[4]) {
-    if (comps == 1) {
-        out[0] = perlin(p);
-        return;
+// Points of a batch as D arrays of lanes (a port's components, or a kernel's own working copy).
+template <int D>
+struct Lanes;
+template <>
+struct Lanes<2> {
+    using Point = V2;
+    float c[2][kBatchSize];
+    V2 at(int i) const { return {c[0][i], c[1][i]}; }
+    void set(int i, V2 p) {
+        c[0][i] = p.x;
+        c[1][i] = p.y;
     }
-    V3 v = perlinVec(p);
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-    if (comps == 4) out[3] = perlin(offset(p, wOffset));
+};
+template <>
+struct Lanes<3> {
+    using Point = V3;
+    float c[3][kBatchSize];
+    V3 at(int i) const { return {c[0][i], c[1][i], c[2][i]}; }
+    void set(int i, V3 p) {
+        c[0][i] = p.x;
+        c[1][i] = p.y;
+        c[2][i] = p.z;
+    }
+};
+
+template <int D>
+inline typename Lanes<D>::Point pointOf(const InPort& p, int lane) {
+    if constexpr (D == 2) return point2(p, lane);
+    else return point3(p, lane);
 }
 
-// Fractal sums with the same per-type shapes, except that the 2-component result is the scalar sum at the
-// point and at an offset point (not two channels of the vector sum).
-template <class P>
-inline void fractalComponents(P p, int comps, int octaves, float lac, float dim, P wOffset, float (&out)[4]) {
-    auto scalar = [](P q) { return perlin(q); };
-    auto vector = [](P q) { return perlinVec(q); };
-    if (comps == 1 || comps == 2) {
-        out[0] = fractalSum(p, octaves, lac, dim, scalar);
-        if (comps == 2) out[1] = fractalSum(offset(p, wOffset), octaves, lac, dim, scalar);
-        return;
-    }
-    V3 v = fractalSum(p, octaves, lac, dim, vector);
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-    if (comps == 4) out[3] = fractalSum(offset(p, wOffset), octaves, lac, dim, scalar);
-}
+// The lane loops below are each one loop over lanes around a function of noise_functions.h, run through
+// eval::simd::dispatch so that it vectorises for the processor's widest vectors. Where a noise loops
+// (octaves, Worley's neighbours) that loop runs outside and the lanes inside, every lane doing the scalar
+// function's operations in its order, so the values are those of the scalar functions.
 
-// Inputs: amplitude, pivot, texcoord|position.
-template <class P, P (*Point)(const InPort&, int)>
-void runNoise(const KernelCall& call, P wOffset) {
+// Inputs: amplitude, pivot, texcoord|position. The shape of the result follows the official per-type
+// functions: 1 component = scalar noise, 2 = the first two channels of the vector noise, 3 = vector noise,
+// 4 = vector noise plus the scalar noise at an offset point.
+template <int D>
+void runNoise(const KernelCall& call, typename Lanes<D>::Point wOffset) {
     const InPort& amplitude = call.in(0);
     const InPort& pivot = call.in(1);
     const InPort& where = call.in(2);
     const eval::OutPort& out = call.out();
     const int comps = out.components;
-    for (int i = 0; i < call.count; ++i) {
-        float v[4];
-        perlinComponents(Point(where, i), comps, wOffset, v);
-        for (int c = 0; c < comps; ++c) out.data[c * kBatchSize + i] = v[c] * broadcast(amplitude, c, i) + pivot.at(0, i);
-    }
+    const int n = call.count;
+    eval::simd::dispatch([&] {
+        float v[4][kBatchSize];
+        if (comps == 1) {
+            for (int i = 0; i < n; ++i) v[0][i] = perlin(pointOf<D>(where, i));
+        } else {
+            for (int i = 0; i < n; ++i) {
+                const V3 r = perlinVec(pointOf<D>(where, i));
+                v[0][i] = r.x;
+                v[1][i] = r.y;
+                v[2][i] = r.z;
+            }
+            if (comps == 4)
+                for (int i = 0; i < n; ++i) v[3][i] = perlin(offset(pointOf<D>(where, i), wOffset));
+        }
+        const float* piv = pivot.component(0);
+        for (int c = 0; c < comps; ++c) {
+            const float* amp = amplitude.component(amplitude.components == 1 ? 0 : c);
+            float* o = out.component(c);
+            for (int i = 0; i < n; ++i) o[i] = v[c][i] * amp[i] + piv[i];
+        }
+    });
 }
 
-void noise2d(const KernelCall& call) { runNoise<V2, point2>(call, kNoiseW2); }
-void noise3d(const KernelCall& call) { runNoise<V3, point3>(call, kNoiseW3); }
+void noise2d(const KernelCall& call) { runNoise<2>(call, kNoiseW2); }
+void noise3d(const KernelCall& call) { runNoise<3>(call, kNoiseW3); }
 
-// Inputs: amplitude, octaves, lacunarity, diminish, texcoord|position.
-template <class P, P (*Point)(const InPort&, int)>
-void runFractal(const KernelCall& call, P wOffset) {
+// fractalSum for every lane of `p` (which it moves), `Values` components of `noise` summed into `sum`.
+// Lanes may differ in octaves: a lane past its count keeps its sum.
+template <int D, int Values, class Noise>
+inline void fractalLanes(Lanes<D>& p, const int* octaves, const float* lacunarity, const float* diminish, int n,
+                         Noise noise, float (&sum)[Values][kBatchSize]) {
+    using Value = std::conditional_t<Values == 1, float, V3>;
+    int most = 0;
+    float amplitude[kBatchSize];
+    for (int i = 0; i < n; ++i) {
+        most = std::max(most, octaves[i]);
+        amplitude[i] = 1.0f;
+        for (int k = 0; k < Values; ++k) sum[k][i] = 0.0f;
+    }
+    for (int octave = 0; octave < most; ++octave)
+        for (int i = 0; i < n; ++i) {
+            auto q = p.at(i);
+            Value s;
+            if constexpr (Values == 1) s = sum[0][i];
+            else s = V3{sum[0][i], sum[1][i], sum[2][i]};
+            float a = amplitude[i];
+            fractalOctave(q, s, a, lacunarity[i], diminish[i], noise);
+            const bool on = octave < octaves[i];
+            if constexpr (Values == 1) {
+                sum[0][i] = on ? s : sum[0][i];
+            } else {
+                sum[0][i] = on ? s.x : sum[0][i];
+                sum[1][i] = on ? s.y : sum[1][i];
+                sum[2][i] = on ? s.z : sum[2][i];
+            }
+            amplitude[i] = a;
+            p.set(i, q);
+        }
+}
+
+// Inputs: amplitude, octaves, lacunarity, diminish, texcoord|position. The per-type shapes of runNoise,
+// except that the 2-component result is the scalar sum at the point and at an offset point (not two channels
+// of the vector sum).
+template <int D>
+void runFractal(const KernelCall& call, typename Lanes<D>::Point wOffset) {
     const InPort& amplitude = call.in(0);
-    const InPort& octaves = call.in(1);
-    const InPort& lacunarity = call.in(2);
-    const InPort& diminish = call.in(3);
+    const InPort& octavesIn = call.in(1);
+    const float* lacunarity = call.in(2).component(0);
+    const float* diminish = call.in(3).component(0);
     const InPort& where = call.in(4);
     const eval::OutPort& out = call.out();
     const int comps = out.components;
-    for (int i = 0; i < call.count; ++i) {
-        float v[4];
-        fractalComponents(Point(where, i), comps, asInt(octaves.at(0, i)), lacunarity.at(0, i), diminish.at(0, i), wOffset, v);
-        for (int c = 0; c < comps; ++c) out.data[c * kBatchSize + i] = v[c] * broadcast(amplitude, c, i);
-    }
+    const int n = call.count;
+    auto scalar = [](typename Lanes<D>::Point q) { return perlin(q); };
+    auto vector = [](typename Lanes<D>::Point q) { return perlinVec(q); };
+    eval::simd::dispatch([&] {
+        int octaves[kBatchSize];
+        for (int i = 0; i < n; ++i) octaves[i] = asInt(octavesIn.at(0, i));
+        float v[4][kBatchSize];
+        Lanes<D> p;
+        auto start = [&](bool shifted) {
+            for (int i = 0; i < n; ++i) p.set(i, shifted ? offset(pointOf<D>(where, i), wOffset) : pointOf<D>(where, i));
+        };
+        auto sumInto = [&](float(&row)[kBatchSize]) {
+            float one[1][kBatchSize];
+            fractalLanes<D, 1>(p, octaves, lacunarity, diminish, n, scalar, one);
+            std::copy_n(one[0], n, row);
+        };
+        if (comps == 1 || comps == 2) {
+            start(false);
+            sumInto(v[0]);
+            if (comps == 2) {
+                start(true);
+                sumInto(v[1]);
+            }
+        } else {
+            float three[3][kBatchSize];
+            start(false);
+            fractalLanes<D, 3>(p, octaves, lacunarity, diminish, n, vector, three);
+            for (int k = 0; k < 3; ++k) std::copy_n(three[k], n, v[k]);
+            if (comps == 4) {
+                start(true);
+                sumInto(v[3]);
+            }
+        }
+        for (int c = 0; c < comps; ++c) {
+            const float* amp = amplitude.component(amplitude.components == 1 ? 0 : c);
+            float* o = out.component(c);
+            for (int i = 0; i < n; ++i) o[i] = v[c][i] * amp[i];
+        }
+    });
 }
 
-void fractal2d(const KernelCall& call) { runFractal<V2, point2>(call, kFractalW2); }
-void fractal3d(const KernelCall& call) { runFractal<V3, point3>(call, kFractalW3); }
+void fractal2d(const KernelCall& call) { runFractal<2>(call, kFractalW2); }
+void fractal3d(const KernelCall& call) { runFractal<3>(call, kFractalW3); }
 
 // Input: texcoord|position.
-void cellnoise2d(const KernelCall& call) {
+template <int D>
+void runCellnoise(const KernelCall& call) {
     const InPort& where = call.in(0);
     float* out = call.out().data;
-    for (int i = 0; i < call.count; ++i) out[i] = cell(point2(where, i));
+    const int n = call.count;
+    eval::simd::dispatch([&] {
+        for (int i = 0; i < n; ++i) out[i] = cell(pointOf<D>(where, i));
+    });
 }
 
-void cellnoise3d(const KernelCall& call) {
-    const InPort& where = call.in(0);
-    float* out = call.out().data;
-    for (int i = 0; i < call.count; ++i) out[i] = cell(point3(where, i));
+void cellnoise2d(const KernelCall& call) { runCellnoise<2>(call); }
+void cellnoise3d(const KernelCall& call) { runCellnoise<3>(call); }
+
+// Euclidean worley() for every lane: the neighbours outside, the lanes inside.
+template <int D>
+inline void worleyLanes(const InPort& where, const float* jitter, int n, WorleyResult* results) {
+    float dist[3][kBatchSize];
+    Lanes<D> minOffset;
+    for (int i = 0; i < n; ++i) {
+        for (int k = 0; k < 3; ++k) dist[k][i] = kWorleyFar;
+        minOffset.set(i, {});
+    }
+    auto visit = [&](auto... neighbour) {
+        for (int i = 0; i < n; ++i) {
+            float d[3] = {dist[0][i], dist[1][i], dist[2][i]};
+            auto m = minOffset.at(i);
+            worleyNeighbour(worleyCell(pointOf<D>(where, i)), neighbour..., jitter[i], Metric::Euclidean, d, m);
+            for (int k = 0; k < 3; ++k) dist[k][i] = d[k];
+            minOffset.set(i, m);
+        }
+    };
+    for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y) {
+            if constexpr (D == 2) visit(x, y);
+            else
+                for (int z = -1; z <= 1; ++z) visit(x, y, z);
+        }
+    for (int i = 0; i < n; ++i) {
+        const float d[3] = {dist[0][i], dist[1][i], dist[2][i]};
+        results[i] = worleyFinish(d, minOffset.at(i), pointOf<D>(where, i), Metric::Euclidean);
+    }
 }
 
 // Style 1 ("solid"): the cell value of the nearest feature point; otherwise the distances to the
@@ -138,20 +262,20 @@ inline void worleyWrite(const WorleyResult& r, bool solid, bool is3d, int comps,
 }
 
 // Inputs: texcoord|position, jitter, style. The nodes always use the Euclidean metric.
-template <class P, P (*Point)(const InPort&, int)>
-void runWorley(const KernelCall& call, bool is3d) {
+template <int D>
+void runWorley(const KernelCall& call) {
     const InPort& where = call.in(0);
-    const InPort& jitter = call.in(1);
+    const float* jitter = call.in(1).component(0);
     const InPort& style = call.in(2);
     const eval::OutPort& out = call.out();
-    for (int i = 0; i < call.count; ++i) {
-        WorleyResult r = worley(Point(where, i), jitter.at(0, i), Metric::Euclidean);
-        worleyWrite(r, asInt(style.at(0, i)) == 1, is3d, out.components, out.data, i);
-    }
+    const int n = call.count;
+    WorleyResult results[kBatchSize];
+    eval::simd::dispatch([&] { worleyLanes<D>(where, jitter, n, results); });
+    for (int i = 0; i < n; ++i) worleyWrite(results[i], asInt(style.at(0, i)) == 1, D == 3, out.components, out.data, i);
 }
 
-void worleynoise2d(const KernelCall& call) { runWorley<V2, point2>(call, false); }
-void worleynoise3d(const KernelCall& call) { runWorley<V3, point3>(call, true); }
+void worleynoise2d(const KernelCall& call) { runWorley<2>(call); }
+void worleynoise3d(const KernelCall& call) { runWorley<3>(call); }
 
 // The stdlib <range> node with gamma 1 and input range [0, 1]: remap to [low, high], optionally clamped.
 inline float rangeFromUnit(float v, float low, float high, bool doClamp) {
