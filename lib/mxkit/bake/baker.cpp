@@ -20,6 +20,7 @@
 #include "mxkit/flatten/filenames.h"
 #include "mxkit/flatten/inline_includes.h"
 #include "mxkit/flatten/unused_definitions.h"
+#include "mxkit/image/image_io.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/model/wording.h"
 #include "mxkit/semantics/connections.h"
@@ -405,6 +406,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         item.program = std::move(compiled.program);
     }
     if (result.status != BakeResult::Status::Ok) return result;
+    // Images will be written: the image plugin loads while the rest is set up and the first tiles render.
+    for (const Item& item : items)
+        if (item.program && !item.folded) image::loadInBackground();
     for (Item& item : items)
         if (item.sharesWith) {
             item.folded = items[*item.sharesWith].folded;

@@ -115,7 +115,7 @@ struct ImageWriter::State {
     bool outOfRange = false;
     std::filesystem::path file;
     image::WriteSpec out;
-    bool firstTileChecked = false;
+    bool started = false;  // the layout (tiled or strips) chosen
 };
 
 namespace {
@@ -147,21 +147,30 @@ bool ImageWriter::open(const std::filesystem::path& file, const ImageSpecificati
     out.channels = spec.channels;
     out.depth = pixelDepth(spec.depth);
     out.format = oiioFormatName(spec.format);
-    s.tiled = image::supportsTiles(out.format);
-    if (s.tiled) out.tileSize = spec.tileSize;
     if (!spec.colorspace.empty()) out.colorspace = spec.colorspace == "srgb_texture" ? "sRGB" : spec.colorspace;
     out.attributes.emplace_back("Software", "mxbake");
     if (spec.format == ImageFormat::Jpeg) out.attributes.emplace_back("Compression", "jpeg:95");
+    if (spec.format == ImageFormat::Png) {
+        // zlib's level 4 and every row filtered by its difference to the row above ("Up"): on baked
+        // 1024x1024 images a third of the CPU time of OpenImageIO's default (level 6, a filter chosen per
+        // row), which was as long as the whole render of a fractal-noise marble, for files 3% smaller
+        // (marble) to 30% larger (a painted ramp). docs/mxbake.md has the figures.
+        out.attributes.emplace_back("png:compressionLevel", "4");
+        out.attributes.emplace_back("png:filter", "32");
+    }
     s.file = file;
     s.out = std::move(out);
-    if (!s.tiled) s.strip.assign(static_cast<std::size_t>(spec.width) * spec.tileSize * spec.channels, 0.0f);
-    return openOutput(s, error);
+    // What the image plugin would refuse whatever the pixels, refused before any is rendered.
+    error = image::checkImageSize(spec.width, spec.height, spec.channels);
+    return error.empty();
 }
 
-// An integer-depth file is opened once its first tile is known to be representable: a file opened and
-// abandoned before any pixel makes libpng complain on stderr about an image with no data.
+// The file is opened with the first tile: what needs the image plugin then waits for a tile, so that the
+// rendering starts while the plugin loads (image::loadInBackground); and an integer-depth file is opened
+// only once that tile is known to be representable (a file opened and abandoned before any pixel makes
+// libpng complain on stderr about an image with no data).
 bool ImageWriter::openOutput(State& s, std::string& error) {
-    if (s.output || (isIntegerDepth(s.spec.depth) && !s.firstTileChecked)) return true;
+    if (s.output) return true;
     std::string why;
     s.output = image::openImageWriter(s.file, s.out, why);
     if (!s.output) error = "cannot open '" + s.file.string() + "' for writing: " + why;
@@ -171,6 +180,12 @@ bool ImageWriter::openOutput(State& s, std::string& error) {
 bool ImageWriter::write(const Tile& tile, std::string& error) {
     State& s = *state_;
     const int ts = s.spec.tileSize, ch = s.spec.channels;
+    if (!s.started) {
+        s.tiled = image::supportsTiles(s.out.format);
+        if (s.tiled) s.out.tileSize = ts;
+        else s.strip.assign(static_cast<std::size_t>(s.spec.width) * ts * ch, 0.0f);
+        s.started = true;
+    }
     std::vector<float> texels = tile.texels;
     if (s.spec.encode && ch >= 3) {
         // The transform works on component-major arrays: de-interleave the tile's colour channels.
@@ -196,9 +211,8 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
             s.outOfRange = true;
             return false;
         }
-        s.firstTileChecked = true;
-        if (!openOutput(s, error)) return false;
     }
+    if (!openOutput(s, error)) return false;
     if (s.tiled) {
         if (!s.output->writeTile(tile.x, tile.y, texels.data())) {
             error = "cannot write a tile: " + s.output->error();

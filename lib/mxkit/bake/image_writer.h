@@ -52,7 +52,8 @@ public:
     ImageWriter(const ImageWriter&) = delete;
     ImageWriter& operator=(const ImageWriter&) = delete;
 
-    // Opens `file` (a temporary name; the format comes from the specification, not the name).
+    // Prepares `file` (a temporary name; the format comes from the specification, not the name). The file
+    // itself is opened with the first tile (write), which reports the errors of opening it.
     bool open(const std::filesystem::path& file, const ImageSpecification& spec, std::string& error);
     // Tiles in index order (as renderTiles delivers them). An integer-depth image refuses a value it cannot
     // hold (outside [0, 1] once encoded, or not a number) rather than clip it: false, with outOfRange().

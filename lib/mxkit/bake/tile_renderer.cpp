@@ -123,25 +123,38 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
     }
 
     const eval::GeometryBatch batch = geometry.batch(grid, request.geometry);
+    // u depends only on a sample's column (texel x, sample x), v only on its row: each worked out once per
+    // tile by samplePoint, so every point is the one it gives.
+    const int n = request.samples;
+    std::vector<float> us(static_cast<std::size_t>(tile.width * n)), vs(static_cast<std::size_t>(tile.height * n));
+    float unused;
+    for (int tx = 0; tx < tile.width; ++tx)
+        for (int sx = 0; sx < n; ++sx) samplePoint(request, tile.x + tx, tile.y, sx, 0, us[static_cast<std::size_t>(tx * n + sx)], unused);
+    for (int ty = 0; ty < tile.height; ++ty)
+        for (int sy = 0; sy < n; ++sy) samplePoint(request, tile.x, tile.y + ty, 0, sy, unused, vs[static_cast<std::size_t>(ty * n + sy)]);
+
+    // Sample points in a fixed order (texel row-major, then samples row-major), in batches of kBatchSize;
+    // (tx, ty, s) is the point's texel and sample, stepped along.
     const long total = static_cast<long>(tile.width) * tile.height * perTexel;
-    // Sample points in a fixed order (texel row-major, then samples row-major), in batches of kBatchSize.
+    int tx = 0, ty = 0, s = 0;
+    auto step = [&] {
+        if (++s < perTexel) return;
+        s = 0;
+        if (++tx < tile.width) return;
+        tx = 0;
+        ++ty;
+    };
+    int texelOf[eval::kBatchSize];
     for (long first = 0; first < total; first += eval::kBatchSize) {
         const int count = static_cast<int>(std::min<long>(eval::kBatchSize, total - first));
-        for (int lane = 0; lane < count; ++lane) {
-            const long p = first + lane;
-            const long texel = p / perTexel;
-            const int s = static_cast<int>(p % perTexel);
-            const int tx = static_cast<int>(texel % tile.width), ty = static_cast<int>(texel / tile.width);
-            float u, v;
-            samplePoint(request, tile.x + tx, tile.y + ty, s % request.samples, s / request.samples, u, v);
-            geometry.set(request, lane, u, v);
+        for (int lane = 0; lane < count; ++lane, step()) {
+            geometry.set(request, lane, us[static_cast<std::size_t>(tx * n + s % n)], vs[static_cast<std::size_t>(ty * n + s / n)]);
+            texelOf[lane] = ty * grid.tileSize + tx;
         }
         runtime.run(batch, count);
         const float* out = runtime.output(request.output);
         for (int lane = 0; lane < count; ++lane) {
-            const long texel = (first + lane) / perTexel;
-            const int tx = static_cast<int>(texel % tile.width), ty = static_cast<int>(texel / tile.width);
-            float* dst = &tile.texels[(static_cast<std::size_t>(ty) * grid.tileSize + tx) * components];
+            float* dst = &tile.texels[static_cast<std::size_t>(texelOf[lane]) * components];
             for (int c = 0; c < components; ++c) dst[c] += out[c * eval::kBatchSize + lane];
         }
     }

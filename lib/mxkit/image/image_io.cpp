@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 #include <mutex>
 #include <random>
+#include <thread>
 #include <unistd.h>
 
 namespace mxkit::image {
@@ -23,10 +24,16 @@ std::filesystem::path pluginPath() {
     return "libmxkit_oiio.so";
 }
 
+// Never destroyed: a load in progress at exit (loadInBackground) still writes it.
+Loaded& loadState() {
+    static Loaded* state = new Loaded;
+    return *state;
+}
+
 const Loaded& loaded() {
-    static Loaded result;
     static std::once_flag once;
-    std::call_once(once, [] {
+    Loaded& result = loadState();
+    std::call_once(once, [&result] {
         std::filesystem::path path = pluginPath();
         void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
@@ -45,7 +52,26 @@ const Loaded& loaded() {
     return result;
 }
 
+std::thread*& backgroundLoader() {
+    static std::thread* loader = nullptr;
+    return loader;
+}
+
+// Registered with atexit once the loader thread runs: exit() then waits for it, so that no static object is
+// destroyed under a library still being initialised.
+void joinBackgroundLoader() {
+    if (std::thread* t = backgroundLoader(); t && t->joinable()) t->join();
+}
+
 }  // namespace
+
+void loadInBackground() {
+    static std::once_flag started;
+    std::call_once(started, [] {
+        backgroundLoader() = new std::thread([] { loaded(); });
+        std::atexit(joinBackgroundLoader);
+    });
+}
 
 bool available(std::string* why) {
     const Loaded& l = loaded();

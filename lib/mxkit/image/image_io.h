@@ -16,6 +16,12 @@
 
 namespace mxkit::image {
 
+// Starts loading the plugin on a thread of its own and returns at once, so that the dynamic loader's work
+// (binding OpenImageIO's libraries: ~0.2 s of CPU on the build machines) overlaps the caller's instead of
+// delaying its first image; every function below waits for the load to finish. A process that calls this
+// waits for the load before it exits, if it has not finished by then. Later calls do nothing.
+void loadInBackground();
+
 // The largest image mxkit reads or writes, checked before any pixel memory is taken (a file's header can
 // claim any size): 16384 x 16384 texels, no side over 65536, and at most 4 Gi floats of pixel data.
 inline constexpr std::int64_t kMaxImageTexels = std::int64_t(16384) * 16384;
