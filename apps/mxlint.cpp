@@ -18,6 +18,7 @@
 #include "mxkit/lint/package.h"
 #include "mxkit/lint/project.h"
 #include "mxkit/lint/report.h"
+#include "mxkit/lsp/server.h"
 
 namespace fs = std::filesystem;
 using namespace mxkit;
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
     std::string format = "text", outputFile, configFile, explain, baselineFile, writeBaselineFile, threadsText = "0";
     bool quiet = false, verbose = false, noColor = false, noDefaultLibraries = false, printSearchPath = false;
     bool statistics = false, noConfig = false, listRulesFlag = false, warningsAsErrors = false, fix = false, diff = false;
-    bool noIgnore = false;
+    bool noIgnore = false, lsp = false;
     app.add_option("PATH", inputs, "Files and folders to lint (folders are searched recursively for *.mtlx)");
     app.add_option("--format", format, "Report format: text, json, sarif, github, gitlab (Code Quality), junit "
                                        "(markdown: with --list-rules)")
@@ -125,6 +126,8 @@ int main(int argc, char** argv) {
     app.add_option("--write-baseline", writeBaselineFile, "Record the current findings in FILE and exit 0")->type_name("FILE");
     app.add_flag("--fix", fix, "Apply the safe fixes in place (renames of misnamed definitions, with their references; a legacy document rewritten as 1.39), then report what remains");
     app.add_flag("--diff", diff, "Print what --fix would change, as a unified diff, and write nothing (exit 1 when there is a change)");
+    app.add_flag("--lsp", lsp, "Serve the Language Server Protocol on stdin/stdout for an editor: diagnostics as you type, "
+                               "quick fixes, hover, go to definition (docs/editors.md); the lint flags (--select, --config, --library, ...) apply");
     app.add_flag("--warnings-as-errors", warningsAsErrors, "Treat warning-level findings as errors");
     app.add_option("--threads", threadsText, "Lint N files at once (default 0: one per core); the report is the same")->type_name("N");
     app.add_flag("-q,--quiet", quiet, "Print nothing but error-level findings");
@@ -190,6 +193,11 @@ int main(int argc, char** argv) {
         fmt::print("(the directory of the referencing document)\n");
         for (const SearchPathEntry& e : searchPath.entries()) fmt::print("{}\t{}\n", e.directory.string(), e.origin);
         return cli::kExitOk;
+    }
+    if (lsp) {
+        if (!inputs.empty()) return usageError("--lsp takes no PATH: the editor sends the documents");
+        if (!cli::librariesFound("mxlint", !noDefaultLibraries)) return cli::kExitUsage;
+        return lsp::runLanguageServer({options, excludes});
     }
     if (inputs.empty()) return usageError("no PATH given");
     if (!cli::librariesFound("mxlint", !noDefaultLibraries)) return cli::kExitUsage;

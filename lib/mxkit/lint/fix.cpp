@@ -46,7 +46,8 @@ Diagnostic fixError(const char* code, std::string message) {
     return d;
 }
 
-std::optional<std::string> readText(const fs::path& file) {
+std::optional<std::string> readText(const fs::path& file, const FixOptions& options) {
+    if (auto open = options.texts.find(file); open != options.texts.end()) return open->second;
     std::ifstream in(file, std::ios::binary);
     if (!in) return std::nullopt;
     std::stringstream s;
@@ -163,7 +164,9 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
         // Names already taken in the scope: a rename onto one would make a duplicate definition.
         std::set<std::string> taken;
         for (const fs::path& file : scope.files) {
-            ReadResult read = readDocumentFromFile(file);
+            auto open = options.texts.find(file);
+            ReadResult read = open != options.texts.end() ? readDocumentFromString(open->second, file.string())
+                                                          : readDocumentFromFile(file);
             if (!read.document) continue;
             for (const Element* e : read.document->root.childElements())
                 if (!e->name().empty()) taken.insert(std::string(e->name()));
@@ -192,7 +195,7 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
         std::vector<std::string> unseen;
         std::vector<std::optional<std::string>> texts;
         for (const fs::path& file : scope.files) {
-            texts.push_back(readText(file));
+            texts.push_back(readText(file, options));
             if (!texts.back()) unseen.push_back(displayPath(file.string()));
         }
         for (const fs::path& folder : options.unseen) unseen.push_back(displayPath(folder.string()) + "/");
@@ -238,7 +241,7 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
         fs::path file = canonicalPath(f.diagnostic.location.path());
         if (!upgradeSeen.insert(file).second) continue;
         auto edited = edits.find(file);
-        std::optional<std::string> text = edited != edits.end() ? edited->second.after : readText(file);
+        std::optional<std::string> text = edited != edits.end() ? edited->second.after : readText(file, options);
         if (!text) {
             result.errors.push_back(fixError("fix/unreadable", fmt::format("cannot read '{}' to upgrade it", file.string())));
             continue;
@@ -285,20 +288,20 @@ FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& opt
     return result;
 }
 
+std::vector<std::string_view> linesOf(std::string_view text) {
+    std::vector<std::string_view> out;
+    while (!text.empty()) {
+        std::size_t end = text.find('\n');
+        std::size_t take = end == std::string_view::npos ? text.size() : end + 1;
+        out.push_back(text.substr(0, take));
+        text.remove_prefix(take);
+    }
+    return out;
+}
+
 std::string unifiedDiff(const std::string& before, const std::string& after, const std::string& label) {
     if (before == after) return {};
-    auto lines = [](const std::string& text) {
-        std::vector<std::string_view> out;
-        std::string_view rest(text);
-        while (!rest.empty()) {
-            std::size_t end = rest.find('\n');
-            std::size_t take = end == std::string_view::npos ? rest.size() : end + 1;
-            out.push_back(rest.substr(0, take));
-            rest.remove_prefix(take);
-        }
-        return out;
-    };
-    std::vector<std::string_view> a = lines(before), b = lines(after);
+    std::vector<std::string_view> a = linesOf(before), b = linesOf(after);
     // The common head and tail cost nothing; the middle is matched by longest common subsequence when it
     // is small enough for the table, else it is shown as replaced whole.
     std::size_t head = 0;

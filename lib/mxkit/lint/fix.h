@@ -9,7 +9,9 @@
 // and written atomically. docs/lint.md.
 
 #include <filesystem>
+#include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mxkit/lint/context.h"
@@ -36,12 +38,18 @@ struct FixOptions {
     // folder only (the file alone outside a library).
     std::vector<std::filesystem::path> documents;
     std::vector<std::filesystem::path> unseen;  // folders that could not be searched for documents
+    // Files whose text is not the one on disk (an editor's unsaved buffers, mxlint --lsp), by canonical
+    // path: the fixes read and change these texts instead.
+    std::map<std::filesystem::path, std::string> texts;
 };
 
 // Besides the renames, a file with a spec/legacy-version finding is rewritten as the 1.39 document it
 // upgrades to (io/upgrade.h): the model written back, so its comments and the order of the elements
 // that survive the upgrade are kept, though its layout becomes the writer's.
 FixResult applyFixes(const std::vector<Finding>& findings, const FixOptions& options = {});
+
+// The lines of a text, each with its '\n' (the last one without, when the text does not end in one).
+std::vector<std::string_view> linesOf(std::string_view text);
 
 // A unified diff (3 lines of context) from `before` to `after`, with `label` in its ---/+++ lines; empty
 // when the texts are the same.

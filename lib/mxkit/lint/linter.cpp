@@ -444,6 +444,18 @@ Linter::FileSetup Linter::setUp(const fs::path& file) {
     return setup;
 }
 
+Linter::FileSetting Linter::settingFor(const fs::path& file) {
+    FileSetup setup = setUp(file);
+    FileSetting setting;
+    if (setup.fatal) {
+        setting.fatal = std::move(setup.fatal);
+        return setting;
+    }
+    setting.libraries = setup.libraries;
+    setting.searchPath = searchPathFor(setup.config.config ? &*setup.config.config : nullptr);
+    return setting;
+}
+
 FileLint Linter::lintFile(const fs::path& file) { return lint(file, nullptr); }
 
 FileLint Linter::lintText(const fs::path& file, std::string_view text) { return lint(file, &text); }

@@ -61,6 +61,15 @@ public:
     FileLint lintPackage(const std::filesystem::path& folder);
     // The configuration for a path (null with --no-config or none found), or the error reading it.
     ConfigResult configFor(const std::filesystem::path& path);
+    // What a file is checked against, for a tool that answers questions about it as the lint sees it (the
+    // language server's hover and go-to-definition): its library set and its search path. With a bad
+    // configuration, `fatal` as lintFile gives it, and no set.
+    struct FileSetting {
+        const LibrarySet* libraries = nullptr;
+        SearchPath searchPath;
+        std::optional<Diagnostic> fatal;
+    };
+    FileSetting settingFor(const std::filesystem::path& file);
 
 private:
     struct LibraryKey {

@@ -120,8 +120,8 @@ std::optional<fs::path> gitTopLevel(const fs::path& folder) {
     return std::nullopt;
 }
 
-ProjectRoot findProjectRoot(const std::optional<fs::path>& configFile, bool useConfig) {
-    fs::path cwd = workingFolder();
+ProjectRoot findProjectRoot(const std::optional<fs::path>& configFile, bool useConfig, const fs::path& from) {
+    fs::path cwd = from.empty() ? workingFolder() : absoluteNormal(from, workingFolder());
     if (useConfig) {
         std::optional<fs::path> config = configFile ? configFile : findConfig(cwd);
         if (config) return {absoluteNormal(*config, cwd).parent_path(), kConfigFileName};

@@ -24,8 +24,10 @@ struct ProjectRoot {
 
 // The folder of the .mxlint.json that configures the working folder (or of `configFile`, --config), else
 // the top of the git work tree holding the working folder, else the working folder. Without `useConfig`
-// (--no-config) configuration files are not looked for.
-ProjectRoot findProjectRoot(const std::optional<std::filesystem::path>& configFile, bool useConfig);
+// (--no-config) configuration files are not looked for. `from`, when given, stands for the working folder
+// (the language server's workspace folder).
+ProjectRoot findProjectRoot(const std::optional<std::filesystem::path>& configFile, bool useConfig,
+                            const std::filesystem::path& from = {});
 
 // The top of the git work tree holding `folder` (the nearest folder above it with a .git entry), if any.
 std::optional<std::filesystem::path> gitTopLevel(const std::filesystem::path& folder);

@@ -103,7 +103,11 @@ std::string percentEncoded(std::string_view path) {
     return out;
 }
 
+}  // namespace
+
 std::string fileUri(const std::filesystem::path& absolute) { return "file://" + percentEncoded(absolute.generic_string()); }
+
+namespace {
 
 constexpr const char* kRootBase = "PROJECTROOT";
 
@@ -125,6 +129,8 @@ std::optional<ordered_json> sarifLocation(const SourceLocation& where, ProjectPa
     return location;
 }
 
+}  // namespace
+
 // The page documenting a rule: docs/rules/<family>.md#<name>, in the docs/ folder beside the embedded
 // libraries (the source tree's, or share/mxkit/docs when installed).
 std::optional<std::string> ruleHelpUri(const Rule& rule) {
@@ -138,6 +144,8 @@ std::optional<std::string> ruleHelpUri(const Rule& rule) {
     std::string family(rule.family());
     return fileUri(*docs / "rules" / (family + ".md")) + "#" + std::string(rule.id.substr(family.size() + 1));
 }
+
+namespace {
 
 std::string sarif(const LintReport& report) {
     std::vector<RuleDescription> rules;

@@ -42,6 +42,11 @@ std::string formatSarif(std::string_view tool, const std::vector<RuleDescription
                         const std::vector<Finding>& findings, const std::filesystem::path& root = {});
 std::string formatGithub(const std::vector<Finding>& findings, const std::filesystem::path& root = {});
 
+// The file:// URI of an absolute path, percent-encoded as RFC 3986 asks (SARIF's URIs, the language server's).
+std::string fileUri(const std::filesystem::path& absolute);
+// The page documenting a rule (docs/rules/<family>.md#<name>) as a file:// URI; none when the docs are not found.
+std::optional<std::string> ruleHelpUri(const Rule& rule);
+
 // "  12  spec/duplicate-name" lines, most frequent first, for --statistics.
 std::string formatStatistics(const std::vector<Finding>& findings);
 

@@ -16,6 +16,12 @@ bool isIncludeElement(const Element& element, std::string_view xincludePrefix) {
            c.compare(xincludePrefix.size(), 8, ":include") == 0;
 }
 
+std::optional<std::filesystem::path> findIncludedFile(std::string_view href, const std::string& documentPath,
+                                                      const SearchPath& searchPath) {
+    std::filesystem::path here = std::filesystem::path(documentPath).parent_path();
+    return searchPath.find(std::filesystem::path(href), &here);
+}
+
 namespace {
 
 class Expander {
@@ -60,7 +66,7 @@ std::vector<Element> Expander::include(const Element& inc, const Document& from,
         return {};
     }
     std::filesystem::path here = std::filesystem::path(from.path()).parent_path();
-    std::optional<std::filesystem::path> found = searchPath_.find(href, &here);
+    std::optional<std::filesystem::path> found = findIncludedFile(href, from.path(), searchPath_);
     if (options_.dropInclude)
         if (std::optional<DroppedInclude> dropped = options_.dropInclude(href, found)) {
             report(Severity::Note, dropped->code.c_str(), std::move(dropped->message), inc.location);

@@ -54,6 +54,11 @@ LoadResult loadDocument(const std::filesystem::path& path, const SearchPath& sea
 // read, not upgraded.
 LoadResult expandIncludes(Document document, const SearchPath& searchPath, const LoadOptions& options = {});
 
+// The file an include's href names, as expandIncludes looks for it: beside the including document
+// (`documentPath`), then along the search path; nothing when it is not found.
+std::optional<std::filesystem::path> findIncludedFile(std::string_view href, const std::string& documentPath,
+                                                      const SearchPath& searchPath);
+
 // True for an include element: <xi:include>, or <P:include> where the document binds prefix P to the
 // XInclude namespace (Document::xincludePrefix).
 bool isIncludeElement(const Element& element, std::string_view xincludePrefix = "xi");
