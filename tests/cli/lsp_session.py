@@ -136,6 +136,9 @@ def session(mxlint, project):
     doc_uri = uri_of(doc_path)
     with open(doc_path, encoding="utf-8") as f:
         text = f.read()
+    # The file on disk is already fixed; the editor's text, which is what is linted, is not.
+    with open(doc_path, "w", encoding="utf-8") as f:
+        f.write(text.replace("ND_twice_boolean4", "ND_twice_float"))
     client = Client([mxlint, "--lsp"], cwd="/")
 
     init = client.request("initialize", {"processId": os.getpid(), "rootUri": uri_of(project), "capabilities": {}})
@@ -210,11 +213,43 @@ def session(mxlint, project):
     found = definition('href="included.mtlx"', 8)
     check(len(found) == 1 and found[0]["uri"] == uri_of(included), "definition of an XInclude href: the file", found)
 
+    # A compound graph's own interface, and its hover, in another open document.
+    included_uri = uri_of(included)
+    with open(included, encoding="utf-8") as f:
+        included_text = f.read()
+    client.notify("textDocument/didOpen", {"textDocument": {"uri": included_uri, "languageId": "mtlx", "version": 1, "text": included_text}})
+    check(client.diagnostics(included_uri)["diagnostics"] == [], "didOpen: a clean document has no diagnostics")
+    answer = client.request("textDocument/definition", {"textDocument": {"uri": included_uri},
+                                                        "position": position_in(included_text, 'interfacename="base"', 16)})
+    check(answer.get("result") == [{"uri": included_uri, "range": {"start": {"line": 3, "character": 4}, "end": {"line": 3, "character": 10}}}],
+          "definition of interfacename= (a compound graph's input)", answer)
+    hover = client.request("textDocument/hover", {"textDocument": {"uri": doc_uri}, "position": position_in(text, 'nodegraph="NG_helper"', 12)})
+    value = (hover.get("result") or {}).get("contents", {}).get("value", "")
+    check("nodegraph NG_helper" in value and "input  base: float = 0.25" in value and "output out: float" in value,
+          "hover on nodegraph=: the graph's interface", value)
+
+    # A file the configuration excludes gets no diagnostics, though it has an unknown node.
+    excluded = os.path.join(project, "excluded.mtlx")
+    with open(excluded, encoding="utf-8") as f:
+        client.notify("textDocument/didOpen", {"textDocument": {"uri": uri_of(excluded), "languageId": "mtlx", "version": 1, "text": f.read()}})
+    check(client.diagnostics(uri_of(excluded))["diagnostics"] == [], "didOpen of an excluded file: no diagnostics")
+
     # The fix typed in: after the debounce, the document is clean.
     client.notify("textDocument/didChange", {"textDocument": {"uri": doc_uri, "version": 2},
                                              "contentChanges": [{"text": fixed}]})
     published = client.diagnostics(doc_uri)
     check(published.get("version") == 2 and published.get("diagnostics") == [], "didChange with the fix: no diagnostics", published)
+
+    # .mxlint.json changed on disk (lsplib no longer a library): the next lint reads it again.
+    config = os.path.join(project, ".mxlint.json")
+    with open(config, "w", encoding="utf-8") as f:
+        f.write('{ "exclude": ["excluded.mtlx"] }\n')
+    later = time.time() + 10
+    os.utime(config, (later, later))
+    client.notify("textDocument/didChange", {"textDocument": {"uri": doc_uri, "version": 3}, "contentChanges": [{"text": fixed}]})
+    published = client.diagnostics(doc_uri)
+    check([d["code"] for d in published.get("diagnostics", [])] == ["spec/unknown-node"],
+          "a changed .mxlint.json is read again: 'scale' is unknown without lsplib", published)
 
     unknown = client.request("workspace/executeCommand", {"command": "x"})
     check(unknown.get("error", {}).get("code") == -32601, "an unknown method: MethodNotFound", unknown)
