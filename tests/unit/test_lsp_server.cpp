@@ -165,6 +165,40 @@ TEST_CASE("lsp server: the editor's text is linted, and changes only once they s
     CHECK(published[0]["diagnostics"].empty());
 }
 
+TEST_CASE("lsp server: every request with params of the wrong shape gets one answer, and the server goes on") {
+    mxkit_test::TempTree tree;
+    std::string uri = "file://" + (tree.root() / "a.mtlx").string();
+    Session s;
+    s.request(1, "initialize", {{"rootUri", "file://" + tree.root().string()}});
+    s.send({{"method", "textDocument/didOpen"}, {"params", {{"textDocument", {{"uri", uri}, {"version", 1}, {"text", kMisnamed}}}}}});
+    json position{{"line", 2}, {"character", 5}};
+    std::vector<json> shapes = {nullptr, 5, "x", json::array(), json::object(), {{"textDocument", 5}},
+                                {{"textDocument", {{"uri", 5}}}},
+                                {{"textDocument", {{"uri", uri}}}, {"position", {{"line", "a"}, {"character", 0}}}},
+                                {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 4000000000LL}, {"character", 0}}}},
+                                {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 100000}, {"character", 100000}}}},
+                                {{"textDocument", {{"uri", uri}}}, {"position", position}, {"range", 3}},
+                                {{"textDocument", {{"uri", uri}}}, {"range", {{"start", position}, {"end", position}}}, {"context", 5}},
+                                {{"textDocument", {{"uri", uri}, {"version", "v"}}}, {"contentChanges", 5}},
+                                {{"textDocument", {{"uri", uri}, {"version", 2}}}, {"contentChanges", {{{"range", 1}, {"text", "x"}}}}},
+                                {{"textDocument", {{"uri", "untitled:1"}, {"version", 1}, {"text", "<materialx"}}}}};
+    int id = 100;
+    for (const char* method : {"textDocument/hover", "textDocument/definition", "textDocument/codeAction", "textDocument/didOpen",
+                               "textDocument/didChange", "textDocument/didSave", "textDocument/didClose"})
+        for (const json& params : shapes) {
+            CAPTURE(method);
+            CAPTURE(params.dump());
+            s.sent.clear();
+            CHECK_NOTHROW(s.send({{"id", ++id}, {"method", method}, {"params", params}}));
+            std::size_t answers = 0;
+            for (const json& m : s.sent) answers += m.contains("id") && m["id"] == id ? 1 : 0;
+            CHECK(answers == 1);
+            CHECK_NOTHROW(s.send({{"method", method}, {"params", params}}));
+        }
+    CHECK_NOTHROW(s.server.lintSettled(Server::Clock::now() + std::chrono::seconds(1)));
+    CHECK(s.request(++id, "shutdown")["result"].is_null());
+}
+
 TEST_CASE("lsp code actions: TextEdits replace just what differs, line by line, never inside a character") {
     json edits = textEdits("a\nname=\"ND_a\" x\nb\nnodedef=\"ND_a\"\n", "a\nname=\"ND_bc\" x\nb\nnodedef=\"ND_bc\"\n");
     REQUIRE(edits.size() == 2);

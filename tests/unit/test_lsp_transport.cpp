@@ -148,3 +148,38 @@ TEST_CASE("lsp transport: an error response carries the code and the request's i
     // Text that is no UTF-8 is still sent (replaced), never an exception.
     CHECK_NOTHROW(frame({{"message", std::string("\xff")}}));
 }
+
+TEST_CASE("lsp transport: random bytes and damaged messages never throw, and memory stays bounded") {
+    std::uint32_t state = 12345;
+    auto random = [&](std::uint32_t below) {
+        state = state * 1664525u + 1013904223u;
+        return (state >> 8) % below;
+    };
+    MessageReader reader(4096);
+    std::size_t messages = 0;
+    for (int round = 0; round < 3000; ++round) {
+        std::string chunk;
+        switch (random(4)) {
+        case 0: chunk = kPing; break;
+        case 1: {  // a message with a byte changed
+            chunk = kPing;
+            chunk[random(static_cast<std::uint32_t>(chunk.size()))] = static_cast<char>(random(256));
+            break;
+        }
+        case 2:  // a header announcing more than the limit, or a little
+            chunk = "Content-Length: " + std::to_string(random(2) ? random(100000) : random(20)) + "\r\n\r\n";
+            break;
+        default:
+            for (std::uint32_t i = random(64); i > 0; --i) chunk += static_cast<char>(random(256));
+        }
+        CHECK_NOTHROW(reader.feed(chunk));
+        std::optional<Incoming> item;
+        do {
+            CHECK_NOTHROW(item = reader.next());
+            if (item && item->kind == Incoming::Kind::Message) ++messages;
+        } while (item);
+        // What is held is at most a header block and a body under the limit.
+        REQUIRE(reader.pending() <= MessageReader::kMaxHeader + 4096 + kPing.size() + 64);
+    }
+    CHECK(messages > 0);
+}
