@@ -239,6 +239,9 @@ def session(mxlint, project):
                                              "contentChanges": [{"text": fixed}]})
     published = client.diagnostics(doc_uri)
     check(published.get("version") == 2 and published.get("diagnostics") == [], "didChange with the fix: no diagnostics", published)
+    hover = client.request("textDocument/hover", {"textDocument": {"uri": doc_uri}, "position": position_in(fixed, 'nodedef="ND_twice_float"', 12)})
+    value = (hover.get("result") or {}).get("contents", {}).get("value", "")
+    check("nodedef ND_twice_float (node twice" in value, "hover after didChange: the changed text", value)
 
     # .mxlint.json changed on disk (lsplib no longer a library): the next lint reads it again.
     config = os.path.join(project, ".mxlint.json")
@@ -250,6 +253,9 @@ def session(mxlint, project):
     published = client.diagnostics(doc_uri)
     check([d["code"] for d in published.get("diagnostics", [])] == ["spec/unknown-node"],
           "a changed .mxlint.json is read again: 'scale' is unknown without lsplib", published)
+    hover = client.request("textDocument/hover", {"textDocument": {"uri": doc_uri}, "position": position_in(fixed, "<scale", 3)})
+    value = (hover.get("result") or {}).get("contents", {}).get("value", "")
+    check(value == "no nodedef for node 'scale'", "hover after the configuration changed: without lsplib", value)
 
     unknown = client.request("workspace/executeCommand", {"command": "x"})
     check(unknown.get("error", {}).get("code") == -32601, "an unknown method: MethodNotFound", unknown)

@@ -35,6 +35,10 @@ struct Server::OpenDocument {
     std::unique_ptr<TextDocument> text;
     std::vector<lint::Finding> findings;       // of the text last linted
     std::optional<Clock::time_point> due;      // changed since, and to be linted then
+    // The text read for hover and definition, kept until the text or the linter (whose library set it
+    // points into) changes: an editor asks on every pointer rest.
+    SearchPath searchPath;  // the view's
+    std::unique_ptr<DocumentView> view;
 };
 
 namespace {
@@ -174,7 +178,7 @@ void Server::notification(const std::string& method, const json& params) {
     } else if (method == "textDocument/didSave") {
         if (OpenDocument* document = documentOf(params)) {
             // A saved file may be a library file other documents are checked against: read everything afresh.
-            linter_.reset();
+            dropLinter();
             lint(*document);
         }
     } else if (method == "textDocument/didClose") {
@@ -242,6 +246,7 @@ void Server::change(const json& params) {
             text = std::move(replacement);
         }
     }
+    document->view.reset();
     document->text = std::make_unique<TextDocument>(std::move(text));
     document->version = member(params, "textDocument").value("version", document->version + 1);
     document->due = Clock::now() + options_.debounce;
@@ -257,13 +262,18 @@ std::optional<Server::Clock::time_point> Server::lintSettled(Clock::time_point n
     return next;
 }
 
+void Server::dropLinter() {
+    for (auto& [uri, document] : documents_) document->view.reset();
+    linter_.reset();
+}
+
 lint::Linter& Server::linterFor(const fs::path& file) {
     if (options_.lint.useConfig) {
         std::optional<fs::path> config = options_.lint.configFile ? options_.lint.configFile : lint::findConfig(file);
         if (config) {
             std::optional<fs::file_time_type> time = modified(*config);
             auto known = configTimes_.find(*config);
-            if (known != configTimes_.end() && time && known->second != *time) linter_.reset();
+            if (known != configTimes_.end() && time && known->second != *time) dropLinter();
             if (time) configTimes_[*config] = *time;
         }
     }
@@ -347,26 +357,35 @@ json Server::codeAction(const json& params) {
     return codeActions(document->findings, lines, range, scope, diagnostics);
 }
 
+const DocumentView* Server::viewOf(OpenDocument& document) {
+    lint::Linter& linter = linterFor(document.path);  // first: it may be made anew, dropping the views
+    if (!document.view) {
+        lint::Linter::FileSetting setting = linter.settingFor(document.path);
+        if (!setting.libraries) return nullptr;
+        // The search path is the view's to keep; the library set stays the linter's.
+        document.searchPath = std::move(setting.searchPath);
+        document.view = std::make_unique<DocumentView>(document.text->text, document.path.string(), *setting.libraries,
+                                                       document.searchPath);
+    }
+    return document.view.get();
+}
+
 json Server::hover(const json& params) {
     Position position = positionOf(member(params, "position"));
     OpenDocument* document = documentOf(params);
-    if (!document) return nullptr;
-    lint::Linter::FileSetting setting = linterFor(document->path).settingFor(document->path);
-    if (!setting.libraries) return nullptr;
-    DocumentView view(document->text->text, document->path.string(), *setting.libraries, setting.searchPath);
-    std::optional<json> found = lsp::hover(view, document->text->lines, position);
+    const DocumentView* view = document ? viewOf(*document) : nullptr;
+    if (!view) return nullptr;
+    std::optional<json> found = lsp::hover(*view, document->text->lines, position);
     return found ? *found : json();
 }
 
 json Server::definition(const json& params) {
     Position position = positionOf(member(params, "position"));
     OpenDocument* document = documentOf(params);
-    if (!document) return json::array();
-    lint::Linter::FileSetting setting = linterFor(document->path).settingFor(document->path);
-    if (!setting.libraries) return json::array();
-    DocumentView view(document->text->text, document->path.string(), *setting.libraries, setting.searchPath);
+    const DocumentView* view = document ? viewOf(*document) : nullptr;
+    if (!view) return json::array();
     TextSource texts = [this](const fs::path& p) { return textOf(p); };
-    return lsp::definition(view, document->text->lines, position, texts);
+    return lsp::definition(*view, document->text->lines, position, texts);
 }
 
 // ---- stdio ---------------------------------------------------------------------------------------------

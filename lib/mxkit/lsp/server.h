@@ -28,6 +28,8 @@ struct ServerOptions {
     std::chrono::milliseconds debounce{200};
 };
 
+class DocumentView;
+
 // Serves the protocol on `input` and `output` (file descriptors) until the client sends exit, or closes
 // its end. Returns the process's exit code: 0 after shutdown then exit, 1 otherwise (the protocol's rule).
 int runLanguageServer(const ServerOptions& options, int input = 0, int output = 1);
@@ -61,6 +63,8 @@ private:
     void lint(OpenDocument& document);
     void publish(const std::string& uri, std::optional<long long> version, nlohmann::json diagnostics);
     lint::Linter& linterFor(const std::filesystem::path& file);
+    void dropLinter();
+    const DocumentView* viewOf(OpenDocument& document);
     std::optional<std::string> textOf(const std::filesystem::path& file) const;
     nlohmann::json codeAction(const nlohmann::json& params);
     nlohmann::json hover(const nlohmann::json& params);
