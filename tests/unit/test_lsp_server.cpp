@@ -165,6 +165,39 @@ TEST_CASE("lsp server: the editor's text is linted, and changes only once they s
     CHECK(published[0]["diagnostics"].empty());
 }
 
+TEST_CASE("lsp server: quick fixes for a misnamed nodedef and a legacy document, from the editor's text") {
+    mxkit_test::TempTree tree;
+    Session s;
+    s.request(1, "initialize", {{"rootUri", "file://" + tree.root().string()}});
+    // On disk the file is something else: the fix is worked out on the editor's text.
+    tree.write("a.mtlx", "<materialx version=\"1.39\"/>\n");
+    std::string uri = "file://" + (tree.root() / "a.mtlx").string();
+    s.send({{"method", "textDocument/didOpen"}, {"params", {{"textDocument", {{"uri", uri}, {"version", 1}, {"text", kMisnamed}}}}}});
+    json range{{"start", {{"line", 2}, {"character", 20}}}, {"end", {{"line", 2}, {"character", 20}}}};
+    json actions = s.request(2, "textDocument/codeAction", {{"textDocument", {{"uri", uri}}}, {"range", range}})["result"];
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0]["title"] == "Rename ND_fixme_boolean4 to ND_fixme_float");
+    json edits = actions[0]["edit"]["changes"][uri];
+    REQUIRE(edits.size() == 1);
+    CHECK(edits[0]["range"] == json{{"start", {{"line", 2}, {"character", 26}}}, {"end", {{"line", 2}, {"character", 34}}}});
+    CHECK(edits[0]["newText"] == "float");
+
+    std::string legacy = "<?xml version=\"1.0\"?>\n<materialx version=\"1.38\">\n  <nodegraph name=\"g\">\n"
+                         "    <constant name=\"c\" type=\"float\"/>\n    <output name=\"out\" type=\"float\" nodename=\"c\"/>\n"
+                         "  </nodegraph>\n</materialx>\n";
+    std::string old = "file://" + (tree.root() / "old.mtlx").string();
+    s.send({{"method", "textDocument/didOpen"}, {"params", {{"textDocument", {{"uri", old}, {"version", 1}, {"text", legacy}}}}}});
+    json whole{{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 9}, {"character", 0}}}};
+    actions = s.request(3, "textDocument/codeAction", {{"textDocument", {{"uri", old}}}, {"range", whole}})["result"];
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0]["title"] == "Upgrade the document to MaterialX 1.39");
+    // The document as the writer writes the upgraded model: version="1.38" becomes "1.39", line by line.
+    json upgrade = actions[0]["edit"]["changes"][old];
+    REQUIRE(upgrade.size() >= 1);
+    CHECK(upgrade[0]["range"] == json{{"start", {{"line", 1}, {"character", 23}}}, {"end", {{"line", 1}, {"character", 24}}}});
+    CHECK(upgrade[0]["newText"] == "9");
+}
+
 TEST_CASE("lsp server: every request with params of the wrong shape gets one answer, and the server goes on") {
     mxkit_test::TempTree tree;
     std::string uri = "file://" + (tree.root() / "a.mtlx").string();
