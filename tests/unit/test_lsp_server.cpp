@@ -97,7 +97,7 @@ TEST_CASE("lsp server: requests before initialize are refused, unknown methods a
     CHECK(s.sent[0]["id"].is_null());
 }
 
-TEST_CASE("lsp server: shutdown then exit is exit code 0, exit alone 1; nothing is served after shutdown") {
+TEST_CASE("lsp server: shutdown then exit is exit code 0, exit alone 1, and nothing is served after shutdown") {
     {
         Session s;
         s.request(1, "initialize");
