@@ -173,6 +173,14 @@ def session(mxlint, project):
     check(fixed == text.replace("ND_twice_boolean4", "ND_twice_float"),
           "codeAction: the edit renames the nodedef and every reference, and nothing else", fixed)
     check(actions and actions[0].get("diagnostics") == [naming], "codeAction: names the diagnostic it fixes", actions)
+    uses = os.path.join(project, "uses.mtlx")
+    with open(uses, encoding="utf-8") as f:
+        uses_text = f.read()
+    uses_edits = actions[0]["edit"]["changes"].get(uri_of(uses), []) if actions else []
+    check(apply_edits(uses_text, uses_edits) == uses_text.replace("ND_twice_boolean4", "ND_twice_float"),
+          "codeAction: the rename reaches a document under the project root that is not open", uses_edits)
+    check(actions and sorted(actions[0]["edit"]["changes"]) == sorted([doc_uri, uri_of(uses)]),
+          "codeAction: no other file changes", actions)
     nowhere = client.request("textDocument/codeAction", {"textDocument": {"uri": doc_uri},
                                                          "range": {"start": {"line": 0, "character": 0}, "end": {"line": 0, "character": 1}},
                                                          "context": {"diagnostics": []}})
