@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
                 return;
             }
             if (verbose) fmt::print(stderr, "mxlint: checked package {} ({} finding(s))\n", folder.string(), result.findings.size());
-            report.files.push_back(displayPath((folder / kManifestName).string()));
+            report.files.push_back(displayPath(manifestFileOf(folder).string()));
             for (Finding& f : result.findings) report.findings.push_back(std::move(f));
         }
     };

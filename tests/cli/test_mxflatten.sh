@@ -168,6 +168,23 @@ run "mxlint checks the library folder package" mxlint "$WORK/lib"
 expect_rc 0
 run "mxlint checks the library archive" mxlint "$WORK/lib.mtlz"
 expect_rc 0
+# The documents of an archive are linted too, in memory; a finding in one is named ARCHIVE!/ENTRY.
+mkdir -p "$WORK/findlib"
+cp -r "$LIBS/studiolib" "$WORK/findlib/studiolib"
+sed -i 's|</materialx>|  <nodegraph name="NG_studio_broken"><no_such_node name="n" type="float" /><output name="out" type="float" nodename="n" /></nodegraph>\n</materialx>|' \
+  "$WORK/findlib/studiolib/studiolib_ng.mtlx"
+run "library package of a library with a finding in a document" mxflatten "$WORK/findlib/studiolib" --package "$WORK/find.zip"
+expect_rc 0
+run "mxlint: a finding inside an archive's document" mxlint "$WORK/find.zip" --no-color
+expect_out "find\.zip!/studiolib/studiolib_ng\.mtlx:[0-9]+:[0-9]+: "
+expect_no_out "package/"
+run "mxlint --format json: the archive and the entry apart" mxlint "$WORK/find.zip" --format json
+expect_out '"entry": "studiolib/studiolib_ng.mtlx"'
+expect_out '"archive": ".*find\.zip"'
+run "mxlint --format sarif: the entry as a nested artifact" mxlint "$WORK/find.zip" --format sarif
+expect_out '"parentIndex": 0'
+expect_out '"uri": "studiolib/studiolib_ng.mtlx"'
+[ "$(ls "$WORK" | grep -c find)" -eq 2 ] && ok || fail "something of the archive was unpacked"
 printf 'tint' > "$WORK/tint.mtlx"
 cat > "$WORK/tint.mtlx" <<'XML'
 <?xml version="1.0"?>
@@ -183,6 +200,33 @@ expect_rc 0
 cmp -s "$WORK/stdout" "$WORK/original.txt" && ok || fail "the archive evaluates otherwise than the original"
 run "mxeval with --library pkg/" mxeval "$WORK/tint.mtlx" t --library "$WORK/lib"
 cmp -s "$WORK/stdout" "$WORK/original.txt" && ok || fail "the folder package evaluates otherwise than the original"
+# A textured library node evaluated from an archive: its image (a bake, a real EXR) is read from the
+# archive through a private copy under $TMPDIR that is gone when mxeval exits.
+mkdir -p "$WORK/texlib" "$WORK/tmp"
+cp -r "$LIBS/studiolib" "$WORK/texlib/studiolib"
+run "an image for the textured node" mxbake "$SOURCE/examples/materials/marble.mtlx" NG_marble/base_color \
+  -o "$WORK/texlib/studiolib/resources/marble.exr" --size 16x8 --depth float --geometry uv
+expect_rc 0
+sed -i 's|</materialx>|  <nodedef name="ND_studio_marbled_color3" node="studio_marbled"><input name="texcoord" type="vector2" defaultgeomprop="UV0" /><output name="out" type="color3" /></nodedef>\n  <nodegraph name="NG_studio_marbled_color3" nodedef="ND_studio_marbled_color3"><image name="img" type="color3"><input name="file" type="filename" value="resources/marble.exr" /><input name="texcoord" type="vector2" interfacename="texcoord" /></image><output name="out" type="color3" nodename="img" /></nodegraph>\n</materialx>|' \
+  "$WORK/texlib/studiolib/studiolib_defs.mtlx"
+run "textured library package as .mtlz" mxflatten "$WORK/texlib/studiolib" --package "$WORK/tex.mtlz"
+expect_rc 0
+run "textured library package as a folder" mxflatten "$WORK/texlib/studiolib" --package "$WORK/texpkg"
+expect_rc 0
+cat > "$WORK/marbled.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <studio_marbled name="m" type="color3" />
+</materialx>
+XML
+run "mxeval of the textured node from the folder" mxeval "$WORK/marbled.mtlx" m --uv 0.3,0.7 --library "$WORK/texpkg"
+expect_rc 0
+cp "$WORK/stdout" "$WORK/from-folder.txt"
+grep -qE '0\.[0-9]*[1-9]' "$WORK/from-folder.txt" && ok || fail "the texture was not read (zeros)"
+TMPDIR="$WORK/tmp" run "mxeval of the textured node from the archive" mxeval "$WORK/marbled.mtlx" m --uv 0.3,0.7 --library "$WORK/tex.mtlz"
+expect_rc 0
+cmp -s "$WORK/stdout" "$WORK/from-folder.txt" && ok || fail "the archive's texture evaluates otherwise than the folder's"
+[ -z "$(ls -A "$WORK/tmp")" ] && ok || fail "the private copy of the archive's image was left behind"
 # Tampered, then an archive of it: mxlint reports both.
 printf 'x' >> "$WORK/lib/studiolib/studiolib_ng.mtlx"
 run "mxlint: a tampered library package" mxlint "$WORK/lib"

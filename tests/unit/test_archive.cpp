@@ -105,6 +105,61 @@ TEST_CASE("archive: hostile archives are refused with a message") {
     CHECK(refusal(tree / "not-a-zip.zip").rfind("not a readable zip archive", 0) == 0);
 }
 
+namespace {
+
+// Rewrites the uncompressed size an entry's local and central headers declare (both, so that they agree,
+// as libzip checks): a header may claim any size, whatever its data inflates to.
+void declareSize(const fs::path& file, const std::string& name, std::uint32_t size) {
+    std::string bytes = readText(file);
+    auto put = [&](std::size_t at, std::uint32_t value) {
+        for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<char>((value >> (8 * i)) & 0xff);
+    };
+    std::size_t patched = 0;
+    for (std::size_t at = bytes.find(name); at != std::string::npos; at = bytes.find(name, at + 1)) {
+        if (at >= 30 && bytes.compare(at - 30, 4, "PK\x03\x04") == 0) {
+            put(at - 30 + 22, size);
+            ++patched;
+        } else if (at >= 46 && bytes.compare(at - 46, 4, "PK\x01\x02") == 0) {
+            put(at - 46 + 24, size);
+            ++patched;
+        }
+    }
+    REQUIRE(patched == 2);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+}  // namespace
+
+TEST_CASE("archive: an entry's declared size is held to the limits before any memory is taken for it") {
+    TempTree tree;
+    // 1.5 MiB that deflate cannot shrink, declared as 100 MiB: under the zip-bomb ratio, over a reader's
+    // limit of 10 MiB. Refused from the header, not after reading (or allocating) 100 MiB.
+    std::string noise(std::size_t(3) << 19, '\0');
+    std::uint32_t state = 12345;
+    for (char& c : noise) c = static_cast<char>((state = state * 1664525u + 1013904223u) >> 24);
+    fs::path defs = tree.write("src/lib_defs.mtlx", noise);
+    REQUIRE_FALSE(writeArchive(tree / "lib.zip", {{"lib/lib_defs.mtlx", defs}}));
+    const std::uint32_t claimed = 100u << 20, limit = 10u << 20;
+    declareSize(tree / "lib.zip", "lib/lib_defs.mtlx", claimed);
+    ArchiveReader::Opened opened = ArchiveReader::open(tree / "lib.zip");
+    INFO((opened.diagnostics.empty() ? std::string() : opened.diagnostics[0].message));
+    REQUIRE(opened.archive);
+    std::string why;
+    CHECK_FALSE(opened.archive->read("lib/lib_defs.mtlx", &why, limit));
+    CHECK(why == "'lib/lib_defs.mtlx' is 104857600 bytes, over the limit of 10485760");
+    // Without a limit the memory follows the data, which ends long before the size claimed.
+    CHECK_FALSE(opened.archive->read("lib/lib_defs.mtlx", &why));
+    CHECK(why.rfind("'lib/lib_defs.mtlx' ", 0) == 0);
+
+    LibraryOptions options;
+    options.limits.maxFileBytes = limit;
+    LibrarySet set(options);
+    set.addRoot(tree / "lib.zip");
+    REQUIRE(set.diagnostics().size() == 1);
+    CHECK(set.diagnostics()[0].code == "io/too-large");
+    CHECK(set.diagnostics()[0].message == "the file is 104857600 bytes, over mxkit's limit of 10485760");
+}
+
 TEST_CASE("archive: a refused archive loads no library, fails the package check, and writes nothing") {
     TempTree tree;
     craft(tree / "slip.zip", {{"lib/lib_defs.mtlx", kDoc}, {"../lib_defs.mtlx", kDoc}});
@@ -142,6 +197,6 @@ TEST_CASE("archive: a library archive's XIncludes are found inside it") {
     REQUIRE(nd);
     const LibraryFile* file = set.fileOf(nd->element);
     REQUIRE(file);
-    CHECK(file->path == tree / "lib.zip/lib/lib_ng.mtlx");
+    CHECK(file->path == (tree / "lib.zip").string() + "!/lib/lib_ng.mtlx");
     CHECK(file->includedAt.known());
 }

@@ -11,7 +11,9 @@
 #include "mxkit/archive/archive.h"
 #include "mxkit/archive/sha256.h"
 #include "mxkit/flatten/package.h"
+#include "mxkit/image/image_io.h"
 #include "mxkit/lint/linter.h"
+#include "mxkit/lint/project.h"
 
 using namespace mxkit;
 using namespace flattentest;
@@ -254,4 +256,245 @@ TEST_CASE("library package: its definitions file may include the package's files
     tree.write("pkg/manifest.json", json.dump(2));
     findings = lintPackage(tree / "pkg");
     CHECK(rules(findings) == "package/manifest package/xinclude ");
+}
+
+namespace {
+
+// The findings of linting what `mxlint INPUT` lints: its documents (an archive's entries, in memory) and,
+// for a package, the package pass.
+std::vector<lint::Finding> lintInput(const fs::path& input) {
+    lint::LintOptions options;
+    options.useConfig = false;
+    options.environmentSearchPath = false;
+    lint::Linter linter(options);
+    lint::Collected collected = lint::collectFiles({input.string()}, {});
+    REQUIRE_FALSE(collected.error);
+    std::vector<lint::Finding> all;
+    for (lint::FileLint& result : linter.lintFiles(collected.files, 1)) {
+        REQUIRE_FALSE(result.fatal);
+        all.insert(all.end(), result.findings.begin(), result.findings.end());
+    }
+    for (const fs::path& package : collected.packages) {
+        lint::FileLint result = linter.lintPackage(package);
+        REQUIRE_FALSE(result.fatal);
+        all.insert(all.end(), result.findings.begin(), result.findings.end());
+    }
+    return all;
+}
+
+// "code file:line:col" of each finding, the file taken below `root` ("pkg/" or "pkg.zip!/").
+std::vector<std::string> placed(const std::vector<lint::Finding>& findings, const std::string& root) {
+    std::vector<std::string> out;
+    for (const lint::Finding& f : findings) {
+        std::string file = f.diagnostic.location.path();
+        REQUIRE_MESSAGE(file.rfind(root, 0) == 0, file);
+        out.push_back(f.diagnostic.code + " " + file.substr(root.size()) + ":" + std::to_string(f.diagnostic.location.line) +
+                      ":" + std::to_string(f.diagnostic.location.column));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("library package: mxlint lints the documents of an archive as those of the folder, named pkg.zip!/entry") {
+    TempTree tree;
+    fs::create_directories(tree / "src");
+    fs::copy(studiolib(), tree / "src/studiolib", fs::copy_options::recursive);
+    // A nodegraph that uses a node no library defines: a finding inside the library's own document, which the
+    // package pass (about files, sizes and hashes) does not see.
+    std::string ng = readText(tree / "src/studiolib/studiolib_ng.mtlx");
+    std::string end = "</materialx>";
+    ng.replace(ng.rfind(end), end.size(),
+               "  <nodegraph name=\"NG_studio_broken\">\n"
+               "    <no_such_node name=\"n\" type=\"float\" />\n"
+               "    <output name=\"out\" type=\"float\" nodename=\"n\" />\n"
+               "  </nodegraph>\n" + end);
+    tree.write("src/studiolib/studiolib_ng.mtlx", ng);
+    package(tree / "src/studiolib", tree / "pkg");
+    package(tree / "src/studiolib", tree / "pkg.zip");
+
+    std::vector<std::string> inFolder = placed(lintInput(tree / "pkg"), (tree / "pkg").string() + "/");
+    std::vector<std::string> inArchive = placed(lintInput(tree / "pkg.zip"), (tree / "pkg.zip").string() + "!/");
+    CHECK(inArchive == inFolder);
+    REQUIRE_FALSE(inArchive.empty());
+    CHECK(std::any_of(inArchive.begin(), inArchive.end(),
+                      [](const std::string& f) { return f.find(" studiolib/studiolib_ng.mtlx:") != std::string::npos; }));
+    // Nothing of the archive was unpacked.
+    std::vector<std::string> beside;
+    for (auto& entry : fs::directory_iterator(tree.root())) beside.push_back(entry.path().filename().string());
+    std::sort(beside.begin(), beside.end());
+    CHECK(beside == std::vector<std::string>{"pkg", "pkg.zip", "src"});
+}
+
+namespace {
+
+// studiolib copied to `tree/src/studiolib`, with a nodegraph whose image reads `texture` (a value as written,
+// relative to the definitions file) and an implementation for genosl whose file= is `source`.
+fs::path studiolibReading(TempTree& tree, const std::string& texture, const std::string& source = {},
+                          const std::string& attributes = {}) {
+    fs::create_directories(tree / "src");
+    fs::copy(studiolib(), tree / "src/studiolib", fs::copy_options::recursive);
+    std::string defs = readText(tree / "src/studiolib/studiolib_defs.mtlx");
+    std::string end = "</materialx>";
+    std::string added =
+        "  <nodedef name=\"ND_studio_wood_color3\" node=\"studio_wood\" nodegroup=\"texture2d\">\n"
+        "    <input name=\"texcoord\" type=\"vector2\" defaultgeomprop=\"UV0\" />\n"
+        "    <output name=\"out\" type=\"color3\" />\n"
+        "  </nodedef>\n"
+        "  <nodegraph name=\"NG_studio_wood_color3\" nodedef=\"ND_studio_wood_color3\"" + attributes + ">\n"
+        "    <image name=\"img\" type=\"color3\">\n"
+        "      <input name=\"file\" type=\"filename\" value=\"" + texture + "\" />\n"
+        "      <input name=\"texcoord\" type=\"vector2\" interfacename=\"texcoord\" />\n"
+        "    </image>\n"
+        "    <output name=\"out\" type=\"color3\" nodename=\"img\" />\n"
+        "  </nodegraph>\n";
+    if (!source.empty())
+        added += "  <implementation name=\"IM_studio_wood_color3_genosl\" nodedef=\"ND_studio_wood_color3\" target=\"genosl\"\n"
+                 "                  file=\"" + source + "\" function=\"mx_studio_wood\" />\n";
+    defs.replace(defs.rfind(end), end.size(), added + end);
+    tree.write("src/studiolib/studiolib_defs.mtlx", defs);
+    return tree / "src/studiolib";
+}
+
+}  // namespace
+
+TEST_CASE("library package: textures and sources outside the library are copied to resources/ and their values rewritten") {
+    TempTree tree;
+    tree.write("src/shared/wood.png", "wood pixels");
+    tree.write("src/other/wood.png", "other wood pixels");  // the same name: numbered
+    tree.write("src/extern/mx_studio_wood.osl", "void mx_studio_wood(vector2 texcoord, output color out) { out = color(1); }\n");
+    fs::path lib = studiolibReading(tree, "../shared/wood.png", "../extern/mx_studio_wood.osl");
+    tree.write("src/studiolib/resources/wood.png", "the library's own");  // taken: the copies go around it
+    std::string ng = readText(lib / "studiolib_ng.mtlx");
+    std::string end = "</materialx>";
+    ng.replace(ng.rfind(end), end.size(),
+               "  <nodegraph name=\"NG_other\"><image name=\"i\" type=\"color3\">"
+               "<input name=\"file\" type=\"filename\" value=\"../other/wood.png\" /></image>"
+               "<output name=\"out\" type=\"color3\" nodename=\"i\" /></nodegraph>\n"
+               "  <nodegraph name=\"NG_own\"><image name=\"i\" type=\"color3\">"
+               "<input name=\"file\" type=\"filename\" value=\"resources/wood.png\" /></image>"
+               "<output name=\"out\" type=\"color3\" nodename=\"i\" /></nodegraph>\n" + end);
+    tree.write("src/studiolib/studiolib_ng.mtlx", ng);
+
+    PackageResult r = package(lib, tree / "pkg");
+    std::vector<std::string> listed = paths(r.manifest);
+    for (const char* expected : {"studiolib/resources/wood.png", "studiolib/resources/wood_2.png", "studiolib/resources/wood_3.png",
+                                 "studiolib/resources/mx_studio_wood.osl"})
+        CHECK_MESSAGE(std::count(listed.begin(), listed.end(), expected) == 1, expected);
+    CHECK(readText(tree / "pkg/studiolib/resources/wood.png") == "the library's own");
+    // Sorted sources: ../other/ before ../shared/.
+    CHECK(readText(tree / "pkg/studiolib/resources/wood_2.png") == "other wood pixels");
+    CHECK(readText(tree / "pkg/studiolib/resources/wood_3.png") == "wood pixels");
+    for (const ManifestEntry& e : r.manifest.files)
+        if (e.path == "studiolib/resources/wood_3.png") CHECK(e.source == "../shared/wood.png");
+    // The values now name the copies; every other byte is the original's.
+    std::string defs = readText(lib / "studiolib_defs.mtlx"), packaged = readText(tree / "pkg/studiolib/studiolib_defs.mtlx");
+    auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+        text.replace(text.find(from), from.size(), to);
+        return text;
+    };
+    CHECK(packaged == replaced(replaced(defs, "\"../shared/wood.png\"", "\"resources/wood_3.png\""),
+                               "\"../extern/mx_studio_wood.osl\"", "\"resources/mx_studio_wood.osl\""));
+    CHECK(readText(tree / "pkg/studiolib/studiolib_ng.mtlx") == replaced(ng, "\"../other/wood.png\"", "\"resources/wood_2.png\""));
+    std::vector<lint::Finding> findings = lintPackage(tree / "pkg");
+    CHECK_MESSAGE(findings.empty(), describe(findings));
+
+    // A tile set outside: every tile copied, the pattern rewritten.
+    TempTree tiled;
+    tiled.write("src/shared/grid.1001.png", "a");
+    tiled.write("src/shared/grid.1002.png", "b");
+    fs::path tiledLib = studiolibReading(tiled, "../shared/grid.&lt;UDIM&gt;.png");
+    PackageResult t = package(tiledLib, tiled / "pkg.zip");
+    listed = paths(t.manifest);
+    CHECK(std::count(listed.begin(), listed.end(), "studiolib/resources/grid.1001.png") == 1);
+    CHECK(std::count(listed.begin(), listed.end(), "studiolib/resources/grid.1002.png") == 1);
+    findings = lintPackage(tiled / "pkg.zip");
+    CHECK_MESSAGE(findings.empty(), describe(findings));
+}
+
+TEST_CASE("library package: an outside file whose value cannot be rewritten is refused, located, and nothing is written") {
+    struct Case {
+        const char* name;
+        std::string texture, source, attributes, expected;
+    };
+    std::vector<Case> cases{
+        {"a fileprefix", "wood.png", "", " fileprefix=\"../shared/\"", "takes a fileprefix or [token]s"},
+        {"a source that includes another beside it", "resources/none.png", "../extern/mx_studio_wood.osl", "",
+         "it includes 'helpers.h' beside it"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        TempTree tree;
+        tree.write("src/shared/wood.png", "wood pixels");
+        tree.write("src/extern/mx_studio_wood.osl", "#include \"helpers.h\"\n");
+        tree.write("src/extern/helpers.h", "// helpers\n");
+        fs::path lib = studiolibReading(tree, c.texture, c.source, c.attributes);
+        LibrarySet set = librariesWith(lib);
+        PackageResult refused = writeLibraryPackage(set, lib, tree / "pkg.zip");
+        CHECK_FALSE(refused.ok);
+        std::string errors = errorsOf(refused.diagnostics);
+        CHECK(std::any_of(refused.diagnostics.begin(), refused.diagnostics.end(),
+                          [](const Diagnostic& d) { return d.code == "package/outside-library"; }));
+        CHECK(errors.find("studiolib_defs.mtlx:") != std::string::npos);
+        CHECK_MESSAGE(errors.find(c.expected) != std::string::npos, errors);
+        CHECK_FALSE(fs::exists(tree / "pkg.zip"));
+    }
+}
+
+namespace {
+
+// A 4 x 4 float EXR (the first) and an 8-bit PNG of distinct texels, so that a lookup that read nothing
+// (zeros) or the wrong texel shows.
+void writeTestImage(const fs::path& file) {
+    image::WriteSpec spec;
+    spec.width = 4;
+    spec.height = 4;
+    spec.channels = 3;
+    spec.depth = file.extension() == ".png" ? image::PixelDepth::UInt8 : image::PixelDepth::Float;
+    std::string error;
+    fs::create_directories(file.parent_path());
+    auto writer = image::openImageWriter(file, spec, error);
+    REQUIRE_MESSAGE(writer, error);
+    std::vector<float> pixels;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) pixels.insert(pixels.end(), {0.2f * float(x) + 0.1f, 0.2f * float(y) + 0.1f, 0.5f});
+    REQUIRE(writer->writeRows(0, 4, pixels.data()));
+    REQUIRE_MESSAGE(writer->close(), writer->error());
+}
+
+}  // namespace
+
+TEST_CASE("library package: a textured node evaluates from an archive as from the folder, its images read from the archive") {
+    std::string why;
+    if (!image::available(&why)) {
+        MESSAGE("skipped: " << why);
+        return;
+    }
+    for (const char* texture : {"resources/wood.exr", "resources/wood.png", "resources/grid.&lt;UDIM&gt;.exr"}) {
+        CAPTURE(texture);
+        TempTree tree;
+        fs::path lib = studiolibReading(tree, texture);
+        if (std::string(texture).find("UDIM") != std::string::npos) {
+            writeTestImage(lib / "resources/grid.1001.exr");
+            writeTestImage(lib / "resources/grid.1002.exr");
+        } else {
+            writeTestImage(lib / texture);
+        }
+        package(lib, tree / "pkg");
+        package(lib, tree / "pkg.mtlz");
+        fs::remove_all(tree / "src");  // nothing left to read but the packages
+        fs::path doc = tree.write("wood.mtlx", mtlx("  <studio_wood name=\"w\" type=\"color3\" />\n"));
+        ReadResult read = readDocumentFromFile(doc);
+        REQUIRE(read.document);
+        LibrarySet folder = librariesWith(tree / "pkg"), archive = librariesWith(tree / "pkg.mtlz");
+        CHECK(errorsOf(archive.diagnostics()).empty());
+        for (std::array<float, 2> uv : {std::array<float, 2>{0.1f, 0.2f}, {0.6f, 0.85f}, {1.3f, 0.4f}}) {
+            CAPTURE(uv[0]);
+            std::vector<std::vector<float>> fromFolder = evaluate(*read.document, "w", folder, uv);
+            CHECK(evaluate(*read.document, "w", archive, uv) == fromFolder);
+            REQUIRE_FALSE(fromFolder.empty());
+            CHECK(fromFolder[0][2] > 0.1f);  // a texel's blue, not the zeros of no image
+        }
+    }
 }

@@ -1,7 +1,9 @@
 #include "mxkit/archive/archive.h"
 
 #include <algorithm>
+#include <mutex>
 #include <set>
+#include <vector>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -104,6 +106,8 @@ std::optional<Diagnostic> writeArchive(const fs::path& out, const std::vector<Ar
 
 struct ArchiveReader::Handle {
     zip_t* archive = nullptr;
+    // libzip reads one entry of an archive at a time: readers on several threads (lint) take turns.
+    std::mutex reading;
     ~Handle() {
         if (archive) zip_discard(archive);
     }
@@ -186,40 +190,56 @@ const ArchiveEntry* ArchiveReader::find(const std::string& name) const {
     return found == byName_.end() ? nullptr : &entries_[found->second];
 }
 
-std::optional<std::string> ArchiveReader::read(const std::string& name, std::string* error) const {
+bool ArchiveReader::readChunks(const std::string& name, const std::function<void(const char*, std::size_t)>& chunk,
+                               std::string* error) const {
     const ArchiveEntry* entry = find(name);
     if (!entry) {
         if (error) *error = "'" + name + "' is not in the archive";
-        return std::nullopt;
+        return false;
     }
     zip_uint64_t index = indexes_[static_cast<std::size_t>(entry - entries_.data())];
+    std::lock_guard<std::mutex> lock(handle_->reading);
     zip_file_t* in = zip_fopen_index(handle_->archive, index, 0);
     if (!in) {
         if (error) *error = fmt::format("'{}' cannot be opened: {}", name, zip_strerror(handle_->archive));
-        return std::nullopt;
+        return false;
     }
     // Never more than the declared size: one byte past it is asked for only to see that there is none.
-    std::string bytes(static_cast<std::size_t>(entry->size) + 1, '\0');
-    std::size_t got = 0;
+    constexpr std::size_t kPiece = std::size_t(1) << 20;
+    std::vector<char> piece(static_cast<std::size_t>(std::min<std::uint64_t>(entry->size + 1, kPiece)));
+    std::uint64_t got = 0;
     bool failed = false;
-    while (got < bytes.size()) {
-        zip_int64_t n = zip_fread(in, bytes.data() + got, bytes.size() - got);
+    while (got <= entry->size) {
+        std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(piece.size(), entry->size + 1 - got));
+        zip_int64_t n = zip_fread(in, piece.data(), want);
         if (n < 0) {
             failed = true;
             break;
         }
         if (n == 0) break;
-        got += static_cast<std::size_t>(n);
+        got += static_cast<std::uint64_t>(n);
+        if (got <= entry->size) chunk(piece.data(), static_cast<std::size_t>(n));
     }
     std::string why = failed ? zip_file_strerror(in) : "";
     zip_fclose(in);
     if (failed || got != entry->size) {
         if (error)
             *error = failed ? fmt::format("'{}' is corrupt: {}", name, why)
-                            : fmt::format("'{}' holds {} bytes where its header says {}", name, got, entry->size);
+                            : fmt::format("'{}' holds {} bytes where its header says {}", name,
+                                          got > entry->size ? "more" : std::to_string(got), entry->size);
+        return false;
+    }
+    return true;
+}
+
+std::optional<std::string> ArchiveReader::read(const std::string& name, std::string* error, std::uint64_t maxBytes) const {
+    const ArchiveEntry* entry = find(name);
+    if (entry && entry->size > maxBytes) {
+        if (error) *error = fmt::format("'{}' is {} bytes, over the limit of {}", name, entry->size, maxBytes);
         return std::nullopt;
     }
-    bytes.resize(got);
+    std::string bytes;
+    if (!readChunks(name, [&](const char* data, std::size_t size) { bytes.append(data, size); }, error)) return std::nullopt;
     return bytes;
 }
 

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -65,8 +66,15 @@ public:
     // The file entries, in archive order.
     const std::vector<ArchiveEntry>& entries() const { return entries_; }
     const ArchiveEntry* find(const std::string& name) const;
-    // The bytes of an entry; nothing (and `error` set) when it is absent or its data is corrupt.
-    std::optional<std::string> read(const std::string& name, std::string* error = nullptr) const;
+    // The bytes of an entry; nothing (and `error` set) when it is absent, its header declares more than
+    // `maxBytes` (refused before anything is read or allocated) or its data is corrupt. Memory grows with
+    // the data actually inflated, never to a declared size the data does not back.
+    std::optional<std::string> read(const std::string& name, std::string* error = nullptr,
+                                    std::uint64_t maxBytes = UINT64_MAX) const;
+    // The bytes of an entry in pieces (at most 1 MiB each, in order), for hashing without holding it: false
+    // (and `error` set) as read() would give nothing.
+    bool readChunks(const std::string& name, const std::function<void(const char*, std::size_t)>& chunk,
+                    std::string* error = nullptr) const;
 
 private:
     ArchiveReader() = default;

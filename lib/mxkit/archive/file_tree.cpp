@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
+
+#include <sys/stat.h>
 
 #include "mxkit/archive/sha256.h"
 
@@ -67,29 +71,103 @@ std::optional<std::uint64_t> FileTree::size(const std::string& name) const {
     return ec ? std::nullopt : std::optional<std::uint64_t>(bytes);
 }
 
-std::optional<std::string> FileTree::read(const std::string& name, std::string* error) const {
+std::optional<std::string> FileTree::read(const std::string& name, std::string* error, std::uint64_t maxBytes) const {
     std::optional<std::string> normal = inside(name);
     if (!normal) {
         if (error) *error = "'" + name + "' is outside '" + root_.string() + "'";
         return std::nullopt;
     }
-    if (archive_) return archive_->read(*normal, error);
-    std::ifstream in(root_ / *normal, std::ios::binary);
-    if (!in) {
-        if (error) *error = "cannot read '" + (root_ / *normal).string() + "'";
-        return std::nullopt;
-    }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
+    if (archive_) return archive_->read(*normal, error, maxBytes);
+    return readFileBytes(root_ / *normal, error, maxBytes);
 }
 
 std::optional<std::string> FileTree::sha256(const std::string& name) const {
     std::optional<std::string> normal = inside(name);
     if (!normal) return std::nullopt;
     if (!archive_) return sha256HexOfFile(root_ / *normal);
-    std::optional<std::string> bytes = archive_->read(*normal);
-    return bytes ? std::optional<std::string>(sha256Hex(*bytes)) : std::nullopt;
+    Sha256 digest;
+    if (!archive_->readChunks(*normal, [&](const char* data, std::size_t size) { digest.update(data, size); })) return std::nullopt;
+    return digest.finishHex();
+}
+
+fs::path FileTree::displayPath(const std::string& name) const {
+    return archive_ ? archiveMemberPath(root_, name) : root_ / name;
+}
+
+fs::path archiveMemberPath(const fs::path& archive, const std::string& entry) {
+    return fs::path(archive.native() + std::string(kArchiveMemberSeparator) + entry);
+}
+
+std::optional<ArchiveMemberPath> splitArchiveMemberPath(const fs::path& path) {
+    const std::string& text = path.native();
+    for (std::size_t bang = text.find('!'); bang != std::string::npos; bang = text.find('!', bang + 1)) {
+        bool separator = bang + 1 == text.size() || text[bang + 1] == '/';
+        if (!separator || !isArchivePath(fs::path(text.substr(0, bang)))) continue;
+        std::string entry = bang + 1 < text.size() ? text.substr(bang + 2) : std::string();
+        while (!entry.empty() && entry.back() == '/') entry.pop_back();
+        return ArchiveMemberPath{fs::path(text.substr(0, bang)), std::move(entry)};
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+struct SharedArchive {
+    std::int64_t size = -1, modified = 0;
+    std::shared_ptr<const FileTree> tree;
+};
+
+}  // namespace
+
+std::shared_ptr<const FileTree> sharedArchive(const fs::path& archive) {
+    struct stat st;
+    if (!isArchivePath(archive) || ::stat(archive.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return nullptr;
+    std::int64_t modified = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+    static std::mutex mutex;
+    static std::map<fs::path, SharedArchive> opened;
+    std::lock_guard<std::mutex> lock(mutex);
+    SharedArchive& known = opened[fs::absolute(archive).lexically_normal()];
+    if (known.size != static_cast<std::int64_t>(st.st_size) || known.modified != modified) {
+        Diagnostics refused;
+        std::optional<FileTree> tree = FileTree::open(archive, refused);
+        known = {static_cast<std::int64_t>(st.st_size), modified, tree ? std::make_shared<const FileTree>(std::move(*tree)) : nullptr};
+    }
+    return known.tree;
+}
+
+bool isArchiveMemberFile(const fs::path& path) {
+    std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(path);
+    if (!member) return false;
+    std::shared_ptr<const FileTree> tree = sharedArchive(member->archive);
+    return tree && tree->isFile(member->entry);
+}
+
+std::optional<std::string> readArchiveMember(const fs::path& path, std::string* error, std::uint64_t maxBytes) {
+    std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(path);
+    std::shared_ptr<const FileTree> tree = member ? sharedArchive(member->archive) : nullptr;
+    if (!tree) {
+        if (error) *error = "'" + path.string() + "' names no entry of a readable archive";
+        return std::nullopt;
+    }
+    return tree->read(member->entry, error, maxBytes);
+}
+
+std::optional<std::string> readFileBytes(const fs::path& path, std::string* error, std::uint64_t maxBytes) {
+    if (path.native().find('!') != std::string::npos && splitArchiveMemberPath(path)) return readArchiveMember(path, error, maxBytes);
+    std::error_code ec;
+    std::uintmax_t size = fs::file_size(path, ec);
+    if (ec || !std::ifstream(path, std::ios::binary)) {
+        if (error) *error = "cannot read '" + path.string() + "'" + (ec ? ": " + ec.message() : std::string());
+        return std::nullopt;
+    }
+    if (size > maxBytes) {
+        if (error) *error = "'" + path.string() + "' is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes);
+        return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
 }
 
 }  // namespace mxkit

@@ -18,15 +18,11 @@ bool isFilenameInput(const Element& e) {
 
 }  // namespace
 
-std::vector<fs::path> filesOfReference(const fs::path& reference) {
-    std::vector<fs::path> files;
-    if (!isTilePattern(reference.string())) {
-        std::error_code ec;
-        if (fs::is_regular_file(reference, ec)) files.push_back(reference);
-        return files;
-    }
-    for (FileTile& tile : existingTiles(reference.string())) files.push_back(std::move(tile.file));
-    return files;
+std::vector<FileTile> filesOfReference(const fs::path& reference) {
+    if (isTilePattern(reference.string())) return existingTiles(reference.string());
+    std::error_code ec;
+    if (fs::is_regular_file(reference, ec)) return {FileTile{kFirstUdim, reference}};
+    return {};
 }
 
 namespace {

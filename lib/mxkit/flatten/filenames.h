@@ -18,9 +18,9 @@
 
 namespace mxkit {
 
-// The files a located reference stands for: the file itself, or every tile of a pattern that exists
-// (resolve/filename.h, existingTiles).
-std::vector<std::filesystem::path> filesOfReference(const std::filesystem::path& reference);
+// The files a located reference stands for: the file itself (as tile 1001), or every tile of a pattern
+// that exists (resolve/filename.h, existingTiles).
+std::vector<FileTile> filesOfReference(const std::filesystem::path& reference);
 
 // Rebases one value held by the last element of `path` (fileprefix, tokens, location); the caller stores
 // it. A value not found becomes absolute beside its document and gets a warning in `diagnostics`. A value

@@ -5,12 +5,12 @@
 #include <functional>
 #include <map>
 #include <sstream>
-#include <regex>
 #include <set>
 #include <system_error>
 #include <unistd.h>
 
 #include "mxkit/archive/archive.h"
+#include "mxkit/archive/file_tree.h"
 #include "mxkit/flatten/filenames.h"
 #include "mxkit/archive/sha256.h"
 #include "mxkit/io/writer.h"
@@ -56,41 +56,42 @@ std::optional<fs::path> makeStagingFolder(const fs::path& dir, std::error_code& 
 
 struct Reference {
     fs::path source;           // absolute, as the document names it (a tile pattern stays a pattern)
-    std::vector<fs::path> files;
+    std::vector<FileTile> files;
     std::string packageName;   // under textures/
     std::vector<std::string> targets;  // the name under textures/ of each of `files`
 };
 
-// The package name of each tile: the package pattern with each token replaced by the tile's own number.
-std::vector<std::string> tileTargets(const std::string& sourcePattern, const std::string& packagePattern,
-                                     const std::vector<fs::path>& tiles) {
-    std::string re;
-    for (std::size_t i = 0; i < sourcePattern.size(); ++i) {
-        if (sourcePattern.compare(i, 6, "<UDIM>") == 0) { re += "([0-9]{4})"; i += 5; continue; }
-        if (sourcePattern.compare(i, 8, "<UVTILE>") == 0) { re += "(u[0-9]+_v[0-9]+)"; i += 7; continue; }
-        if (std::string_view("\\^$.|?*+()[]{}").find(sourcePattern[i]) != std::string_view::npos) re += '\\';
-        re += sourcePattern[i];
-    }
-    std::regex pattern(re);
+// The package name of each tile: the package pattern with its tokens naming the tile.
+std::vector<std::string> tileTargets(const std::string& packagePattern, const std::vector<FileTile>& tiles) {
     std::vector<std::string> targets;
-    for (const fs::path& tile : tiles) {
-        std::smatch m;
-        std::string name = tile.filename().string();
-        std::regex_match(name, m, pattern);
-        std::string target;
-        std::size_t group = 1;
-        for (std::size_t i = 0; i < packagePattern.size(); ++i) {
-            std::size_t length = packagePattern.compare(i, 6, "<UDIM>") == 0 ? 6 : packagePattern.compare(i, 8, "<UVTILE>") == 0 ? 8 : 0;
-            if (length && group < m.size()) {
-                target += m[group++].str();
-                i += length - 1;
-            } else {
-                target += packagePattern[i];
-            }
-        }
-        targets.push_back(target);
-    }
+    for (const FileTile& tile : tiles) targets.push_back(substituteFilename(packagePattern, tileSubstitution(tile.udim)).text);
     return targets;
+}
+
+// Names in the package for `references` (all but `skip`), each under one folder: the safe base name;
+// clashes with `taken` and with one another (ignoring case, for case-insensitive receivers) numbered
+// _2, _3 ... in sorted order of the sources. A pattern takes the names of all its tiles, so that a tile
+// never clashes with another file. The names given are added to `taken`.
+void nameReferences(std::map<std::string, Reference>& references, const std::set<std::string>& skip, std::set<std::string>& taken) {
+    for (auto& entry : references) {
+        if (skip.count(entry.first)) continue;
+        auto& r = entry.second;  // a plain reference, not a structured binding: lambdas capture it below
+        std::string sourceName = r.source.filename().string();
+        auto [stem, extension] = splitExtension(safePackageName(sourceName));
+        auto targetsOf = [&](const std::string& candidate) {
+            return isTilePattern(sourceName) ? tileTargets(candidate, r.files) : std::vector<std::string>{candidate};
+        };
+        auto free = [&](const std::vector<std::string>& targets) {
+            for (const std::string& t : targets)
+                if (taken.count(lower(t))) return false;
+            return true;
+        };
+        std::string candidate = stem + extension;
+        for (int n = 2; !free(targetsOf(candidate)); ++n) candidate = stem + "_" + std::to_string(n) + extension;
+        r.packageName = candidate;
+        r.targets = targetsOf(candidate);
+        for (const std::string& t : r.targets) taken.insert(lower(t));
+    }
 }
 
 // Where a package goes: a folder, or an archive (.zip/.mtlz) when the name says so.
@@ -210,30 +211,9 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
     }
     if (hasErrors(result.diagnostics)) return result;
 
-    // Names in the package: the safe base name; clashes (ignoring case, for case-insensitive receivers)
-    // numbered in sorted order.
     std::set<std::string> taken;
     std::string documentName = safePackageName(input.filename().string());
-    // A pattern takes the names of all its tiles, so that a tile never clashes with another file.
-    for (auto& entry : references) {
-        if (missing.count(entry.first)) continue;
-        auto& r = entry.second;  // a plain reference, not a structured binding: lambdas capture it below
-        std::string sourceName = r.source.filename().string();
-        auto [stem, extension] = splitExtension(safePackageName(sourceName));
-        auto targetsOf = [&](const std::string& candidate) {
-            return isTilePattern(sourceName) ? tileTargets(sourceName, candidate, r.files) : std::vector<std::string>{candidate};
-        };
-        auto free = [&](const std::vector<std::string>& targets) {
-            for (const std::string& t : targets)
-                if (taken.count(lower(t))) return false;
-            return true;
-        };
-        std::string candidate = stem + extension;
-        for (int n = 2; !free(targetsOf(candidate)); ++n) candidate = stem + "_" + std::to_string(n) + extension;
-        r.packageName = candidate;
-        r.targets = targetsOf(candidate);
-        for (const std::string& t : r.targets) taken.insert(lower(t));
-    }
+    nameReferences(references, missing, taken);
 
     std::optional<fs::path> staging = makeStagingFolder(dir, ec);
     if (!staging) {
@@ -265,7 +245,7 @@ PackageResult writePackage(Document document, const fs::path& input, const fs::p
     for (auto& [name, r] : references) {
         if (missing.count(name)) continue;
         for (std::size_t i = 0; i < r.files.size(); ++i) {
-            const fs::path& file = r.files[i];
+            const fs::path& file = r.files[i].file;
             const std::string& target = r.targets[i];
             fs::path written = *staging / kFolder / target;
             // copy_file follows a symlink: the package gets the file's contents, never a link.
@@ -330,6 +310,46 @@ std::vector<std::string> includesOf(const std::string& text) {
         if (close != std::string::npos) names.push_back(line.substr(open + 1, close - open - 1));
     }
     return names;
+}
+
+// A new value for the attribute whose name is at `at`.
+struct ValueEdit {
+    SourceLocation at;
+    std::string attribute, value;
+};
+
+// Replaces, in a document's text, the values of the attributes named at the edits' locations, leaving every
+// other byte as it is. An edit whose location does not hold its attribute is an error (nothing is changed).
+std::optional<Diagnostic> editValues(std::string& text, std::vector<ValueEdit> edits) {
+    std::vector<std::size_t> lineStarts{0};
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (text[i] == '\n') lineStarts.push_back(i + 1);
+    struct Span {
+        std::size_t from, to;
+        std::string value;
+    };
+    std::vector<Span> spans;
+    for (const ValueEdit& e : edits) {
+        auto fail = [&] { return error("package/write", "cannot rewrite the " + e.attribute + " attribute at " + e.at.str(), e.at); };
+        if (!e.at.known() || e.at.line > lineStarts.size()) return fail();
+        std::size_t at = lineStarts[e.at.line - 1];
+        // Columns count code points: UTF-8 continuation bytes are not columns.
+        for (std::uint32_t column = 1; column < e.at.column && at < text.size(); ++column)
+            do ++at; while (at < text.size() && (static_cast<unsigned char>(text[at]) & 0xC0) == 0x80);
+        if (text.compare(at, e.attribute.size(), e.attribute) != 0) return fail();
+        std::size_t i = text.find_first_not_of(" \t\r\n", at + e.attribute.size());
+        if (i == std::string::npos || text[i] != '=') return fail();
+        i = text.find_first_not_of(" \t\r\n", i + 1);
+        if (i == std::string::npos || (text[i] != '"' && text[i] != '\'')) return fail();
+        std::size_t close = text.find(text[i], i + 1);
+        if (close == std::string::npos) return fail();
+        std::string escaped;
+        for (char c : e.value) escaped += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+        spans.push_back({i + 1, close, escaped});
+    }
+    std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.from > b.from; });
+    for (const Span& span : spans) text.replace(span.from, span.to - span.from, span.value);
+    return std::nullopt;
 }
 
 bool followsIncludes(const fs::path& source) {
@@ -407,17 +427,28 @@ PackageResult writeLibraryPackage(const LibrarySet& libraries, const fs::path& f
         return result;
     }
 
-    // Sources and textures, located as every tool locates them.
-    auto addFound = [&](const fs::path& file, const SourceLocation& where, const std::string& what) {
-        std::optional<std::string> relative = inLibrary(file);
-        if (!relative) {
-            result.diagnostics.push_back(error("package/outside-library",
-                                               what + " '" + file.string() + "' is outside the library folder '" +
-                                                   root.string() + "'; a library package holds only the library's own files",
-                                               where));
-            return false;
-        }
-        return files.emplace(*relative, file).second;
+    // Sources and textures, located as every tool locates them. One outside the library folder is copied
+    // to <libname>/resources/ and the value naming it rewritten to that copy, relative to its document;
+    // one whose value cannot be rewritten to mean the copy is refused.
+    auto addFound = [&](const fs::path& file) { files.emplace(*inLibrary(file), file); };
+    std::map<std::string, Reference> outside;  // by the file or tile pattern located
+    struct Rewrite {
+        std::string document;  // below <libname>/
+        SourceLocation at;     // the attribute's name
+        std::string attribute, key;
+    };
+    std::vector<Rewrite> rewrites;
+    auto refuseOutside = [&](const fs::path& file, const SourceLocation& where, const std::string& what, const std::string& why) {
+        result.diagnostics.push_back(error("package/outside-library",
+                                           what + " '" + file.string() + "' is outside the library folder '" + root.string() +
+                                               "' and cannot be copied into the package: " + why,
+                                           where));
+    };
+    auto copyOutside = [&](const LibraryFile* document, const fs::path& located, std::vector<FileTile> tiles, const Attribute& attribute) {
+        Reference& r = outside[located.string()];
+        r.source = located;
+        r.files = std::move(tiles);
+        rewrites.push_back({*inLibrary(document->path), attribute.location, attribute.name, located.string()});
     };
     for (const LibraryFile* file : kept) {
         ElementPath path;
@@ -430,7 +461,19 @@ PackageResult writeLibraryPackage(const LibrarySet& libraries, const fs::path& f
                 if (source.kind == FileReference::Kind::File && !source.found()) {
                     result.diagnostics.push_back(error("package/missing", "implementation source '" + source.value + "' does not exist",
                                                        attribute ? attribute->location : element.location));
-                } else if (source.found() && addFound(source.located, attribute->location, "implementation source")) {
+                } else if (source.found() && !inLibrary(source.located)) {
+                    // A copy under resources/ has none of the files the source includes beside it.
+                    std::vector<std::string> besides;
+                    if (followsIncludes(source.located))
+                        if (std::optional<std::string> text = readFileBytes(source.located))
+                            for (const std::string& include : includesOf(*text))
+                                if (fs::is_regular_file(source.located.parent_path() / include, ec)) besides.push_back(include);
+                    if (!besides.empty())
+                        refuseOutside(source.located, attribute->location, "implementation source",
+                                      "it includes '" + besides.front() + "' beside it, which a copy would not find");
+                    else
+                        copyOutside(file, source.located, {FileTile{kFirstUdim, source.located}}, *attribute);
+                } else if (source.found() && files.emplace(*inLibrary(source.located), source.located).second) {
                     // The sources a source includes, beside it, when they belong to the library.
                     std::vector<fs::path> pending{source.located};
                     while (!pending.empty()) {
@@ -450,12 +493,22 @@ PackageResult writeLibraryPackage(const LibrarySet& libraries, const fs::path& f
             } else if ((element.is("input") || element.is("token")) && element.type() == "filename" &&
                        !element.attribute("value").empty()) {
                 FileReference texture = resolveFileReference(path, searchPath, {}, file->path.string());
-                if (texture.found()) {
-                    if (texture.kind == FileReference::Kind::Tiles) {
-                        for (const FileTile& tile : texture.tiles) addFound(tile.file, element.location, "texture");
+                bool tiles = texture.kind == FileReference::Kind::Tiles;
+                const Attribute* value = element.findAttribute("value");
+                if (texture.found() && inLibrary(texture.located)) {
+                    if (tiles) {
+                        for (const FileTile& tile : texture.tiles) addFound(tile.file);
                     } else {
-                        addFound(texture.located, element.location, "texture");
+                        addFound(texture.located);
                     }
+                } else if (texture.found() && element.is("token")) {
+                    refuseOutside(texture.located, element.location, "texture",
+                                  "a <token>'s value is substituted into other values, which a rewritten one would not keep");
+                } else if (texture.found() && texture.resolved != texture.value) {
+                    refuseOutside(texture.located, element.location, "texture",
+                                  "its value '" + texture.value + "' takes a fileprefix or [token]s, which a rewritten one would not keep");
+                } else if (texture.found()) {
+                    copyOutside(file, texture.located, tiles ? texture.tiles : std::vector<FileTile>{{kFirstUdim, texture.located}}, *value);
                 } else if (texture.local()) {
                     result.diagnostics.push_back(Diagnostic{Severity::Warning, "package/missing",
                                                             "texture '" + texture.resolved + "' does not exist; it is not packaged",
@@ -469,6 +522,27 @@ PackageResult writeLibraryPackage(const LibrarySet& libraries, const fs::path& f
         walk(file->document->root);
     }
     if (hasErrors(result.diagnostics)) return result;
+
+    // The copies' names: clear of the library's own resources/ files and of one another.
+    std::set<std::string> taken;
+    const std::string kResources = "resources/";
+    for (const auto& entry : files)
+        if (entry.first.rfind(kResources, 0) == 0) taken.insert(lower(entry.first.substr(kResources.size())));
+    nameReferences(outside, {}, taken);
+    std::map<std::string, std::string> sourceOf;  // package path below <libname>/ -> where it came from
+    for (const auto& [key, r] : outside)
+        for (std::size_t i = 0; i < r.files.size(); ++i) {
+            files.emplace(kResources + r.targets[i], r.files[i].file);
+            sourceOf[kResources + r.targets[i]] = absoluteNormal(r.files[i].file).lexically_proximate(root).generic_string();
+        }
+    // The new values, by document: the copy relative to the document's folder inside the package.
+    std::map<std::string, std::vector<ValueEdit>> edits;
+    for (const Rewrite& w : rewrites) {
+        fs::path folder = fs::path(w.document).parent_path();
+        fs::path copy = kResources + outside[w.key].packageName;
+        std::string value = folder.empty() ? copy.generic_string() : copy.lexically_relative(folder).generic_string();
+        edits[w.document].push_back({w.at, w.attribute, value});
+    }
 
     Manifest& manifest = result.manifest;
     manifest.document = name + "/" + definitions;
@@ -497,13 +571,21 @@ PackageResult writeLibraryPackage(const LibrarySet& libraries, const fs::path& f
     for (const auto& [relative, source] : files) {
         fs::path written = *staging / name / relative;
         fs::create_directories(written.parent_path(), ec);
-        if (ec || !fs::copy_file(source, written, fs::copy_options::none, ec))
+        if (auto edit = edits.find(relative); !ec && edit != edits.end()) {
+            // A document naming copies: its bytes but for the values rewritten.
+            std::optional<std::string> text = readFileBytes(source);
+            if (!text) return abandon(error("package/write", "cannot read '" + source.string() + "'"));
+            if (std::optional<Diagnostic> failed = editValues(*text, edit->second)) return abandon(*failed);
+            if (std::optional<Diagnostic> failed = writeFileAtomically(written, *text)) return abandon(*failed);
+        } else if (ec || !fs::copy_file(source, written, fs::copy_options::none, ec)) {
             return abandon(error("package/write", "cannot copy '" + source.string() + "': " + ec.message()));
+        }
         std::optional<std::string> digest = sha256HexOfFile(written);
         std::error_code sizeError;
         std::uintmax_t size = fs::file_size(written, sizeError);
         if (!digest || sizeError) return abandon(error("package/write", "cannot read back '" + written.string() + "'"));
-        manifest.files.push_back(ManifestEntry{name + "/" + relative, size, *digest, relative});
+        auto from = sourceOf.find(relative);
+        manifest.files.push_back(ManifestEntry{name + "/" + relative, size, *digest, from == sourceOf.end() ? relative : from->second});
     }
     if (std::optional<Diagnostic> failed = writeFileAtomically(*staging / "manifest.json", manifestToJson(manifest)))
         return abandon(*failed);

@@ -54,8 +54,11 @@ struct LibraryPackageOptions {
 // definitions, the implementation files for the chosen targets with the sources they name (file=, and the
 // files those #include, found beside them, for GLSL and OSL), the textures its filename values name; plus
 // OUT/manifest.json with the library's name, nodedefs and targets. Files are copied byte for byte, at their
-// place in the library: a source or texture outside the folder is an error (a package that is a library
-// folder cannot point outside itself). `libraries` is the set loaded with `folder` as a root; it gives the
+// place in the library. A source or texture outside the folder (a package that is a library folder cannot
+// point outside itself) is copied to OUT/<libname>/resources/ under a collision-free name and the value
+// naming it rewritten to the copy in the packaged document's text; one whose value cannot be rewritten (a
+// fileprefix or [tokens] in it, a <token>'s value, a source including files beside it) is an error,
+// package/outside-library. `libraries` is the set loaded with `folder` as a root; it gives the
 // files, nodedefs and target inheritance. OUT ending in .zip or .mtlz is written as one archive, the
 // definitions file first. Documents that define nothing (materials, tests) are not part of the package.
 PackageResult writeLibraryPackage(const LibrarySet& libraries, const std::filesystem::path& folder,

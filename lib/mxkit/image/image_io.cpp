@@ -1,7 +1,13 @@
 #include "mxkit/image/image_io.h"
 
+#include "mxkit/archive/file_tree.h"
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <dlfcn.h>
+#include <fstream>
+#include <map>
 #include <mutex>
 #include <random>
 #include <unistd.h>
@@ -45,6 +51,65 @@ const Loaded& loaded() {
     return result;
 }
 
+// Images inside archives ("pkg.zip!/mylib/resources/wood.png", archive/file_tree.h) are given to
+// OpenImageIO as files: each entry is written once, when first opened, to a private folder (made by mkdtemp,
+// mode 0700, under $TMPDIR) that is removed when the process exits. Not an in-memory IOProxy: the texture
+// system closes and reopens files on any thread to stay within its budget of open files, and a proxy would
+// have to serve every reopen and outlive the cache, which ImageCache gives no way to own; and not every
+// format plugin reads through a proxy. A file works for every format, MIP levels and tiles read on demand
+// as for any texture.
+class ArchiveImages {
+public:
+    ~ArchiveImages() {
+        if (folder_.empty()) return;
+        std::error_code ec;
+        std::filesystem::remove_all(folder_, ec);
+    }
+    // The file standing for `path`: the path itself, or for an archive's entry its extracted copy. Nothing,
+    // with `error` set, when the entry cannot be read or written.
+    std::optional<std::filesystem::path> local(const std::filesystem::path& path, std::string& error) {
+        if (path.native().find('!') == std::string::npos || !splitArchiveMemberPath(path)) return path;
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (auto known = copies_.find(path.native()); known != copies_.end()) return known->second;
+        std::optional<std::string> bytes = readArchiveMember(path, &error);
+        if (!bytes) return std::nullopt;
+        if (folder_.empty()) {
+            std::error_code ec;
+            std::string pattern = (std::filesystem::temp_directory_path(ec) / "mxkit-images-XXXXXX").string();
+            if (ec || !::mkdtemp(pattern.data())) {
+                error = "cannot make a folder for the images of archives: " + std::string(std::strerror(errno));
+                return std::nullopt;
+            }
+            folder_ = pattern;
+        }
+        // Numbered, the extension kept last: OpenImageIO picks the format by it.
+        std::filesystem::path copy = folder_ / (std::to_string(copies_.size()) + path.extension().string());
+        std::ofstream out(copy, std::ios::binary);
+        if (!out.write(bytes->data(), static_cast<std::streamsize>(bytes->size())) || !out.flush()) {
+            error = "cannot write '" + copy.string() + "'";
+            return std::nullopt;
+        }
+        return copies_[path.native()] = copy;
+    }
+
+private:
+    std::mutex mutex_;
+    std::filesystem::path folder_;
+    std::map<std::string, std::filesystem::path> copies_;
+};
+
+ArchiveImages& archiveImages() {
+    static ArchiveImages images;
+    return images;
+}
+
+// A message about the copy of an archive's entry names the entry.
+std::string named(std::string message, const std::filesystem::path& copy, const std::filesystem::path& path) {
+    if (copy == path) return message;
+    for (std::size_t at; (at = message.find(copy.string())) != std::string::npos;) message.replace(at, copy.string().size(), path.string());
+    return message;
+}
+
 }  // namespace
 
 bool available(std::string* why) {
@@ -56,7 +121,12 @@ bool available(std::string* why) {
 ReadResult readImage(const std::filesystem::path& path, const std::string& layer) {
     const Loaded& l = loaded();
     if (!l.backend) return ReadResult{std::nullopt, l.error};
-    return l.backend->read(path, layer);
+    std::string error;
+    std::optional<std::filesystem::path> file = archiveImages().local(path, error);
+    if (!file) return ReadResult{std::nullopt, error};
+    ReadResult read = l.backend->read(*file, layer);
+    read.error = named(std::move(read.error), *file, path);
+    return read;
 }
 
 std::string checkImageSize(std::int64_t width, std::int64_t height, std::int64_t channels) {
@@ -105,7 +175,12 @@ namespace mxkit::image {
 TextureOpenResult openTexture(const std::filesystem::path& path, const std::string& layer) {
     const Loaded& l = loaded();
     if (!l.backend) return TextureOpenResult{nullptr, l.error};
-    return l.backend->openTexture(path, layer);
+    std::string error;
+    std::optional<std::filesystem::path> file = archiveImages().local(path, error);
+    if (!file) return TextureOpenResult{nullptr, error};
+    TextureOpenResult opened = l.backend->openTexture(*file, layer);
+    opened.error = named(std::move(opened.error), *file, path);
+    return opened;
 }
 
 ColorProcessorResult colorProcessor(const std::string& source, const std::string& target) {

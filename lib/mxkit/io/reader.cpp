@@ -1,5 +1,7 @@
 #include "mxkit/io/reader.h"
 
+#include "mxkit/archive/file_tree.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
@@ -357,13 +359,16 @@ ReadResult Reader::run() {
 
 }  // namespace
 
+Diagnostic fileTooLarge(const std::string& path, std::uint64_t size, const ReadLimits& limits) {
+    return Diagnostic{Severity::Error, "io/too-large",
+                      "the file is " + std::to_string(size) + " bytes, over mxkit's limit of " + std::to_string(limits.maxFileBytes),
+                      SourceLocation{std::make_shared<const std::string>(path), 0, 0}, {}};
+}
+
 ReadResult readDocumentFromString(std::string_view text, const std::string& path, const ReadLimits& limits) {
     if (text.size() > limits.maxFileBytes) {
         ReadResult r;
-        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/too-large",
-            "the file is " + std::to_string(text.size()) + " bytes, over mxkit's limit of " +
-                std::to_string(limits.maxFileBytes),
-            SourceLocation{std::make_shared<const std::string>(path), 0, 0}, {}});
+        r.diagnostics.push_back(fileTooLarge(path, text.size(), limits));
         return r;
     }
     return Reader(text, path, limits).run();
@@ -372,6 +377,14 @@ ReadResult readDocumentFromString(std::string_view text, const std::string& path
 ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLimits& limits) {
     ReadResult r;
     auto where = SourceLocation{std::make_shared<const std::string>(path.string()), 0, 0};
+    // An archive's entry ("pkg.zip!/x.mtlx", archive/file_tree.h) is read from the archive, in memory.
+    if (path.native().find('!') != std::string::npos && splitArchiveMemberPath(path)) {
+        std::string why;
+        std::optional<std::string> bytes = readArchiveMember(path, &why, limits.maxFileBytes);
+        if (bytes) return readDocumentFromString(*bytes, path.string(), limits);
+        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: " + why, where, {}});
+        return r;
+    }
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: it is a directory", where, {}});
@@ -389,9 +402,7 @@ ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLim
     in.seekg(0, std::ios::beg);
     if (size < 0) size = 0;
     if (static_cast<std::uint64_t>(size) > limits.maxFileBytes) {
-        r.diagnostics.push_back(Diagnostic{Severity::Error, "io/too-large",
-            "the file is " + std::to_string(size) + " bytes, over mxkit's limit of " + std::to_string(limits.maxFileBytes),
-            where, {}});
+        r.diagnostics.push_back(fileTooLarge(path.string(), static_cast<std::uint64_t>(size), limits));
         return r;
     }
     std::string text(static_cast<std::size_t>(size), '\0');

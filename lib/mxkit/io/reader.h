@@ -25,6 +25,10 @@ struct ReadResult {
     Diagnostics diagnostics;           // errors that stopped reading, and warnings
 };
 
+// The io/too-large error for a file of `size` bytes over limits.maxFileBytes, at `path` (checked before a
+// reader takes memory for the text).
+Diagnostic fileTooLarge(const std::string& path, std::uint64_t size, const ReadLimits& limits);
+
 // `path` names the text in every location; it need not exist on disk.
 ReadResult readDocumentFromString(std::string_view text, const std::string& path, const ReadLimits& limits = {});
 ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLimits& limits = {});

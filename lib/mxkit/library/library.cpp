@@ -60,16 +60,21 @@ LibraryRead readFile(const std::filesystem::path& file, const ReadLimits& limits
 
 // An entry of an archive root: read from memory, not cached (the archive has no stamp per entry).
 LibraryRead readArchiveFile(const FileTree& archive, const std::filesystem::path& file, const ReadLimits& limits) {
-    std::string name = file.lexically_relative(archive.root()).generic_string(), why;
-    std::optional<std::string> bytes = archive.read(name, &why);
+    std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(file);
+    std::string name = member ? member->entry : std::string(), why;
+    LibraryRead failed;
+    // The size the entry declares is checked before anything is read: a header may claim any size.
+    if (std::optional<std::uint64_t> size = archive.size(name); size && *size > limits.maxFileBytes) {
+        failed.read.diagnostics.push_back(fileTooLarge(file.string(), *size, limits));
+        return failed;
+    }
+    std::optional<std::string> bytes = archive.read(name, &why, limits.maxFileBytes);
     if (!bytes) {
         SourceLocation where;
         where.file = std::make_shared<const std::string>(file.string());
-        LibraryRead failed;
         failed.read.diagnostics.push_back({Severity::Error, "library/archive", why, where, {}});
         return failed;
     }
-    if (limits.maxFileBytes && bytes->size() > limits.maxFileBytes) return readFile(file, limits);  // reports the limit
     return fromRead(readDocumentFromString(*bytes, file.string(), limits));
 }
 
@@ -156,9 +161,12 @@ void LibrarySet::report(Severity severity, std::string code, std::string message
 
 bool LibrarySet::addRoot(const std::filesystem::path& directory) {
     std::error_code ec;
-    if (isArchivePath(directory) && std::filesystem::is_regular_file(directory, ec)) {
+    // An archive, or a folder inside one ("pkg.zip!/mylib": the library folder of a file linted there).
+    std::optional<ArchiveMemberPath> inside = splitArchiveMemberPath(directory);
+    std::filesystem::path archivePath = inside ? inside->archive : directory;
+    if (isArchivePath(archivePath) && std::filesystem::is_regular_file(archivePath, ec)) {
         Diagnostics refused;
-        std::optional<FileTree> archive = FileTree::open(directory, refused);
+        std::optional<FileTree> archive = FileTree::open(archivePath, refused);
         for (Diagnostic& d : refused) {
             d.code = "library/archive";
             d.message = "library archive refused: " + d.message;
@@ -166,8 +174,9 @@ bool LibrarySet::addRoot(const std::filesystem::path& directory) {
         }
         if (!archive) return false;
         roots_.push_back(directory);
+        const std::string below = inside && !inside->entry.empty() ? inside->entry + "/" : std::string();
         for (const std::string& name : archive->files()) {
-            if (std::filesystem::path(name).extension() != ".mtlx") continue;
+            if (std::filesystem::path(name).extension() != ".mtlx" || name.compare(0, below.size(), below) != 0) continue;
             std::vector<std::filesystem::path> chain;
             loadFile(archive->displayPath(name), directory, {}, chain, &*archive);
         }
@@ -231,8 +240,8 @@ void LibrarySet::addIndexedDocument(const Document& doc, std::shared_ptr<const D
 void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesystem::path& root,
                           const SourceLocation& includedAt, std::vector<std::filesystem::path>& chain,
                           const FileTree* archive) {
-    // (An archive's entry exists on no disk: its name is normal already, and nothing is resolved.)
-    std::filesystem::path canonical = archive ? file.lexically_normal() : canonicalPath(file);
+    // (An archive's entry, "pkg.zip!/x", is canonical as the archive's folder is, as findFile asks.)
+    std::filesystem::path canonical = canonicalPath(file);
     if (loaded_.count(canonical)) return;  // each file once: a later scan or include finds it taken
 
     LibraryRead libraryRead = archive ? readArchiveFile(*archive, file, options_.limits) : readLibraryFile(file, options_.limits);
@@ -286,10 +295,10 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
         const FileTree* targetArchive = nullptr;
         if (archive) {
             // Beside the including entry, inside the archive, before the search path.
-            std::filesystem::path inside = (here / href).lexically_normal();
-            std::string name = inside.lexically_relative(archive->root()).generic_string();
-            if (name.rfind("..", 0) != 0 && archive->isFile(name)) {
-                target = inside;
+            std::filesystem::path beside = (here / href).lexically_normal();
+            std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(beside);
+            if (member && archive->isFile(member->entry)) {
+                target = beside;
                 targetArchive = archive;
             }
         }
@@ -301,7 +310,7 @@ void LibrarySet::loadFile(const std::filesystem::path& file, const std::filesyst
                    child.location);
             continue;
         }
-        std::filesystem::path targetCanonical = targetArchive ? target->lexically_normal() : canonicalPath(*target);
+        std::filesystem::path targetCanonical = canonicalPath(*target);
         if (std::find(chain.begin(), chain.end(), targetCanonical) != chain.end()) {
             // Harmless for loading (the file is taken once already) but a sign of a tangled library.
             report(Severity::Warning, "xinclude/cycle",

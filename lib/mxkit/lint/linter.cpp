@@ -1,6 +1,7 @@
 #include "mxkit/lint/linter.h"
 
 #include "mxkit/library/core_libraries.h"
+#include "mxkit/archive/file_tree.h"
 
 #include <algorithm>
 #include <atomic>
@@ -171,7 +172,30 @@ fs::path spelledLike(const fs::path& file, fs::path dir, const fs::path& found) 
 
 }  // namespace
 
+namespace {
+
+// The library of an archive's entry: the nearest folder above it, inside the archive, that holds a
+// *_defs.mtlx, spelled as a folder of the archive ("pkg.zip!/mylib"), which library sets load as a root.
+LibraryContext archiveLibraryContext(const ArchiveMemberPath& member) {
+    std::shared_ptr<const FileTree> tree = sharedArchive(member.archive);
+    if (!tree) return {};
+    for (fs::path dir = fs::path(member.entry).parent_path();; dir = dir.parent_path()) {
+        std::string prefix = dir.empty() ? std::string() : dir.generic_string() + "/";
+        for (const std::string& name : tree->files()) {
+            if (name.compare(0, prefix.size(), prefix) != 0 || name.find('/', prefix.size()) != std::string::npos) continue;
+            if (name.size() > prefix.size() + 10 && name.compare(name.size() - 10, 10, "_defs.mtlx") == 0)
+                return {archiveMemberPath(member.archive, dir.generic_string()),
+                        dir.empty() ? member.archive.stem().string() : dir.filename().string()};
+        }
+        if (dir.empty()) return {};
+    }
+}
+
+}  // namespace
+
 LibraryContext findLibraryContext(const fs::path& file, LibraryContextCache* cache) {
+    if (file.native().find('!') != std::string::npos)
+        if (std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(file)) return archiveLibraryContext(*member);
     std::error_code ec;
     const fs::path start = fs::absolute(file, ec).lexically_normal().parent_path();
     fs::path dir = start;

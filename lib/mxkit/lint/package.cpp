@@ -144,18 +144,27 @@ bool matchesTiledName(const std::string& pattern, const std::string& name) {
     return n == name.size();
 }
 
+fs::path manifestFileOf(const fs::path& package) {
+    std::error_code ec;
+    if (isArchivePath(package) && fs::is_regular_file(package, ec)) return archiveMemberPath(package, kManifestName);
+    return package / kManifestName;
+}
+
 PackageContext readPackage(const fs::path& folder) {
     PackageContext package;
     package.folder = folder;
-    package.manifestFile = folder / kManifestName;
+    package.manifestFile = manifestFileOf(folder);
     auto file = std::make_shared<const std::string>(package.manifestFile.string());
     package.manifestLocation.file = file;
     package.tree = FileTree::open(folder, package.refused);
     if (!package.tree) return package;
 
-    std::optional<std::string> manifestText = package.tree->read(kManifestName);
+    // The manifest and the documents are held to the reader's limit on a file, checked before reading.
+    const std::uint64_t maxBytes = ReadLimits{}.maxFileBytes;
+    std::string why;
+    std::optional<std::string> manifestText = package.tree->read(kManifestName, &why, maxBytes);
     if (!manifestText) {
-        package.manifestProblems.push_back(problem(package.manifestLocation, "manifest.json cannot be read"));
+        package.manifestProblems.push_back(problem(package.manifestLocation, "manifest.json cannot be read: " + why));
         return package;
     }
     const std::string& text = *manifestText;
@@ -242,7 +251,7 @@ PackageContext readPackage(const fs::path& folder) {
 
     // The document: it must exist inside the package; it is read as written.
     auto readInside = [&](const std::string& name) -> std::optional<Document> {
-        std::optional<std::string> bytes = package.tree->read(packagePath(name));
+        std::optional<std::string> bytes = package.tree->read(packagePath(name), nullptr, maxBytes);
         if (!bytes) return std::nullopt;
         ReadResult read = readDocumentFromString(*bytes, package.tree->displayPath(packagePath(name)).string());
         if (!read.document) return std::nullopt;

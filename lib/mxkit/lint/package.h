@@ -68,6 +68,10 @@ bool isPackageFolder(const std::filesystem::path& folder);
 // the folder directly holding a file when that folder is a package. Nothing otherwise.
 std::optional<std::filesystem::path> packageFolderOf(const std::filesystem::path& input);
 
+// The manifest of a package folder or archive, as findings name it ("pkg/manifest.json",
+// "pkg.zip!/manifest.json").
+std::filesystem::path manifestFileOf(const std::filesystem::path& package);
+
 // `folder`: a package folder or an archive.
 PackageContext readPackage(const std::filesystem::path& folder);
 

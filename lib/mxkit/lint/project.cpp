@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "mxkit/archive/archive.h"
+#include "mxkit/archive/file_tree.h"
 #include "mxkit/lint/package.h"
 
 extern char** environ;
@@ -237,8 +238,15 @@ Collected collectFiles(const std::vector<std::string>& inputs, const CollectOpti
             if (out.error) return out;
             if (skip) continue;
             if (auto package = packageFolderOf(input)) addPackage(*package);
-            // An archive is checked as a package, in memory: nothing of it is unpacked, so no file of it is linted.
-            if (isArchivePath(input)) continue;
+            // An archive is checked as a package, and its documents are linted as a folder's are, all in
+            // memory: its entries are named "pkg.zip!/entry" (archive/file_tree.h), which every reader takes.
+            // A refused archive lists nothing; its package check says why.
+            if (isArchivePath(input)) {
+                if (std::shared_ptr<const FileTree> tree = sharedArchive(input))
+                    for (const std::string& name : tree->files())
+                        if (fs::path(name).extension() == ".mtlx") out.files.push_back(archiveMemberPath(input, name));
+                continue;
+            }
             // A manifest.json stands for its package: its documents are linted as files too.
             if (fs::path(input).filename() == kManifestName) {
                 fs::path folder = fs::path(input).parent_path().empty() ? fs::path(".") : fs::path(input).parent_path();

@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "mxkit/archive/file_tree.h"
 #include "mxkit/library/default_libraries.h"
 #include "mxkit/lint/baseline.h"
 #include "mxkit/lint/linter.h"
@@ -75,6 +76,12 @@ std::string json(const LintReport& report) {
         ordered_json item{{"rule", d.code}, {"severity", severityWord(d.severity)}, {"file", displayPath(d.location.path())},
                           {"line", d.location.line}, {"column", d.location.column}, {"message", d.message},
                           {"element", f.element}};
+        // An archive's entry ("pkg.zip!/mylib/x.mtlx"): the archive and the entry apart too, so that a reader
+        // need not split the spelling.
+        if (std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(d.location.path())) {
+            item["archive"] = displayPath(member->archive.string());
+            item["entry"] = member->entry;
+        }
         if (!d.related.empty()) {
             item["related"] = ordered_json::array();
             for (const Diagnostic::Related& r : d.related)
@@ -115,12 +122,45 @@ ordered_json artifactLocation(const std::string& file, ProjectPaths& paths) {
     return {{"uri", percentEncoded(key)}, {"uriBaseId", kRootBase}};
 }
 
-std::optional<ordered_json> sarifLocation(const SourceLocation& where, ProjectPaths& paths, const std::string& message = {}) {
+// The run's artifacts: the files linted, in order, and the archives their entries are in. An archive's
+// entry ("pkg.zip!/mylib/x.mtlx", archive/file_tree.h) is a nested artifact, as SARIF has them: its uri is
+// the entry's name inside the archive, its parentIndex the archive's artifact, and a location in it names it
+// by that uri and its artifact's index.
+class SarifArtifacts {
+public:
+    explicit SarifArtifacts(ProjectPaths& paths) : paths_(paths) {}
+    void add(const std::string& file) { indexOf(file); }
+    ordered_json location(const std::string& file) {
+        std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(file);
+        if (!member) return artifactLocation(file, paths_);
+        return {{"uri", percentEncoded(member->entry)}, {"index", indexOf(file)}};
+    }
+    const ordered_json& list() const { return list_; }
+
+private:
+    std::size_t indexOf(const std::string& file) {
+        if (auto known = index_.find(file); known != index_.end()) return known->second;
+        ordered_json artifact;
+        if (std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(file)) {
+            std::size_t parent = indexOf(member->archive.string());
+            artifact = {{"location", {{"uri", percentEncoded(member->entry)}}}, {"parentIndex", parent}};
+        } else {
+            artifact = {{"location", artifactLocation(file, paths_)}};
+        }
+        list_.push_back(std::move(artifact));
+        return index_[file] = list_.size() - 1;
+    }
+    ProjectPaths& paths_;
+    ordered_json list_ = ordered_json::array();
+    std::map<std::string, std::size_t> index_;
+};
+
+std::optional<ordered_json> sarifLocation(const SourceLocation& where, SarifArtifacts& artifacts, const std::string& message = {}) {
     if (!where.file) return std::nullopt;
     // A finding about a file as a whole is shown at its first line: viewers need a region to show it at all.
     ordered_json region{{"startLine", where.known() ? where.line : 1}};
     if (where.known() && where.column) region["startColumn"] = where.column;
-    ordered_json location{{"physicalLocation", {{"artifactLocation", artifactLocation(where.path(), paths)}, {"region", region}}}};
+    ordered_json location{{"physicalLocation", {{"artifactLocation", artifacts.location(where.path())}, {"region", region}}}};
     if (!message.empty()) location["message"] = {{"text", message}};
     return location;
 }
@@ -273,6 +313,8 @@ std::string formatSarif(std::string_view tool, const std::vector<RuleDescription
         item["defaultConfiguration"] = {{"level", sarifLevel(rule.severity)}};
         ruleList.push_back(std::move(item));
     }
+    SarifArtifacts artifacts(paths);
+    for (const std::string& file : files) artifacts.add(file);
     ordered_json results = ordered_json::array();
     for (const Finding& f : findings) {
         const Diagnostic& d = f.diagnostic;
@@ -280,21 +322,19 @@ std::string formatSarif(std::string_view tool, const std::vector<RuleDescription
         if (auto it = ruleIndex.find(d.code); it != ruleIndex.end()) result["ruleIndex"] = it->second;
         result["level"] = sarifLevel(d.severity);
         result["message"] = {{"text", d.message}};
-        ordered_json location = sarifLocation(d.location, paths).value_or(ordered_json::object());
+        ordered_json location = sarifLocation(d.location, artifacts).value_or(ordered_json::object());
         if (!f.element.empty()) location["logicalLocations"] = ordered_json::array({{{"fullyQualifiedName", f.element}}});
         result["locations"] = location.empty() ? ordered_json::array() : ordered_json::array({location});
         if (!d.related.empty()) {
             result["relatedLocations"] = ordered_json::array();
             for (const Diagnostic::Related& r : d.related)
-                if (auto related = sarifLocation(r.location, paths, r.message)) result["relatedLocations"].push_back(*related);
+                if (auto related = sarifLocation(r.location, artifacts, r.message)) result["relatedLocations"].push_back(*related);
         }
         results.push_back(std::move(result));
     }
-    ordered_json artifacts = ordered_json::array();
-    for (const std::string& file : files) artifacts.push_back({{"location", artifactLocation(file, paths)}});
     ordered_json run{{"tool", {{"driver", {{"name", tool}, {"version", MXKIT_VERSION}, {"rules", ruleList}}}}},
                      {"originalUriBaseIds", {{kRootBase, {{"uri", fileUri(paths.root()) + (paths.root() == "/" ? "" : "/")}}}}},
-                     {"artifacts", artifacts},
+                     {"artifacts", artifacts.list()},
                      {"results", results}};
     ordered_json document{
         {"$schema", "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"},

@@ -1,5 +1,7 @@
 #include "mxkit/resolve/filename.h"
 
+#include "mxkit/archive/file_tree.h"
+
 #include <algorithm>
 #include <cctype>
 #include <system_error>
@@ -173,16 +175,22 @@ bool isTilePattern(std::string_view filename) {
     return filename.find("<UDIM>") != std::string_view::npos || filename.find("<UVTILE>") != std::string_view::npos;
 }
 
+SubstitutionContext tileSubstitution(int udim) {
+    int i = udim - kFirstUdim;
+    SubstitutionContext tile;
+    tile.udim = udim;
+    tile.uvTile = std::make_pair(i % kUdimTilesPerSide + 1, i / kUdimTilesPerSide + 1);
+    return tile;
+}
+
 std::vector<FileTile> existingTiles(std::string_view pattern) {
     std::vector<FileTile> tiles;
     if (!isTilePattern(pattern)) return tiles;
-    for (int i = 0; i < kUdimTilesPerSide * kUdimTilesPerSide; ++i) {
-        SubstitutionContext tile;
-        tile.udim = udimOfTile(i % kUdimTilesPerSide, i / kUdimTilesPerSide);
-        tile.uvTile = std::make_pair(i % kUdimTilesPerSide + 1, i / kUdimTilesPerSide + 1);
+    for (int udim = kFirstUdim; udim <= kLastUdim; ++udim) {
+        SubstitutionContext tile = tileSubstitution(udim);
         std::filesystem::path file = substituteFilename(pattern, tile).text;
         std::error_code ec;
-        if (std::filesystem::is_regular_file(file, ec)) tiles.push_back({*tile.udim, std::move(file)});
+        if (std::filesystem::is_regular_file(file, ec) || isArchiveMemberFile(file)) tiles.push_back({*tile.udim, std::move(file)});
     }
     return tiles;
 }

@@ -69,6 +69,11 @@ bool isTilePattern(std::string_view filename);
 inline constexpr int kUdimTilesPerSide = 10;
 inline constexpr int kFirstUdim = 1001, kLastUdim = 1000 + kUdimTilesPerSide * kUdimTilesPerSide;
 
+// What names the tile of UDIM `udim` (1001 to 1100) in either spelling: <UDIM> as the number, <UVTILE> as
+// u<u>_v<v> with the Mudbox numbers of the same tile. substituteFilename(pattern, tileSubstitution(n)) is
+// the file of tile n.
+SubstitutionContext tileSubstitution(int udim);
+
 // One tile of a tiled filename that exists on disk.
 struct FileTile {
     int udim = 1001;

@@ -1,5 +1,7 @@
 #include "mxkit/resolve/search_path.h"
 
+#include "mxkit/archive/file_tree.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <string_view>
@@ -26,16 +28,30 @@ bool plainSpelling(std::string_view spelling) {
     return !spelling.empty() && (spelling.size() == 1 || spelling.back() != '/');
 }
 
-// A file, or anything that is not a folder (a device, a link to either): one stat.
+// A path that may name an archive's entry ("pkg.zip!/x", archive/file_tree.h): looked for there only when
+// it is not on disk, and only when it holds a '!', so that a search of folders costs what it did.
+bool maybeArchiveMember(const std::string& p) { return p.find('!') != std::string::npos && isArchiveMemberFile(p); }
+
+// A file, or anything that is not a folder (a device, a link to either): one stat; or an archive's entry.
 bool isFile(const std::filesystem::path& p) {
 #ifndef _WIN32
     struct stat st;
-    return ::stat(p.c_str(), &st) == 0 && !S_ISDIR(st.st_mode);
+    if (::stat(p.c_str(), &st) == 0) return !S_ISDIR(st.st_mode);
+    return maybeArchiveMember(p.native());
 #else
     std::error_code ec;
     std::filesystem::file_status status = std::filesystem::status(p, ec);
-    return !ec && std::filesystem::exists(status) && !std::filesystem::is_directory(status);
+    if (!ec && std::filesystem::exists(status)) return !std::filesystem::is_directory(status);
+    return maybeArchiveMember(p.string());
 #endif
+}
+
+// `reference` inside `directory` when that is an archive (a --library pkg.zip on the search path).
+std::optional<std::filesystem::path> entryIn(const std::filesystem::path& directory, const std::filesystem::path& reference) {
+    if (!isArchivePath(directory)) return std::nullopt;
+    std::filesystem::path member = archiveMemberPath(directory, reference.lexically_normal().generic_string());
+    if (isArchiveMemberFile(member)) return member;
+    return std::nullopt;
 }
 
 // `directory`/`reference` (relative), lexically normal, when it is a file.
@@ -49,13 +65,17 @@ std::optional<std::filesystem::path> fileIn(const std::filesystem::path& directo
         if (joined.back() != '/') joined += '/';
         joined += reference.native();
         struct stat st;
-        if (::stat(joined.c_str(), &st) != 0 || S_ISDIR(st.st_mode)) return std::nullopt;
-        return std::filesystem::path(std::move(joined));
+        if (::stat(joined.c_str(), &st) == 0) {
+            if (S_ISDIR(st.st_mode)) return std::nullopt;
+            return std::filesystem::path(std::move(joined));
+        }
+        if (maybeArchiveMember(joined)) return std::filesystem::path(std::move(joined));
+        return entryIn(directory, reference);
     }
 #endif
     std::filesystem::path candidate = (directory / reference).lexically_normal();
     if (isFile(candidate)) return candidate;
-    return std::nullopt;
+    return entryIn(directory, reference);
 }
 
 }  // namespace

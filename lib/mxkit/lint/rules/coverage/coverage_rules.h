@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "mxkit/archive/file_tree.h"
 #include "mxkit/lint/context.h"
 #include "mxkit/semantics/file_reference.h"
 
@@ -77,12 +78,8 @@ inline std::optional<std::string> readSource(const Element& implementation, cons
     if (file.empty()) return std::nullopt;
     FileReference source = locateReference(std::string(file), context.raw->path(), *context.searchPath);
     if (!source.found()) return std::nullopt;
-    std::ifstream in(source.located, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string s = text.str();
-    if (s.find_first_not_of(" \t\r\n") == std::string::npos) return std::nullopt;
+    std::optional<std::string> s = readFileBytes(source.located);
+    if (!s || s->find_first_not_of(" \t\r\n") == std::string::npos) return std::nullopt;
     return s;
 }
 
