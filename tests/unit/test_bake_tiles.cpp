@@ -5,8 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
+#include <set>
+#include <thread>
 
 #include "mxkit/bake/tile_renderer.h"
+#include "mxkit/eval/compiler.h"
+#include "mxkit/eval/library_lookup.h"
 
 using namespace mxkit;
 using namespace mxkit::bake;
@@ -128,6 +133,38 @@ TEST_CASE("bake: on 2 threads every tile of a many-tile image lands in its place
             CHECK(image.at(x, y, 0) == doctest::Approx((x + 0.5) / 300.0));
             CHECK(image.at(x, y, 1) == doctest::Approx(1.0 - (y + 0.5) / 200.0));
         }
+}
+
+TEST_CASE("bake: finishTile runs on the rendering threads, once per tile, before the tile reaches the sink") {
+    Document doc = document(kTexcoordGraph);
+    eval::LibraryLookup lookup(doc, standardLibraries());
+    eval::CompileResult compiled = eval::compile(doc, "g/out", "", lookup);
+    REQUIRE(compiled.program);
+    RenderRequest request;
+    request.program = &*compiled.program;
+    request.grid = TileGrid{300, 200};
+    request.threads = 2;
+    std::mutex mutex;
+    std::set<std::thread::id> finishers;
+    int finished = 0;
+    request.finishTile = [&](Tile& tile) {
+        for (float& t : tile.texels) t += 10.0f;
+        std::lock_guard<std::mutex> lock(mutex);
+        finishers.insert(std::this_thread::get_id());
+        ++finished;
+    };
+    int seen = 0;
+    const bool ok = renderTiles(request, [&](const Tile& tile) {
+        ++seen;
+        // Texel (0, 0) of the tile, finished: its uv plus 10.
+        CHECK(tile.texels[0] == doctest::Approx((tile.x + 0.5) / 300.0 + 10.0));
+        CHECK(tile.texels[1] == doctest::Approx(1.0 - (tile.y + 0.5) / 200.0 + 10.0));
+        return true;
+    });
+    CHECK(ok);
+    CHECK(seen == request.grid.count());
+    CHECK(finished == request.grid.count());
+    CHECK(finishers.count(std::this_thread::get_id()) == 0);
 }
 
 TEST_CASE("bake: the default geometry is MaterialX's quad, --geometry uv the unit square, both at texel centres") {

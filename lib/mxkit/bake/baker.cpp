@@ -544,8 +544,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
                 texels = mesh::rasterizeUv(*options.mesh, tile, options.width, options.height, options.padding);
             request.surface = meshSurface(*options.mesh, *texels);
         }
+        request.finishTile = [&writer](Tile& tile) { writer.encode(tile); };
         bool ok = renderTiles(request, [&](const Tile& tile) {
-            if (!writer.write(tile, error)) return false;
+            if (!writer.writeEncoded(tile, error)) return false;
             ++tilesDone;
             if (options.progress) options.progress(tilesDone, tilesTotal);
             return true;

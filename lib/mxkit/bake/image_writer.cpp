@@ -177,16 +177,10 @@ bool ImageWriter::openOutput(State& s, std::string& error) {
     return s.output != nullptr;
 }
 
-bool ImageWriter::write(const Tile& tile, std::string& error) {
-    State& s = *state_;
+void ImageWriter::encode(Tile& tile) const {
+    const State& s = *state_;
     const int ts = s.spec.tileSize, ch = s.spec.channels;
-    if (!s.started) {
-        s.tiled = image::supportsTiles(s.out.format);
-        if (s.tiled) s.out.tileSize = ts;
-        else s.strip.assign(static_cast<std::size_t>(s.spec.width) * ts * ch, 0.0f);
-        s.started = true;
-    }
-    std::vector<float> texels = tile.texels;
+    std::vector<float>& texels = tile.texels;
     if (s.spec.encode && ch >= 3) {
         // The transform works on component-major arrays: de-interleave the tile's colour channels.
         const std::size_t n = static_cast<std::size_t>(ts) * ts;
@@ -200,6 +194,24 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
     if (s.spec.encodeNormal)
         for (std::size_t t = 0; t < texels.size(); t += static_cast<std::size_t>(ch))
             for (int c = 0; c < std::min(ch, 3); ++c) texels[t + c] = 0.5f * texels[t + c] + 0.5f;
+}
+
+bool ImageWriter::write(const Tile& tile, std::string& error) {
+    Tile encoded = tile;
+    encode(encoded);
+    return writeEncoded(encoded, error);
+}
+
+bool ImageWriter::writeEncoded(const Tile& tile, std::string& error) {
+    State& s = *state_;
+    const int ts = s.spec.tileSize, ch = s.spec.channels;
+    if (!s.started) {
+        s.tiled = image::supportsTiles(s.out.format);
+        if (s.tiled) s.out.tileSize = ts;
+        else s.strip.assign(static_cast<std::size_t>(s.spec.width) * ts * ch, 0.0f);
+        s.started = true;
+    }
+    const std::vector<float>& texels = tile.texels;
     if (isIntegerDepth(s.spec.depth)) {
         const double levels = s.spec.depth == BitDepth::Uint8 ? 256.0 : 65536.0;
         if (auto at = unrepresentable(tile, texels, ts, levels)) {

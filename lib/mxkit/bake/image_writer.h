@@ -58,6 +58,12 @@ public:
     // Tiles in index order (as renderTiles delivers them). An integer-depth image refuses a value it cannot
     // hold (outside [0, 1] once encoded, or not a number) rather than clip it: false, with outOfRange().
     bool write(const Tile& tile, std::string& error);
+    // write() in two steps: encode() applies the image's encoding (sRGB, a normal map's 0.5 n + 0.5) to a
+    // tile in place, needs no order and may run on several threads at once, each on its own tile (a bake runs
+    // it on the thread that rendered the tile: RenderRequest::finishTile); writeEncoded() takes the encoded
+    // tiles in index order.
+    void encode(Tile& tile) const;
+    bool writeEncoded(const Tile& tile, std::string& error);
     bool outOfRange() const;
     bool close(std::string& error);
 

@@ -190,6 +190,7 @@ bool renderTiles(const RenderRequest& request, const TileSink& sink) {
                 tile.index = nextTask++;
             }
             renderTile(request, runtime, geometry, tile);
+            if (request.finishTile) request.finishTile(tile);
             {
                 std::lock_guard<std::mutex> lock(mutex);
                 done.emplace(tile.index, std::move(tile));

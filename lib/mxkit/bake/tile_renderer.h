@@ -63,6 +63,10 @@ struct RenderRequest {
     int threads = 1;
     int window = 0;              // tiles in flight; 0: 4 per thread
     SurfacePoints surface;       // empty: the unit plane
+    // Runs on the thread that rendered a tile, before the tile reaches the sink: work on a tile that needs
+    // no order (a writer's encoding, ImageWriter::encode), so that it is shared by the threads rather than
+    // done by the one feeding the file.
+    std::function<void(Tile& tile)> finishTile;
 };
 
 // Receives tiles in index order; returns false to stop the render (a write failed).
