@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
                                                                                      threads = "0", nameTemplate, report,
                                                                                      progress = "auto", shard,
                                                                                      geometry = "quad";
-    std::string meshFile, uvSet = "0", padding = "4";
+    std::string meshFile, uvSet = "0", padding = "4", preview;
+    bool coverageMask = false;
     std::vector<std::string> paths;
     bool noFold = false, allowMissing = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
@@ -58,6 +59,9 @@ int main(int argc, char** argv) {
         ->type_name("MESH");
     app.add_option("--uv-set", uvSet, "The mesh's uv set to bake onto (default 0)")->type_name("N");
     app.add_option("--padding", padding, "Texels of edge padding around the mesh's uv islands (default 4)")->type_name("N");
+    app.add_flag("--coverage-mask,--mask", coverageMask, "Also write per tile an 8-bit mask of the texels a mesh triangle covers "
+                                                      "(all covered on the flat quad)");
+    app.add_option("--preview", preview, "Write a PNG contact sheet of every image baked")->type_name("PNG");
     app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
     app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
@@ -87,6 +91,11 @@ int main(int argc, char** argv) {
     options.foldConstants = !noFold;
     options.allowMissing = allowMissing;
     options.nameTemplate = nameTemplate;
+    options.coverageMask = coverageMask;
+    options.preview = preview;
+    if (!preview.empty() && !report.empty() &&
+        std::filesystem::absolute(preview).lexically_normal() == std::filesystem::absolute(report).lexically_normal())
+        return usageError("--preview and --report name the same file '" + preview + "'");
     if (output.empty()) return usageError("no output: give -o PATH");
     if (!resolution.empty() && !size.empty()) return usageError("give --resolution or --size, not both");
     if (!resolution.empty()) {
@@ -182,6 +191,9 @@ int main(int argc, char** argv) {
             if (verbose && !o.folded) fmt::print("{}\n", o.path.string());
             if (verbose && o.folded) fmt::print("{}.{} = {}\n", o.material, o.input, o.value);
         }
+        for (const bake::BakedOutput& m : result.masks)
+            if (verbose) fmt::print("{}\n", m.path.string());
+        if (result.preview && verbose) fmt::print("{}{}\n", result.preview->string(), result.previewLabelled ? "" : " (unlabelled: no font)");
         fmt::print("mxbake: {} image{} written, {} input{} folded to constants{} ({:.2f}s)\n", images, images == 1 ? "" : "s", folded,
                    folded == 1 ? "" : "s", result.document ? ", document " + result.document->string() : std::string(), seconds);
     }

@@ -2,11 +2,16 @@
 // (see lib/mxkit/image/image_io.h for why it is a plugin).
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/color.h>
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
 #include <string_view>
 #include <cstdio>
 #include <cstdlib>
@@ -460,8 +465,148 @@ ColorProcessorResult colorProcessorWithOiio(const std::string& source, const std
     return result;
 }
 
-const Backend kBackend{&readWithOiio, &openWithOiio, &tilesSupported, &openTextureWithOiio, &colorProcessorWithOiio};
+// The size a width x height picture takes to fit within side x side, its aspect kept.
+std::pair<int, int> fitted(int width, int height, int side) {
+    const double scale = double(side) / double(std::max(width, height));
+    return {std::max(1, int(std::lround(width * scale))), std::max(1, int(std::lround(height * scale)))};
+}
+
+// `source` at width x height: a filtered resize when it shrinks, the nearest texel when it grows, so that a
+// small bake shows its texels as blocks rather than a blur.
+OIIO::ImageBuf resized(const OIIO::ImageBuf& source, int width, int height) {
+    const OIIO::ImageSpec& spec = source.spec();
+    if (spec.width == width && spec.height == height) return source;
+    OIIO::ImageBuf out(OIIO::ImageSpec(width, height, spec.nchannels, OIIO::TypeDesc::FLOAT));
+    if (width < spec.width || height < spec.height) OIIO::ImageBufAlgo::resize(out, source);
+    else OIIO::ImageBufAlgo::resample(out, source, false);
+    return out;
+}
+
+ReadResult thumbnailWithOiio(const std::filesystem::path& file, int maxSide) {
+    ReadResult result;
+    // A private cache, small and tiled (untiled files are read in strips): a thumbnail of an 8K bake never
+    // holds the whole image. It lives as long as the process: OpenImageIO's worker threads keep per-thread
+    // records of a cache and touch them when they end, after a destroyed cache is gone.
+    static OIIO::ImageCache* const cache = [] {
+        OIIO::ImageCache* c = OIIO::ImageCache::create(false);
+        c->attribute("max_memory_MB", 16.0f);
+        c->attribute("autotile", 64);
+        c->attribute("autoscanline", 1);
+        return c;
+    }();
+    // Nothing of the file stays cached or open after its thumbnail (the bake renames it next).
+    struct Forget {
+        const std::string& name;
+        ~Forget() { cache->invalidate(OIIO::ustring(name)); }
+    };
+    const std::string name = file.string();
+    Forget forget{name};
+    OIIO::ImageBuf source(name, 0, 0, cache);
+    if (!source.init_spec(name, 0, 0) || source.has_error()) {
+        result.error = "cannot read '" + file.string() + "': " + source.geterror();
+        OIIO::geterror();
+        return result;
+    }
+    const OIIO::ImageSpec& spec = source.spec();
+    const int channels = std::min(spec.nchannels, 4);
+    auto [width, height] = fitted(spec.width, spec.height, maxSide);
+    OIIO::ImageBuf picture = resized(source, width, height);
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.channels = channels;
+    image.pixels.resize(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+    if (picture.has_error() || !picture.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, channels), OIIO::TypeDesc::FLOAT,
+                                                   image.pixels.data())) {
+        result.error = "cannot read '" + file.string() + "': " + picture.geterror();
+        OIIO::geterror();
+        return result;
+    }
+    result.image = std::move(image);
+    return result;
+}
+
+// The font labels are drawn in: OpenImageIO's default (DroidSans) is not in Debian, DejaVu Sans usually is.
+// Empty when none can be loaded: the sheet is then unlabelled.
+const std::optional<std::string>& labelFont() {
+    static const std::optional<std::string> font = []() -> std::optional<std::string> {
+        for (const char* name : {"DejaVuSans", ""}) {
+            OIIO::ROI size = OIIO::ImageBufAlgo::text_size("Ag", kSheetFontSize, name);
+            OIIO::geterror();
+            if (size.defined()) return std::string(name);
+        }
+        return std::nullopt;
+    }();
+    return font;
+}
+
+// A picture as RGB: grey repeated, red and green with blue 0, the first three channels of RGB(A).
+OIIO::ImageBuf rgbOf(const Image& picture) {
+    OIIO::ImageBuf source(OIIO::ImageSpec(picture.width, picture.height, picture.channels, OIIO::TypeDesc::FLOAT),
+                          const_cast<float*>(picture.pixels.data()));
+    const int order[4][3] = {{0, 0, 0}, {0, 1, -1}, {0, 1, 2}, {0, 1, 2}};
+    const float fill[3] = {0.0f, 0.0f, 0.0f};
+    return OIIO::ImageBufAlgo::channels(source, 3, order[std::clamp(picture.channels, 1, 4) - 1], fill);
+}
+
+SheetResult contactSheetWithOiio(const ContactSheet& sheet, const std::filesystem::path& file) {
+    SheetResult result;
+    const int cell = std::max(1, sheet.cellSize), gap = std::max(0, sheet.gap), perLine = std::max(1, sheet.maxColumns);
+    int lines = 0, columns = 0;
+    bool anyLabel = false;
+    for (const auto& row : sheet.rows) {
+        const int n = int(row.size());
+        lines += (n + perLine - 1) / perLine;
+        columns = std::max(columns, std::min(n, perLine));
+        for (const SheetCell& c : row) anyLabel = anyLabel || !c.label.empty();
+    }
+    if (lines == 0) {
+        result.error = "the contact sheet has no pictures";
+        return result;
+    }
+    result.labelled = anyLabel && labelFont().has_value();
+    const int band = result.labelled ? kSheetLabelHeight : 0;
+    const int width = gap + columns * (cell + gap), height = gap + lines * (cell + band + gap);
+    if (std::string tooLarge = checkImageSize(width, height, 3); !tooLarge.empty()) {
+        result.error = "the contact sheet is too large: " + tooLarge;
+        return result;
+    }
+    OIIO::ImageBuf canvas(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
+    const float background[3] = {sheet.background, sheet.background, sheet.background};
+    OIIO::ImageBufAlgo::fill(canvas, background);
+    const float ink[3] = {0.9f, 0.9f, 0.9f};
+    int line = 0;
+    for (const auto& row : sheet.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            const SheetCell& c = row[i];
+            const int x = gap + int(i % std::size_t(perLine)) * (cell + gap);
+            const int y = gap + (line + int(i / std::size_t(perLine))) * (cell + band + gap);
+            if (c.picture.width > 0 && c.picture.height > 0 && c.picture.channels > 0) {
+                auto [w, h] = fitted(c.picture.width, c.picture.height, cell);
+                OIIO::ImageBuf picture = resized(rgbOf(c.picture), w, h);
+                OIIO::ImageBufAlgo::fixNonFinite(picture, picture, OIIO::ImageBufAlgo::NONFINITE_BLACK);
+                picture = OIIO::ImageBufAlgo::clamp(picture, 0.0f, 1.0f);
+                OIIO::ImageBufAlgo::paste(canvas, x, y, 0, 0, picture);
+            }
+            if (result.labelled && !c.label.empty())
+                OIIO::ImageBufAlgo::render_text(canvas, x, y + cell + band - 4, c.label, kSheetFontSize, *labelFont(), ink,
+                                                OIIO::ImageBufAlgo::TextAlignX::Left, OIIO::ImageBufAlgo::TextAlignY::Baseline, 0,
+                                                OIIO::ROI(x, x + cell, y + cell, y + cell + band));
+        }
+        line += (int(row.size()) + perLine - 1) / perLine;
+    }
+    canvas.specmod().attribute("oiio:ColorSpace", "sRGB");
+    if (canvas.has_error() || !canvas.write(file.string(), OIIO::TypeDesc::UINT8, "png")) {
+        result.error = canvas.geterror();
+        if (result.error.empty()) result.error = "cannot write '" + file.string() + "'";
+        OIIO::geterror();
+    }
+    return result;
+}
+
+const Backend kBackend{&readWithOiio,           &openWithOiio,      &tilesSupported,        &openTextureWithOiio,
+                       &colorProcessorWithOiio, &thumbnailWithOiio, &contactSheetWithOiio};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v2() { return &kBackend; }
+extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v3() { return &kBackend; }

@@ -83,6 +83,27 @@ bake_bad "--node-output without ELEMENT" 2 "--node-output outy needs the ELEMENT
 bake_bad "--node-output on a material" 2 "--node-output names an output of a node, but 'M_fixture' is a material bake" \
   "$CASE/custom_shader.mtlx" M_fixture --node-output out -o "$CASE/out"
 
+# --preview and --coverage-mask: a sheet that cannot be written where asked, a mask a format cannot hold.
+mkdir -p "$CASE/folder.png"
+bake_bad "--preview into a missing folder" 2 "--preview '.*/nowhere/p.png': the folder '.*/nowhere' does not exist" \
+  "$CASE/good.mtlx" c -o "$CASE/out.png" --preview "$CASE/nowhere/p.png"
+bake_bad "--preview that is not a png" 2 "--preview '.*p.jpg' must name a .png file" "$CASE/good.mtlx" c -o "$CASE/out.png" --preview "$CASE/p.jpg"
+bake_bad "--preview that is a folder" 2 "is a folder" "$CASE/good.mtlx" c -o "$CASE/out.png" --preview "$CASE/folder.png"
+bake_bad "--preview where nothing can be written" 2 "--preview '/proc/mxkit-preview.png' cannot be written" \
+  "$CASE/good.mtlx" c -o "$CASE/out.png" --preview /proc/mxkit-preview.png
+bake_bad "--preview over the image baked" 2 "--preview '.*out.png' is where c is written" "$CASE/good.mtlx" c -o "$CASE/out.png" --preview "$CASE/out.png"
+bake_bad "--preview over the existing image baked" 2 "is where c is written" "$CASE/good.mtlx" c -o "$CASE/existing.png" --preview "$CASE/./existing.png"
+[ "$(cat "$CASE/existing.png")" = "an existing image that must survive" ] && ok || fail "the existing image was changed"
+bake_bad "--preview over the coverage mask" 2 "is where the coverage mask is written" "$CASE/good.mtlx" c -o "$CASE/out.png" --mask \
+  --preview "$CASE/out_coverage.png"
+bake_bad "--preview and --report on one file" 2 "--preview and --report name the same file" "$CASE/good.mtlx" c -o "$CASE/out.png" \
+  --preview "$CASE/r.png" --report "$CASE/r.png"
+bake_bad "--preview of a shard" 2 "a shard writes only part of it" "$CASE/good.mtlx" c -o "$CASE/out.png" --preview "$CASE/p.png" --shard 1/2
+bake_bad "--preview of a failed bake" 1 "bake/range" "$CASE/negative.mtlx" p -o "$CASE/out.png" --resolution 8 --preview "$CASE/p.png" --mask
+bake_bad "--coverage-mask into exr" 2 "--coverage-mask writes exact 8-bit single-channel images, which exr cannot hold" \
+  "$CASE/good.mtlx" c -o "$CASE/out.exr" --coverage-mask
+bake_bad "--coverage-mask into jpg" 2 "which jpg cannot hold \(it is lossy\)" "$CASE/good.mtlx" c -o "$CASE/out.jpg" --mask
+
 for res in 0 -1 -512 abc 1e9 99999999999 2147483648 65537; do
   bake_bad "resolution $res" 2 "resolution|too large" "$CASE/good.mtlx" c --resolution "$res" -o "$CASE/out.png"
 done

@@ -3,6 +3,13 @@
 
 MAT="$SOURCE/examples/materials"
 
+# The JSON report follows schemas/bake-report.schema.json (checked where python3-jsonschema is).
+expect_schema() {  # FILE
+  python3 -c "import jsonschema" 2>/dev/null || return 0
+  python3 -c "import json, sys, jsonschema; jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))" \
+    "$1" "$SOURCE/schemas/bake-report.schema.json" && ok || fail "the report $1 does not follow its schema"
+}
+
 # Every example material bakes into a folder, with a baked document beside the images.
 for file in "$MAT"/*.mtlx; do
   name=$(basename "$file" .mtlx)
@@ -12,6 +19,7 @@ for file in "$MAT"/*.mtlx; do
   [ -f "$WORK/out/${name}_baked.mtlx" ] && ok || fail "no baked document for $name"
   grep -q '"status": "ok"' "$WORK/$name.json" && ok || fail "report of $name does not say ok"
   grep -q '"folded": false' "$WORK/$name.json" && ok || fail "report of $name lists no image"
+  expect_schema "$WORK/$name.json"
 done
 [ -f "$WORK/out/M_marble_base_color.png" ] && ok || fail "no marble base_color image"
 ls -a "$WORK/out" | grep -q '\.tmp$' && fail "temporary files left behind" || ok
@@ -105,6 +113,7 @@ expect_rc 1
 [ ! -e "$WORK/notex.png" ] && ok || fail "an image was written despite the missing texture"
 grep -q '"status": "failed"' "$WORK/notex.json" && ok || fail "the report of a missing texture does not say failed"
 grep -A3 '"missing"' "$WORK/notex.json" | grep -q "nothere.png" && ok || fail "the report does not list the missing texture"
+expect_schema "$WORK/notex.json"
 run "--allow-missing bakes the default" mxbake "$WORK/notex.mtlx" tex -o "$WORK/notex.png" --resolution 4 --report "$WORK/notex.json" --allow-missing
 expect_rc 0
 expect_err "notex.mtlx:4:5: warning: image 'nothere.png' is not found"
@@ -323,6 +332,28 @@ for xy in "0 0" "3 5" "7 7"; do
   close "$out" "$baked" 0.001 || differs=1
 done
 [ "$differs" = 1 ] && ok || fail "heighttonormal gives the same at 1024 as at 8: the resolution is not exercised"
+
+# --preview and --coverage-mask: a contact sheet and a mask per tile, written with the bake and listed in
+# the report (which still follows its schema).
+run "bake marble with a preview and coverage masks" mxbake "$MAT/marble.mtlx" -o "$WORK/pv" --resolution 32 --udims 1001,1002 \
+  --preview "$WORK/pv/sheet.png" --coverage-mask --report "$WORK/pv.json" -v
+expect_rc 0
+expect_out "sheet.png"
+[ -s "$WORK/pv/sheet.png" ] && ok || fail "no preview written"
+[ -s "$WORK/pv/marble_coverage.1001.png" ] && [ -s "$WORK/pv/marble_coverage.1002.png" ] && ok || fail "no coverage masks"
+expect_schema "$WORK/pv.json"
+python3 - "$WORK/pv.json" <<'PY' && ok || fail "the report does not list the outputs' tiles, the masks and the preview"
+import json, sys
+r = json.load(open(sys.argv[1]))
+base = [o for o in r["outputs"] if o["input"] == "base_color"][0]
+assert [t["udim"] for t in base["tiles"]] == [1001, 1002], base
+assert all(t["coverage"] == 1 for t in base["tiles"])
+assert base["shared_by"] == [], base  # marble.mtlx reads base_color once
+assert len(r["coverage_masks"]) == 2 and r["preview"].endswith("sheet.png")
+PY
+run "mxbake --mask is --coverage-mask" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/one_mask.png" --resolution 8 --mask
+expect_rc 0
+[ -s "$WORK/one_mask_coverage.png" ] && ok || fail "no mask beside a single image"
 
 run "--library that is not a folder" mxbake "$STUDIO" --library "$WORK/nowhere" -o "$WORK/studio4"
 expect_rc 2

@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 #include <thread>
@@ -12,6 +15,7 @@
 #include "mxkit/bake/baked_document.h"
 #include "mxkit/bake/naming.h"
 #include "mxkit/bake/pending_files.h"
+#include "mxkit/bake/preview.h"
 #include "mxkit/bake/tile_renderer.h"
 #include "mxkit/bake/mesh_surface.h"
 #include "mxkit/bake/udims.h"
@@ -111,11 +115,35 @@ bool isNormalInput(const Element& shader, std::string_view input, const Document
 }
 
 struct Job {
-    std::size_t item;
+    std::size_t item;  // kMaskJob: the tile's coverage mask
     UdimTile tile;
     std::filesystem::path destination;
     std::string documentFile;  // the file as the baked document names it ("<UDIM>" where tiled)
 };
+
+constexpr std::size_t kMaskJob = static_cast<std::size_t>(-1);
+
+// The coverage mask of one tile of `grid`: 1 where the texel map (null on the flat quad: everywhere) says
+// a triangle covers the texel centre, 0 on padding and empty texels, written tile by tile.
+bool writeMask(ImageWriter& writer, const TileGrid& grid, const mesh::TexelMap* texels, std::string& error) {
+    for (int index = 0; index < grid.count(); ++index) {
+        Tile tile;
+        tile.index = index;
+        placeTile(grid, tile, 1);
+        for (int y = 0; y < tile.height; ++y)
+            for (int x = 0; x < tile.width; ++x)
+                tile.texels[std::size_t(y) * std::size_t(grid.tileSize) + std::size_t(x)] =
+                    !texels || texels->state[texels->index(tile.x + x, tile.y + y)] == mesh::TexelState::Covered ? 1.0f : 0.0f;
+        if (!writer.write(tile, error)) return false;
+    }
+    return true;
+}
+
+// A file name of a single bake's -o with `suffix` before its first '.' ("wood.<UDIM>.png" -> "wood_coverage.<UDIM>.png").
+std::string withSuffix(const std::string& name, const std::string& suffix) {
+    const std::size_t dot = name.find('.', 1);
+    return dot == std::string::npos ? name + suffix : name.substr(0, dot) + suffix + name.substr(dot);
+}
 
 // What the connection of an input of a shader in `graph` (the document root, or a top-level nodegraph)
 // asks to compile: (element path, output); nothing when it is not connected to a node, a nodegraph output or
@@ -421,6 +449,16 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     BitDepth depth = options.depth.value_or(defaultBitDepth(format));
     if (!formatSupports(format, depth))
         return usage(fmt::format("{} images cannot hold --depth {}", extensionOf(format), bitDepthName(depth)));
+    if (options.coverageMask && (format == ImageFormat::Exr || format == ImageFormat::Jpeg))
+        return usage(fmt::format("--coverage-mask writes exact 8-bit single-channel images, which {} cannot hold ({}); bake to "
+                                 "png or tif",
+                                 extensionOf(format), format == ImageFormat::Exr ? "it stores half or float" : "it is lossy"));
+    if (!options.preview.empty()) {
+        if (options.shardCount > 1)
+            return usage("--preview shows the whole bake, but a shard writes only part of it; make the preview in an unsharded run");
+        if (auto problem = checkPreviewPath(options.preview, single ? options.output.parent_path() : options.output))
+            return usage(*problem);
+    }
 
     UdimPlan plan;
     if (options.mesh && !options.udims) {
@@ -455,6 +493,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     eval::ColorTransformResult toSrgb = eval::colorTransform(working, "srgb_texture");
     if (!toSrgb) return usage(fmt::format("{}: the document's colorspace: {}", document.path(), toSrgb.error));
 
+    std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
+    if (!options.element.empty()) stem += "_" + options.element;
+
     std::vector<Job> jobs;
     std::map<std::filesystem::path, std::string> claimed;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -479,30 +520,108 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             jobs.push_back(std::move(job));
         }
     }
+    if (options.coverageMask)
+        for (const UdimTile& tile : plan.tiles) {
+            Job job{kMaskJob, tile, {}, {}};
+            const std::string udim = tiled ? std::to_string(tile.udim) : std::string();
+            if (single) {
+                std::string name = withSuffix(outputName, "_coverage");
+                if (tiled) name.replace(name.find("<UDIM>"), 6, udim);
+                job.destination = options.output.parent_path() / name;
+            } else {
+                job.destination = options.output / expandNameTemplate(nameTemplate, {stem, "coverage", udim, std::string(extensionOf(format))});
+            }
+            std::string who = "the coverage mask";
+            if (auto [it, fresh] = claimed.emplace(job.destination, who); !fresh)
+                return usage(fmt::format("'{}' and '{}' would both be written to '{}'; change --name", it->second, who,
+                                         job.destination.string()));
+            jobs.push_back(std::move(job));
+        }
+    if (!options.preview.empty()) {
+        // The same file under two spellings (./a.png, a.png) is the same file.
+        auto same = [](const std::filesystem::path& a, const std::filesystem::path& b) {
+            std::error_code e1, e2;
+            return std::filesystem::absolute(a, e1).lexically_normal() == std::filesystem::absolute(b, e2).lexically_normal();
+        };
+        for (const auto& [path, who] : claimed)
+            if (same(path, options.preview))
+                return usage(fmt::format("--preview '{}' is where {} is written; give the preview another name",
+                                         options.preview.string(), who));
+    }
     // A shard takes every N-th image tile; folded constants and the baked document cost nothing and are
     // produced by every shard.
     std::vector<Job> mine;
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (static_cast<int>(j % static_cast<std::size_t>(options.shardCount)) == options.shardIndex) mine.push_back(jobs[j]);
 
+    PendingFiles pending;
+    // The preview is claimed before anything is rendered: a folder it cannot be written to is a usage error
+    // found up front, not after the whole bake (and before the output folder is made).
+    std::optional<std::filesystem::path> previewTemporary;
+    std::error_code previewFolderError;
+    if (!options.preview.empty() &&
+        std::filesystem::is_directory(options.preview.parent_path().empty() ? "." : options.preview.parent_path(), previewFolderError)) {
+        previewTemporary = pending.reserve(options.preview);
+        std::ofstream probe(*previewTemporary, std::ios::binary | std::ios::trunc);
+        if (!probe) return usage(fmt::format("--preview '{}' cannot be written: {}", options.preview.string(), std::strerror(errno)));
+    }
     std::error_code ec;
     std::filesystem::path folder = single ? options.output.parent_path() : options.output;
     if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) {
         std::filesystem::create_directories(folder, ec);
         if (ec) return usage(fmt::format("cannot create the output folder '{}': {}", folder.string(), ec.message()));
     }
+    if (!options.preview.empty() && !previewTemporary) previewTemporary = pending.reserve(options.preview);  // in the folder just made
 
     const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     TileGrid grid{options.width, options.height, kDefaultTileSize};
     const std::size_t tilesTotal = mine.size() * static_cast<std::size_t>(grid.count());
     std::size_t tilesDone = 0;
-    PendingFiles pending;
+    std::map<std::filesystem::path, std::filesystem::path> temporaries;  // destination -> its temporary
+    std::map<int, double> coverage;                                      // UDIM -> covered fraction
 
     // A mesh bake's texel map of the last tile: outputs of one tile in a row share it.
     std::optional<mesh::TexelMap> texels;
     for (const Job& job : mine) {
-        const Item& item = items[job.item];
         auto start = std::chrono::steady_clock::now();
+        if (options.mesh) {
+            const mesh::UdimTile tile{job.tile.u, job.tile.v};
+            if (!texels || !(texels->tile == tile)) {
+                texels = mesh::rasterizeUv(*options.mesh, tile, options.width, options.height, options.padding);
+                coverage[job.tile.udim] = double(texels->count(mesh::TexelState::Covered)) / (double(options.width) * double(options.height));
+            }
+        }
+        const double covered = options.mesh ? coverage[job.tile.udim] : 1.0;
+        if (job.item == kMaskJob) {
+            ImageSpecification spec;
+            spec.width = options.width;
+            spec.height = options.height;
+            spec.channels = 1;
+            spec.format = format;
+            spec.depth = BitDepth::Uint8;
+            ImageWriter writer;
+            std::string error;
+            const std::filesystem::path temporary = pending.reserve(job.destination);
+            temporaries[job.destination] = temporary;
+            if (!writer.open(temporary, spec, error) || !writeMask(writer, grid, options.mesh ? &*texels : nullptr, error) ||
+                !writer.close(error)) {
+                fail(makeError("bake/write", fmt::format("{}: {}", job.destination.string(), error), {}));
+                break;
+            }
+            BakedOutput out;
+            out.material = stem;
+            out.input = "coverage";
+            out.type = "float";
+            out.path = job.destination;
+            out.width = options.width;
+            out.height = options.height;
+            out.udim = tiled ? job.tile.udim : 0;
+            out.coverage = covered;
+            out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            result.masks.push_back(std::move(out));
+            continue;
+        }
+        const Item& item = items[job.item];
         const bool color = eval::isColorManagedType(item.type);
         ImageSpecification spec;
         spec.width = options.width;
@@ -521,6 +640,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         ImageWriter writer;
         std::string error;
         std::filesystem::path temporary = pending.reserve(job.destination);
+        temporaries[job.destination] = temporary;
         SourceLocation where = item.location;
         if (!writer.open(temporary, spec, error)) {
             fail(makeError("bake/write", fmt::format("{}: {}", job.destination.string(), error), where));
@@ -534,12 +654,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.geometry = options.geometry;
         request.samples = options.samples;
         request.threads = threads;
-        if (options.mesh) {
-            const mesh::UdimTile tile{job.tile.u, job.tile.v};
-            if (!texels || !(texels->tile == tile))
-                texels = mesh::rasterizeUv(*options.mesh, tile, options.width, options.height, options.padding);
-            request.surface = meshSurface(*options.mesh, *texels);
-        }
+        if (options.mesh) request.surface = meshSurface(*options.mesh, *texels);
         bool ok = renderTiles(request, [&](const Tile& tile) {
             if (!writer.write(tile, error)) return false;
             ++tilesDone;
@@ -564,8 +679,15 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         out.height = options.height;
         out.udim = tiled ? job.tile.udim : 0;
         out.colorspace = spec.colorspace;
+        out.coverage = covered;
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         result.outputs.push_back(std::move(out));
+    }
+    for (const Item& item : items) {
+        if (!item.sharesWith || item.folded) continue;
+        const Item& first = items[*item.sharesWith];
+        for (BakedOutput& o : result.outputs)
+            if (!o.folded && o.material == first.material && o.input == first.input) o.sharedBy.push_back(item.input);
     }
     for (const Item& item : items) {
         if (!item.folded) continue;
@@ -621,24 +743,52 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         if (ownShaders) carryDefinitions(taken, bakedDocument, libraries);
         std::error_code absoluteError;
         writeFilenames(bakedDocument, PathStyle::Relative, std::filesystem::absolute(options.output, absoluteError));
-        std::string stem = document.path().empty() ? std::string("document") : std::filesystem::path(document.path()).stem().string();
-        if (!options.element.empty()) stem += "_" + options.element;
-        std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
         DocumentText text = writeDocumentToString(bakedDocument);
+        const std::filesystem::path docPath = options.output / (stem + "_baked.mtlx");
         if (text.error) fail(*text.error);
         else if (auto problem = pending.writeText(docPath, text.text)) fail(*problem);
         else result.document = docPath;
     }
 
+    if (result.status == BakeResult::Status::Ok && previewTemporary) {
+        // Outputs in the report's order, each a line of its tiles; the masks last.
+        std::vector<PreviewRow> rows;
+        std::map<std::pair<std::string, std::string>, std::size_t> lineOf;
+        for (const BakedOutput& o : result.outputs) {
+            if (o.folded) continue;
+            auto [it, fresh] = lineOf.try_emplace({o.material, o.input}, rows.size());
+            if (fresh) rows.emplace_back();
+            PreviewImage shown;
+            shown.label = (o.input.empty() ? o.material : o.material + "." + o.input) + (o.udim ? " " + std::to_string(o.udim) : "");
+            shown.file = temporaries.at(o.path);
+            if (o.colorspace == working && !isIntegerDepth(depth)) shown.toDisplay = *toSrgb.transform;
+            rows[it->second].push_back(std::move(shown));
+        }
+        if (!result.masks.empty()) rows.emplace_back();
+        for (const BakedOutput& m : result.masks)
+            rows.back().push_back(PreviewImage{"coverage" + (m.udim ? " " + std::to_string(m.udim) : std::string()), temporaries.at(m.path), {}});
+        if (rows.empty()) {
+            fail(makeError("bake/preview", "--preview: the bake wrote no image to show (every input folded to a constant)", {}));
+        } else if (auto problem = writePreview(rows, *previewTemporary, result.previewLabelled)) {
+            fail(makeError("bake/write", fmt::format("{}: {}", options.preview.string(), *problem), {}));
+        } else {
+            result.preview = options.preview;
+        }
+    }
+
     if (result.status != BakeResult::Status::Ok) {
         pending.discard();
         result.document.reset();
+        result.preview.reset();
+        result.masks.clear();
         dropWrittenImages(result);
         return result;
     }
     if (auto problem = pending.commit()) {
         fail(*problem);
         result.document.reset();
+        result.preview.reset();
+        result.masks.clear();
         dropWrittenImages(result);
     }
     return result;

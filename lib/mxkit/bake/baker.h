@@ -44,6 +44,12 @@ struct BakeOptions {
     // and `padding` rings of texels around its uv islands are filled (mesh/uv_raster.h).
     const mesh::Mesh* mesh = nullptr;
     int padding = 4;
+    // Coverage masks: per UDIM tile, an 8-bit single-channel image, 1 where a texel centre is covered by a
+    // triangle (before padding), 0 elsewhere; all 1 on the flat quad. Named as an output "coverage" of the
+    // baked document's stem (naming.h); png and tif only (an exact 8-bit image).
+    bool coverageMask = false;
+    // A PNG contact sheet of every image written (preview.h); empty: none. Written with the bake, or not at all.
+    std::filesystem::path preview;
     // Called on the baking thread after every tile written.
     std::function<void(std::size_t tilesDone, std::size_t tilesTotal)> progress;
 };
@@ -60,6 +66,8 @@ struct BakedOutput {
     int udim = 0;                      // 0 when not a UDIM bake
     std::string colorspace;            // tag of the image: srgb_texture, a linear space, or "" for data
     double seconds = 0.0;
+    double coverage = 1.0;             // the fraction of the tile's texels whose centre a triangle covers
+    std::vector<std::string> sharedBy; // the other inputs of the shader that read this image (same output)
 };
 
 struct BakeResult {
@@ -69,6 +77,9 @@ struct BakeResult {
     std::vector<BakedOutput> outputs;
     std::optional<std::filesystem::path> document;  // the baked document, for material bakes
     std::string udimSource;                         // where the UDIM list came from
+    std::vector<BakedOutput> masks;                 // coverage masks written (BakeOptions::coverageMask), by tile
+    std::optional<std::filesystem::path> preview;   // the contact sheet written (BakeOptions::preview)
+    bool previewLabelled = false;                   // whether its pictures are labelled (a font was found)
     // The texture files that could not be read, each once, at the node that names it: errors unless
     // BakeOptions::allowMissing, then warnings (the evaluator's, as it gave them).
     Diagnostics missing;

@@ -1,7 +1,8 @@
 #pragma once
 // The JSON report of a bake (--report; schemas/bake-report.schema.json): per output its material and
-// input, and either the image written (path, size, UDIM, colorspace, seconds) or the constant it folded to;
-// then the diagnostics and the overall status.
+// input, and either the image written (path, size, UDIM, colorspace, seconds, coverage) or the constant it
+// folded to; the same grouped by output (its tiles with their coverage, its time); the coverage masks and
+// the preview; then the diagnostics, the missing textures and the overall status.
 
 #include <string>
 

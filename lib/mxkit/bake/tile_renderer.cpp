@@ -111,12 +111,7 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
     const TileGrid& grid = request.grid;
     const int components = runtime.outputComponents(request.output);
     const int perTexel = request.samples * request.samples;
-    tile.components = components;
-    tile.x = (tile.index % grid.columns()) * grid.tileSize;
-    tile.y = (tile.index / grid.columns()) * grid.tileSize;
-    tile.width = std::min(grid.tileSize, grid.width - tile.x);
-    tile.height = std::min(grid.tileSize, grid.height - tile.y);
-    tile.texels.assign(static_cast<std::size_t>(grid.tileSize) * grid.tileSize * components, 0.0f);
+    placeTile(grid, tile, components);
     if (request.surface) {
         renderSurfaceTile(request, runtime, tile, components);
         return;
@@ -152,6 +147,15 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
 }
 
 }  // namespace
+
+void placeTile(const TileGrid& grid, Tile& tile, int components) {
+    tile.components = components;
+    tile.x = (tile.index % grid.columns()) * grid.tileSize;
+    tile.y = (tile.index / grid.columns()) * grid.tileSize;
+    tile.width = std::min(grid.tileSize, grid.width - tile.x);
+    tile.height = std::min(grid.tileSize, grid.height - tile.y);
+    tile.texels.assign(static_cast<std::size_t>(grid.tileSize) * grid.tileSize * components, 0.0f);
+}
 
 bool renderTiles(const RenderRequest& request, const TileSink& sink) {
     const int total = request.grid.count();

@@ -65,6 +65,10 @@ struct RenderRequest {
     SurfacePoints surface;       // empty: the unit plane
 };
 
+// Gives `tile` (its index set) its place and size in `grid`, and `components` zero floats per texel of the
+// full tile: what a tile sink expects, for writers that fill tiles themselves.
+void placeTile(const TileGrid& grid, Tile& tile, int components);
+
 // Receives tiles in index order; returns false to stop the render (a write failed).
 using TileSink = std::function<bool(const Tile& tile)>;
 

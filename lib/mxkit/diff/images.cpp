@@ -9,6 +9,7 @@
 #include "mxkit/bake/pending_files.h"
 #include "mxkit/bake/tile_renderer.h"
 #include "mxkit/diff/look.h"
+#include "mxkit/image/image_io.h"
 
 namespace mxkit::diff {
 namespace {
@@ -54,9 +55,14 @@ std::optional<Picture> render(const eval::Program& program, const std::string& o
     return picture;
 }
 
-void paste(Picture& into, const Picture& from, int left, int top) {
-    for (int y = 0; y < from.height; ++y)
-        for (int x = 0; x < from.width; ++x) std::copy_n(&from.rgb[(std::size_t(y) * std::size_t(from.width) + std::size_t(x)) * 3], 3, into.at(left + x, top + y));
+image::SheetCell cellOf(const Picture& picture, std::string label) {
+    image::SheetCell cell;
+    cell.label = std::move(label);
+    cell.picture.width = picture.width;
+    cell.picture.height = picture.height;
+    cell.picture.channels = 3;
+    cell.picture.pixels = picture.rgb;
+    return cell;
 }
 
 // Writes an 8-bit PNG through the baker's image writer, tile by tile, to a pending (temporary) file.
@@ -72,12 +78,7 @@ bool writePng(bake::PendingFiles& pending, const std::filesystem::path& destinat
     for (int index = 0; index < grid.count(); ++index) {
         bake::Tile tile;
         tile.index = index;
-        tile.x = (index % grid.columns()) * grid.tileSize;
-        tile.y = (index / grid.columns()) * grid.tileSize;
-        tile.width = std::min(grid.tileSize, picture.width - tile.x);
-        tile.height = std::min(grid.tileSize, picture.height - tile.y);
-        tile.components = 3;
-        tile.texels.assign(std::size_t(grid.tileSize) * std::size_t(grid.tileSize) * 3, 0.0f);
+        bake::placeTile(grid, tile, 3);
         for (int y = 0; y < tile.height; ++y)
             std::copy_n(picture.at(tile.x, tile.y + y), std::size_t(tile.width) * 3,
                         &tile.texels[std::size_t(y) * std::size_t(grid.tileSize) * 3]);
@@ -152,11 +153,14 @@ ImagesResult writeLookImages(const std::vector<Change>& changes, const std::map<
     std::string index = "# mxdiff look changes\n\nEach nodedef over uv [0,1]² with the inputs that differ most, OLD | NEW | difference "
                         "(scaled so that its largest component is white); contact_sheet.png has one row per change.\n\n"
                         "| row | output | look_delta | before | after | difference (scale) |\n| --- | --- | --- | --- | --- | --- |\n";
-    Picture sheet = blank(3 * size + 4 * gap, int(rows.size()) * (size + gap) + gap, 0.1f);
+    image::ContactSheet sheet;
+    sheet.cellSize = size;
+    sheet.gap = gap;
     for (std::size_t r = 0; r < rows.size(); ++r) {
         const Row& row = rows[r];
         std::string stem = fileSafe(row.change->element);
         const std::pair<const char*, const Picture*> parts[] = {{"before", &row.before}, {"after", &row.after}, {"difference", &row.difference}};
+        std::vector<image::SheetCell>& line = sheet.rows.emplace_back();
         for (std::size_t k = 0; k < 3; ++k) {
             std::filesystem::path file = folder / (stem + "_" + parts[k].first + ".png");
             if (!writePng(pending, file, *parts[k].second, error)) {
@@ -165,14 +169,14 @@ ImagesResult writeLookImages(const std::vector<Change>& changes, const std::map<
                 return result;  // nothing is kept: the pending files are discarded
             }
             result.files.push_back(file);
-            paste(sheet, *parts[k].second, gap + int(k) * (size + gap), gap + int(r) * (size + gap));
+            line.push_back(cellOf(*parts[k].second, k == 0 ? row.change->element + " before" : parts[k].first));
         }
         index += fmt::format("| {} | `{}` | {:.6g} | ![]({}_before.png) | ![]({}_after.png) | ![]({}_difference.png) x{:.4g} |\n",
                              r + 1, row.change->element, row.change->lookDelta.value_or(0.0), stem, stem, stem, row.scale);
     }
     std::filesystem::path sheetFile = folder / "contact_sheet.png";
-    if (!writePng(pending, sheetFile, std::move(sheet), error)) {
-        problem(fmt::format("{}: {}", sheetFile.string(), error));
+    if (image::SheetResult written = image::writeContactSheet(sheet, pending.reserve(sheetFile)); !written.error.empty()) {
+        problem(fmt::format("{}: {}", sheetFile.string(), written.error));
         result.files.clear();
         return result;
     }

@@ -27,7 +27,7 @@ struct ImagesResult {
 // (`largestAt`, DiffResult::largestAt; its defaults where none are given), baked over uv [0,1]² in OLD and in NEW
 // (<nodedef>_<output>_before.png, _after.png) and their absolute difference scaled so that its largest
 // component is white (_difference.png); then contact_sheet.png (one row per change: before, after,
-// difference) and index.md (a table naming each row, with its look_delta and the difference's scale).
+// difference; image::writeContactSheet) and index.md (a table naming each row, with its look_delta and the difference's scale).
 // All files are written, or none (an existing DIR keeps its other files). Values are shown linear,
 // clamped to [0, 1]: float and integer as grey, vector2 as red and green, 3 or 4 components as RGB.
 ImagesResult writeLookImages(const std::vector<Change>& changes, const std::map<std::string, InputValues>& largestAt,

@@ -35,9 +35,9 @@ const Loaded& loaded() {
             return;
         }
         using Entry = const Backend* (*)();
-        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v2"));
+        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v3"));
         if (!entry) {
-            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v2)";
+            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v3)";
             return;
         }
         result.backend = entry();  // the handle stays open for the life of the process
@@ -113,6 +113,22 @@ ColorProcessorResult colorProcessor(const std::string& source, const std::string
     if (!l.backend)
         return ColorProcessorResult{nullptr, "no colour configuration for '" + source + "' to '" + target + "': " + l.error};
     return l.backend->colorProcessor(source, target);
+}
+
+}  // namespace mxkit::image
+
+namespace mxkit::image {
+
+ReadResult readThumbnail(const std::filesystem::path& path, int maxSide) {
+    const Loaded& l = loaded();
+    if (!l.backend) return ReadResult{std::nullopt, l.error};
+    return l.backend->thumbnail(path, maxSide);
+}
+
+SheetResult writeContactSheet(const ContactSheet& sheet, const std::filesystem::path& file) {
+    const Loaded& l = loaded();
+    if (!l.backend) return SheetResult{l.error, false};
+    return l.backend->contactSheet(sheet, file);
 }
 
 }  // namespace mxkit::image

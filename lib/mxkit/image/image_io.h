@@ -146,11 +146,49 @@ struct ColorProcessorResult {
 // The conversion from one colour space of the configuration to another.
 ColorProcessorResult colorProcessor(const std::string& source, const std::string& target);
 
+// ---------------------------------------------------------------------------------------------------------
+// Contact sheets (mxbake --preview, mxdiff --images): pictures laid out in rows on a grey background,
+// resized and labelled by OpenImageIO (ImageBufAlgo::resize, paste, render_text).
+
+// The image in `path` (any format OpenImageIO reads, whatever the name's extension) resized to fit within
+// maxSide x maxSide texels, its aspect kept (a smaller image is enlarged): its first four channels, as the
+// file stores them (no colour conversion). The file is read through a private cache of a few megabytes,
+// so a large image is never held whole.
+ReadResult readThumbnail(const std::filesystem::path& path, int maxSide);
+
+struct SheetCell {
+    std::string label;  // drawn under the picture when a font is found; may be empty
+    Image picture;      // display values in [0, 1] (1 channel: grey; 2: red, green; 3 or 4: RGB, alpha unused)
+};
+
+struct ContactSheet {
+    // Each row starts a new line of cells, and wraps after maxColumns cells.
+    std::vector<std::vector<SheetCell>> rows;
+    int cellSize = 256;  // every picture is resized to fit cellSize x cellSize, its aspect kept
+    int gap = 4;         // texels around and between cells
+    int maxColumns = 10;
+    float background = 0.1f;
+};
+
+inline constexpr int kSheetFontSize = 12;
+inline constexpr int kSheetLabelHeight = 16;  // the band under each line of cells, when labels are drawn
+
+struct SheetResult {
+    std::string error;      // empty: written
+    bool labelled = false;  // false when no font was found: the cells are unlabelled (their order is documented)
+};
+
+// Writes the sheet as an 8-bit RGB PNG to `file` (the name's extension does not matter). Cell (line l,
+// column c) has its top-left corner at (gap + c (cellSize + gap), gap + l (cellSize + band + gap)), band
+// being kSheetLabelHeight when some cell has a label and a font was found, else 0. Values are clamped to
+// [0, 1]; non-finite ones show black.
+SheetResult writeContactSheet(const ContactSheet& sheet, const std::filesystem::path& file);
+
 // Whether the image plugin can be loaded here; `why` says what went wrong when not.
 bool available(std::string* why = nullptr);
 
 // ---------------------------------------------------------------------------------------------------------
-// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v2, with C linkage).
+// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v3, with C linkage).
 struct Backend {
     ReadResult (*read)(const std::filesystem::path& path, const std::string& layer);
     std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
@@ -159,6 +197,8 @@ struct Backend {
     bool (*supportsTiles)(const std::string& formatOrFile);
     TextureOpenResult (*openTexture)(const std::filesystem::path& path, const std::string& layer);
     ColorProcessorResult (*colorProcessor)(const std::string& source, const std::string& target);
+    ReadResult (*thumbnail)(const std::filesystem::path& path, int maxSide);
+    SheetResult (*contactSheet)(const ContactSheet& sheet, const std::filesystem::path& file);
 };
 
 }  // namespace mxkit::image
