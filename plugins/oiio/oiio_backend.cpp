@@ -471,22 +471,26 @@ std::pair<int, int> fitted(int width, int height, int side) {
     return {std::max(1, int(std::lround(width * scale))), std::max(1, int(std::lround(height * scale)))};
 }
 
-// `source` at width x height: a filtered resize when it shrinks, the nearest texel when it grows, so that a
-// small bake shows its texels as blocks rather than a blur.
-OIIO::ImageBuf resized(const OIIO::ImageBuf& source, int width, int height) {
+// `source` at width x height: when it shrinks, each new texel the average of the texels under it (a box
+// filter one new texel wide: a resize from 4096 to 256 texels reads 256 texels for each, where the default
+// filter reads 2,300 and takes ten times longer); when it grows, the nearest texel, so that a small bake
+// shows its texels as blocks rather than a blur. `threads` as ImageBufAlgo takes them (0: all).
+OIIO::ImageBuf resized(const OIIO::ImageBuf& source, int width, int height, int threads = 0) {
     const OIIO::ImageSpec& spec = source.spec();
     if (spec.width == width && spec.height == height) return source;
     OIIO::ImageBuf out(OIIO::ImageSpec(width, height, spec.nchannels, OIIO::TypeDesc::FLOAT));
-    if (width < spec.width || height < spec.height) OIIO::ImageBufAlgo::resize(out, source);
-    else OIIO::ImageBufAlgo::resample(out, source, false);
+    if (width < spec.width || height < spec.height) OIIO::ImageBufAlgo::resize(out, source, "box", 1.0f, {}, threads);
+    else OIIO::ImageBufAlgo::resample(out, source, false, {}, threads);
     return out;
 }
 
 ReadResult thumbnailWithOiio(const std::filesystem::path& file, int maxSide) {
     ReadResult result;
-    // A private cache, small and tiled (untiled files are read in strips): a thumbnail of an 8K bake never
-    // holds the whole image. It lives as long as the process: OpenImageIO's worker threads keep per-thread
-    // records of a cache and touch them when they end, after a destroyed cache is gone.
+    // A private cache, small and tiled (untiled files are read in strips of 64 scanlines), so that a
+    // thumbnail of an 8K bake never holds the whole image. (Its automip, MIP levels made on the fly, would
+    // be faster, but holds the whole image as floats: 400 MB at 4096 x 4096 RGB.) The cache lives as long as
+    // the process: OpenImageIO's worker threads keep per-thread records of a cache and touch them when they
+    // end, after a destroyed cache is gone.
     static OIIO::ImageCache* const cache = [] {
         OIIO::ImageCache* c = OIIO::ImageCache::create(false);
         c->attribute("max_memory_MB", 16.0f);
@@ -510,7 +514,9 @@ ReadResult thumbnailWithOiio(const std::filesystem::path& file, int maxSide) {
     const OIIO::ImageSpec& spec = source.spec();
     const int channels = std::min(spec.nchannels, 4);
     auto [width, height] = fitted(spec.width, spec.height, maxSide);
-    OIIO::ImageBuf picture = resized(source, width, height);
+    // A scanline file (PNG, JPEG) cannot be read backwards: threads reading strips out of order would make
+    // the cache decode it again from the top for each; one thread reads it once, top to bottom.
+    OIIO::ImageBuf picture = resized(source, width, height, source.nativespec().tile_width > 0 ? 0 : 1);
     Image image;
     image.width = width;
     image.height = height;
