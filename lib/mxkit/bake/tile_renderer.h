@@ -69,6 +69,10 @@ struct RenderRequest {
     std::function<void(Tile& tile)> finishTile;
 };
 
+// Gives `tile` (its index set) its place and size in `grid`, and `components` zero floats per texel of the
+// full tile: what a tile sink expects, for writers that fill tiles themselves.
+void placeTile(const TileGrid& grid, Tile& tile, int components);
+
 // Receives tiles in index order; returns false to stop the render (a write failed).
 using TileSink = std::function<bool(const Tile& tile)>;
 

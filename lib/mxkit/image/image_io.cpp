@@ -48,9 +48,9 @@ const Loaded& loaded() {
             return;
         }
         using Entry = const Backend* (*)();
-        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v3"));
+        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v4"));
         if (!entry) {
-            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v3)";
+            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v4)";
             return;
         }
         result.backend = entry();  // the handle stays open for the life of the process
@@ -222,6 +222,22 @@ ConfigColorSpace findConfigColorSpace(const std::string& name) {
     const Loaded& l = loaded();
     if (!l.backend) return ConfigColorSpace{false, {}, l.error};
     return l.backend->findConfigColorSpace(name);
+}
+
+}  // namespace mxkit::image
+
+namespace mxkit::image {
+
+ReadResult readThumbnail(const std::filesystem::path& path, int maxSide) {
+    const Loaded& l = loaded();
+    if (!l.backend) return ReadResult{std::nullopt, l.error};
+    return l.backend->thumbnail(path, maxSide);
+}
+
+SheetResult writeContactSheet(const ContactSheet& sheet, const std::filesystem::path& file) {
+    const Loaded& l = loaded();
+    if (!l.backend) return SheetResult{l.error, false};
+    return l.backend->contactSheet(sheet, file);
 }
 
 }  // namespace mxkit::image
