@@ -119,7 +119,7 @@ expect_rc 0
 run "package its next version" mxflatten --package "$WORK/v2.mtlz" "$WORK/v2/studiolib"
 expect_rc 0
 run "two library archives" mxdiff --no-look "$WORK/v1.zip" "$WORK/v2.mtlz"
-expect_out "v2.mtlz/studiolib/studiolib_defs.mtlx:14:5: look: the default of input 'tint' of ND_studio_tint_color3 changes from '1.0,0.85,0.7' to '1.0,0.8,0.7'"
+expect_out "v2\.mtlz!/studiolib/studiolib_defs.mtlx:14:5: look: the default of input 'tint' of ND_studio_tint_color3 changes from '1.0,0.85,0.7' to '1.0,0.8,0.7'"
 run "an archive against itself" mxdiff --no-look "$WORK/v1.zip" "$WORK/v1.zip"
 expect_rc 0
 expect_no_out "input-"

@@ -115,7 +115,8 @@ public:
 
     // Loads every .mtlx file below `directory` (and what they include). False when it is not a folder.
     // An archive (.zip/.mtlz, archive/archive.h) is a root too: it is checked and read in memory, never
-    // unpacked, its files named "<archive>/<entry>"; a hostile archive is refused (library/archive) whole.
+    // unpacked, its files named "<archive>!/<entry>" (archive/file_tree.h); a hostile archive is refused
+    // (library/archive) whole. A folder inside an archive ("pkg.zip!/mylib") loads the entries below it.
     bool addRoot(const std::filesystem::path& directory);
     // Loads one file (and what it includes), e.g. a definitions file outside any root.
     bool addFile(const std::filesystem::path& file);
