@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
         if (d.severity == Severity::Error || verbose) cli::printDiagnostic(stderr, d, color);
     if (!loaded.document || hasErrors(loaded.diagnostics)) return cli::kExitFindings;
     // A bake writes images: the image plugin loads while the libraries are read and the bake is set up.
-    image::loadInBackground();
+    image::BackgroundLoad pluginLoad;
+    pluginLoad.start();
     LibraryOptions libraryOptions;
     libraryOptions.searchPath = searchPath;
     LibrarySet libraries = loadLibraries(rootOptions, libraryOptions);

@@ -50,7 +50,6 @@ int main(int argc, char** argv) {
                eval::simd::name(eval::simd::active()));
     const int repeat = std::getenv("REPEAT") ? std::max(1, std::atoi(std::getenv("REPEAT"))) : 3;
     // The image plugin is loaded before the first figure, so that no bake pays for it.
-    image::loadInBackground();
     image::supportsTiles("png");
     std::vector<int> sizes{1024, 2048};
     if (const char* only = std::getenv("MXKIT_BENCH_SIZES")) {

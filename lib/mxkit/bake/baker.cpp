@@ -441,8 +441,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     }
     if (result.status != BakeResult::Status::Ok) return result;
     // Images will be written: the image plugin loads while the rest is set up and the first tiles render.
+    image::BackgroundLoad pluginLoad;
     for (const Item& item : items)
-        if (item.program && !item.folded) image::loadInBackground();
+        if (item.program && !item.folded) pluginLoad.start();
     for (Item& item : items)
         if (item.sharesWith) {
             item.folded = items[*item.sharesWith].folded;

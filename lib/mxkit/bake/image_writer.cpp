@@ -166,7 +166,7 @@ bool ImageWriter::open(const std::filesystem::path& file, const ImageSpecificati
 }
 
 // The file is opened with the first tile: what needs the image plugin then waits for a tile, so that the
-// rendering starts while the plugin loads (image::loadInBackground); and an integer-depth file is opened
+// rendering starts while the plugin loads (image::BackgroundLoad); and an integer-depth file is opened
 // only once that tile is known to be representable (a file opened and abandoned before any pixel makes
 // libpng complain on stderr about an image with no data).
 bool ImageWriter::openOutput(State& s, std::string& error) {

@@ -30,7 +30,7 @@ std::filesystem::path pluginPath() {
     return "libmxkit_oiio.so";
 }
 
-// Never destroyed: a load in progress at exit (loadInBackground) still writes it.
+// Never destroyed: a load in progress at exit (BackgroundLoad) still writes it.
 Loaded& loadState() {
     static Loaded* state = new Loaded;
     return *state;
@@ -63,9 +63,13 @@ std::thread*& backgroundLoader() {
     return loader;
 }
 
-// Registered with atexit once the loader thread runs: exit() then waits for it, so that no static object is
-// destroyed under a library still being initialised.
+std::mutex& backgroundLoaderMutex() {
+    static std::mutex* mutex = new std::mutex;  // never destroyed: an exit handler may still lock it
+    return *mutex;
+}
+
 void joinBackgroundLoader() {
+    std::lock_guard<std::mutex> lock(backgroundLoaderMutex());
     if (std::thread* t = backgroundLoader(); t && t->joinable()) t->join();
 }
 
@@ -130,13 +134,17 @@ std::string named(std::string message, const std::filesystem::path& copy, const 
 
 }  // namespace
 
-void loadInBackground() {
+void BackgroundLoad::start() {
     static std::once_flag started;
     std::call_once(started, [] {
+        std::lock_guard<std::mutex> lock(backgroundLoaderMutex());
         backgroundLoader() = new std::thread([] { loaded(); });
+        // Only for a process that leaves through std::exit with the object still alive; see the header.
         std::atexit(joinBackgroundLoader);
     });
 }
+
+BackgroundLoad::~BackgroundLoad() { joinBackgroundLoader(); }
 
 bool available(std::string* why) {
     const Loaded& l = loaded();

@@ -16,11 +16,22 @@
 
 namespace mxkit::image {
 
-// Starts loading the plugin on a thread of its own and returns at once, so that the dynamic loader's work
-// (binding OpenImageIO's libraries: ~0.2 s of CPU on the build machines) overlaps the caller's instead of
-// delaying its first image; every function below waits for the load to finish. A process that calls this
-// waits for the load before it exits, if it has not finished by then. Later calls do nothing.
-void loadInBackground();
+// Loads the plugin on a thread of its own, so that the dynamic loader's work (binding OpenImageIO's
+// libraries: ~0.2 s of CPU on the build machines) overlaps the caller's instead of delaying its first image;
+// every function below waits for the load to finish. The object waits for a load under way when it goes:
+// a process must not exit while the plugin's libraries are being initialised, since exit would destroy their
+// static objects under the initialisation; an exit handler is too late for that, as those libraries register
+// theirs after any of ours, and they run first. So keep the object until the work it overlaps is done (a
+// local of main, of bake()).
+class BackgroundLoad {
+public:
+    BackgroundLoad() = default;
+    ~BackgroundLoad();
+    BackgroundLoad(const BackgroundLoad&) = delete;
+    BackgroundLoad& operator=(const BackgroundLoad&) = delete;
+    // Starts the load, once per process: later calls, on this object or another, do nothing.
+    void start();
+};
 
 // The largest image mxkit reads or writes, checked before any pixel memory is taken (a file's header can
 // claim any size): 16384 x 16384 texels, no side over 65536, and at most 4 Gi floats of pixel data.
