@@ -84,6 +84,40 @@ TEST_CASE("mesh: generated tangents follow dP/du, are orthogonal to the normal, 
     }
 }
 
+TEST_CASE("mesh: a vertex shared by a mirrored and an unmirrored triangle is split, each keeping its handedness") {
+    // Two triangles of one quad sharing vertices 0 and 2; the second's uvs are mirrored across the diagonal,
+    // so at 0 and 2 one corner is right-handed and one left-handed.
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    m.uvSets = {{{0, 0}, {1, 0}, {1, 1}, {1, 0}}};
+    m.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    REQUIRE_FALSE(finishMesh(m, {}));
+    // One copy each of vertices 0 and 2, for the corners of the handedness fewer have (a tie: the mirrored).
+    REQUIRE(m.positions.size() == 6);
+    CHECK(m.triangles[0] == std::array<std::uint32_t, 3>{0, 1, 2});
+    CHECK(m.triangles[1] == std::array<std::uint32_t, 3>{4, 5, 3});
+    for (std::uint32_t copy : {4u, 5u}) {
+        const std::uint32_t original = copy == 4 ? 0 : 2;
+        CHECK(m.positions[copy] == m.positions[original]);
+        CHECK(m.uvs()[copy] == m.uvs()[original]);
+        CHECK(m.colors[copy] == m.colors[original]);
+        CHECK(m.normals[copy] == m.normals[original]);
+    }
+    for (std::uint32_t v : m.triangles[0]) CHECK(m.tangents[v][3] == 1.0f);
+    for (std::uint32_t v : m.triangles[1]) CHECK(m.tangents[v][3] == -1.0f);
+    // Each side's tangent is its own dP/du: +X on the first triangle; on the mirrored one u grows along +Y.
+    for (std::uint32_t v : m.triangles[0]) CHECK(m.tangents[v][0] == doctest::Approx(1.0f));
+    for (std::uint32_t v : m.triangles[1]) CHECK(m.tangents[v][1] == doctest::Approx(1.0f));
+    // A consistently mirrored quad has nothing to split.
+    Mesh whole;
+    whole.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    whole.uvSets = {{{1, 0}, {0, 0}, {0, 1}, {1, 1}}};
+    whole.triangles = {{0, 1, 2}, {0, 2, 3}};
+    REQUIRE_FALSE(finishMesh(whole, {}));
+    CHECK(whole.positions.size() == 4);
+}
+
 TEST_CASE("mesh: the uv set is chosen with uvSet and must exist") {
     mxkit_test::TempTree dir;
     meshharness::writeObj(meshharness::cube(), dir / "cube.obj");

@@ -69,8 +69,15 @@ std::optional<std::string> validateMesh(const Mesh& mesh, const MeshReadOptions&
 // Per-vertex normals from the area-weighted normals of the triangles around each vertex.
 void generateNormals(Mesh& mesh);
 
-// Per-vertex tangents with handedness from the uv set mesh.uvSet (tangents.cpp).
+// Per-vertex tangents with handedness from the uv set mesh.uvSet (tangents.cpp). A vertex whose triangles
+// disagree in handedness (a mirrored uv island meeting its original on a shared vertex) is split first: the
+// corners of the handedness fewer of them have (the negative one on a tie) get a copy of the vertex, so each
+// vertex has one frame. The vertex count can grow; triangles keep their number.
 void generateTangents(Mesh& mesh);
+
+// dP/du and dP/dv of one triangle in the uv set mesh.uvSet: how far its surface moves in object space per
+// unit of u and of v (not normalised). False, and both zero, for a triangle of zero uv area.
+bool uvDerivatives(const Mesh& mesh, std::uint32_t triangle, Vec3& dPdu, Vec3& dPdv);
 
 // Completes a mesh a reader built (normals, tangents when absent) and validates it: the last step of every
 // reader, and what tests that build meshes in memory call.
