@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                                                                                      threads = "0", nameTemplate, report,
                                                                                      progress = "auto", shard,
                                                                                      geometry = "quad";
-    std::string meshFile, uvSet = "0", padding = "4";
+    std::string meshFile, uvSet = "0", padding = "4", transformText, transformFile;
     std::vector<std::string> paths;
     bool noFold = false, allowMissing = false, quiet = false, verbose = false, noColor = false;
     app.add_option("FILE", file, "The .mtlx document")->required();
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
         ->type_name("MESH");
     app.add_option("--uv-set", uvSet, "The mesh's uv set to bake onto (default 0)")->type_name("N");
     app.add_option("--padding", padding, "Texels of edge padding around the mesh's uv islands (default 4)")->type_name("N");
+    cli::addTransformOptions(app, transformText, transformFile);
     app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
     app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
@@ -119,8 +120,13 @@ int main(int argc, char** argv) {
     if (!cli::parseInt(padding, options.padding)) return usageError("--padding '" + padding + "' is not a whole number");
     int uvSetNumber = 0;
     if (!cli::parseInt(uvSet, uvSetNumber)) return usageError("--uv-set '" + uvSet + "' is not a whole number >= 0");
-    // The values' ranges, the format and depth and the mesh: checked as the C++ API checks them (bake/prepare.h).
-    bake::PreparedBake prepared = bake::prepareBake({std::move(options), format, depth, meshFile, uvSetNumber});
+    eval::SpaceTransformResult toWorld;
+    if (!cli::transformFromOptions("mxbake", transformText, transformFile, toWorld)) return cli::kExitUsage;
+    std::optional<std::array<double, 16>> transform;
+    if (toWorld.transform) transform = toWorld.matrix;
+    // The values' ranges, the format and depth, the transform and the mesh: checked as the C++ API checks
+    // them (bake/prepare.h).
+    bake::PreparedBake prepared = bake::prepareBake({std::move(options), format, depth, meshFile, uvSetNumber, transform});
     if (prepared.error) return usageError(*prepared.error);
     options = std::move(prepared.options);
 

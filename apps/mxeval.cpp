@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
                  "  mxeval --test TESTFILE...         JSON test files (schemas/mxeval-tests.schema.json)",
                  "mxeval"};
     std::vector<std::string> positional, paths, libraries, sets;
-    std::string output, uv, position, normal, resolution, size, format = "text", geometry = "uv";
+    std::string output, uv, position, normal, resolution, size, format = "text", geometry = "uv", transformText, transformFile;
     float frame = 1.0f, time = 0.0f;
     bool json = false, test = false, quiet = false, verbose = false, noColor = false, noDefaultLibraries = false;
     app.add_option("ARGS", positional, "FILE ELEMENT, or test files with --test");
@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
                                                "step 1/N, texture lookups filter over 1/N (default: derivatives step "
                                                "1/1024, lookups take the image at the point)")->type_name("N");
     app.add_option("--size", size, "Evaluate as a texel of a W x H bake")->type_name("WxH");
+    cli::addTransformOptions(app, transformText, transformFile);
     app.add_option("--frame", frame, "Frame number (default 1)");
     app.add_option("--time", time, "Time in seconds (default 0)");
     app.add_option("--set", sets, "Override an input: NODE.INPUT=VALUE (repeatable)")->type_name("NODE.INPUT=VALUE")->allow_extra_args(false);
@@ -189,6 +190,9 @@ int main(int argc, char** argv) {
     }
     // A texel of a bake: texture lookups filter over it, as mxbake's do.
     settings.footprint = !resolution.empty() || !size.empty();
+    eval::SpaceTransformResult toWorld;
+    if (!cli::transformFromOptions("mxeval", transformText, transformFile, toWorld)) return cli::kExitUsage;
+    if (toWorld.transform) settings.transform = toWorld.matrix;
     settings.frame = frame;
     settings.time = time;
     settings.overrides = sets;

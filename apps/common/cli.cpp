@@ -82,4 +82,27 @@ bool parseImageSize(const std::string& text, int& width, int& height) {
     return true;
 }
 
+void addTransformOptions(CLI::App& app, std::string& text, std::string& file) {
+    app.add_option("--transform", text, "Place the object in the world for world-space nodes: 16 numbers, a MaterialX "
+                                        "matrix44 row by row (translation in 13-15; a glTF node's matrix)")
+        ->type_name("M");
+    app.add_option("--transform-file", file, "Read the --transform matrix from a file")->type_name("FILE");
+}
+
+bool transformFromOptions(const std::string& tool, const std::string& text, const std::string& file,
+                          eval::SpaceTransformResult& transform) {
+    if (text.empty() && file.empty()) return true;
+    if (!text.empty() && !file.empty()) {
+        fmt::print(stderr, "{}: error: give --transform or --transform-file, not both\n", tool);
+        return false;
+    }
+    eval::SpaceTransformResult r = file.empty() ? eval::parseSpaceTransform(text) : eval::readSpaceTransform(file);
+    if (!r.transform) {
+        fmt::print(stderr, "{}: error: {}: {}\n", tool, file.empty() ? "--transform" : "--transform-file", r.error);
+        return false;
+    }
+    transform = r;
+    return true;
+}
+
 }  // namespace mxkit::cli

@@ -3,8 +3,10 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <optional>
 #include <string>
 
+#include "mxkit/eval/transform.h"
 #include "mxkit/model/diagnostic.h"
 
 namespace mxkit::cli {
@@ -46,5 +48,14 @@ bool parseInt(const std::string& text, int& out);
 
 // "WxH" (or "WXH") with two positive whole numbers, for --size; the outputs are untouched when it fails.
 bool parseImageSize(const std::string& text, int& width, int& height);
+
+// --transform M and --transform-file FILE, the object's placement in the world (eval/transform.h), for the
+// tools that evaluate (mxbake, mxeval).
+void addTransformOptions(CLI::App& app, std::string& text, std::string& file);
+
+// The placement those flags give, none when neither was given; a malformed, non-finite or singular matrix,
+// an unreadable file or both flags at once prints "TOOL: error: ..." and gives false (exit kExitUsage).
+bool transformFromOptions(const std::string& tool, const std::string& text, const std::string& file,
+                          eval::SpaceTransformResult& transform);
 
 }  // namespace mxkit::cli

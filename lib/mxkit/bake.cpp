@@ -32,6 +32,7 @@ Baking bakeFile(const std::filesystem::path& file, const std::filesystem::path& 
     request.depth = settings.depth;
     request.mesh = settings.mesh;
     request.uvSet = settings.uvSet;
+    request.transform = settings.transform;
     // Checked as mxbake checks its flags, with the same messages.
     bake::PreparedBake prepared = bake::prepareBake(std::move(request));
     if (prepared.error) {

@@ -3,6 +3,7 @@
 // bakes every material of the document to images in the folder `output` with a baked document beside them;
 // a node or "graph/out" bakes one image to the file `output`. Nothing is written unless everything succeeds.
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -26,6 +27,9 @@ struct BakeSettings {
     std::filesystem::path mesh;      // --mesh: bake onto this mesh's uv layout (.obj, .gltf, .glb); empty: the quad
     int uvSet = 0;                   // --uv-set
     int padding = 4;                 // --padding: texels around the mesh's uv islands
+    // --transform: where the object lies in the world for world-space nodes, 16 numbers in MaterialX's
+    // matrix44 order (docs/mxbake.md, "World space"); none: world space is object space.
+    std::optional<std::array<double, 16>> transform;
     int samples = 1;                 // --samples: N x N per texel
     int threads = 0;                 // --threads; 0: every core
     std::string nameTemplate;        // --name: $MATERIAL $INPUT $UDIM $EXT; empty: the default

@@ -6,6 +6,7 @@
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/eval/overrides.h"
+#include "mxkit/eval/transform.h"
 #include "mxkit/model/value.h"
 #include "mxkit/resolve/loader.h"
 
@@ -35,6 +36,10 @@ std::optional<Diagnostic> checkEvalSettings(const EvalSettings& settings) {
     if (settings.resolution[0] <= 0 || settings.resolution[1] <= 0)
         return apiError("eval/settings", "the resolution " + std::to_string(settings.resolution[0]) + "x" +
                                              std::to_string(settings.resolution[1]) + " is not positive");
+    if (settings.transform) {
+        eval::SpaceTransformResult made = eval::makeSpaceTransform(*settings.transform);
+        if (!made.transform) return apiError("eval/settings", "--transform: " + made.error);
+    }
     return std::nullopt;
 }
 
@@ -70,12 +75,18 @@ Evaluation evaluate(const std::filesystem::path& file, std::string_view element,
     const bake::BakeGeometry surface =
         settings.geometry == Geometry::BakeQuad ? bake::BakeGeometry::Quad : bake::BakeGeometry::Uv;
     point.position = settings.position ? *settings.position : bake::bakePosition(surface, settings.uv[0], settings.uv[1], 0, 0);
-    point.positionPerUv = bake::bakePositionPerUv(surface);
+    point.dPdu = {bake::bakePositionPerUv(surface), 0.0f, 0.0f};
+    point.dPdv = {0.0f, bake::bakePositionPerUv(surface), 0.0f};
     point.normal = settings.normal;
     point.frame = settings.frame;
     point.time = settings.time;
     point.resolution = settings.resolution;
     point.footprint = settings.footprint;
+    std::optional<eval::SpaceTransform> toWorld;
+    if (settings.transform) {
+        toWorld = eval::makeSpaceTransform(*settings.transform).transform;  // checkEvalSettings made sure it is one
+        point.toWorld = &*toWorld;
+    }
     std::vector<std::vector<float>> values = eval::evaluateAt(*compiled.program, point);
     const auto& outs = compiled.program->outputs;
     for (std::size_t i = 0; i < outs.size(); ++i)

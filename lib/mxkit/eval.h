@@ -28,9 +28,12 @@ struct EvalSettings {
     std::array<int, 2> resolution{1024, 1024};  // the bake the point is a texel of (derivatives, blur)
     bool footprint = false;  // texture lookups filter over that texel, as the bake's do (else: at the point)
     std::vector<std::string> overrides;         // "NODE.INPUT=VALUE", as mxeval --set
+    // Where the object lies in the world for world-space nodes (mxeval --transform): 16 numbers in MaterialX's
+    // matrix44 order (docs/mxeval.md); none: world space is object space.
+    std::optional<std::array<double, 16>> transform;
 };
 // What `evaluate` refuses before reading anything (an override that is not NODE.INPUT=VALUE, a resolution
-// that is not positive), as mxeval refuses it: the error (code "eval/settings"), or nothing.
+// that is not positive, a transform that places nothing), as mxeval refuses it: the error (code "eval/settings"), or nothing.
 std::optional<Diagnostic> checkEvalSettings(const EvalSettings& settings);
 
 struct OutputValue {

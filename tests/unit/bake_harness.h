@@ -87,7 +87,8 @@ inline mxkit::eval::EvalPoint texelCentre(int x, int y, int width, int height,
     mxkit::eval::EvalPoint p;
     p.uv = {(static_cast<float>(x) + 0.5f) / static_cast<float>(width), 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(height)};
     p.position = mxkit::bake::bakePosition(geometry, p.uv[0], p.uv[1], 0, 0);
-    p.positionPerUv = mxkit::bake::bakePositionPerUv(geometry);
+    p.dPdu = {mxkit::bake::bakePositionPerUv(geometry), 0.0f, 0.0f};
+    p.dPdv = {0.0f, mxkit::bake::bakePositionPerUv(geometry), 0.0f};
     return p;
 }
 

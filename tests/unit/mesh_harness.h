@@ -49,6 +49,23 @@ inline Mesh cube(float offsetU = 0.0f) {
     return m;
 }
 
+// The point of meshharness::cube() at uv (u, v), worked out from its layout rather than by rasterising:
+// false when (u, v) is outside every face's cell, else its position and face normal.
+inline bool cubePointAt(double u, double v, Vec3& position, Vec3& normal) {
+    const int face = static_cast<int>(u / 0.25) + 4 * static_cast<int>(v / 0.5);
+    const double a = (u - (face % 4) * 0.25 - 1.0 / 32) / (0.25 - 2.0 / 32) - 0.5;
+    const double b = (v - (face / 4) * 0.5 - 1.0 / 32) / (0.5 - 2.0 / 32) - 0.5;
+    if (u < 0 || v < 0 || face >= 6 || std::abs(a) >= 0.5 || std::abs(b) >= 0.5) return false;
+    const Vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const Vec3& n = axes[face];
+    // The face's own (s, t) frame as cube() builds it.
+    const Vec3 s = face < 2 ? Vec3{0, 0, -n[0]} : face < 4 ? Vec3{1, 0, 0} : Vec3{n[2], 0, 0};
+    const Vec3 t{n[1] * s[2] - n[2] * s[1], n[2] * s[0] - n[0] * s[2], n[0] * s[1] - n[1] * s[0]};
+    for (int c = 0; c < 3; ++c) position[c] = static_cast<float>(0.5 * n[c] + a * s[c] + b * t[c]);
+    normal = n;
+    return true;
+}
+
 // A latitude-longitude sphere of radius 0.5: `segments` around, `rings` from pole to pole, u = j / segments,
 // v = 1 - i / rings; one triangle per quad at the poles. Normals are the exact sphere normals.
 inline Mesh sphere(int segments = 16, int rings = 8) {

@@ -79,21 +79,12 @@ TEST_CASE("bake mesh: a cube's texels hold the graph at their surface point") {
     const Image image = readImage(scratch.root / "cube.exr");
     checkAgainstEval(cube, image, {}, 4);
     // Independently of the rasteriser: inside a face's cell the value is 2 p + n / 2 of the cube's point.
-    const mesh::Vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     int checked = 0;
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 64; ++x) {
-            const float u = (x + 0.5f) / 64, v = 1.0f - (y + 0.5f) / 32;
-            const int face = static_cast<int>(u / 0.25f) + 4 * static_cast<int>(v / 0.5f);
-            const float a = (u - (face % 4) * 0.25f - 1.0f / 32) / (0.25f - 2.0f / 32) - 0.5f;
-            const float b = (v - (face / 4) * 0.5f - 1.0f / 32) / (0.5f - 2.0f / 32) - 0.5f;
-            if (face >= 6 || std::abs(a) >= 0.5f || std::abs(b) >= 0.5f) continue;
-            const mesh::Vec3& n = axes[face];
-            // The face's own (s, t) frame as meshharness::cube builds it.
-            const mesh::Vec3 s = face < 2 ? mesh::Vec3{0, 0, -n[0]} : face < 4 ? mesh::Vec3{1, 0, 0} : mesh::Vec3{n[2], 0, 0};
-            const mesh::Vec3 t{n[1] * s[2] - n[2] * s[1], n[2] * s[0] - n[0] * s[2], n[0] * s[1] - n[1] * s[0]};
-            for (int c = 0; c < 3; ++c)
-                CHECK(image.at(x, y, c) == doctest::Approx(2 * (0.5f * n[c] + a * s[c] + b * t[c]) + 0.5f * n[c]).epsilon(1e-5));
+            mesh::Vec3 p, n;
+            if (!meshharness::cubePointAt((x + 0.5f) / 64, 1.0f - (y + 0.5f) / 32, p, n)) continue;
+            for (int c = 0; c < 3; ++c) CHECK(image.at(x, y, c) == doctest::Approx(2 * p[c] + 0.5f * n[c]).epsilon(1e-5));
             ++checked;
         }
     CHECK(checked == 6 * 12 * 14);

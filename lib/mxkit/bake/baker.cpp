@@ -544,11 +544,13 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.geometry = options.geometry;
         request.samples = options.samples;
         request.threads = threads;
+        request.toWorld = options.toWorld;
+        request.tangentSpaceNormal = item.normalMap;
         if (options.mesh) {
             const mesh::UdimTile tile{job.tile.u, job.tile.v};
             if (!texels || !(texels->tile == tile))
                 texels = mesh::rasterizeUv(*options.mesh, tile, options.width, options.height, options.padding);
-            request.surface = meshSurface(*options.mesh, *texels);
+            request.surface = meshSurface(*options.mesh, *texels, options.toWorld);
         }
         bool ok = renderTiles(request, [&](const Tile& tile) {
             if (!writer.write(tile, error)) return false;

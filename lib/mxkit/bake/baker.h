@@ -44,6 +44,9 @@ struct BakeOptions {
     // and `padding` rings of texels around its uv islands are filled (mesh/uv_raster.h).
     const mesh::Mesh* mesh = nullptr;
     int padding = 4;
+    // Where the baked object (the mesh, or the quad) lies in the world, for nodes that ask for world space
+    // (eval/transform.h); null: world space is object space.
+    const eval::SpaceTransform* toWorld = nullptr;
     // Called on the baking thread after every tile written.
     std::function<void(std::size_t tilesDone, std::size_t tilesTotal)> progress;
 };

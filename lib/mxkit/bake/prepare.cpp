@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "mxkit/bake/image_writer.h"
+#include "mxkit/eval/transform.h"
 
 namespace mxkit::bake {
 
@@ -22,6 +23,13 @@ PreparedBake prepareBake(BakeRequest request) {
         if (!options.depth) return refuse(fmt::format("unknown --depth '{}' (8, 16, half, float)", request.depth));
     }
     if (auto problem = checkBakeOptions(options)) return refuse(*problem);
+    options.toWorld = nullptr;
+    if (request.transform) {
+        eval::SpaceTransformResult made = eval::makeSpaceTransform(*request.transform);
+        if (!made.transform) return refuse("--transform: " + made.error);
+        prepared.toWorld = std::make_unique<eval::SpaceTransform>(*made.transform);
+        options.toWorld = prepared.toWorld.get();
+    }
     options.mesh = nullptr;
     if (!request.mesh.empty()) {
         if (request.uvSet < 0) return refuse(fmt::format("--uv-set {} is negative", request.uvSet));

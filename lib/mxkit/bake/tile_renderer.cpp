@@ -8,6 +8,7 @@
 
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/runtime.h"
+#include "mxkit/eval/transform.h"
 
 namespace mxkit::bake {
 
@@ -33,13 +34,25 @@ eval::EvalPoint texelPoint(const RenderRequest& request, int x, int y) {
     centre.samples = 1;
     samplePoint(centre, x, y, 0, 0, p.uv[0], p.uv[1]);
     p.position = bakePosition(request.geometry, p.uv[0], p.uv[1], request.udimU, request.udimV);
-    p.positionPerUv = bakePositionPerUv(request.geometry);
+    p.dPdu = {bakePositionPerUv(request.geometry), 0.0f, 0.0f};
+    p.dPdv = {0.0f, bakePositionPerUv(request.geometry), 0.0f};
     p.resolution = {request.grid.width, request.grid.height};
     p.footprint = true;
+    p.toWorld = request.toWorld;
     return p;
 }
 
 namespace {
+
+// The request's output for the batch just run, in the points' tangent frames when it is a normal.
+const float* outputOf(const RenderRequest& request, eval::Runtime& runtime, const eval::GeometryBatch& batch, int count,
+                      std::array<float, 3 * eval::kBatchSize>& scratch) {
+    const float* out = runtime.output(request.output);
+    if (!request.tangentSpaceNormal) return out;
+    std::copy_n(out, scratch.size(), scratch.begin());
+    eval::tangentSpaceLanes(batch, scratch.data(), count);
+    return scratch.data();
+}
 
 // Geometry of one batch on the plane z = 0: normal +Z, tangent +X, bitangent +Y; position by BakeGeometry.
 struct BatchGeometry {
@@ -49,12 +62,16 @@ struct BatchGeometry {
     std::vector<float> tangent = std::vector<float>(3 * eval::kBatchSize, 0.0f);
     std::vector<float> bitangent = std::vector<float>(3 * eval::kBatchSize, 0.0f);
     std::vector<float> geomcolor = std::vector<float>(4 * eval::kBatchSize, 1.0f);
+    std::vector<float> dPdu = std::vector<float>(3 * eval::kBatchSize, 0.0f);
+    std::vector<float> dPdv = std::vector<float>(3 * eval::kBatchSize, 0.0f);
 
-    BatchGeometry() {
+    explicit BatchGeometry(BakeGeometry geometry) {
         constexpr int B = eval::kBatchSize;
         std::fill_n(normal.begin() + 2 * B, B, 1.0f);
         std::fill_n(tangent.begin(), B, 1.0f);
         std::fill_n(bitangent.begin() + B, B, 1.0f);
+        std::fill_n(dPdu.begin(), B, bakePositionPerUv(geometry));
+        std::fill_n(dPdv.begin() + B, B, bakePositionPerUv(geometry));
     }
     void set(const RenderRequest& request, int lane, float u, float v) {
         constexpr int B = eval::kBatchSize;
@@ -67,7 +84,7 @@ struct BatchGeometry {
     // `samples` per side: the points are then a grid `samples` times as fine, and texture lookups filter
     // over one sub-sample's cell and differentiating nodes step one sub-sample, as a bake at `samples`
     // times the resolution box-filtered down would.
-    eval::GeometryBatch batch(const TileGrid& grid, BakeGeometry geometry, int samples) const {
+    eval::GeometryBatch batch(const TileGrid& grid, int samples, const eval::SpaceTransform* toWorld) const {
         eval::GeometryBatch g;
         g.texcoord = texcoord.data();
         g.position = position.data();
@@ -79,35 +96,52 @@ struct BatchGeometry {
         g.texelSize[0] = texel[0] / static_cast<float>(samples);
         g.texelSize[1] = texel[1] / static_cast<float>(samples);
         g.footprint = true;  // points of a grid: texture lookups filter over the cell between them
-        g.positionPerUv[0] = g.positionPerUv[1] = bakePositionPerUv(geometry);
+        g.dPdu = dPdu.data();
+        g.dPdv = dPdv.data();
+        g.toWorld = toWorld;
         return g;
     }
 };
 
-// A tile on a surface: only the texels that show a point are evaluated, in row-major order.
+// A tile on a surface: only the texels that show a point are evaluated, in row-major order, each the mean of
+// its points (which a batch boundary may split).
 void renderSurfaceTile(const RenderRequest& request, eval::Runtime& runtime, Tile& tile, int components) {
     eval::GeometryBuffers buffers;
     std::array<eval::EvalPoint, eval::kBatchSize> points;
+    std::vector<eval::EvalPoint> texelPoints(static_cast<std::size_t>(request.samples) * request.samples);
+    std::vector<int> weight(static_cast<std::size_t>(request.grid.tileSize) * request.grid.tileSize, 0);
     int texelOf[eval::kBatchSize];
     int count = 0;
+    std::array<float, 3 * eval::kBatchSize> scratch;
     auto flush = [&]() {
         if (count == 0) return;
         buffers.fill(points.data(), count);
-        runtime.run(buffers.batch(), count);
-        const float* out = runtime.output(request.output);
+        const eval::GeometryBatch batch = buffers.batch();
+        runtime.run(batch, count);
+        const float* out = outputOf(request, runtime, batch, count, scratch);
         for (int lane = 0; lane < count; ++lane) {
             float* dst = &tile.texels[static_cast<std::size_t>(texelOf[lane]) * components];
-            for (int c = 0; c < components; ++c) dst[c] = out[c * eval::kBatchSize + lane];
+            for (int c = 0; c < components; ++c) dst[c] += out[c * eval::kBatchSize + lane];
         }
         count = 0;
     };
     for (int ty = 0; ty < tile.height; ++ty)
         for (int tx = 0; tx < tile.width; ++tx) {
-            if (!request.surface(tile.x + tx, tile.y + ty, points[static_cast<std::size_t>(count)])) continue;
-            texelOf[count++] = ty * request.grid.tileSize + tx;
-            if (count == eval::kBatchSize) flush();
+            const int n = request.surface(tile.x + tx, tile.y + ty, request.samples, texelPoints.data());
+            const int texel = ty * request.grid.tileSize + tx;
+            weight[static_cast<std::size_t>(texel)] = n;
+            for (int k = 0; k < n; ++k) {
+                points[static_cast<std::size_t>(count)] = texelPoints[static_cast<std::size_t>(k)];
+                texelOf[count++] = texel;
+                if (count == eval::kBatchSize) flush();
+            }
         }
     flush();
+    for (std::size_t texel = 0; texel < weight.size(); ++texel) {
+        if (weight[texel] <= 1) continue;
+        const float scale = 1.0f / static_cast<float>(weight[texel]);
+        for (int c = 0; c < components; ++c) tile.texels[texel * components + static_cast<std::size_t>(c)] *= scale;
+    }
 }
 
 void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeometry& geometry, Tile& tile) {
@@ -125,9 +159,10 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
         return;
     }
 
-    const eval::GeometryBatch batch = geometry.batch(grid, request.geometry, request.samples);
+    const eval::GeometryBatch batch = geometry.batch(grid, request.samples, request.toWorld);
     // u depends only on a sample's column (texel x, sample x), v only on its row: each worked out once per
     // tile by samplePoint, so every point is the one it gives.
+    std::array<float, 3 * eval::kBatchSize> scratch;
     const int n = request.samples;
     std::vector<float> us(static_cast<std::size_t>(tile.width * n)), vs(static_cast<std::size_t>(tile.height * n));
     float unused;
@@ -155,7 +190,7 @@ void renderTile(const RenderRequest& request, eval::Runtime& runtime, BatchGeome
             texelOf[lane] = ty * grid.tileSize + tx;
         }
         runtime.run(batch, count);
-        const float* out = runtime.output(request.output);
+        const float* out = outputOf(request, runtime, batch, count, scratch);
         for (int lane = 0; lane < count; ++lane) {
             float* dst = &tile.texels[static_cast<std::size_t>(texelOf[lane]) * components];
             for (int c = 0; c < components; ++c) dst[c] += out[c * eval::kBatchSize + lane];
@@ -183,7 +218,7 @@ bool renderTiles(const RenderRequest& request, const TileSink& sink) {
 
     auto worker = [&]() {
         eval::Runtime runtime(*request.program);
-        BatchGeometry geometry;
+        BatchGeometry geometry(request.geometry);
         for (;;) {
             Tile tile;
             {

@@ -48,10 +48,10 @@ enum class BakeGeometry {
     Uv,    // position (u, v, 0), the UDIM tile's offset included (mxeval's default point)
 };
 
-// A surface sampled instead of the unit plane (a mesh bake, mesh_surface.h): fills the point texel (x, y)
-// shows and returns true, or returns false when the texel shows nothing (it is not evaluated and stays zero).
-// A surface gives one point per texel, so `samples` does not apply to it.
-using SurfacePoints = std::function<bool(int x, int y, eval::EvalPoint& point)>;
+// A surface sampled instead of the unit plane (a mesh bake, mesh_surface.h): fills `points` with the sample
+// points of texel (x, y), at most samples x samples of them, and returns how many; the texel is their mean.
+// 0 when the texel shows nothing (it is not evaluated and stays zero).
+using SurfacePoints = std::function<int(int x, int y, int samples, eval::EvalPoint* points)>;
 
 struct RenderRequest {
     const eval::Program* program = nullptr;
@@ -63,6 +63,10 @@ struct RenderRequest {
     int threads = 1;
     int window = 0;              // tiles in flight; 0: 4 per thread
     SurfacePoints surface;       // empty: the unit plane
+    const eval::SpaceTransform* toWorld = nullptr;  // the object's placement (--transform); null: world = object
+    // The output is a world-space normal (a shader's normal input): each sample is stored in its point's
+    // tangent frame (eval::tangentSpaceLanes), what a normalmap node decodes on the same surface.
+    bool tangentSpaceNormal = false;
 };
 
 // Receives tiles in index order; returns false to stop the render (a write failed).
@@ -74,7 +78,7 @@ void samplePoint(const RenderRequest& request, int x, int y, int sx, int sy, flo
 
 // The object-space position of texture coordinate (u, v) on `geometry`, for the tile at (udimU, udimV).
 std::array<float, 3> bakePosition(BakeGeometry geometry, float u, float v, int udimU, int udimV);
-// How far bakePosition moves per unit of uv (EvalPoint/GeometryBatch::positionPerUv).
+// How far bakePosition moves per unit of u along +X and of v along +Y (EvalPoint/GeometryBatch::dPdu, dPdv).
 float bakePositionPerUv(BakeGeometry geometry);
 
 // The evaluation point texel (x, y) of the request's grid is baked at (its centre): uv, position, the position

@@ -23,7 +23,9 @@ GeometryBatch GeometryBuffers::batch() const {
     g.texelSize[0] = texelSize[0];
     g.texelSize[1] = texelSize[1];
     g.footprint = footprint;
-    g.positionPerUv[0] = g.positionPerUv[1] = positionPerUv;
+    g.dPdu = dPdu.data();
+    g.dPdv = dPdv.data();
+    g.toWorld = toWorld;
     return g;
 }
 
@@ -35,6 +37,8 @@ int GeometryBuffers::fill(const EvalPoint* points, int count) {
     tangent.assign(3 * kBatchSize, 0.0f);
     bitangent.assign(3 * kBatchSize, 0.0f);
     geomcolor.assign(4 * kBatchSize, 0.0f);
+    dPdu.assign(3 * kBatchSize, 0.0f);
+    dPdv.assign(3 * kBatchSize, 0.0f);
     for (int i = 0; i < count; ++i) {
         const EvalPoint& p = points[i];
         for (int c = 0; c < 2; ++c) texcoord[c * kBatchSize + i] = p.uv[c];
@@ -44,6 +48,8 @@ int GeometryBuffers::fill(const EvalPoint* points, int count) {
             normal[c * kBatchSize + i] = p.normal[c];
             tangent[c * kBatchSize + i] = p.tangent[c];
             bitangent[c * kBatchSize + i] = p.bitangent[c];
+            dPdu[c * kBatchSize + i] = p.dPdu[c];
+            dPdv[c * kBatchSize + i] = p.dPdv[c];
         }
         for (int c = 0; c < 4; ++c) geomcolor[c * kBatchSize + i] = p.geomcolor[c];
     }
@@ -52,7 +58,7 @@ int GeometryBuffers::fill(const EvalPoint* points, int count) {
         time = points[0].time;
         texelSize = texelSizeOf(points[0].resolution[0], points[0].resolution[1]);
         footprint = points[0].footprint;
-        positionPerUv = points[0].positionPerUv;
+        toWorld = points[0].toWorld;
     }
     return count;
 }

@@ -40,6 +40,27 @@ struct OutPort {
     float* component(int c) const { return data + c * kBatchSize; }
 };
 
+// Where the evaluated object lies in the world (mxbake/mxeval --transform): a point p of object space is
+// linear p + translation in world space, a direction (tangent, bitangent, a vector) linear v, a normal
+// normalMatrix n (the inverse transpose, so normals stay perpendicular to the surface). The inverse maps
+// world space back. Built and checked (finite, affine, invertible) by eval::makeSpaceTransform (transform.h).
+struct SpaceTransform {
+    float linear[3][3];          // [row][column]: world_r = sum_c linear[r][c] object_c + translation[r]
+    float translation[3];
+    float normalMatrix[3][3];    // inverse transpose of linear
+    float inverseLinear[3][3];
+    float inverseTranslation[3];
+    float inverseNormalMatrix[3][3];  // transpose of linear
+};
+
+// The spaces a geometric node's `space` input names: "object" and "model" are the object's own space (MaterialX
+// treats model as object), "world" the space the SpaceTransform places it in.
+enum class GeometricSpace : std::uint8_t { Object, World };
+// What a vector3 is, which decides how a transform moves it: a point by the whole transform, a vector by its
+// linear part, a unit direction (tangent, bitangent) by the linear part and renormalised, a normal by the
+// normal matrix and renormalised (as MaterialX's generated shaders transform them).
+enum class VectorKind : std::uint8_t { Point, Vector, Direction, Normal };
+
 // Per-lane geometric data of one batch: what geometric nodes (texcoord, position, normal, ...) read.
 // Each array is component-major like a register; an array may be null when the context does not provide
 // it (the kernel then uses the nodedef's documented default).
@@ -47,18 +68,22 @@ struct GeometryBatch {
     const float* texcoord = nullptr;   // vector2, index 0
     const float* position = nullptr;   // vector3, object space
     const float* normal = nullptr;     // vector3, object space, unit length
-    const float* tangent = nullptr;    // vector3
-    const float* bitangent = nullptr;  // vector3
+    const float* tangent = nullptr;    // vector3, object space
+    const float* bitangent = nullptr;  // vector3, object space
     const float* geomcolor = nullptr;  // color4 (a color3 node reads the first three)
+    // dP/du and dP/dv, vector3 in object space: how far the position moves per unit of u and of v, for the
+    // shifted points of nodes that differentiate. Null: along the unit tangent and bitangent (the plane
+    // (u, v, 0)); (2, 0, 0) and (0, 2, 0) on MaterialX's bake quad (2u - 1, 2v - 1, 0); a mesh's own
+    // derivatives on a mesh.
+    const float* dPdu = nullptr;
+    const float* dPdv = nullptr;
+    // Object to world for every lane; null: world space is object space.
+    const SpaceTransform* toWorld = nullptr;
     float frame = 1.0f;
     float time = 0.0f;
     // The size of one texel (or pixel footprint) in uv units, for nodes that filter or differentiate
     // (blur, heighttonormal, image filtering). A baker sets it from its resolution.
     float texelSize[2] = {1.0f / 1024.0f, 1.0f / 1024.0f};
-    // How far the position moves along the tangent (u) and bitangent (v) per unit of uv, for the shifted
-    // points of nodes that differentiate: 1 on the plane (u, v, 0), 2 on MaterialX's bake quad
-    // (2u - 1, 2v - 1, 0).
-    float positionPerUv[2] = {1.0f, 1.0f};
     // Whether the points are texels of a grid texelSize apart (a bake): texture lookups then filter over
     // the area between neighbouring points (MIP levels, anisotropy), as a GPU's derivatives make them do.
     // False for points on their own (mxeval): a lookup takes the full-resolution image at the point.
@@ -125,6 +150,16 @@ struct KernelDefinition {
     // output has no register for the kernel to write: the compiler gives the node that input's text.
     int passedInput = -1;
 };
+
+// `in` (vector3 lanes, component-major) in the other space: `toWorld` true maps object to world, false world
+// to object, moving each lane as `kind` says. With `transform` null (one space) the values are copied, a
+// direction or normal renormalised. `out` may be `in`.
+void transformLanes(const SpaceTransform* transform, bool toWorld, VectorKind kind, const float* in, float* out, int count);
+
+// A geometric vector array of the batch (position, normal, tangent, bitangent: object space) in `space`, into
+// `out` (3 components). The array must not be null.
+void geometricLanes(const GeometryBatch& geometry, const float* array, VectorKind kind, GeometricSpace space,
+                    const OutPort& out, int count);
 
 // Every kernel mxkit knows, from libraries/*/cpu/*.cpp (each file registers its group with a static
 // KernelRegistration). Lookup by function name.

@@ -48,8 +48,9 @@ Runtime::Runtime(const Program& program) : program_(program), registers_(program
 
 void Runtime::shiftGeometry(const GeometryBatch& geometry, int count) {
     // Variant v moves the point one texel along u (v = 1) or v (v = 2): texcoord by the texel size, and
-    // position along the tangent or bitangent by what that texel step is in object space (on the plane or
-    // the bake quad, exactly the point the neighbouring texel sees).
+    // position by dP/du or dP/dv times that step (on the plane, the bake quad or a triangle of a mesh, the
+    // point the neighbouring texel sees). World-space values of the shifted point follow from its object
+    // position through the same transform.
     for (int v = 0; v < 2; ++v) {
         float* tc = shifted_[v].data();
         float* pos = tc + 2 * kBatchSize;
@@ -57,12 +58,13 @@ void Runtime::shiftGeometry(const GeometryBatch& geometry, int count) {
         for (int c = 0; c < 2; ++c)
             for (int i = 0; i < count; ++i)
                 tc[c * kBatchSize + i] = (geometry.texcoord ? geometry.texcoord[c * kBatchSize + i] : 0.0f) + (c == v ? step : 0.0f);
-        const float* dir = v == 0 ? geometry.tangent : geometry.bitangent;
+        const float* derivative = v == 0 ? geometry.dPdu : geometry.dPdv;
+        const float* dir = derivative ? derivative : v == 0 ? geometry.tangent : geometry.bitangent;
         for (int c = 0; c < 3; ++c)
             for (int i = 0; i < count; ++i) {
                 float p = geometry.position ? geometry.position[c * kBatchSize + i] : 0.0f;
                 float d = dir ? dir[c * kBatchSize + i] : (c == v ? 1.0f : 0.0f);
-                pos[c * kBatchSize + i] = p + d * step * geometry.positionPerUv[v];
+                pos[c * kBatchSize + i] = p + d * step;
             }
         shiftedBatch_[v] = geometry;
         shiftedBatch_[v].texcoord = tc;

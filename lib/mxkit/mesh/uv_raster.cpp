@@ -226,7 +226,46 @@ SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, floa
     const Vec3 orthogonal = sub(t, scale(s.normal, dot(s.normal, t)));
     s.tangent = length(orthogonal) > 1e-12f ? normalizeOr(orthogonal, anyOrthogonal(s.normal)) : anyOrthogonal(s.normal);
     s.bitangent = scale(cross(s.normal, s.tangent), sign < 0.0f ? -1.0f : 1.0f);
+    uvDerivatives(mesh, triangle, s.dPdu, s.dPdv);
     return s;
+}
+
+void surfaceSamples(const Mesh& mesh, const TexelMap& map, int x, int y, int n, std::vector<SurfaceRef>& out) {
+    out.clear();
+    // The candidate triangles, ascending, so the first that contains a sample is the lowest-numbered.
+    std::int32_t candidates[9];
+    int count = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if (nx < 0 || ny < 0 || nx >= map.width || ny >= map.height) continue;
+            const std::int32_t t = map.triangle[map.index(nx, ny)];
+            if (t < 0 || std::find(candidates, candidates + count, t) != candidates + count) continue;
+            int k = count++;
+            for (; k > 0 && candidates[k - 1] > t; --k) candidates[k] = candidates[k - 1];
+            candidates[k] = t;
+        }
+    const std::vector<Vec2>& uv = mesh.uvs();
+    Point corners[9][3];
+    for (int k = 0; k < count; ++k) {
+        const auto& tri = mesh.triangles[static_cast<std::size_t>(candidates[k])];
+        for (int c = 0; c < 3; ++c) corners[k][c] = texelSpace(uv[tri[c]], map.tile, map.width, map.height);
+    }
+    for (int sy = 0; sy < n; ++sy)
+        for (int sx = 0; sx < n; ++sx) {
+            const Point p{x + (sx + 0.5) / n, y + (sy + 0.5) / n};
+            for (int k = 0; k < count; ++k) {
+                const Point& a = corners[k][0];
+                const Point& b = corners[k][1];
+                const Point& c = corners[k][2];
+                const double d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+                const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / d;
+                const double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / d;
+                if (!(l1 >= 0.0 && l2 >= 0.0 && l1 + l2 <= 1.0)) continue;
+                out.push_back({static_cast<std::uint32_t>(candidates[k]), static_cast<float>(l1), static_cast<float>(l2)});
+                break;
+            }
+        }
 }
 
 }  // namespace mxkit::mesh

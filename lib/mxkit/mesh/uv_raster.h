@@ -60,13 +60,29 @@ struct TexelMap {
 TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding = kDefaultPadding);
 
 // The mesh's surface at a point of a triangle, in object space: position, unit normal, the unit tangent made
-// orthogonal to that normal, the bitangent w * cross(normal, tangent), uv (of mesh.uvSet) and colour.
+// orthogonal to that normal, the bitangent w * cross(normal, tangent), uv (of mesh.uvSet), colour, and the
+// triangle's dP/du and dP/dv (uvDerivatives: constant over a triangle, as a GPU's derivatives of an
+// interpolated position are).
 struct SurfaceSample {
     Vec3 position, normal, tangent, bitangent;
+    Vec3 dPdu, dPdv;
     Vec2 uv;
     Vec4 color;
 };
 
 SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, float b2);
+
+// A point of a triangle: its barycentric weights of the second and third vertex, as in a TexelMap.
+struct SurfaceRef {
+    std::uint32_t triangle = 0;
+    float b1 = 0.0f, b2 = 0.0f;
+};
+
+// Supersampling texel (x, y) of `map`: its n x n stratified sample points (cell centres, u = U + (x + (sx +
+// 0.5) / n) / W, as the flat quad's --samples) that lie on the mesh, each on the lowest-numbered triangle
+// containing it among the triangles of the texel and its 8 neighbours in the map. Samples off the mesh are
+// left out; `out` is cleared first. A triangle too small to reach any of those texel centres (or padding)
+// is not seen.
+void surfaceSamples(const Mesh& mesh, const TexelMap& map, int x, int y, int n, std::vector<SurfaceRef>& out);
 
 }  // namespace mxkit::mesh

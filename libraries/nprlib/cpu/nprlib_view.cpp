@@ -4,34 +4,38 @@
 // mxkit's context has no camera: a point is seen head-on, along its normal, as an orthographic view of the
 // baked surface sees it. The view direction points from the eye to the point, as MaterialX's generators
 // compute it (position - eye), so it is the opposite of the normal: (0, 0, -1) on the unit plane of a bake
-// with no mesh. facingratio is then 1 everywhere, with faceforward on or off. Object, world and model space
-// are one space, so `space` changes nothing (docs/evaluator-color-and-adjustment.md, "Geometric context").
+// with no mesh. facingratio is then 1 everywhere, with faceforward on or off. `space` picks the normal's
+// space, object or world (they differ under a --transform; docs/evaluator-color-and-adjustment.md,
+// "Geometric context").
 
 #include <cstddef>
 
 #include "mxkit/eval/kernel.h"
+#include "mxkit/eval/transform.h"
 
 namespace mxkit::eval {
 namespace {
 
 // Inputs: space.
 void mx_viewdirection(const KernelCall& call) {
-    const float* normal = call.geometry->normal;
     const OutPort& out = call.out();
+    if (call.geometry->normal) {
+        geometricLanes(*call.geometry, call.geometry->normal, VectorKind::Normal, geometricSpaceOf(call), out, call.count);
+        for (int c = 0; c < 3; ++c) {
+            float* o = out.component(c);
+            for (int i = 0; i < call.count; ++i) o[i] = -o[i];
+        }
+        return;
+    }
     for (int c = 0; c < 3; ++c) {
         float* o = out.component(c);
-        if (normal) {
-            const float* n = normal + c * kBatchSize;
-            for (int i = 0; i < call.count; ++i) o[i] = -n[i];
-        } else {
-            const float flat = c == 2 ? -1.0f : 0.0f;
-            for (int i = 0; i < call.count; ++i) o[i] = flat;
-        }
+        const float flat = c == 2 ? -1.0f : 0.0f;
+        for (int i = 0; i < call.count; ++i) o[i] = flat;
     }
 }
 
 const KernelDefinition kViewKernels[] = {
-    {"mx_viewdirection", mx_viewdirection, nullptr, true},
+    {"mx_viewdirection", mx_viewdirection, prepareGeometricSpace, true},
 };
 
 const KernelRegistration kRegisterView(kViewKernels, std::size(kViewKernels));

@@ -3,8 +3,9 @@
 // them.
 //
 // What mxkit's geometric context is (docs/evaluator-color-and-adjustment.md, "Geometric context"):
-// - One coordinate space: object = world = model. The `space` input of position, normal, tangent and
-//   bitangent is accepted and changes nothing.
+// - Object space, and world space when the batch carries a transform (GeometryBatch::toWorld, mxbake/mxeval
+//   --transform); without one the two are the same. The `space` input of position, normal, tangent and
+//   bitangent picks one ("model" is object space, as in MaterialX); prepare() decodes it once.
 // - One texture-coordinate set (index 0), one tangent frame and one colour set. texcoord and geomcolor with
 //   another index give zero, the nodedefs' output default; tangent and bitangent ignore `index`.
 // - An array the context does not provide (a null pointer) means the UV bake of a unit plane with no mesh:
@@ -19,6 +20,7 @@
 #include <cstddef>
 
 #include "mxkit/eval/kernel.h"
+#include "mxkit/eval/transform.h"
 
 namespace mxkit::eval {
 namespace {
@@ -30,11 +32,12 @@ void copyArray(const float* array, const OutPort& out, int components, int count
     for (int c = 0; c < components; ++c) std::copy_n(array + c * kBatchSize, count, out.component(c));
 }
 
-// A vector3 geometry array, or a constant vector when the context has none.
-void vectorOrConstant(const KernelCall& call, const float* array, float x, float y, float z) {
+// A vector3 geometry array in the node's space, or a constant vector when the context has none (the unit
+// plane, which no transform moves: there is no object to place).
+void vectorOrConstant(const KernelCall& call, const float* array, VectorKind kind, float x, float y, float z) {
     const OutPort& out = call.out();
     if (array) {
-        copyArray(array, out, 3, call.count);
+        geometricLanes(*call.geometry, array, kind, geometricSpaceOf(call), out, call.count);
         return;
     }
     fill(out.component(0), call.count, x);
@@ -47,7 +50,7 @@ void mx_position(const KernelCall& call) {
     const GeometryBatch& g = *call.geometry;
     const OutPort& out = call.out();
     if (g.position) {
-        copyArray(g.position, out, 3, call.count);
+        geometricLanes(g, g.position, VectorKind::Point, geometricSpaceOf(call), out, call.count);
     } else if (g.texcoord) {
         copyArray(g.texcoord, out, 2, call.count);
         fill(out.component(2), call.count, 0.0f);
@@ -57,13 +60,17 @@ void mx_position(const KernelCall& call) {
 }
 
 // Inputs: space.
-void mx_normal(const KernelCall& call) { vectorOrConstant(call, call.geometry->normal, 0.0f, 0.0f, 1.0f); }
+void mx_normal(const KernelCall& call) { vectorOrConstant(call, call.geometry->normal, VectorKind::Normal, 0.0f, 0.0f, 1.0f); }
 
 // Inputs: space, index.
-void mx_tangent(const KernelCall& call) { vectorOrConstant(call, call.geometry->tangent, 1.0f, 0.0f, 0.0f); }
+void mx_tangent(const KernelCall& call) {
+    vectorOrConstant(call, call.geometry->tangent, VectorKind::Direction, 1.0f, 0.0f, 0.0f);
+}
 
 // Inputs: space, index.
-void mx_bitangent(const KernelCall& call) { vectorOrConstant(call, call.geometry->bitangent, 0.0f, 1.0f, 0.0f); }
+void mx_bitangent(const KernelCall& call) {
+    vectorOrConstant(call, call.geometry->bitangent, VectorKind::Direction, 0.0f, 1.0f, 0.0f);
+}
 
 // Inputs: index. vector2 (u, v) or vector3 (u, v, 0) from set 0; zero for any other set or without one.
 void mx_texcoord(const KernelCall& call) {
@@ -106,10 +113,10 @@ void mx_geompropvalue(const KernelCall& call) {
 }
 
 const KernelDefinition kGeometricKernels[] = {
-    {"mx_position", mx_position, nullptr, true},
-    {"mx_normal", mx_normal, nullptr, true},
-    {"mx_tangent", mx_tangent, nullptr, true},
-    {"mx_bitangent", mx_bitangent, nullptr, true},
+    {"mx_position", mx_position, prepareGeometricSpace, true},
+    {"mx_normal", mx_normal, prepareGeometricSpace, true},
+    {"mx_tangent", mx_tangent, prepareGeometricSpace, true},
+    {"mx_bitangent", mx_bitangent, prepareGeometricSpace, true},
     {"mx_texcoord", mx_texcoord, nullptr, true},
     {"mx_geomcolor", mx_geomcolor, nullptr, true},
     {"mx_geompropvalue", mx_geompropvalue, nullptr, true},

@@ -10,9 +10,12 @@
 // Numeric choices (which formula, what happens at the edges) are in docs/evaluator-numerics.md.
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "kernel_loops.h"
+#include "mxkit/eval/transform.h"
 
 namespace mxkit::stdlib_cpu {
 namespace {
@@ -282,33 +285,50 @@ void mx_crossproduct(const KernelCall& call) {
 }
 
 // ---- spaces -----------------------------------------------------------------------------------------------
-// mxkit evaluates in one space: object = model = world (the node graph is evaluated on the object itself,
-// with no instance transform). transformpoint and transformvector are therefore the identity and
-// transformnormal only renormalises, as the official GLSL does when it has no matrix for the pair of spaces.
+// Object (= model) and world space are one space unless the batch carries the object's placement
+// (GeometryBatch::toWorld, --transform): then transformpoint moves by the whole matrix, transformvector by its
+// linear part, transformnormal by its inverse transpose and renormalises, as the official GLSL does. Without a
+// transform, or between a space and itself, points and vectors pass through and normals are renormalised.
 
-bool isKnownSpace(const std::string& space) {
-    return space.empty() || space == "object" || space == "model" || space == "world";
-}
+// Whether the node moves values from object to world (toWorld), back, or not at all.
+struct SpacePair {
+    bool moves = false;
+    bool toWorld = false;
+};
 
 std::shared_ptr<const void> prepareSpaces(const eval::PrepareContext& context) {
-    for (const char* name : {"fromspace", "tospace"}) {
-        const eval::PrepareContext::Input* input = context.find(name);
-        if (!input && context.inputs.size() == 3) input = &context.inputs[std::string_view(name) == "fromspace" ? 1 : 2];
-        if (!input || !input->constant || isKnownSpace(input->text) || !context.diagnostics) continue;
+    std::optional<eval::GeometricSpace> spaces[2];
+    const char* names[2] = {"fromspace", "tospace"};
+    for (int k = 0; k < 2; ++k) {
+        const eval::PrepareContext::Input* input = context.find(names[k]);
+        if (!input && context.inputs.size() == 3) input = &context.inputs[static_cast<std::size_t>(1 + k)];
+        if (!input || !input->constant) continue;
+        spaces[k] = eval::geometricSpace(input->text);
+        if (spaces[k] || !context.diagnostics) continue;
         Diagnostic d;
         d.severity = Severity::Warning;
         d.code = "eval/unknown-space";
-        d.message = std::string("unknown space '") + input->text + "' in " + name +
-                    "; mxkit evaluates in object space (= model = world) and leaves the value untransformed";
+        d.message = std::string("unknown space '") + input->text + "' in " + names[k] +
+                    "; mxkit knows object, model and world, and leaves the value untransformed";
         d.location = context.location;
         context.diagnostics->push_back(std::move(d));
     }
-    return nullptr;
+    SpacePair pair;
+    pair.moves = spaces[0] && spaces[1] && *spaces[0] != *spaces[1];
+    pair.toWorld = pair.moves && *spaces[1] == eval::GeometricSpace::World;
+    return std::make_shared<const SpacePair>(pair);
 }
 
-void mx_transformpoint(const KernelCall& call) { copyPort(call.in(0), call.out(), call.count); }
-void mx_transformvector(const KernelCall& call) { copyPort(call.in(0), call.out(), call.count); }
-void mx_transformnormal(const KernelCall& call) { normalizeInto(call.in(0), call.out(), call.count); }
+void transformBySpaces(const KernelCall& call, eval::VectorKind kind) {
+    const SpacePair* pair = static_cast<const SpacePair*>(call.state);
+    const bool moves = pair && pair->moves && call.geometry;
+    eval::transformLanes(moves ? call.geometry->toWorld : nullptr, moves && pair->toWorld, kind, call.in(0).data,
+                         call.out().data, call.count);
+}
+
+void mx_transformpoint(const KernelCall& call) { transformBySpaces(call, eval::VectorKind::Point); }
+void mx_transformvector(const KernelCall& call) { transformBySpaces(call, eval::VectorKind::Vector); }
+void mx_transformnormal(const KernelCall& call) { transformBySpaces(call, eval::VectorKind::Normal); }
 
 // out_j = sum_i in_i * mat[i][j], with a homogeneous 1 appended to `in` when it is one shorter than the
 // matrix (vector2 x matrix33, vector3 x matrix44).
@@ -521,9 +541,10 @@ const eval::KernelDefinition kKernels[] = {
     {"mx_distance", mx_distance},
     {"mx_dotproduct", mx_dotproduct},
     {"mx_crossproduct", mx_crossproduct},
-    {"mx_transformpoint", mx_transformpoint, prepareSpaces},
-    {"mx_transformvector", mx_transformvector, prepareSpaces},
-    {"mx_transformnormal", mx_transformnormal, prepareSpaces},
+    // They read the batch's transform, so a constant input does not make them constant.
+    {"mx_transformpoint", mx_transformpoint, prepareSpaces, true},
+    {"mx_transformvector", mx_transformvector, prepareSpaces, true},
+    {"mx_transformnormal", mx_transformnormal, prepareSpaces, true},
     {"mx_transformmatrix", mx_transformmatrix},
     {"mx_transpose", mx_transpose},
     {"mx_determinant", mx_determinant},
