@@ -145,6 +145,14 @@ TEST_CASE("evaluate reports bad input as diagnostics with their place") {
     REQUIRE(e.diagnostics.size() == 1);
     CHECK(e.diagnostics[0].message == "the resolution 0x16 is not positive");
 
+    mxkit::EvalSettings singular;  // the 3x3 part's second row is zero
+    singular.transform = std::array<double, 16>{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "top", singular, libraries);
+    CHECK_FALSE(e.ok);
+    REQUIRE(!e.diagnostics.empty());
+    CHECK(e.diagnostics.back().code == "eval/transform");
+    CHECK(e.diagnostics.back().message.find("the matrix is singular") != std::string::npos);
+
     e = mxkit::evaluate(kData / "eval" / "does-not-exist.mtlx", "top", {}, libraries);
     CHECK_FALSE(e.ok);
     CHECK(!e.diagnostics.empty());

@@ -98,7 +98,7 @@ bake::BakeResult bakeGraph(const Document& doc, const std::string& element, cons
 
 }  // namespace
 
-TEST_CASE("transform: 16 numbers in MaterialX's matrix44 order; bad matrices are refused with the reason") {
+TEST_CASE("transform: 16 numbers in MaterialX's matrix44 order, and bad matrices refused with the reason") {
     const eval::SpaceTransform t = transform();
     float lanes[3 * eval::kBatchSize] = {};
     lanes[0] = 1, lanes[eval::kBatchSize] = 2, lanes[2 * eval::kBatchSize] = 3;
