@@ -358,3 +358,32 @@ TEST_CASE("bake mesh: a shader's normal input bakes in the mesh's tangent space 
         }
     }
 }
+
+TEST_CASE("bake: the flat quad under a transform bakes world-space values, and the same texels without one") {
+    Scratch scratch;
+    const Document doc = document(kSpaces);
+    const eval::SpaceTransform t = transform();
+    const int width = 8, height = 4;
+    for (const eval::SpaceTransform* toWorld : {static_cast<const eval::SpaceTransform*>(nullptr), &t}) {
+        bake::BakeOptions options;
+        options.element = "g/world";
+        options.output = scratch.root / (toWorld ? "moved.exr" : "still.exr");
+        options.width = width;
+        options.height = height;
+        options.depth = bake::BitDepth::Float;
+        options.toWorld = toWorld;
+        const bake::BakeResult r = bake::bake(doc, standardLibraries(), options);
+        REQUIRE_MESSAGE(r.status == bake::BakeResult::Status::Ok, messages(r));
+        const Image image = readImage(options.output);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                // The quad's point (2u - 1, 2v - 1, 0) with normal +Z, placed by the transform or not.
+                const eval::EvalPoint p = texelCentre(x, y, width, height);
+                const mesh::Vec3 object{(*p.position)[0], (*p.position)[1], 0.0f};
+                mesh::Vec3 pw = object, nw{0, 0, 1};
+                if (toWorld) pw = worldPoint(object), nw = worldNormal(nw);
+                for (int c = 0; c < 3; ++c)
+                    CHECK(image.at(x, y, c) == doctest::Approx(pw[static_cast<std::size_t>(c)] + 0.5f * nw[static_cast<std::size_t>(c)]).epsilon(1e-5));
+            }
+    }
+}
