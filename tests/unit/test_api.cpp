@@ -150,7 +150,7 @@ TEST_CASE("evaluate reports bad input as diagnostics with their place") {
     e = mxkit::evaluate(kData / "eval" / "graph.mtlx", "top", singular, libraries);
     CHECK_FALSE(e.ok);
     REQUIRE(!e.diagnostics.empty());
-    CHECK(e.diagnostics.back().code == "eval/transform");
+    CHECK(e.diagnostics.back().code == "eval/settings");
     CHECK(e.diagnostics.back().message.find("the matrix is singular") != std::string::npos);
 
     e = mxkit::evaluate(kData / "eval" / "does-not-exist.mtlx", "top", {}, libraries);
@@ -335,6 +335,18 @@ TEST_CASE("bakeFile takes mxbake's options: node output, depth, udims, geometry,
     CHECK(baked.diagnostics[0].code == "bake/options");
     CHECK(baked.diagnostics[0].message.find("uv set 3 does not exist") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "mesh3.exr"));
+    // --transform: a placement bakes; a singular one is refused as mxbake refuses it.
+    settings.uvSet = 0;
+    settings.transform = std::array<double, 16>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 0, 0, 1};
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "moved.exr", settings, libraries);
+    CHECK(baked.ok);
+    settings.transform = std::array<double, 16>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    baked = mxkit::bakeFile(kData / "eval" / "graph.mtlx", dir / "flat.exr", settings, libraries);
+    CHECK_FALSE(baked.ok);
+    REQUIRE(baked.diagnostics.size() == 1);
+    CHECK(baked.diagnostics[0].code == "bake/options");
+    CHECK(baked.diagnostics[0].message.find("--transform: the matrix is singular") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "flat.exr"));
 
     // --geometry uv: the position is (u, v, 0) instead of the quad's (2u - 1, 2v - 1, 0).
     std::ofstream(dir / "position.mtlx") << "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n"
