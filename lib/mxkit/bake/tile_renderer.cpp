@@ -127,11 +127,14 @@ void renderSurfaceTile(const RenderRequest& request, eval::Runtime& runtime, Til
     };
     for (int ty = 0; ty < tile.height; ++ty)
         for (int tx = 0; tx < tile.width; ++tx) {
-            const int n = request.surface(tile.x + tx, tile.y + ty, request.samples, texelPoints.data());
+            // The points go straight into the batch when they fit, else through texelPoints.
+            const bool fits = count + static_cast<int>(texelPoints.size()) <= eval::kBatchSize;
+            eval::EvalPoint* target = fits ? &points[static_cast<std::size_t>(count)] : texelPoints.data();
+            const int n = request.surface(tile.x + tx, tile.y + ty, request.samples, target);
             const int texel = ty * request.grid.tileSize + tx;
             weight[static_cast<std::size_t>(texel)] = n;
             for (int k = 0; k < n; ++k) {
-                points[static_cast<std::size_t>(count)] = texelPoints[static_cast<std::size_t>(k)];
+                if (!fits) points[static_cast<std::size_t>(count)] = texelPoints[static_cast<std::size_t>(k)];
                 texelOf[count++] = texel;
                 if (count == eval::kBatchSize) flush();
             }
