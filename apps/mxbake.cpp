@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                                                                                      threads = "0", nameTemplate, report,
                                                                                      progress = "auto", shard,
                                                                                      geometry = "quad";
-    std::string meshFile, uvSet = "0", padding = "4", preview;
+    std::string meshFile, uvSet = "0", padding = "4", preview, transformText, transformFile;
     bool coverageMask = false;
     std::vector<std::string> paths;
     bool noFold = false, allowMissing = false, quiet = false, verbose = false, noColor = false;
@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
     app.add_flag("--coverage-mask,--mask", coverageMask, "Also write per tile an 8-bit mask of the texels a mesh triangle covers "
                                                       "(all covered on the flat quad)");
     app.add_option("--preview", preview, "Write a PNG contact sheet of every image baked")->type_name("PNG");
+    cli::addTransformOptions(app, transformText, transformFile);
     app.add_option("--samples", samples, "N x N stratified samples per texel, averaged (default 1)")->type_name("N");
     app.add_option("--threads", threads, "Threads (default: every core)")->type_name("N");
     app.add_option("--name", nameTemplate, "Image name template: $MATERIAL $INPUT $UDIM $EXT "
@@ -128,8 +129,13 @@ int main(int argc, char** argv) {
     if (!cli::parseInt(padding, options.padding)) return usageError("--padding '" + padding + "' is not a whole number");
     int uvSetNumber = 0;
     if (!cli::parseInt(uvSet, uvSetNumber)) return usageError("--uv-set '" + uvSet + "' is not a whole number >= 0");
-    // The values' ranges, the format and depth and the mesh: checked as the C++ API checks them (bake/prepare.h).
-    bake::PreparedBake prepared = bake::prepareBake({std::move(options), format, depth, meshFile, uvSetNumber});
+    eval::SpaceTransformResult toWorld;
+    if (!cli::transformFromOptions("mxbake", transformText, transformFile, toWorld)) return cli::kExitUsage;
+    std::optional<std::array<double, 16>> transform;
+    if (toWorld.transform) transform = toWorld.matrix;
+    // The values' ranges, the format and depth, the transform and the mesh: checked as the C++ API checks
+    // them (bake/prepare.h).
+    bake::PreparedBake prepared = bake::prepareBake({std::move(options), format, depth, meshFile, uvSetNumber, transform});
     if (prepared.error) return usageError(*prepared.error);
     options = std::move(prepared.options);
 

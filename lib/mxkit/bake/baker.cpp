@@ -665,7 +665,9 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.geometry = options.geometry;
         request.samples = options.samples;
         request.threads = threads;
-        if (options.mesh) request.surface = meshSurface(*options.mesh, *texels);
+        request.toWorld = options.toWorld;
+        request.tangentSpaceNormal = item.normalMap;
+        if (options.mesh) request.surface = meshSurface(*options.mesh, *texels, options.toWorld);
         request.finishTile = [&writer](Tile& tile) { writer.encode(tile); };
         bool ok = renderTiles(request, [&](const Tile& tile) {
             if (!writer.writeEncoded(tile, error)) return false;

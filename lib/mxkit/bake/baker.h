@@ -50,6 +50,9 @@ struct BakeOptions {
     bool coverageMask = false;
     // A PNG contact sheet of every image written (preview.h); empty: none. Written with the bake, or not at all.
     std::filesystem::path preview;
+    // Where the baked object (the mesh, or the quad) lies in the world, for nodes that ask for world space
+    // (eval/transform.h); null: world space is object space.
+    const eval::SpaceTransform* toWorld = nullptr;
     // Called on the baking thread after every tile written.
     std::function<void(std::size_t tilesDone, std::size_t tilesTotal)> progress;
 };
