@@ -213,3 +213,15 @@ TEST_CASE("SearchPath::find: a found file is spelled lexically normal whatever t
     fs::current_path(cwd);
     fs::remove_all(root);
 }
+
+TEST_CASE("tileNamed: the UDIM a name spells in a tile pattern, only within UDIMs 1001 to 1100") {
+    CHECK(tileNamed("wood.<UDIM>.png", "wood.1001.png") == 1001);
+    CHECK(tileNamed("wood.<UDIM>.png", "wood.1100.png") == 1100);
+    CHECK(tileNamed("tex/wood_<UVTILE>.exr", "tex/wood_u2_v1.exr") == 1002);
+    CHECK(tileNamed("tex/wood_<UVTILE>.exr", "tex/wood_u1_v2.exr") == 1011);
+    CHECK_FALSE(tileNamed("wood.<UDIM>.png", "wood.1101.png"));     // past the last tile
+    CHECK_FALSE(tileNamed("wood.<UDIM>.png", "wood.0999.png"));
+    CHECK_FALSE(tileNamed("tex/wood_<UVTILE>.exr", "tex/wood_u11_v1.exr"));
+    CHECK_FALSE(tileNamed("wood.<UDIM>.png", "wood.1001.jpg"));
+    CHECK_FALSE(tileNamed("wood.png", "wood.png"));  // not a pattern
+}

@@ -11,6 +11,7 @@
 #include "mxkit/archive/sha256.h"
 #include "mxkit/lint/linter.h"
 #include "mxkit/lint/package.h"
+#include "mxkit/resolve/filename.h"
 
 using namespace mxkit;
 using namespace mxkit::lint;
@@ -277,11 +278,11 @@ TEST_CASE("package paths: escaping, normalising, tiles") {
     CHECK_FALSE(escapesPackage("../a.png", "sub"));
     CHECK(escapesPackage("../../a.png", "sub"));
     CHECK(packagePath("./textures//a.png") == "textures/a.png");
-    CHECK(matchesTiledName("t.<UDIM>.png", "t.1001.png"));
-    CHECK_FALSE(matchesTiledName("t.<UDIM>.png", "t.101.png"));
-    CHECK_FALSE(matchesTiledName("t.<UDIM>.png", "t.10011.png"));
-    CHECK(matchesTiledName("t_<UVTILE>.png", "t_u1_v12.png"));
-    CHECK_FALSE(matchesTiledName("t_<UVTILE>.png", "t_u1v1.png"));
-    CHECK(isTiledName("a.<UVTILE>.exr"));
-    CHECK_FALSE(isTiledName("a.png"));
+    // Tile names as the package check reads them: resolve/filename.h's, within UDIMs 1001 to 1100.
+    CHECK(tileNamed("t.<UDIM>.png", "t.1001.png"));
+    CHECK_FALSE(tileNamed("t.<UDIM>.png", "t.101.png"));
+    CHECK_FALSE(tileNamed("t.<UDIM>.png", "t.10011.png"));
+    CHECK(tileNamed("t_<UVTILE>.png", "t_u1_v10.png"));
+    CHECK_FALSE(tileNamed("t_<UVTILE>.png", "t_u1_v12.png"));
+    CHECK_FALSE(tileNamed("t_<UVTILE>.png", "t_u1v1.png"));
 }

@@ -113,37 +113,6 @@ std::string packagePath(const std::string& relative, const std::string& base) {
     return fs::path(joined).lexically_normal().generic_string();
 }
 
-bool isTiledName(const std::string& name) {
-    return name.find("<UDIM>") != std::string::npos || name.find("<UVTILE>") != std::string::npos;
-}
-
-bool matchesTiledName(const std::string& pattern, const std::string& name) {
-    // Walks both strings; <UDIM> takes exactly four digits, <UVTILE> "u<digits>_v<digits>".
-    std::size_t p = 0, n = 0;
-    auto digits = [&](std::size_t min, std::size_t max) {
-        std::size_t start = n;
-        while (n < name.size() && n - start < max && std::isdigit(static_cast<unsigned char>(name[n]))) ++n;
-        return n - start >= min;
-    };
-    while (p < pattern.size()) {
-        if (pattern.compare(p, 6, "<UDIM>") == 0) {
-            if (!digits(4, 4)) return false;
-            p += 6;
-        } else if (pattern.compare(p, 8, "<UVTILE>") == 0) {
-            if (n >= name.size() || name[n++] != 'u' || !digits(1, 9)) return false;
-            if (n + 1 >= name.size() || name[n] != '_' || name[n + 1] != 'v') return false;
-            n += 2;
-            if (!digits(1, 9)) return false;
-            p += 8;
-        } else {
-            if (n >= name.size() || name[n] != pattern[p]) return false;
-            ++p;
-            ++n;
-        }
-    }
-    return n == name.size();
-}
-
 fs::path manifestFileOf(const fs::path& package) {
     std::error_code ec;
     if (isArchivePath(package) && fs::is_regular_file(package, ec)) return archiveMemberPath(package, kManifestName);

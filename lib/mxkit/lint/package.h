@@ -81,8 +81,5 @@ PackageContext readPackage(const std::filesystem::path& folder);
 bool escapesPackage(const std::string& path, const std::string& base = "");
 // The path of `relative`, taken against `base`, as a '/'-separated path inside the package.
 std::string packagePath(const std::string& relative, const std::string& base = "");
-// True when a filename holds <UDIM> or <UVTILE>; matching a tile name against such a pattern.
-bool isTiledName(const std::string& name);
-bool matchesTiledName(const std::string& pattern, const std::string& name);
 
 }  // namespace mxkit::lint

@@ -183,6 +183,13 @@ SubstitutionContext tileSubstitution(int udim) {
     return tile;
 }
 
+std::optional<int> tileNamed(std::string_view pattern, std::string_view name) {
+    if (!isTilePattern(pattern)) return std::nullopt;
+    for (int udim = kFirstUdim; udim <= kLastUdim; ++udim)
+        if (substituteFilename(pattern, tileSubstitution(udim)).text == name) return udim;
+    return std::nullopt;
+}
+
 std::vector<FileTile> existingTiles(std::string_view pattern) {
     std::vector<FileTile> tiles;
     if (!isTilePattern(pattern)) return tiles;

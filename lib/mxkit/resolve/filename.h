@@ -74,6 +74,10 @@ inline constexpr int kFirstUdim = 1001, kLastUdim = 1000 + kUdimTilesPerSide * k
 // the file of tile n.
 SubstitutionContext tileSubstitution(int udim);
 
+// The UDIM of the tile of `pattern` (holding <UDIM> or <UVTILE>) that `name` spells, when it spells one of
+// the tiles above; nothing otherwise (another name, or a tile outside the range, such as u11_v1).
+std::optional<int> tileNamed(std::string_view pattern, std::string_view name);
+
 // One tile of a tiled filename that exists on disk.
 struct FileTile {
     int udim = 1001;

@@ -34,7 +34,7 @@ void check(const LintContext& context, Findings& findings) {
         const Attribute* attribute = r.element->findAttribute(r.attribute);
         const SourceLocation* where = attribute ? &attribute->location : nullptr;
         std::string path = packagePath(r.value, base);
-        if (!isTiledName(path)) {
+        if (!isTilePattern(path)) {
             if (!present(package, path) && reported.insert(path).second)
                 findings.add(*r.element, fmt::format("'{}' is not in the package", r.value), where);
             continue;
@@ -43,7 +43,7 @@ void check(const LintContext& context, Findings& findings) {
         bool anyTile = false, anyListed = false;
         for (const PackageEntry& entry : package.entries) {
             std::string tile = packagePath(entry.path);
-            if (!matchesTiledName(path, tile)) continue;
+            if (!tileNamed(path, tile)) continue;
             anyListed = true;
             if (present(package, tile)) {
                 anyTile = true;
@@ -53,7 +53,7 @@ void check(const LintContext& context, Findings& findings) {
             }
         }
         for (const std::string& file : package.tree->files())
-            if (!anyTile && matchesTiledName(path, file)) anyTile = true;
+            if (!anyTile && tileNamed(path, file)) anyTile = true;
         if (!anyTile && !anyListed && reported.insert(path).second)
             findings.add(*r.element, fmt::format("no tile of '{}' is in the package", r.value), where);
     }
