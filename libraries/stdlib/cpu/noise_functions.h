@@ -34,6 +34,10 @@ inline int lattice(float x) {
     return low ? INT32_MIN : (high ? INT32_MAX : i);
 }
 
+// a + b on lattice indices, wrapping at +-2^31 as a GPU's 32-bit integers do (lattice() saturates there, so
+// the next index along would otherwise overflow, which C++ leaves undefined).
+inline int wrapAdd(int a, int b) { return static_cast<int>(static_cast<u32>(a) + static_cast<u32>(b)); }
+
 inline u32 rotl(u32 x, int k) { return (x << k) | (x >> (32 - k)); }
 
 // lookup3's mix(): the rotations 4, 6, 8, 16, 19, 4.
@@ -123,8 +127,8 @@ inline u32 channelByte(u32 h, int channel) { return (h >> (8 * channel)) & 0xFFu
 inline float perlin(V2 p) {
     int X = lattice(p.x), Y = lattice(p.y);
     float fx = p.x - static_cast<float>(X), fy = p.y - static_cast<float>(Y);
-    float r = bilerp(gradient(hash(X, Y), fx, fy), gradient(hash(X + 1, Y), fx - 1.0f, fy),
-                     gradient(hash(X, Y + 1), fx, fy - 1.0f), gradient(hash(X + 1, Y + 1), fx - 1.0f, fy - 1.0f),
+    float r = bilerp(gradient(hash(X, Y), fx, fy), gradient(hash(wrapAdd(X, 1), Y), fx - 1.0f, fy),
+                     gradient(hash(X, wrapAdd(Y, 1)), fx, fy - 1.0f), gradient(hash(wrapAdd(X, 1), wrapAdd(Y, 1)), fx - 1.0f, fy - 1.0f),
                      fade(fx), fade(fy));
     return kScale2d * r;
 }
@@ -133,10 +137,10 @@ inline float perlin(V3 p) {
     int X = lattice(p.x), Y = lattice(p.y), Z = lattice(p.z);
     float fx = p.x - static_cast<float>(X), fy = p.y - static_cast<float>(Y), fz = p.z - static_cast<float>(Z);
     float gx = fx - 1.0f, gy = fy - 1.0f, gz = fz - 1.0f;
-    float r = trilerp(gradient(hash(X, Y, Z), fx, fy, fz), gradient(hash(X + 1, Y, Z), gx, fy, fz),
-                      gradient(hash(X, Y + 1, Z), fx, gy, fz), gradient(hash(X + 1, Y + 1, Z), gx, gy, fz),
-                      gradient(hash(X, Y, Z + 1), fx, fy, gz), gradient(hash(X + 1, Y, Z + 1), gx, fy, gz),
-                      gradient(hash(X, Y + 1, Z + 1), fx, gy, gz), gradient(hash(X + 1, Y + 1, Z + 1), gx, gy, gz),
+    float r = trilerp(gradient(hash(X, Y, Z), fx, fy, fz), gradient(hash(wrapAdd(X, 1), Y, Z), gx, fy, fz),
+                      gradient(hash(X, wrapAdd(Y, 1), Z), fx, gy, fz), gradient(hash(wrapAdd(X, 1), wrapAdd(Y, 1), Z), gx, gy, fz),
+                      gradient(hash(X, Y, wrapAdd(Z, 1)), fx, fy, gz), gradient(hash(wrapAdd(X, 1), Y, wrapAdd(Z, 1)), gx, fy, gz),
+                      gradient(hash(X, wrapAdd(Y, 1), wrapAdd(Z, 1)), fx, gy, gz), gradient(hash(wrapAdd(X, 1), wrapAdd(Y, 1), wrapAdd(Z, 1)), gx, gy, gz),
                       fade(fx), fade(fy), fade(fz));
     return kScale3d * r;
 }
@@ -146,7 +150,7 @@ inline float perlin(V3 p) {
 inline V3 perlinVec(V2 p) {
     int X = lattice(p.x), Y = lattice(p.y);
     float fx = p.x - static_cast<float>(X), fy = p.y - static_cast<float>(Y);
-    const u32 h[4] = {hash(X, Y), hash(X + 1, Y), hash(X, Y + 1), hash(X + 1, Y + 1)};
+    const u32 h[4] = {hash(X, Y), hash(wrapAdd(X, 1), Y), hash(X, wrapAdd(Y, 1)), hash(wrapAdd(X, 1), wrapAdd(Y, 1))};
     float u = fade(fx), v = fade(fy);
     auto channel = [&](int c) {
         return kScale2d * bilerp(gradient(channelByte(h[0], c), fx, fy), gradient(channelByte(h[1], c), fx - 1.0f, fy),
@@ -160,8 +164,8 @@ inline V3 perlinVec(V3 p) {
     int X = lattice(p.x), Y = lattice(p.y), Z = lattice(p.z);
     float fx = p.x - static_cast<float>(X), fy = p.y - static_cast<float>(Y), fz = p.z - static_cast<float>(Z);
     float gx = fx - 1.0f, gy = fy - 1.0f, gz = fz - 1.0f;
-    const u32 h[8] = {hash(X, Y, Z),     hash(X + 1, Y, Z),     hash(X, Y + 1, Z),     hash(X + 1, Y + 1, Z),
-                      hash(X, Y, Z + 1), hash(X + 1, Y, Z + 1), hash(X, Y + 1, Z + 1), hash(X + 1, Y + 1, Z + 1)};
+    const u32 h[8] = {hash(X, Y, Z),     hash(wrapAdd(X, 1), Y, Z),     hash(X, wrapAdd(Y, 1), Z),     hash(wrapAdd(X, 1), wrapAdd(Y, 1), Z),
+                      hash(X, Y, wrapAdd(Z, 1)), hash(wrapAdd(X, 1), Y, wrapAdd(Z, 1)), hash(X, wrapAdd(Y, 1), wrapAdd(Z, 1)), hash(wrapAdd(X, 1), wrapAdd(Y, 1), wrapAdd(Z, 1))};
     float u = fade(fx), v = fade(fy), w = fade(fz);
     auto channel = [&](int c) {
         return kScale3d * trilerp(gradient(channelByte(h[0], c), fx, fy, fz), gradient(channelByte(h[1], c), gx, fy, fz),
@@ -278,7 +282,7 @@ inline WorleyCell3 worleyCell(V3 p) {
 // neighbours outside and the lanes inside with the same operations.
 inline void worleyNeighbour(const WorleyCell2& cell, int x, int y, float jitter, Metric metric, float (&dist)[3],
                             V2& minOffset) {
-    V3 rnd = cell3(x + cell.X, y + cell.Y);
+    V3 rnd = cell3(wrapAdd(x, cell.X), wrapAdd(y, cell.Y));
     V2 feature{static_cast<float>(x) + ((rnd.x - 0.5f) * jitter + 0.5f), static_cast<float>(y) + ((rnd.y - 0.5f) * jitter + 0.5f)};
     V2 d{feature.x - cell.local.x, feature.y - cell.local.y};
     bool nearest;
@@ -287,7 +291,7 @@ inline void worleyNeighbour(const WorleyCell2& cell, int x, int y, float jitter,
 }
 inline void worleyNeighbour(const WorleyCell3& cell, int x, int y, int z, float jitter, Metric metric, float (&dist)[3],
                             V3& minOffset) {
-    V3 rnd = cell3(x + cell.X, y + cell.Y, z + cell.Z);
+    V3 rnd = cell3(wrapAdd(x, cell.X), wrapAdd(y, cell.Y), wrapAdd(z, cell.Z));
     V3 feature{static_cast<float>(x) + ((rnd.x - 0.5f) * jitter + 0.5f), static_cast<float>(y) + ((rnd.y - 0.5f) * jitter + 0.5f),
                static_cast<float>(z) + ((rnd.z - 0.5f) * jitter + 0.5f)};
     V3 d{feature.x - cell.local.x, feature.y - cell.local.y, feature.z - cell.local.z};
