@@ -498,3 +498,36 @@ TEST_CASE("library package: a textured node evaluates from an archive as from th
         }
     }
 }
+
+TEST_CASE("library package: the layout rules read a library inside an archive as the folder it was zipped from") {
+    TempTree tree;
+    fs::create_directories(tree / "lib");
+    fs::copy(studiolib(), tree / "lib/studiolib", fs::copy_options::recursive);
+    const std::string definitions = mtlx(R"(  <nodedef name="ND_NAME_float" node="NAME">
+    <input name="in" type="float" value="0" />
+    <output name="out" type="float" />
+  </nodedef>
+)");
+    auto named = [&](const std::string& node) {
+        std::string text = definitions;
+        for (std::size_t at; (at = text.find("NAME")) != std::string::npos;) text.replace(at, 4, node);
+        return text;
+    };
+    // studiolib_extra.mtlx beside studiolib_defs.mtlx, which does not XInclude it: layout/not-included.
+    tree.write("lib/studiolib/studiolib_extra.mtlx", named("studio_extra"));
+    // A library folder (it holds a *_defs.mtlx) without mylib_defs.mtlx: layout/missing-defs.
+    tree.write("lib/mylib/other_defs.mtlx", named("my_other"));
+    tree.write("lib/mylib/mylib_more.mtlx", named("my_more"));
+    zipFolder(tree / "lib", tree / "lib.zip");
+
+    std::vector<std::string> inFolder = placed(lintInput(tree / "lib"), (tree / "lib").string() + "/");
+    std::vector<std::string> inArchive = placed(lintInput(tree / "lib.zip"), (tree / "lib.zip").string() + "!/");
+    // A zip of a folder is also checked as a package (it has no manifest.json): that finding aside, the same.
+    auto packageFinding = [](const std::string& f) { return f.rfind("package/", 0) == 0; };
+    CHECK(std::count_if(inArchive.begin(), inArchive.end(), packageFinding) == 1);
+    inArchive.erase(std::remove_if(inArchive.begin(), inArchive.end(), packageFinding), inArchive.end());
+    CHECK(inArchive == inFolder);
+    auto has = [&](const std::string& finding) { return std::find(inArchive.begin(), inArchive.end(), finding) != inArchive.end(); };
+    CHECK(has("layout/not-included studiolib/studiolib_extra.mtlx:2:1"));
+    CHECK(has("layout/missing-defs mylib/mylib_more.mtlx:2:1"));
+}

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mxkit/archive/file_tree.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/lint/context.h"
 #include "mxkit/resolve/canonical_path.h"
@@ -58,6 +59,41 @@ inline std::set<fs::path> includeClosure(const fs::path& file, const SearchPath&
         });
     }
     return seen;
+}
+
+// Whether `file` is a file: on disk, or an entry of an archive ("pkg.zip!/lib/lib_defs.mtlx"), so that a
+// library linted inside an archive is checked as its folder would be.
+inline bool isFile(const fs::path& file) {
+    std::error_code ec;
+    return fs::is_regular_file(file, ec) || isArchiveMemberFile(file);
+}
+
+// The .mtlx files of a folder on disk or inside an archive, canonical and sorted; with `recursive`, those
+// below it too.
+inline std::vector<fs::path> mtlxFiles(const fs::path& folder, bool recursive) {
+    std::vector<fs::path> files;
+    if (std::optional<ArchiveMemberPath> member = splitArchiveMemberPath(folder)) {
+        std::shared_ptr<const FileTree> archive = sharedArchive(member->archive);
+        const std::string prefix = member->entry.empty() ? std::string() : member->entry + "/";
+        if (archive)
+            for (const std::string& entry : archive->files()) {
+                if (entry.compare(0, prefix.size(), prefix) != 0 || fs::path(entry).extension() != ".mtlx") continue;
+                if (!recursive && entry.find('/', prefix.size()) != std::string::npos) continue;
+                files.push_back(canonicalPath(archiveMemberPath(member->archive, entry)));
+            }
+    } else {
+        std::error_code ec;
+        auto collect = [&](auto it) {
+            for (; !ec && it != decltype(it)(); it.increment(ec))
+                if (it->path().extension() == ".mtlx" && it->is_regular_file(ec)) files.push_back(canonicalPath(it->path()));
+        };
+        if (recursive)
+            collect(fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec));
+        else
+            collect(fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec));
+    }
+    std::sort(files.begin(), files.end());
+    return files;
 }
 
 inline bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }

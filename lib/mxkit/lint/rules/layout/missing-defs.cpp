@@ -5,22 +5,6 @@ namespace mxkit::lint {
 namespace fs = std::filesystem;
 namespace {
 
-// The .mtlx files of a folder, canonical and sorted; with `recursive`, those below it too.
-std::vector<fs::path> mtlxFiles(const fs::path& folder, bool recursive) {
-    std::vector<fs::path> files;
-    std::error_code ec;
-    auto collect = [&](auto it) {
-        for (; !ec && it != decltype(it)(); it.increment(ec))
-            if (it->path().extension() == ".mtlx" && it->is_regular_file(ec)) files.push_back(layout::canonicalPath(it->path()));
-    };
-    if (recursive)
-        collect(fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec));
-    else
-        collect(fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec));
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 // A file of definitions, as a library's files are: nodedefs, and nothing at the top level but definitions
 // (no node, material or look). A material document that brings its own nodedef along is not one.
 bool isDefinitionsDocument(const Document& document) {
@@ -44,11 +28,10 @@ bool isDefinitionsFile(const fs::path& file) {
 }
 
 void reportLibrary(const LintContext& context, Findings& findings) {
-    std::error_code ec;
-    if (fs::exists(layout::definitionsFile(context), ec)) return;
+    if (layout::isFile(layout::definitionsFile(context))) return;
     // One finding per library, not one per file: it goes to the library's first .mtlx file (sorted paths),
     // whichever files are linted.
-    std::vector<fs::path> files = mtlxFiles(context.library.folder, true);
+    std::vector<fs::path> files = layout::mtlxFiles(context.library.folder, true);
     if (files.empty() || files.front() != layout::canonicalPath(context.file)) return;
     // The folder by its name, not its path: a message must read the same however the file was spelled on
     // the command line, or a baseline would not match it (baseline.h).
@@ -69,7 +52,7 @@ void reportUnnamedLibrary(const LintContext& context, Findings& findings) {
     fs::path self = layout::canonicalPath(context.file);
     if (!namedAfterFolder(self)) return;
     fs::path folder = self.parent_path();
-    for (const fs::path& file : mtlxFiles(folder, false)) {
+    for (const fs::path& file : layout::mtlxFiles(folder, false)) {
         if (file == self) break;
         if (namedAfterFolder(file) && isDefinitionsFile(file)) return;
     }

@@ -12,8 +12,7 @@ void check(const LintContext& context, Findings& findings) {
     std::string defs = context.library.name + "_defs.mtlx";
     if (name == defs || !layout::startsWith(name, context.library.name + "_")) return;
     fs::path defsFile = layout::definitionsFile(context);
-    std::error_code ec;
-    if (!fs::exists(defsFile, ec)) return;  // layout/missing-defs
+    if (!layout::isFile(defsFile)) return;  // layout/missing-defs
     fs::path self = layout::canonicalPath(context.file);
     if (layout::includeClosure(defsFile, *context.searchPath, context.libraries).count(self)) return;
     // A file that XIncludes the defs file uses the library (materials, tests): including it back would be
