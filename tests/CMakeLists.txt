@@ -10,7 +10,13 @@ if(MXKIT_SANITIZE)
   # OpenImageIO (dlopen'd by the image plugin) and the libraries it pulls in are not sanitized; their
   # leaks at exit are suppressed by name (lsan.supp lists third-party libraries only, never mxkit's own).
   list(APPEND MXKIT_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
-       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1" "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0"
+       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+       # intercept_tls_get_addr=0: GCC 12's __tls_get_addr interceptor takes a dynamic TLS block (of a
+       # dlopen'ed library: the image plugin's) that malloc happens to place at a page offset equal to glibc
+       # 2.19's TLS header size for such a header, and LeakSanitizer's tracer then reads the bogus range and
+       # crashes at exit ("Tracer caught signal 11"; google/sanitizers#1322; later runtimes fixed it). Leaks are
+       # still checked: the blocks are ordinary heap blocks to it then.
+       "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0"
        # The install test's consumer project links the sanitized libmxkit, so it is built sanitized too.
        "MXKIT_CONSUMER_FLAGS=-fsanitize=address,undefined")
 endif()

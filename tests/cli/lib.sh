@@ -14,24 +14,13 @@ passed=0
 failed=0
 current=""
 
-# Sanitized builds only (ASAN_OPTIONS set by tests/CMakeLists.txt): mxbake runs without leak detection.
-# At the exit of an mxbake process that has loaded OpenImageIO, LeakSanitizer's own tracer intermittently
-# crashes on a loaded machine ("Tracer caught signal 11": 3 of ~40 bakes in some suite runs, never
-# reproduced alone). The bake code's leaks are still checked by the unit tests (test_bake_*), which run
-# the same library paths in-process; address and UB checks stay on for mxbake.
-MXBAKE_ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:detect_leaks=0}"
-
 # run NAME TOOL ARGS... : runs the tool with stdin closed; sets $rc, $out, $err.
 run() {
   current="$1"
   shift
   local tool="$1"
   shift
-  if [ "$tool" = mxbake ]; then
-    ASAN_OPTIONS="$MXBAKE_ASAN_OPTIONS" "$BIN/$tool" "$@" </dev/null >"$WORK/stdout" 2>"$WORK/stderr"
-  else
-    "$BIN/$tool" "$@" </dev/null >"$WORK/stdout" 2>"$WORK/stderr"
-  fi
+  "$BIN/$tool" "$@" </dev/null >"$WORK/stdout" 2>"$WORK/stderr"
   rc=$?
   out=$(cat "$WORK/stdout")
   err=$(cat "$WORK/stderr")

@@ -162,7 +162,7 @@ run "shard 1/2" mxbake "${shardargs[@]}" -o "$WORK/sharded" --shard 1/2
 expect_rc 0
 [ "$(ls -A "$WORK/whole" | wc -l)" -gt 3 ] && ok || fail "the reference bake wrote too few files to mean anything"
 diff -r "$WORK/whole" "$WORK/sharded" >/dev/null && ok || fail "two shards differ from one unsharded bake: $(diff -rq "$WORK/whole" "$WORK/sharded")"
-for i in 0 1 2; do ASAN_OPTIONS="$MXBAKE_ASAN_OPTIONS" "$BIN/mxbake" "${shardargs[@]}" -o "$WORK/together" --shard "$i/3" -q </dev/null & done
+for i in 0 1 2; do "$BIN/mxbake" "${shardargs[@]}" -o "$WORK/together" --shard "$i/3" -q </dev/null & done
 wait
 current="three shards at once into one folder"
 diff -r "$WORK/whole" "$WORK/together" >/dev/null && ok || fail "$(diff -rq "$WORK/whole" "$WORK/together")"
@@ -183,7 +183,7 @@ expect_no_out "error"
 [ "$(ls "$WORK/linted"/*_baked.mtlx | wc -l)" -eq "$(ls "$MAT"/*.mtlx | wc -l)" ] && ok || fail "a baked document is missing"
 
 # Same bytes with 1 and 2 threads.
-mxbake_det() { ASAN_OPTIONS="$MXBAKE_ASAN_OPTIONS" "$BIN/mxbake" "$MAT/marble.mtlx" NG_marble/base_color -o "$1" --resolution 100 --threads "$2" </dev/null; }
+mxbake_det() { "$BIN/mxbake" "$MAT/marble.mtlx" NG_marble/base_color -o "$1" --resolution 100 --threads "$2" </dev/null; }
 mxbake_det "$WORK/t1.png" 1 && mxbake_det "$WORK/t2.png" 2 && cmp -s "$WORK/t1.png" "$WORK/t2.png" && ok || fail "1 and 2 threads differ"
 
 # Something that cannot be baked: exit 1 with file:line, existing output untouched.
@@ -311,7 +311,7 @@ done
 # own definitions are still its own and carried.
 mkdir -p "$WORK/rel/pbrlib" && cp -r "$BAKEDATA/custom_shader.mtlx" "$BAKEDATA/textures" "$WORK/rel/pbrlib/"
 current="a custom shader in a folder named pbrlib, given relatively"
-(cd "$WORK/rel" && ASAN_OPTIONS="$MXBAKE_ASAN_OPTIONS" "$BIN/mxbake" pbrlib/custom_shader.mtlx -o out --resolution 4 -q) </dev/null >"$WORK/stdout" 2>"$WORK/stderr"
+(cd "$WORK/rel" && "$BIN/mxbake" pbrlib/custom_shader.mtlx -o out --resolution 4 -q) </dev/null >"$WORK/stdout" 2>"$WORK/stderr"
 rc=$?
 expect_rc 0
 grep -q 'name="ND_fixture_surface"' "$WORK/rel/out/custom_shader_baked.mtlx" && ok || fail "the shader's nodedef was taken for a core library's"

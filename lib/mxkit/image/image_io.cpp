@@ -135,13 +135,6 @@ std::string named(std::string message, const std::filesystem::path& copy, const 
 }  // namespace
 
 void BackgroundLoad::start() {
-#if defined(__SANITIZE_ADDRESS__)
-    // GCC 12's LeakSanitizer crashes at exit ("Tracer caught signal 11") reading the dynamic TLS of a
-    // process that dlopen'ed the plugin, whose libraries have thread-local storage, on another thread: the
-    // sanitized build loads it on this one.
-    loaded();
-    return;
-#endif
     static std::once_flag started;
     std::call_once(started, [] {
         std::lock_guard<std::mutex> lock(backgroundLoaderMutex());
