@@ -3,6 +3,8 @@
 // constant, and unqualified names inside a namespace.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "mxkit/eval/compiler.h"
 #include "mxkit/eval/context.h"
 #include "mxkit/eval/library_lookup.h"
@@ -271,4 +273,36 @@ TEST_CASE("compiler: struct values, their typedef defaults, and inline sourcecod
     CHECK(evaluate(doc, "given") == std::vector<std::vector<float>>{{2.0f, 3.0f}});
     CHECK(evaluate(doc, "q") == std::vector<std::vector<float>>{{5.0f}});
     CHECK(compileError(doc, "bad").find("member 'zz'") != std::string::npos);
+}
+
+TEST_CASE("compiler: a document without a colorspace works in lin_rec709, as MaterialX's renderers and baker do") {
+    // The specification's default colorspace is "none", but MaterialX's viewer, graph editor and
+    // TextureBaker all target lin_rec709 (GenOptions::targetColorSpaceOverride): a tagged value or image is
+    // decoded there. The found case: srgb_texture image inputs in documents with no colorspace
+    // (TestSuite/stdlib/units/texture_units.mtlx) baked 0% within 1/255 of MaterialX's baker.
+    const std::string label = (std::filesystem::path(MXKIT_TEST_DATA) / "bake/textures/label.png").generic_string();
+    std::string body = R"(
+  <constant name="tagged" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5" colorspace="srgb_texture"/></constant>
+  <constant name="untagged" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5"/></constant>
+  <constant name="unmanaged" type="color3"><input name="value" type="color3" value="0.5, 0.5, 0.5" colorspace="none"/></constant>
+  <image name="srgb_image" type="color3"><input name="file" type="filename" value="LABEL" colorspace="srgb_texture"/></image>
+  <image name="raw_image" type="color3"><input name="file" type="filename" value="LABEL"/></image>
+)";
+    for (std::size_t at; (at = body.find("LABEL")) != std::string::npos;) body.replace(at, 5, label);
+    Document doc = parse(body);
+    REQUIRE(doc.root.attribute("colorspace").empty());
+    CHECK(evaluate(doc, "tagged").at(0).at(0) == doctest::Approx(0.21404114f).epsilon(1e-4));
+    CHECK(evaluate(doc, "untagged").at(0).at(0) == doctest::Approx(0.5f));
+    CHECK(evaluate(doc, "unmanaged").at(0).at(0) == doctest::Approx(0.5f));
+    const std::vector<std::vector<float>> decoded = evaluate(doc, "srgb_image");
+    const std::vector<std::vector<float>> raw = evaluate(doc, "raw_image");
+    REQUIRE(raw.at(0).size() == 3);
+    for (std::size_t k = 0; k < 3; ++k) {
+        const float c = raw[0][k];
+        const float linear = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+        CHECK(decoded[0][k] == doctest::Approx(linear).epsilon(1e-3));
+    }
+    // The same document stating lin_rec709 gives the same values.
+    doc.root.setAttribute("colorspace", "lin_rec709");
+    CHECK(evaluate(doc, "srgb_image") == decoded);
 }

@@ -42,9 +42,9 @@ struct BakedMaterial {
 };
 
 // `materials` are the source materials to carry over (their inputs name shaders among `shaders`).
-// `workingColorspace` is the space the bake took colours from (the source's colorspace, lin_rec709 when it
-// has none); the baked document states it, so that a reader decodes srgb_texture images into that space
-// (a document with no colorspace gets no colour transforms in MaterialX).
+// `workingColorspace` is the space the bake took colours from (semantics/inheritance.h workingColorSpace);
+// the baked document states it, so that a reader decodes srgb_texture images into that space whatever it
+// takes as the default.
 Document makeBakedDocument(const Document& source, const std::vector<BakedMaterial>& materials,
                            const std::vector<BakedShader>& shaders, const std::string& workingColorspace);
 

@@ -29,6 +29,7 @@
 #include "mxkit/io/writer.h"
 #include "mxkit/model/wording.h"
 #include "mxkit/semantics/connections.h"
+#include "mxkit/semantics/inheritance.h"
 #include "mxkit/semantics/resolution.h"
 
 namespace mxkit::bake {
@@ -499,8 +500,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     if (single && tiled && outputName.find("<UDIM>") == std::string::npos)
         return usage(fmt::format("the bake covers UDIM tiles ({}), so -o needs '<UDIM>' in its file name", plan.source));
 
-    std::string working(document.root.attribute("colorspace"));
-    if (working.empty()) working = "lin_rec709";
+    std::string working(workingColorSpace(document.root));
     eval::ColorTransformResult toSrgb = eval::colorTransform(working, "srgb_texture");
     if (!toSrgb) return usage(fmt::format("{}: the document's colorspace: {}", document.path(), toSrgb.error));
 

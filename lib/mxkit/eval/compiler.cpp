@@ -12,6 +12,7 @@
 
 #include "mxkit/eval/colorspace.h"
 #include "mxkit/eval/texture.h"
+#include "mxkit/model/colorspaces.h"
 #include "mxkit/model/value.h"
 #include "mxkit/model/wording.h"
 #include "mxkit/semantics/file_reference.h"
@@ -452,8 +453,8 @@ std::string Compiler::locatedFile(const Element& holder, const ElementPath& path
 
 void Compiler::toWorkingSpace(std::vector<float>& value, int components, const Element& holder, const ElementPath& path) {
     std::string_view source = activeColorSpace(path);
-    std::string_view working = doc_.root.attribute("colorspace");
-    if (source.empty() || working.empty() || source == working) return;
+    std::string_view working = workingColorSpace(doc_.root);
+    if (isUnmanagedColorSpace(source) || isUnmanagedColorSpace(working) || source == working) return;
     ColorTransformResult transform = colorTransform(source, working);
     if (!transform) {
         result_.diagnostics.push_back(Diagnostic{Severity::Warning, "eval/colorspace",
@@ -899,7 +900,7 @@ std::optional<NodeResult> Compiler::compileNode(const Element& node, const Scope
         prep.location = node.location;
         prep.diagnostics = &result_.diagnostics;
         prep.outputTypes = outTypes;
-        prep.workingColorspace = std::string(doc_.root.attribute("colorspace"));
+        prep.workingColorspace = std::string(workingColorSpace(doc_.root));
         for (std::size_t i = 0; i < bindings.size(); ++i) {
             const Binding& b = bindings[i];
             ins.inputs.push_back(b.reg);

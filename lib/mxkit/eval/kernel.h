@@ -120,7 +120,7 @@ struct PrepareContext {
     };
     std::vector<Input> inputs;           // in the nodedef's input order
     std::vector<std::string> outputTypes;
-    std::string workingColorspace;       // the document's colorspace attribute; empty when it has none
+    std::string workingColorspace;       // semantics/inheritance.h workingColorSpace of the document
     SourceLocation location;             // of the node, for messages
     Diagnostics* diagnostics = nullptr;  // warnings go here (an unreadable image, ...)
 

@@ -23,6 +23,12 @@ std::string_view activeFilePrefix(const ElementPath& path);
 std::string_view activeGeomPrefix(const ElementPath& path);
 std::string_view activeNamespace(const ElementPath& path);
 
+// The colour space a document's colours are worked in: its root's colorspace, else lin_rec709. The
+// specification's default is "none", but every MaterialX application that renders or bakes (its viewer,
+// graph editor, TextureBaker, the render tests, the JavaScript bindings) sets lin_rec709 as the target, so
+// an srgb_texture image in a document without a colorspace is decoded to linear there, and here.
+std::string_view workingColorSpace(const Element& root);
+
 // A name as the last element of `path` means it: prefixed with the namespace in force ("ns:name"), unless
 // there is none or the name already carries that prefix.
 std::string qualifiedName(const ElementPath& path, std::string_view name);
