@@ -34,6 +34,18 @@ mesh::Mesh load(const fs::path& path) {
     return std::move(*r.mesh);
 }
 
+// Two unit cubes, the second one tile to the right in uv (tiles 1001 and 1002); not finished (no tangents).
+mesh::Mesh twoTileCube() {
+    mesh::Mesh two = meshharness::cube();
+    const mesh::Mesh second = meshharness::cube(1.0f);
+    const auto base = static_cast<std::uint32_t>(two.positions.size());
+    two.positions.insert(two.positions.end(), second.positions.begin(), second.positions.end());
+    two.normals.insert(two.normals.end(), second.normals.begin(), second.normals.end());
+    two.uvSets[0].insert(two.uvSets[0].end(), second.uvSets[0].begin(), second.uvSets[0].end());
+    for (auto tri : second.triangles) two.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+    return two;
+}
+
 bake::BakeResult bakeOnto(const mesh::Mesh& m, const fs::path& output, int width, int height, int padding = 4) {
     const Document doc = document(kGraph);
     bake::BakeOptions options;
@@ -111,13 +123,7 @@ TEST_CASE("bake mesh: a sphere baked from OBJ and from glTF gives the same image
 
 TEST_CASE("bake mesh: a two-tile mesh bakes one image per UDIM tile") {
     Scratch scratch;
-    mesh::Mesh two = meshharness::cube();
-    const mesh::Mesh second = meshharness::cube(1.0f);
-    const auto base = static_cast<std::uint32_t>(two.positions.size());
-    two.positions.insert(two.positions.end(), second.positions.begin(), second.positions.end());
-    two.normals.insert(two.normals.end(), second.normals.begin(), second.normals.end());
-    two.uvSets[0].insert(two.uvSets[0].end(), second.uvSets[0].begin(), second.uvSets[0].end());
-    for (auto tri : second.triangles) two.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+    mesh::Mesh two = twoTileCube();
     meshharness::writeObj(two, scratch.root / "two.obj");
     const mesh::Mesh m = load(scratch.root / "two.obj");
     // Tiled: the name needs <UDIM>.
@@ -130,6 +136,35 @@ TEST_CASE("bake mesh: a two-tile mesh bakes one image per UDIM tile") {
     checkAgainstEval(m, a, {0, 0}, 4);
     checkAgainstEval(m, b, {1, 0}, 4);
     CHECK(a.pixels == b.pixels);  // the same cube, one tile apart in u
+}
+
+TEST_CASE("bake mesh: each tile's texel map is rasterised once for all its outputs, within the memory budget") {
+    mesh::Mesh two = twoTileCube();
+    REQUIRE_FALSE(mesh::finishMesh(two, {}));
+    const mesh::UdimTile first{0, 0}, next{1, 0};
+    const mesh::TexelMap expectFirst = mesh::rasterizeUv(two, first, 32, 16, 2), expectNext = mesh::rasterizeUv(two, next, 32, 16, 2);
+    auto same = [](const mesh::TexelMap& a, const mesh::TexelMap& b) {
+        return a.tile == b.tile && a.triangle == b.triangle && a.b1 == b.b1 && a.b2 == b.b2 && a.state == b.state;
+    };
+    // Outputs are baked tile after tile, output after output: 1001, 1002, 1001, 1002, 1001, 1002.
+    auto bakeThreeOutputs = [&](bake::MeshBakeSurface& surface) {
+        for (int output = 0; output < 3; ++output) {
+            CHECK(same(surface.texels(first), expectFirst));
+            CHECK(same(surface.texels(next), expectNext));
+        }
+    };
+    bake::MeshBakeSurface roomy(two, 32, 16, 2);
+    bakeThreeOutputs(roomy);
+    CHECK(roomy.rasterizations() == 2);
+    // No room: every tile is rasterised again for each output (only the last one is at hand).
+    bake::MeshBakeSurface none(two, 32, 16, 2, nullptr, 0);
+    bakeThreeOutputs(none);
+    CHECK(none.rasterizations() == 6);
+    // Room for one map: 1001 is kept; 1002, the last one rasterised, stays at hand between 1001's uses.
+    bake::MeshBakeSurface one(two, 32, 16, 2, nullptr, expectFirst.bytes());
+    bakeThreeOutputs(one);
+    CHECK(one.rasterizations() == 2);
+    CHECK(expectFirst.bytes() == 13u * 32u * 16u);
 }
 
 TEST_CASE("bake mesh: padding fills the rings around the islands, and uvs without a tile are refused") {

@@ -591,16 +591,16 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     std::map<std::filesystem::path, std::filesystem::path> temporaries;  // destination -> its temporary
     std::map<int, double> coverage;                                      // UDIM -> covered fraction
 
-    // A mesh bake's texel map of the last tile: outputs of one tile in a row share it.
-    std::optional<mesh::TexelMap> texels;
+    // A mesh bake's texel maps, each tile's rasterised once for all its outputs.
+    std::optional<MeshBakeSurface> surface;
+    if (options.mesh) surface.emplace(*options.mesh, options.width, options.height, options.padding, options.toWorld);
+    const mesh::TexelMap* texels = nullptr;
     for (const Job& job : mine) {
         auto start = std::chrono::steady_clock::now();
-        if (options.mesh) {
-            const mesh::UdimTile tile{job.tile.u, job.tile.v};
-            if (!texels || !(texels->tile == tile)) {
-                texels = mesh::rasterizeUv(*options.mesh, tile, options.width, options.height, options.padding);
+        if (surface) {
+            texels = &surface->texels(mesh::UdimTile{job.tile.u, job.tile.v});
+            if (!coverage.count(job.tile.udim))
                 coverage[job.tile.udim] = double(texels->count(mesh::TexelState::Covered)) / (double(options.width) * double(options.height));
-            }
         }
         const double covered = options.mesh ? coverage[job.tile.udim] : 1.0;
         if (job.item == kMaskJob) {
@@ -614,7 +614,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             std::string error;
             const std::filesystem::path temporary = pending.reserve(job.destination);
             temporaries[job.destination] = temporary;
-            if (!writer.open(temporary, spec, error) || !writeMask(writer, grid, options.mesh ? &*texels : nullptr, error) ||
+            if (!writer.open(temporary, spec, error) || !writeMask(writer, grid, texels, error) ||
                 !writer.close(error)) {
                 fail(makeError("bake/write", fmt::format("{}: {}", job.destination.string(), error), {}));
                 break;
@@ -667,7 +667,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         request.threads = threads;
         request.toWorld = options.toWorld;
         request.tangentSpaceNormal = item.normalMap;
-        if (options.mesh) request.surface = meshSurface(*options.mesh, *texels, options.toWorld);
+        if (surface) request.surface = surface->surface(*texels);
         request.finishTile = [&writer](Tile& tile) { writer.encode(tile); };
         bool ok = renderTiles(request, [&](const Tile& tile) {
             if (!writer.writeEncoded(tile, error)) return false;

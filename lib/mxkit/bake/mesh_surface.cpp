@@ -20,12 +20,13 @@ eval::EvalPoint evalPointOf(const mesh::SurfaceSample& sample, int width, int he
     return p;
 }
 
-SurfacePoints meshSurface(const mesh::Mesh& mesh, const mesh::TexelMap& map, const eval::SpaceTransform* toWorld) {
-    return [&mesh, &map, toWorld](int x, int y, int samples, eval::EvalPoint* points) {
+SurfacePoints meshSurface(const mesh::Mesh& mesh, const mesh::TriangleDerivatives& derivatives, const mesh::TexelMap& map,
+                          const eval::SpaceTransform* toWorld) {
+    return [&mesh, &derivatives, &map, toWorld](int x, int y, int samples, eval::EvalPoint* points) {
         const std::size_t i = map.index(x, y);
         if (map.triangle[i] < 0) return 0;
         auto pointAt = [&](std::uint32_t triangle, float b1, float b2) {
-            return evalPointOf(mesh::surfaceAt(mesh, triangle, b1, b2), map.width, map.height, toWorld);
+            return evalPointOf(mesh::surfaceAt(mesh, derivatives, triangle, b1, b2), map.width, map.height, toWorld);
         };
         if (samples > 1) {
             thread_local std::vector<mesh::SurfaceRef> refs;
@@ -41,5 +42,27 @@ SurfacePoints meshSurface(const mesh::Mesh& mesh, const mesh::TexelMap& map, con
         return 1;
     };
 }
+
+MeshBakeSurface::MeshBakeSurface(const mesh::Mesh& mesh, int width, int height, int padding, const eval::SpaceTransform* toWorld,
+                                 std::size_t budget)
+    : mesh_(mesh), derivatives_(mesh::triangleDerivatives(mesh)), width_(width), height_(height), padding_(padding),
+      toWorld_(toWorld), budget_(budget) {}
+
+const mesh::TexelMap& MeshBakeSurface::texels(const mesh::UdimTile& tile) {
+    if (auto it = kept_.find(tile.number()); it != kept_.end()) return it->second;
+    if (last_ && last_->tile == tile) return *last_;
+    mesh::TexelMap map = mesh::rasterizeUv(mesh_, tile, width_, height_, padding_);
+    ++rasterizations_;
+    if (keptBytes_ + map.bytes() <= budget_) {
+        keptBytes_ += map.bytes();
+        return kept_.emplace(tile.number(), std::move(map)).first->second;
+    }
+    // Kept maps stay (with outputs baked tile after tile of each output, the first tiles keep hitting);
+    // this one lives until the next tile that is not kept.
+    last_ = std::move(map);
+    return *last_;
+}
+
+SurfacePoints MeshBakeSurface::surface(const mesh::TexelMap& map) const { return meshSurface(mesh_, derivatives_, map, toWorld_); }
 
 }  // namespace mxkit::bake

@@ -31,14 +31,20 @@ GeometryBatch GeometryBuffers::batch() const {
 
 int GeometryBuffers::fill(const EvalPoint* points, int count) {
     count = std::min(count, kBatchSize);
-    texcoord.assign(2 * kBatchSize, 0.0f);
-    position.assign(3 * kBatchSize, 0.0f);
-    normal.assign(3 * kBatchSize, 0.0f);
-    tangent.assign(3 * kBatchSize, 0.0f);
-    bitangent.assign(3 * kBatchSize, 0.0f);
-    geomcolor.assign(4 * kBatchSize, 0.0f);
-    dPdu.assign(3 * kBatchSize, 0.0f);
-    dPdv.assign(3 * kBatchSize, 0.0f);
+    // Lanes past `count` hold zeros; the others are all written below, so they are not cleared first (a mesh
+    // bake fills a batch per 64 texels).
+    auto lanes = [count](std::vector<float>& v, int components) {
+        v.resize(static_cast<std::size_t>(components) * kBatchSize);
+        for (int c = 0; c < components; ++c) std::fill(v.begin() + c * kBatchSize + count, v.begin() + (c + 1) * kBatchSize, 0.0f);
+    };
+    lanes(texcoord, 2);
+    lanes(position, 3);
+    lanes(normal, 3);
+    lanes(tangent, 3);
+    lanes(bitangent, 3);
+    lanes(geomcolor, 4);
+    lanes(dPdu, 3);
+    lanes(dPdv, 3);
     for (int i = 0; i < count; ++i) {
         const EvalPoint& p = points[i];
         for (int c = 0; c < 2; ++c) texcoord[c * kBatchSize + i] = p.uv[c];

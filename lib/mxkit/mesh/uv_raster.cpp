@@ -74,6 +74,10 @@ Point texelSpace(const Vec2& uv, const UdimTile& tile, int width, int height) {
 
 std::size_t TexelMap::count(TexelState s) const { return static_cast<std::size_t>(std::count(state.begin(), state.end(), s)); }
 
+std::size_t TexelMap::bytes() const {
+    return triangle.size() * sizeof(std::int32_t) + (b1.size() + b2.size()) * sizeof(float) + state.size() * sizeof(TexelState);
+}
+
 TileListResult meshTiles(const Mesh& mesh) {
     TileListResult result;
     std::set<UdimTile> tiles;
@@ -203,13 +207,19 @@ TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int heig
     return map;
 }
 
-SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, float b2) {
+namespace {
+
+// Everything of a surface sample but its derivatives. Per texel of a bake, so written to do no work twice:
+// no zero-filled sample, one square root per unit vector, the fallback frame only when it is needed.
+SurfaceSample interpolated(const Mesh& mesh, std::uint32_t triangle, float b1, float b2) {
     const auto& tri = mesh.triangles[triangle];
     const float w[3] = {1.0f - b1 - b2, b1, b2};
-    SurfaceSample s{};
+    const std::vector<Vec2>& uv = mesh.uvs();
+    SurfaceSample s;
     Vec3 n{0, 0, 0}, t{0, 0, 0};
+    s.position = n;
+    s.uv = {0, 0};
     float sign = 0.0f;
-    s.color = mesh.colors.empty() ? Vec4{1, 1, 1, 1} : Vec4{0, 0, 0, 0};
     for (int c = 0; c < 3; ++c) {
         const std::uint32_t v = tri[c];
         s.position = add(s.position, scale(mesh.positions[v], w[c]));
@@ -217,16 +227,42 @@ SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, floa
         const Vec4& tv = mesh.tangents[v];
         t = add(t, scale(Vec3{tv[0], tv[1], tv[2]}, w[c]));
         sign += tv[3] * w[c];
-        s.uv[0] += mesh.uvs()[v][0] * w[c];
-        s.uv[1] += mesh.uvs()[v][1] * w[c];
-        if (!mesh.colors.empty())
-            for (int k = 0; k < 4; ++k) s.color[k] += mesh.colors[v][k] * w[c];
+        s.uv[0] += uv[v][0] * w[c];
+        s.uv[1] += uv[v][1] * w[c];
+    }
+    if (mesh.colors.empty()) {
+        s.color = {1, 1, 1, 1};
+    } else {
+        for (int k = 0; k < 4; ++k) s.color[k] = mesh.colors[tri[0]][k] * w[0] + mesh.colors[tri[1]][k] * w[1] + mesh.colors[tri[2]][k] * w[2];
     }
     s.normal = normalizeOr(n, mesh.normals[tri[0]]);
     const Vec3 orthogonal = sub(t, scale(s.normal, dot(s.normal, t)));
-    s.tangent = length(orthogonal) > 1e-12f ? normalizeOr(orthogonal, anyOrthogonal(s.normal)) : anyOrthogonal(s.normal);
+    const float l = length(orthogonal);
+    s.tangent = l > 1e-12f && std::isfinite(l) ? scale(orthogonal, 1.0f / l) : anyOrthogonal(s.normal);
     s.bitangent = scale(cross(s.normal, s.tangent), sign < 0.0f ? -1.0f : 1.0f);
+    return s;
+}
+
+}  // namespace
+
+SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, float b2) {
+    SurfaceSample s = interpolated(mesh, triangle, b1, b2);
     uvDerivatives(mesh, triangle, s.dPdu, s.dPdv);
+    return s;
+}
+
+TriangleDerivatives triangleDerivatives(const Mesh& mesh) {
+    TriangleDerivatives d;
+    d.dPdu.resize(mesh.triangles.size());
+    d.dPdv.resize(mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) uvDerivatives(mesh, static_cast<std::uint32_t>(t), d.dPdu[t], d.dPdv[t]);
+    return d;
+}
+
+SurfaceSample surfaceAt(const Mesh& mesh, const TriangleDerivatives& derivatives, std::uint32_t triangle, float b1, float b2) {
+    SurfaceSample s = interpolated(mesh, triangle, b1, b2);
+    s.dPdu = derivatives.dPdu[triangle];
+    s.dPdv = derivatives.dPdv[triangle];
     return s;
 }
 

@@ -55,6 +55,8 @@ struct TexelMap {
 
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
     std::size_t count(TexelState s) const;
+    // The memory the map holds: 13 bytes a texel.
+    std::size_t bytes() const;
 };
 
 TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding = kDefaultPadding);
@@ -71,6 +73,15 @@ struct SurfaceSample {
 };
 
 SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, float b2);
+
+// Every triangle's dP/du and dP/dv (uvDerivatives), worked out once for the many texels a triangle covers.
+struct TriangleDerivatives {
+    std::vector<Vec3> dPdu, dPdv;
+};
+TriangleDerivatives triangleDerivatives(const Mesh& mesh);
+
+// surfaceAt with the triangle's derivatives taken from `derivatives` (of the same mesh): the same sample.
+SurfaceSample surfaceAt(const Mesh& mesh, const TriangleDerivatives& derivatives, std::uint32_t triangle, float b1, float b2);
 
 // A point of a triangle: its barycentric weights of the second and third vertex, as in a TexelMap.
 struct SurfaceRef {
