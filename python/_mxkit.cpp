@@ -264,6 +264,7 @@ PYBIND11_MODULE(_mxkit, m) {
               take("mesh", s.mesh);
               take("uv_set", s.uvSet);
               take("padding", s.padding);
+              take("transform", s.transform);  // 16 numbers (mxkit/__init__.py checks the shape), None: none
               take("samples", s.samples);
               take("threads", s.threads);
               take("name", s.nameTemplate);

@@ -6,6 +6,7 @@ subclass whose message starts with the first error's ``file:line:col`` and whose
 every diagnostic.
 """
 
+import numbers
 import os
 from dataclasses import asdict, dataclass
 
@@ -211,15 +212,43 @@ def flatten(input, output, *, keep_unused=False, flatten_graphs=False, absolute_
     return diagnostics
 
 
+def _transform(matrix):
+    """A placement given as 16 numbers or 4 rows of 4 (a MaterialX matrix44 row by row, numpy arrays too)
+    as the flat list of 16 floats the library takes; None stays None. The values themselves (finite, not
+    projective, not singular) are the library's to check, as for mxbake --transform."""
+    if matrix is None:
+        return None
+    shape = ValueError(f"transform is 16 numbers or 4 rows of 4 (a MaterialX matrix44, row by row), not {matrix!r}")
+
+    def number(x):
+        return isinstance(x, numbers.Real) and not isinstance(x, bool)
+
+    try:
+        items = list(matrix)
+        if len(items) == 4 and not any(number(x) for x in items):
+            rows = [list(row) for row in items]
+            if any(len(row) != 4 for row in rows):
+                raise shape
+            items = [x for row in rows for x in row]
+    except TypeError:
+        raise shape from None
+    if len(items) != 16 or not all(number(x) for x in items):
+        raise shape
+    return [float(x) for x in items]
+
+
 def bake(file, output, element=None, *, resolution=1024, node_output=None, format=None, depth=None, udims=None,
-         geometry="quad", mesh=None, uv_set=0, padding=4, samples=1, threads=0, name=None, fold_constants=True,
-         allow_missing=False, shard=None, default_libraries=True, libraries=None, search_path=None):
+         geometry="quad", mesh=None, uv_set=0, padding=4, transform=None, samples=1, threads=0, name=None,
+         fold_constants=True, allow_missing=False, shard=None, default_libraries=True, libraries=None,
+         search_path=None):
     """Bake as mxbake does, with its options (its flag in brackets): every material of ``file`` into the
     folder ``output`` (with a baked document), or one node or "graph/out" ``element`` into the image file
     ``output``. ``resolution`` is N or (W, H) [--resolution, --size]; ``node_output`` [--node-output],
     ``format`` "png"/"exr"/"tif"/"jpg" [--format], ``depth`` "8"/"16"/"half"/"float" [--depth], ``udims`` a
     list of tiles, None for auto [--udims], ``geometry`` "quad" or "uv" [--geometry], ``mesh`` an .obj, .gltf
-    or .glb to bake onto with ``uv_set`` and ``padding`` [--mesh, --uv-set, --padding], ``samples`` [--samples],
+    or .glb to bake onto with ``uv_set`` and ``padding`` [--mesh, --uv-set, --padding], ``transform`` where
+    the object lies in the world for world-space nodes, 16 numbers or 4 rows of 4 of a MaterialX matrix44
+    (the numbers of a glTF node's ``matrix``) [--transform; ValueError for another shape], ``samples`` [--samples],
     ``threads`` [--threads], ``name`` the image name template [--name], ``fold_constants``
     [--no-fold-constants], ``allow_missing`` [--allow-missing], ``shard`` (I, N) [--shard I/N]. The options
     are checked as mxbake checks them. Returns a dict: ``outputs`` (one dict per image or folded constant),
@@ -232,7 +261,7 @@ def bake(file, output, element=None, *, resolution=1024, node_output=None, forma
         "element": element or "", "node_output": node_output or "", "width": width, "height": height,
         "format": format or "", "depth": "" if depth is None else str(depth), "udims": list(udims or ()),
         "uv_geometry": geometry == "uv", "mesh": "" if mesh is None else os.fspath(mesh), "uv_set": uv_set,
-        "padding": padding, "samples": samples, "threads": threads, "name": name or "",
+        "padding": padding, "transform": _transform(transform), "samples": samples, "threads": threads, "name": name or "",
         "fold_constants": fold_constants, "allow_missing": allow_missing, "shard_index": shard_index,
         "shard_count": shard_count,
     }

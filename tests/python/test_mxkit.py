@@ -260,6 +260,53 @@ class FlattenBakeTest(Scratch):
             mxkit.bake(GRAPH, out, "g/out", geometry="sphere")
         self.assertFalse(os.path.exists(out))
 
+    WORLD = """<?xml version="1.0"?>
+<materialx version="1.39">
+  <position name="world" type="vector3"><input name="space" type="string" value="world" /></position>
+  <position name="object" type="vector3"><input name="space" type="string" value="object" /></position>
+  <multiply name="half" type="vector3"><input name="in1" type="vector3" nodename="object" /><input name="in2" type="float" value="0.5" /></multiply>
+  <add name="moved" type="vector3"><input name="in1" type="vector3" nodename="half" /><input name="in2" type="vector3" value="0.25, 0.25, 0.2" /></add>
+</materialx>
+"""
+    # Scale by 1/2, then move by (0.25, 0.25, 0.2): world = object / 2 + (0.25, 0.25, 0.2).
+    PLACEMENT = [0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.25, 0.25, 0.2, 1]
+
+    def read_bytes(self, path):
+        with open(path, "rb") as f:
+            return f.read()
+
+    def test_bake_transform_places_the_object_in_the_world(self):
+        doc = self.write("world.mtlx", self.WORLD)
+        baked = {}
+        for name, element, transform in [("flat", "world", self.PLACEMENT), ("rows", "world", [self.PLACEMENT[i:i + 4] for i in (0, 4, 8, 12)]),
+                                         ("none", "world", None), ("by_hand", "moved", None)]:
+            out = os.path.join(self.dir, f"{name}.png")
+            mxkit.bake(doc, out, element, resolution=4, geometry="uv", transform=transform, threads=1)
+            baked[name] = self.read_bytes(out)
+        # World space is the placed object, given flat or as rows; without a transform it is object space.
+        self.assertEqual(baked["flat"], baked["by_hand"])
+        self.assertEqual(baked["rows"], baked["by_hand"])
+        self.assertNotEqual(baked["none"], baked["by_hand"])
+
+    def test_bake_transform_bad_input_raises_and_writes_nothing(self):
+        doc = self.write("world.mtlx", self.WORLD)
+        out = os.path.join(self.dir, "w.png")
+        for shape in ([1.0] * 15, [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]], 5, "1 0 0 0", [True] * 16):
+            with self.assertRaises(ValueError) as caught:
+                mxkit.bake(doc, out, "world", resolution=2, geometry="uv", transform=shape)
+            self.assertIn("transform is 16 numbers or 4 rows of 4", str(caught.exception))
+        nan = list(self.PLACEMENT)
+        nan[5] = float("nan")
+        flat = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1]  # z flattened away: no normals
+        projective = list(self.PLACEMENT)
+        projective[3] = 1
+        for matrix, reason in [(nan, "not finite"), (flat, "singular"), (projective, "projection")]:
+            with self.assertRaises(mxkit.BakeError) as caught:
+                mxkit.bake(doc, out, "world", resolution=2, geometry="uv", transform=matrix)
+            self.assertIn("--transform: ", str(caught.exception))
+            self.assertIn(reason, str(caught.exception))
+        self.assertFalse(os.path.exists(out))
+
 
 class DiffTest(unittest.TestCase):
     def test_changes_between_two_versions(self):
