@@ -1,9 +1,10 @@
 // Baking onto a mesh: a generated latitude-longitude sphere of 100,000 triangles (250 segments, 201 rings),
 // written as OBJ and read back, baked at SIZE x SIZE (default 2048) with the 40-node math graph of
 // math_graph.h to a float EXR, on 1 and 2 threads (and on the flat quad for comparison); the uv
-// rasterisation alone (coverage plus 4 rings of padding), which is the mesh bake's serial share; and a
-// material with three outputs on the same sphere laid over four UDIM tiles (uvs doubled), where each tile is
-// rasterised once for its three outputs. Best of REPEAT runs (default 3), wall-clock and process CPU time.
+// rasterisation alone (coverage plus 4 rings of padding) on 1 and 2 threads, which runs before a tile's
+// images are baked; and a material with three outputs on the same sphere laid over four UDIM tiles (uvs
+// doubled), where each tile is rasterised once for its three outputs. Best of REPEAT runs (default 3),
+// wall-clock and process CPU time.
 // Usage: mxkit_bench_bake_mesh [SIZE]
 #include <fmt/core.h>
 
@@ -64,10 +65,13 @@ int main(int argc, char** argv) {
     mesh::Mesh tiled = m;  // the same sphere over tiles 1001, 1002, 1011, 1012
     for (mesh::Vec2& uv : tiled.uvSets[0]) uv = {2.0f * uv[0], 2.0f * uv[1]};
 
-    const BestTimes raster = bestTimes(repeat, [&] {
-        const mesh::TexelMap map = mesh::rasterizeUv(m, {}, size, size);
-        return map.count(mesh::TexelState::Empty) < map.state.size();
-    });
+    auto rasterOn = [&](int threads) {
+        return bestTimes(repeat, [&] {
+            const mesh::TexelMap map = mesh::rasterizeUv(m, {}, size, size, mesh::kDefaultPadding, threads);
+            return map.count(mesh::TexelState::Empty) < map.state.size();
+        });
+    };
+    const BestTimes raster = rasterOn(1), raster2 = rasterOn(2);
 
     const LibrarySet libraries = loadLibraries(LibraryRootOptions{});
     auto bakeWith = [&](const std::string& text, const char* element, const fs::path& output, int threads, const mesh::Mesh* onto) {
@@ -94,11 +98,12 @@ int main(int argc, char** argv) {
 
     fmt::print("mesh: {} triangles, {} vertices, read (OBJ, tangents generated) {:.3f} s\n", m.triangles.size(),
                m.positions.size(), readSeconds);
-    fmt::print("uv rasterisation {}x{} (coverage + 4 rings of padding): {:.3f} s (cpu {:.3f} s)\n", size, size, raster.wall, raster.cpu);
+    fmt::print("uv rasterisation {}x{} (coverage + 4 rings of padding): 1 thread {:.3f} s (cpu {:.3f} s), 2 threads {:.3f} s (cpu {:.3f} s)\n",
+               size, size, raster.wall, raster.cpu, raster2.wall, raster2.cpu);
     fmt::print("bake {}x{}, {}-node graph, 1 thread:  {:.3f} s, cpu {:.3f} s (rasterisation {:.0f}% of the cpu time)\n", size,
                size, mathgraph::kNodes, one.wall, one.cpu, 100.0 * raster.cpu / one.cpu);
-    fmt::print("bake {}x{}, {}-node graph, 2 threads: {:.3f} s, cpu {:.3f} s (rasterisation {:.0f}% of the wall time at best)\n",
-               size, size, mathgraph::kNodes, two.wall, two.cpu, 100.0 * raster.cpu / two.wall);
+    fmt::print("bake {}x{}, {}-node graph, 2 threads: {:.3f} s, cpu {:.3f} s (rasterisation {:.0f}% of the wall time)\n", size,
+               size, mathgraph::kNodes, two.wall, two.cpu, 100.0 * raster2.wall / two.wall);
     fmt::print("the same bake on the flat quad (no mesh), 1 thread: {:.3f} s, cpu {:.3f} s\n", flat.wall, flat.cpu);
     fmt::print("3 outputs x 4 UDIM tiles ({} images), 1 thread: {:.3f} s, cpu {:.3f} s\n", 12, udims.wall, udims.cpu);
     return 0;

@@ -157,11 +157,11 @@ TEST_CASE("bake mesh: each tile's texel map is rasterised once for all its outpu
     bakeThreeOutputs(roomy);
     CHECK(roomy.rasterizations() == 2);
     // No room: every tile is rasterised again for each output (only the last one is at hand).
-    bake::MeshBakeSurface none(two, 32, 16, 2, nullptr, 0);
+    bake::MeshBakeSurface none(two, 32, 16, 2, nullptr, 1, 0);
     bakeThreeOutputs(none);
     CHECK(none.rasterizations() == 6);
     // Room for one map: 1001 is kept; 1002, the last one rasterised, stays at hand between 1001's uses.
-    bake::MeshBakeSurface one(two, 32, 16, 2, nullptr, expectFirst.bytes());
+    bake::MeshBakeSurface one(two, 32, 16, 2, nullptr, 1, expectFirst.bytes());
     bakeThreeOutputs(one);
     CHECK(one.rasterizations() == 2);
     CHECK(expectFirst.bytes() == 13u * 32u * 16u);

@@ -176,3 +176,28 @@ TEST_CASE("mesh raster: OBJ and glTF of the same sphere rasterise to the same te
     // The lat-long layout fills the square but for half of each pole row (one triangle per quad there).
     CHECK(a.count(TexelState::Covered) == 64 * 64 * 7 / 8);
 }
+
+TEST_CASE("mesh raster: bands of rows on several threads give the map one thread gives") {
+    // Two spheres overlapping in uv (the lower-numbered triangle must win in every band), and padding rings
+    // that cross the bands' borders.
+    Mesh two = meshharness::sphere(32, 16);
+    const auto base = static_cast<std::uint32_t>(two.positions.size());
+    const Mesh copy = two;
+    two.positions.insert(two.positions.end(), copy.positions.begin(), copy.positions.end());
+    two.normals.insert(two.normals.end(), copy.normals.begin(), copy.normals.end());
+    two.uvSets[0].insert(two.uvSets[0].end(), copy.uvSets[0].begin(), copy.uvSets[0].end());
+    for (auto tri : copy.triangles) two.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+    // The first in uv 0.3..0.9, the second in 0.05..0.55: they overlap, and padding rings go round both.
+    for (std::uint32_t v = 0; v < two.positions.size(); ++v)
+        for (float& c : two.uvSets[0][v]) c = v < base ? 0.3f + 0.6f * c : 0.05f + 0.5f * c;
+    const Mesh m = finished(two);
+    const TexelMap one = rasterizeUv(m, {}, 96, 80, 3, 1);
+    CHECK(one.count(TexelState::Padding) > 0);
+    for (int threads : {2, 3, 7}) {
+        const TexelMap many = rasterizeUv(m, {}, 96, 80, 3, threads);
+        CHECK(many.triangle == one.triangle);
+        CHECK(many.b1 == one.b1);
+        CHECK(many.b2 == one.b2);
+        CHECK(many.state == one.state);
+    }
+}

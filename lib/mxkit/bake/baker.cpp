@@ -593,7 +593,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
 
     // A mesh bake's texel maps, each tile's rasterised once for all its outputs.
     std::optional<MeshBakeSurface> surface;
-    if (options.mesh) surface.emplace(*options.mesh, options.width, options.height, options.padding, options.toWorld);
+    if (options.mesh) surface.emplace(*options.mesh, options.width, options.height, options.padding, options.toWorld, threads);
     const mesh::TexelMap* texels = nullptr;
     for (const Job& job : mine) {
         auto start = std::chrono::steady_clock::now();

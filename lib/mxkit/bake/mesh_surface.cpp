@@ -44,14 +44,14 @@ SurfacePoints meshSurface(const mesh::Mesh& mesh, const mesh::TriangleDerivative
 }
 
 MeshBakeSurface::MeshBakeSurface(const mesh::Mesh& mesh, int width, int height, int padding, const eval::SpaceTransform* toWorld,
-                                 std::size_t budget)
+                                 int threads, std::size_t budget)
     : mesh_(mesh), derivatives_(mesh::triangleDerivatives(mesh)), width_(width), height_(height), padding_(padding),
-      toWorld_(toWorld), budget_(budget) {}
+      threads_(threads), toWorld_(toWorld), budget_(budget) {}
 
 const mesh::TexelMap& MeshBakeSurface::texels(const mesh::UdimTile& tile) {
     if (auto it = kept_.find(tile.number()); it != kept_.end()) return it->second;
     if (last_ && last_->tile == tile) return *last_;
-    mesh::TexelMap map = mesh::rasterizeUv(mesh_, tile, width_, height_, padding_);
+    mesh::TexelMap map = mesh::rasterizeUv(mesh_, tile, width_, height_, padding_, threads_);
     ++rasterizations_;
     if (keptBytes_ + map.bytes() <= budget_) {
         keptBytes_ += map.bytes();

@@ -33,8 +33,9 @@ inline constexpr std::size_t kTexelMapBudget = std::size_t(1) << 30;
 // for each of its outputs, so memory stays bounded however many tiles the mesh covers.
 class MeshBakeSurface {
 public:
+    // Tiles are rasterised on `threads` threads (mesh::rasterizeUv).
     MeshBakeSurface(const mesh::Mesh& mesh, int width, int height, int padding, const eval::SpaceTransform* toWorld = nullptr,
-                    std::size_t budget = kTexelMapBudget);
+                    int threads = 1, std::size_t budget = kTexelMapBudget);
 
     // The tile's texel map; valid until the next call for another tile when it was not kept.
     const mesh::TexelMap& texels(const mesh::UdimTile& tile);
@@ -46,7 +47,7 @@ public:
 private:
     const mesh::Mesh& mesh_;
     mesh::TriangleDerivatives derivatives_;
-    int width_, height_, padding_;
+    int width_, height_, padding_, threads_;
     const eval::SpaceTransform* toWorld_;
     std::size_t budget_, keptBytes_ = 0;
     std::map<int, mesh::TexelMap> kept_;  // by UDIM number

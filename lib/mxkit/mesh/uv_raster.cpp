@@ -1,9 +1,11 @@
 #include "mxkit/mesh/uv_raster.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fmt/format.h>
 #include <set>
+#include <thread>
 
 #include "mxkit/mesh/vec.h"
 #include "mxkit/resolve/filename.h"
@@ -105,7 +107,23 @@ TileListResult meshTiles(const Mesh& mesh) {
     return result;
 }
 
-TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding) {
+namespace {
+
+// Runs band(y0, y1) over `threads` bands of the rows 0..height, the first on the calling thread. Each band
+// writes only its own rows, and what a row gets does not depend on the others, so the map is the same for
+// any number of threads.
+template <class Band>
+void inRowBands(int height, int threads, const Band& band) {
+    threads = std::max(1, std::min(threads, height / 16));
+    std::vector<std::thread> others;
+    for (int k = 1; k < threads; ++k) others.emplace_back([&band, k, height, threads] { band(height * k / threads, height * (k + 1) / threads); });
+    band(0, height / threads);
+    for (std::thread& t : others) t.join();
+}
+
+}  // namespace
+
+TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding, int threads) {
     TexelMap map;
     map.width = width;
     map.height = height;
@@ -117,91 +135,101 @@ TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int heig
     map.state.assign(texels, TexelState::Empty);
     const std::vector<Vec2>& uv = mesh.uvs();
 
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const auto& tri = mesh.triangles[t];
-        Point p[3];
-        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-        for (int c = 0; c < 3; ++c) {
-            p[c] = texelSpace(uv[tri[c]], tile, width, height);
-            lo[0] = std::min(lo[0], p[c].x), hi[0] = std::max(hi[0], p[c].x);
-            lo[1] = std::min(lo[1], p[c].y), hi[1] = std::max(hi[1], p[c].y);
-        }
-        if (hi[0] < 0.0 || hi[1] < 0.0 || lo[0] > width || lo[1] > height) continue;  // another tile's
-        Fixed f[3];
-        for (int c = 0; c < 3; ++c) f[c] = {std::llround(p[c].x * kSub), std::llround(p[c].y * kSub)};
-        std::int64_t area = edge(f[0], f[1], f[2]);
-        if (area == 0) continue;  // thinner than the snapping grid: padding reaches it if anything does
-        int order[3] = {0, 1, 2};
-        if (area < 0) {
-            std::swap(order[1], order[2]);
-            area = -area;
-        }
-        const Fixed& a = f[order[0]];
-        const Fixed& b = f[order[1]];
-        const Fixed& c = f[order[2]];
-        const bool tlBC = topLeft(b, c), tlCA = topLeft(c, a), tlAB = topLeft(a, b);
-        // Texels whose centre (x + 0.5) lies within the bounds.
-        const int x0 = std::max(0, static_cast<int>(std::ceil(lo[0] - 0.5)));
-        const int x1 = std::min(width - 1, static_cast<int>(std::floor(hi[0] - 0.5)));
-        const int y0 = std::max(0, static_cast<int>(std::ceil(lo[1] - 0.5)));
-        const int y1 = std::min(height - 1, static_cast<int>(std::floor(hi[1] - 0.5)));
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-                const Fixed centre{(static_cast<std::int64_t>(x) << kSubBits) + (1 << (kSubBits - 1)),
-                                   (static_cast<std::int64_t>(y) << kSubBits) + (1 << (kSubBits - 1))};
-                const std::int64_t ea = edge(b, c, centre), eb = edge(c, a, centre), ec = edge(a, b, centre);
-                if (!(ea > 0 || (ea == 0 && tlBC)) || !(eb > 0 || (eb == 0 && tlCA)) ||
-                    !(ec > 0 || (ec == 0 && tlAB)))
-                    continue;
-                const std::size_t i = map.index(x, y);
-                if (map.state[i] != TexelState::Empty) continue;  // an overlap: the lower triangle keeps it
-                map.state[i] = TexelState::Covered;
-                map.triangle[i] = static_cast<std::int32_t>(t);
-                // Weights from the unsnapped vertices: exact at the centre, whatever the snapping did.
-                nearestBarycentrics({x + 0.5, y + 0.5}, p[0], p[1], p[2], map.b1[i], map.b2[i]);
+    // Coverage of the rows y0..y1: every triangle in ascending order, so the lowest-numbered keeps a texel.
+    auto cover = [&](int bandY0, int bandY1) {
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+            const auto& tri = mesh.triangles[t];
+            Point p[3];
+            double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+            for (int c = 0; c < 3; ++c) {
+                p[c] = texelSpace(uv[tri[c]], tile, width, height);
+                lo[0] = std::min(lo[0], p[c].x), hi[0] = std::max(hi[0], p[c].x);
+                lo[1] = std::min(lo[1], p[c].y), hi[1] = std::max(hi[1], p[c].y);
             }
-    }
+            // Texels whose centre (x + 0.5) lies within the bounds, in this band.
+            if (hi[0] < 0.0 || hi[1] < bandY0 || lo[0] > width || lo[1] > bandY1) continue;  // another tile's or band's
+            const int y0 = std::max(bandY0, static_cast<int>(std::ceil(lo[1] - 0.5)));
+            const int y1 = std::min(bandY1 - 1, static_cast<int>(std::floor(hi[1] - 0.5)));
+            if (y0 > y1) continue;
+            Fixed f[3];
+            for (int c = 0; c < 3; ++c) f[c] = {std::llround(p[c].x * kSub), std::llround(p[c].y * kSub)};
+            std::int64_t area = edge(f[0], f[1], f[2]);
+            if (area == 0) continue;  // thinner than the snapping grid: padding reaches it if anything does
+            int order[3] = {0, 1, 2};
+            if (area < 0) {
+                std::swap(order[1], order[2]);
+                area = -area;
+            }
+            const Fixed& a = f[order[0]];
+            const Fixed& b = f[order[1]];
+            const Fixed& c = f[order[2]];
+            const bool tlBC = topLeft(b, c), tlCA = topLeft(c, a), tlAB = topLeft(a, b);
+            const int x0 = std::max(0, static_cast<int>(std::ceil(lo[0] - 0.5)));
+            const int x1 = std::min(width - 1, static_cast<int>(std::floor(hi[0] - 0.5)));
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) {
+                    const Fixed centre{(static_cast<std::int64_t>(x) << kSubBits) + (1 << (kSubBits - 1)),
+                                       (static_cast<std::int64_t>(y) << kSubBits) + (1 << (kSubBits - 1))};
+                    const std::int64_t ea = edge(b, c, centre), eb = edge(c, a, centre), ec = edge(a, b, centre);
+                    if (!(ea > 0 || (ea == 0 && tlBC)) || !(eb > 0 || (eb == 0 && tlCA)) ||
+                        !(ec > 0 || (ec == 0 && tlAB)))
+                        continue;
+                    const std::size_t i = map.index(x, y);
+                    if (map.state[i] != TexelState::Empty) continue;  // an overlap: the lower triangle keeps it
+                    map.state[i] = TexelState::Covered;
+                    map.triangle[i] = static_cast<std::int32_t>(t);
+                    // Weights from the unsnapped vertices: exact at the centre, whatever the snapping did.
+                    nearestBarycentrics({x + 0.5, y + 0.5}, p[0], p[1], p[2], map.b1[i], map.b2[i]);
+                }
+        }
+    };
+    inRowBands(height, threads, cover);
 
     // Padding rings: each looks only at the texels filled before it, so ring k is k texels from an island.
     static constexpr int kNeighbours[8][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
     std::vector<std::int32_t> before;
     for (int ring = 0; ring < padding; ++ring) {
         before = map.triangle;
-        bool grew = false;
-        for (int y = 0; y < height; ++y)
-            for (int x = 0; x < width; ++x) {
-                const std::size_t i = map.index(x, y);
-                if (before[i] >= 0) continue;
-                // Of the neighbours' triangles, the one with the surface point nearest to this centre (the
-                // lowest-numbered on a tie): a corner texel takes the corner, not a diagonal's far end.
-                double best = INFINITY;
-                for (const auto& d : kNeighbours) {
-                    const int nx = x + d[0], ny = y + d[1];
-                    if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-                    const std::int32_t t = before[map.index(nx, ny)];
-                    if (t < 0 || (t == map.triangle[i])) continue;
-                    const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
-                    const Point a = texelSpace(uv[tri[0]], tile, width, height);
-                    const Point b = texelSpace(uv[tri[1]], tile, width, height);
-                    const Point c = texelSpace(uv[tri[2]], tile, width, height);
-                    float wb = 0.0f, wc = 0.0f;
-                    nearestBarycentrics({x + 0.5, y + 0.5}, a, b, c, wb, wc);
-                    const double wa = 1.0 - wb - wc;
-                    const double qx = wa * a.x + wb * b.x + wc * c.x - (x + 0.5);
-                    const double qy = wa * a.y + wb * b.y + wc * c.y - (y + 0.5);
-                    const double dist = qx * qx + qy * qy;
-                    if (dist < best || (dist == best && t < map.triangle[i])) {
-                        best = dist;
-                        map.triangle[i] = t;
-                        map.b1[i] = wb;
-                        map.b2[i] = wc;
+        std::atomic<bool> grew{false};
+        auto pad = [&](int bandY0, int bandY1) {
+            bool grewHere = false;
+            for (int y = bandY0; y < bandY1; ++y)
+                for (int x = 0; x < width; ++x) {
+                    const std::size_t i = map.index(x, y);
+                    if (before[i] >= 0) continue;
+                    // Of the neighbours' triangles, the one with the surface point nearest to this centre (the
+                    // lowest-numbered on a tie): a corner texel takes the corner, not a diagonal's far end.
+                    double best = INFINITY;
+                    for (const auto& d : kNeighbours) {
+                        const int nx = x + d[0], ny = y + d[1];
+                        if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                        const std::int32_t t = before[map.index(nx, ny)];
+                        if (t < 0 || (t == map.triangle[i])) continue;
+                        const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
+                        const Point a = texelSpace(uv[tri[0]], tile, width, height);
+                        const Point b = texelSpace(uv[tri[1]], tile, width, height);
+                        const Point c = texelSpace(uv[tri[2]], tile, width, height);
+                        float wb = 0.0f, wc = 0.0f;
+                        nearestBarycentrics({x + 0.5, y + 0.5}, a, b, c, wb, wc);
+                        const double wa = 1.0 - wb - wc;
+                        const double qx = wa * a.x + wb * b.x + wc * c.x - (x + 0.5);
+                        const double qy = wa * a.y + wb * b.y + wc * c.y - (y + 0.5);
+                        const double dist = qx * qx + qy * qy;
+                        if (dist < best || (dist == best && t < map.triangle[i])) {
+                            best = dist;
+                            map.triangle[i] = t;
+                            map.b1[i] = wb;
+                            map.b2[i] = wc;
+                        }
+                    }
+                    if (map.triangle[i] >= 0) {
+                        map.state[i] = TexelState::Padding;
+                        grewHere = true;
                     }
                 }
-                if (map.triangle[i] >= 0) {
-                    map.state[i] = TexelState::Padding;
-                    grew = true;
-                }
-            }
+            if (grewHere) grew = true;
+        };
+        inRowBands(height, threads, pad);
         if (!grew) break;
     }
     return map;

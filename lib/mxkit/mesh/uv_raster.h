@@ -59,7 +59,9 @@ struct TexelMap {
     std::size_t bytes() const;
 };
 
-TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding = kDefaultPadding);
+// On `threads` threads, each rasterising a band of rows (the map is the same for any number).
+TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding = kDefaultPadding,
+                     int threads = 1);
 
 // The mesh's surface at a point of a triangle, in object space: position, unit normal, the unit tangent made
 // orthogonal to that normal, the bitangent w * cross(normal, tangent), uv (of mesh.uvSet), colour, and the
