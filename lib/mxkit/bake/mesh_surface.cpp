@@ -51,6 +51,7 @@ MeshBakeSurface::MeshBakeSurface(const mesh::Mesh& mesh, int width, int height, 
 const mesh::TexelMap& MeshBakeSurface::texels(const mesh::UdimTile& tile) {
     if (auto it = kept_.find(tile.number()); it != kept_.end()) return it->second;
     if (last_ && last_->tile == tile) return *last_;
+    last_.reset();  // before the new map is made: one map beyond the kept ones at a time
     mesh::TexelMap map = mesh::rasterizeUv(mesh_, tile, width_, height_, padding_, threads_);
     ++rasterizations_;
     if (keptBytes_ + map.bytes() <= budget_) {
