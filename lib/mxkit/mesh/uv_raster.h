@@ -55,9 +55,13 @@ struct TexelMap {
 
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
     std::size_t count(TexelState s) const;
+    // The memory the map holds: 13 bytes a texel.
+    std::size_t bytes() const;
 };
 
-TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding = kDefaultPadding);
+// On `threads` threads, each rasterising a band of rows (the map is the same for any number).
+TexelMap rasterizeUv(const Mesh& mesh, const UdimTile& tile, int width, int height, int padding = kDefaultPadding,
+                     int threads = 1);
 
 // The mesh's surface at a point of a triangle, in object space: position, unit normal, the unit tangent made
 // orthogonal to that normal, the bitangent w * cross(normal, tangent), uv (of mesh.uvSet), colour, and the
@@ -71,6 +75,15 @@ struct SurfaceSample {
 };
 
 SurfaceSample surfaceAt(const Mesh& mesh, std::uint32_t triangle, float b1, float b2);
+
+// Every triangle's dP/du and dP/dv (uvDerivatives), worked out once for the many texels a triangle covers.
+struct TriangleDerivatives {
+    std::vector<Vec3> dPdu, dPdv;
+};
+TriangleDerivatives triangleDerivatives(const Mesh& mesh);
+
+// surfaceAt with the triangle's derivatives taken from `derivatives` (of the same mesh): the same sample.
+SurfaceSample surfaceAt(const Mesh& mesh, const TriangleDerivatives& derivatives, std::uint32_t triangle, float b1, float b2);
 
 // A point of a triangle: its barycentric weights of the second and third vertex, as in a TexelMap.
 struct SurfaceRef {
