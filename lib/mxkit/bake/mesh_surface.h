@@ -24,8 +24,10 @@ eval::EvalPoint evalPointOf(const mesh::SurfaceSample& sample, int width, int he
 SurfacePoints meshSurface(const mesh::Mesh& mesh, const mesh::TriangleDerivatives& derivatives, const mesh::TexelMap& map,
                           const eval::SpaceTransform* toWorld = nullptr);
 
-// How many bytes of texel maps a mesh bake keeps for reuse by default: 19 tiles at 2048 x 2048.
-inline constexpr std::size_t kTexelMapBudget = std::size_t(1) << 30;
+// How many bytes of texel maps a mesh bake keeps for reuse by default: 4 tiles at 2048 x 2048. Bounded well
+// below the machine because a farm machine bakes several assets at once; beyond it a tile costs its
+// rasterisation (~0.1 s of CPU at 2048 x 2048) once per output.
+inline constexpr std::size_t kTexelMapBudget = std::size_t(256) << 20;
 
 // What every output of a mesh bake shares: the triangles' derivatives, and each UDIM tile's texel map,
 // rasterised when the tile's first output is baked and kept for its other outputs. Maps are kept while
