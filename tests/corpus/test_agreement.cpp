@@ -1,5 +1,6 @@
-// Agreement of the tools over MaterialX's own documents (every .mtlx below resources/Materials), with the
-// embedded libraries and the corpus's materialx/ folder as search path (the folder MaterialX's own test
+// Agreement of the tools over MaterialX's own documents (every .mtlx below resources/Materials, and the
+// project's own of shapes those lack, in tests/data/agreement), with the embedded libraries and the corpus's
+// materialx/ folder as search path (the folder MaterialX's own test
 // runners resolve "resources/Images/..." against):
 //
 //  * lint clean => eval compiles: a document mxlint finds no xml/ or spec/ error in compiles every material
@@ -570,6 +571,16 @@ void checkRoundTrip(const DocumentSweep& d, Tally& t) {
     }
 }
 
+// The project's own documents for the sweep: shapes MaterialX's test suite has no document of (a nodegraph
+// nested in another), each found to disagree between the tools once.
+std::vector<fs::path> ownDocuments() {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(MXKIT_SOURCE_DIR) / "tests" / "data" / "agreement"))
+        if (entry.is_regular_file() && entry.path().extension() == ".mtlx") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
 struct Sweep {
     std::size_t documents = 0;
     Tally compiles, flattens, bakes, roundTrips;
@@ -581,11 +592,15 @@ const Sweep& sweep() {
     static const Sweep s = [] {
         auto start = std::chrono::steady_clock::now();
         Sweep out;
-        for (const fs::path& file : corpusDocuments("materialx/resources/Materials")) {
+        // MaterialX's documents, then the project's own of shapes they lack (tests/data/agreement).
+        std::vector<fs::path> files = corpusDocuments("materialx/resources/Materials");
+        for (const fs::path& file : ownDocuments()) files.push_back(file);
+        for (const fs::path& file : files) {
             ++out.documents;
             DocumentSweep d;
             d.file = file;
             d.name = file.lexically_relative(setup().materials).generic_string();
+            if (d.name.rfind("..", 0) == 0) d.name = file.lexically_relative(MXKIT_SOURCE_DIR).generic_string();
             d.lintClean = lintErrors(file).empty();
             LoadResult loaded = loadDocument(file, setup().searchPath);
             if (!loaded.document || hasErrors(loaded.diagnostics)) {

@@ -10,6 +10,7 @@
 #include "mxkit/io/reader.h"
 #include "mxkit/lint/context.h"
 #include "mxkit/model/qualified_name.h"
+#include "mxkit/resolve/loader.h"
 #include "mxkit/semantics/connections.h"
 #include "mxkit/semantics/inheritance.h"
 #include "mxkit/semantics/resolution.h"
@@ -18,6 +19,9 @@
 #include "flatten_helpers.h"
 
 using namespace mxkit;
+namespace fs = std::filesystem;
+using flattentest::TempTree;
+using flattentest::flattenToFile;
 
 namespace {
 
@@ -498,6 +502,51 @@ TEST_CASE("compiler: an input with output= alone reads the document's output of 
     REQUIRE_FALSE(bad.diagnostics.empty());
     CHECK(bad.diagnostics.front().code == "eval/connection");
     CHECK(bad.diagnostics.front().message.find("nosuch") != std::string::npos);
+}
+
+// A nodegraph nested in a compound graph, and one nested in a functional graph (tests/data/agreement, which
+// the corpus agreement tests also lint, flatten and bake): each compiled inside the graph holding it, so that
+// its own inputs read that graph's interface. They used to compile in a scope of their own: "interfacename
+// 'gain' names no input of the document".
+TEST_CASE("compiler: a nodegraph nested in another compiles inside it, its inputs reading the outer interface") {
+    LoadResult loaded = loadDocument(fs::path(MXKIT_TEST_DATA) / "agreement" / "nested_nodegraph.mtlx", SearchPath{});
+    REQUIRE(loaded.document);
+    const Document& doc = *loaded.document;
+    // inner: gain 0.25 * 2 + bias 0.125 + ramp (u); outer adds gain again.
+    CHECK(evaluate(doc, "outer/inner/out", {0.25f, 0.75f})[0][0] == doctest::Approx(0.875f));
+    CHECK(evaluate(doc, "outer/out", {0.25f, 0.75f})[0][0] == doctest::Approx(1.125f));
+    // tint is srgb_texture in a lin_rec709 document: converted where the outer graph holds it.
+    std::vector<float> color = evaluate(doc, "outer/color_out", {0.25f, 0.75f})[0];
+    REQUIRE(color.size() == 3);
+    CHECK(color[0] == doctest::Approx(0.214041f * 0.875f).epsilon(1e-4));
+    CHECK(color[2] == doctest::Approx(0.522522f * 0.875f).epsilon(1e-4));
+    // In a functional graph: the instance's value (0.75), else the nodedef's default (0.5), halved and added.
+    CHECK(evaluate(doc, "scaled")[0][0] == doctest::Approx(1.125f));
+    CHECK(evaluate(doc, "scaled_default")[0][0] == doctest::Approx(0.75f));
+    CHECK(evaluate(doc, "NG_nested_scale/half/out")[0][0] == doctest::Approx(0.25f));
+    // A path through a nested graph names no element that is not there.
+    eval::LibraryLookup lookup(doc, libraries());
+    eval::CompileResult missing = eval::compile(doc, "outer/inner/nosuch", "", lookup);
+    CHECK_FALSE(missing.program);
+    REQUIRE_FALSE(missing.diagnostics.empty());
+    CHECK(missing.diagnostics.front().message.find("nodegraph 'outer/inner' has no element 'nosuch'") != std::string::npos);
+    eval::CompileResult notGraph = eval::compile(doc, "outer/sum/in1", "", lookup);
+    CHECK_FALSE(notGraph.program);
+}
+
+TEST_CASE("flatten --flatten-graphs: a nodegraph nested in a functional graph goes with the graph's nodes") {
+    TempTree tree;
+    const fs::path source = fs::path(MXKIT_TEST_DATA) / "agreement" / "nested_nodegraph.mtlx";
+    FlattenOptions options;
+    options.flattenGraphs = true;
+    const std::string text = flattenToFile(source, tree / "flat.mtlx", {}, options);
+    // One renamed copy per instance, its input bound as the instance binds it.
+    CHECK(text.find("<nodegraph name=\"scaled_half\">") != std::string::npos);
+    CHECK(text.find("<nodegraph name=\"scaled_default_half\">") != std::string::npos);
+    LoadResult flat = loadDocument(tree / "flat.mtlx", SearchPath{});
+    REQUIRE(flat.document);
+    CHECK(evaluate(*flat.document, "scaled_out")[0][0] == doctest::Approx(1.125f));
+    CHECK(evaluate(*flat.document, "outer/out", {0.25f, 0.75f})[0][0] == doctest::Approx(1.125f));
 }
 
 TEST_CASE("materialShaders: through nodename and nodegraph outputs, each shader once") {

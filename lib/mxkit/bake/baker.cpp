@@ -150,8 +150,13 @@ std::optional<std::pair<std::string, std::string>> compileTarget(const Element& 
     Connection c = connectionOf(input, graph, root, nodes);
     switch (c.kind) {
         case Connection::Kind::Node: return std::pair{prefix + std::string(c.node->name()), std::string(c.outputName)};
-        case Connection::Kind::GraphOutput:
-            return std::pair{std::string(c.nodeGraph->name()) + "/" + std::string(c.output->name()), std::string()};
+        case Connection::Kind::GraphOutput: {
+            // A nodegraph nested in the shader's graph is compiled inside it: its path goes through that graph.
+            const bool nested = &graph != &root && nodes.nodeGraph(graph, c.nodeGraph->name()) == c.nodeGraph;
+            return std::pair{(nested ? prefix : std::string()) + std::string(c.nodeGraph->name()) + "/" +
+                                 std::string(c.output->name()),
+                             std::string()};
+        }
         case Connection::Kind::DocumentOutput: {
             bool inGraph = false;
             for (const Element& o : graph.children) inGraph = inGraph || &o == c.output;

@@ -250,6 +250,28 @@ private:
         shiftedScopes_[key] = &s;
         return &s;
     }
+    // The scope of the compound nodegraph `graph` inside `around` (the document's scope for a top-level
+    // graph, the scope of the graph holding it for a nested one, as MaterialX resolves a nested graph's
+    // interfacename in its parent's interface): one per graph and place, so that each of its nodes compiles
+    // once however many ports read it. Its own inputs connect out into `around`.
+    const Scope& compoundScope(const Element& graph, const Scope& around) {
+        auto [it, made] = graphScopes_.try_emplace(std::make_pair(around.id, &graph));
+        if (made) {
+            Scope& g = newScope();
+            g.container = &graph;
+            g.path = around.path;
+            g.path.push_back(&graph);
+            g.parent = &around;
+            g.tokens = around.tokens;
+            g.geometryVariant = around.geometryVariant;
+            g.prefix = around.prefix + std::string(graph.name()) + "/";
+            g.documentFile = graph.location.path();
+            std::string_view ns = graph.attribute("namespace");
+            g.ns = ns.empty() ? around.ns : ns;
+            it->second = &g;
+        }
+        return *it->second;
+    }
     void error(const std::string& message, const SourceLocation& where, const char* code = "eval/compile") {
         result_.diagnostics.push_back(Diagnostic{Severity::Error, code, message, where, {}});
     }
@@ -321,7 +343,7 @@ private:
     std::map<std::pair<int, int>, const Scope*> shiftedScopes_;
     std::uintptr_t stackLimit_ = 0;
     std::unordered_map<const Element*, NodeDefPorts> nodedefPorts_;
-    std::map<const Element*, const Scope*> graphScopes_;
+    std::map<std::pair<int, const Element*>, const Scope*> graphScopes_;  // compoundScope's, by (around, graph)
     GraphNodes nodes_;
     const TypeTable* types_ = nullptr;
 };
@@ -516,22 +538,6 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
     auto scopeName = [&] {
         return scope.prefix.empty() ? std::string("the document") : "'" + scope.prefix.substr(0, scope.prefix.size() - 1) + "'";
     };
-    // A top-level nodegraph, evaluated as a compound graph of the document: one scope per graph, so that
-    // each of its nodes compiles once however many ports read the graph, shifted as the reading scope is.
-    auto graphScope = [&](const Element& graph) -> const Scope& {
-        auto [it, made] = graphScopes_.try_emplace(&graph);
-        if (made) {
-            Scope& g = newScope();
-            g.container = &graph;
-            g.path = {&doc_.root, &graph};
-            g.parent = &scopes_.front();
-            g.prefix = std::string(graph.name()) + "/";
-            g.documentFile = graph.location.path();
-            g.ns = activeNamespace(g.path);
-            it->second = &g;
-        }
-        return *shifted(it->second, scope.geometryVariant);
-    };
     Connection c = connectionOf(port, *scope.container, doc_.root, nodes_);
     switch (c.kind) {
         case Connection::Kind::Missing: {
@@ -555,8 +561,15 @@ std::optional<Binding> Compiler::connection(const Element& port, const Scope& sc
             if (!r) return std::nullopt;
             return checkType(pickOutput(*r, *c.node, port, scope.prefix));
         }
-        case Connection::Kind::GraphOutput:
-            return checkType(compileGraphOutput(*c.output, graphScope(*c.nodeGraph), depth + 1));
+        case Connection::Kind::GraphOutput: {
+            // A nodegraph nested in the port's graph is compiled inside that graph, where its own inputs
+            // connect; a top-level one inside the document, shifted as the reading scope is.
+            const bool nested = scope.container != &doc_.root &&
+                                nodes_.nodeGraph(*scope.container, c.nodeGraph->name()) == c.nodeGraph;
+            const Scope& graph = nested ? compoundScope(*c.nodeGraph, scope)
+                                        : *shifted(&compoundScope(*c.nodeGraph, scopes_.front()), scope.geometryVariant);
+            return checkType(compileGraphOutput(*c.output, graph, depth + 1));
+        }
         case Connection::Kind::DocumentOutput:
             return checkType(compileGraphOutput(*c.output, scopes_.front(), depth + 1));
         case Connection::Kind::Interface: break;
@@ -982,16 +995,19 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
     root.documentFile = doc_.path();
     root.ns = doc_.root.attribute("namespace");
 
-    std::string first(elementPath.substr(0, elementPath.find('/')));
-    std::string second = elementPath.find('/') == std::string_view::npos ? std::string()
-                                                                          : std::string(elementPath.substr(elementPath.find('/') + 1));
-    const Element* top = doc_.root.findChild(first);
-    if (!top || (!second.empty() && !top->is("nodegraph")) || second.find('/') != std::string::npos) {
+    // The path's names, from the top level down: nodegraphs (nested ones too), then the element.
+    std::vector<std::string> names;
+    for (std::size_t from = 0;;) {
+        std::size_t slash = elementPath.find('/', from);
+        names.emplace_back(elementPath.substr(from, slash == std::string_view::npos ? std::string_view::npos : slash - from));
+        if (slash == std::string_view::npos) break;
+        from = slash + 1;
+    }
+    const Element* target = doc_.root.findChild(names.front());
+    if (!target || names.back().empty()) {
         error("no element '" + std::string(elementPath) + "' to evaluate in the document", doc_.root.location, "eval/no-element");
         return std::move(result_);
     }
-
-    const Element* target = top;
     auto addOutput = [&](const std::string& name, const Binding& b) {
         if (b.reg < 0) {
             error("output '" + name + "' is " + withArticle(b.type) + ": mxkit evaluates data outputs, which have a value per point",
@@ -1001,32 +1017,42 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         program_.outputs.push_back(ProgramOutput{name, b.type, b.reg});
     };
     const Scope* scope = &root;
-    if (!second.empty()) {
-        Scope& g = newScope();
-        g.container = top;
-        g.path = {&doc_.root, top};
-        g.parent = &root;
-        g.prefix = first + "/";
-        g.documentFile = top->location.path();
-        g.ns = activeNamespace(g.path);
-        if (std::string_view nd = top->attribute("nodedef"); !nd.empty()) {
+    std::string graphPath;
+    for (std::size_t i = 1; i < names.size(); ++i) {
+        const Element& graph = *target;
+        graphPath += (graphPath.empty() ? "" : "/") + std::string(graph.name());
+        if (!graph.is("nodegraph")) {
+            error("no element '" + std::string(elementPath) + "' to evaluate in the document: '" + graphPath +
+                      "' is no nodegraph",
+                  graph.location, "eval/no-element");
+            return std::move(result_);
+        }
+        std::string_view nd = graph.attribute("nodedef");
+        if (i == 1 && !nd.empty()) {
             // A functional graph evaluated on its own: its interface takes the nodedef's defaults.
             const Element* nodedef = defs_.findNodeDef(nd);
             if (!nodedef) {
-                error("nodegraph '" + first + "' implements nodedef '" + std::string(nd) + "', which does not exist",
-                      top->location, "eval/no-nodedef");
+                error("nodegraph '" + graphPath + "' implements nodedef '" + std::string(nd) + "', which does not exist",
+                      graph.location, "eval/no-nodedef");
                 return std::move(result_);
             }
+            Scope& g = newScope();
+            g.container = &graph;
+            g.path = {&doc_.root, &graph};
+            g.parent = &root;
+            g.prefix = graphPath + "/";
+            g.documentFile = graph.location.path();
+            g.ns = activeNamespace(g.path);
             g.functional = true;
             g.nodedef = nodedef;
             g.instanceScope = &root;
+            scope = &g;
         } else {
-            graphScopes_[top] = &g;
+            scope = &compoundScope(graph, *scope);
         }
-        scope = &g;
-        target = top->findChild(second);
+        target = graph.findChild(names[i]);
         if (!target) {
-            error("nodegraph '" + first + "' has no element '" + second + "'", top->location, "eval/no-element");
+            error("nodegraph '" + graphPath + "' has no element '" + names[i] + "'", graph.location, "eval/no-element");
             return std::move(result_);
         }
     }
@@ -1035,14 +1061,7 @@ CompileResult Compiler::run(std::string_view elementPath, std::string_view outpu
         std::optional<Binding> b = compileGraphOutput(*target, *scope, 0);
         if (b) addOutput(std::string(target->name()), *b);
     } else if (target->is("nodegraph")) {
-        Scope& g = newScope();
-        g.container = target;
-        g.path = {&doc_.root, target};
-        g.parent = &root;
-        g.prefix = first + "/";
-        g.documentFile = target->location.path();
-        g.ns = activeNamespace(g.path);
-        graphScopes_[target] = &g;
+        const Scope& g = compoundScope(*target, *scope);
         for (const Element* out : target->childElements("output")) {
             if (!output.empty() && out->name() != output) continue;
             std::optional<Binding> b = compileGraphOutput(*out, g, 0);

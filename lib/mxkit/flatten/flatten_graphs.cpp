@@ -48,7 +48,9 @@ public:
                    const GraphFlattenOptions& options)
         : defs_(doc, libraries), searchPath_(searchPath), diagnostics_(diagnostics), options_(options) {}
 
-    void flattenContainer(Element& container, bool isRoot);
+    void flattenContainer(Element& container);
+    // The container, then every nodegraph in it, nested ones too.
+    void flattenAll(Element& container);
     std::size_t expansions = 0;
 
 private:
@@ -142,15 +144,19 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
     std::map<std::string, std::string> renamed;
     std::vector<const Element*> inner;
     for (const Element* c : graph.childElements()) {
-        if (isNonNodeCategory(c->category)) continue;
+        // A nodegraph nested in the graph goes with its nodes: their nodegraph= names it.
+        if (isNonNodeCategory(c->category) && !c->is("nodegraph")) continue;
         inner.push_back(c);
         renamed[std::string(c->name())] = uniqueName(instanceName + "_" + std::string(c->name()));
     }
     auto rewire = [&](Element& port, const ElementPath& path) {
+        if (std::string_view target = port.attribute("nodegraph"); !target.empty())
+            if (auto it = renamed.find(std::string(target)); it != renamed.end()) port.setAttribute("nodegraph", it->second);
         if (std::string_view target = port.attribute("nodename"); !target.empty()) {
             if (auto it = renamed.find(std::string(target)); it != renamed.end()) port.setAttribute("nodename", it->second);
             return;
         }
+        if (port.hasAttribute("nodegraph")) return;
         if (std::string_view iface = port.attribute("interfacename"); !iface.empty()) {
             auto it = interface.find(std::string(iface));
             if (it == interface.end()) {
@@ -181,6 +187,23 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
             ElementPath path{&graph, c, &port};
             rewire(port, path);
         }
+        // A nested graph's own inputs were rewired above, as a node's: they connect in the graph around it.
+        // Its nodes keep their names and interfacenames; their filenames are located as the graph's.
+        if (copy.is("nodegraph"))
+            for (Element& node : copy.children) {
+                if (!isNodeElement(node)) continue;
+                for (Element& port : node.children) {
+                    if (!port.isElement() || !port.is("input") || port.type() != "filename" || !port.hasAttribute("value") ||
+                        port.hasAttribute("interfacename"))
+                        continue;
+                    const Element* source = c->findChild(node.name());
+                    const Element* sourcePort = source ? source->findChild(port.name()) : nullptr;
+                    if (!sourcePort) continue;
+                    ElementPath path{&graph, c, source, sourcePort};
+                    const std::string& file = port.location.path().empty() ? graph.location.path() : port.location.path();
+                    port.setAttribute("value", rebaseFilename(path, tokens, file, searchPath_, diagnostics_));
+                }
+            }
         replacement.push_back(std::move(copy));
     }
 
@@ -205,7 +228,7 @@ bool GraphFlattener::expand(const Element& instance, const FlattenDefinitions::F
     return true;
 }
 
-void GraphFlattener::flattenContainer(Element& container, bool isRoot) {
+void GraphFlattener::flattenContainer(Element& container) {
     names_.clear();
     geometric_.clear();
     for (const Element* c : container.childElements())
@@ -276,8 +299,9 @@ void GraphFlattener::flattenContainer(Element& container, bool isRoot) {
         for (Element& other : container.children) {
             if (!other.isElement() || &other == &node) continue;
             if (other.is("output")) reconnect(other);
-            // A compound nodegraph's interface inputs may connect out to the document's nodes.
-            if (other.is("nodegraph") && (!isRoot || other.hasAttribute("nodedef"))) continue;
+            // A compound nodegraph's interface inputs connect out to the nodes around it (the document's, or
+            // those of the graph holding a nested one).
+            if (other.is("nodegraph") && other.hasAttribute("nodedef")) continue;
             for (Element& port : other.children)
                 if (port.isElement() && port.is("input")) reconnect(port);
         }
@@ -287,6 +311,12 @@ void GraphFlattener::flattenContainer(Element& container, bool isRoot) {
                                   std::make_move_iterator(replacement.begin()), std::make_move_iterator(replacement.end()));
         // The inserted nodes are looked at next: they may be custom nodes themselves.
     }
+}
+
+void GraphFlattener::flattenAll(Element& container) {
+    flattenContainer(container);
+    for (Element& child : container.children)
+        if (child.isElement() && child.is("nodegraph")) flattenAll(child);
 }
 
 }  // namespace
@@ -311,9 +341,7 @@ std::optional<std::string> zeroValue(std::string_view type) {
 std::size_t flattenGraphs(Document& document, const LibrarySet& libraries, const SearchPath& searchPath,
                           Diagnostics& diagnostics, const GraphFlattenOptions& options) {
     GraphFlattener flattener(document, libraries, searchPath, diagnostics, options);
-    flattener.flattenContainer(document.root, true);
-    for (Element& child : document.root.children)
-        if (child.isElement() && child.is("nodegraph")) flattener.flattenContainer(child, false);
+    flattener.flattenAll(document.root);
     return flattener.expansions;
 }
 
