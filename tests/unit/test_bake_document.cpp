@@ -9,6 +9,7 @@
 #include "mxkit/bake/report.h"
 #include "mxkit/eval/colorspace.h"
 #include "mxkit/model/value.h"
+#include "mxkit/resolve/loader.h"
 
 using namespace mxkit;
 using namespace mxkit::bake;
@@ -433,4 +434,48 @@ TEST_CASE("bake document: a top-level shader's interfacename reads the document'
     REQUIRE(rough);
     CHECK_FALSE(rough->hasAttribute("interfacename"));
     CHECK(rough->hasAttribute("nodename"));
+}
+
+TEST_CASE("bake document: an implementation graph's interfacename reads each material instance, else its nodedef") {
+    // tests/data/agreement/material_definition_interface.mtlx: three materials of one nodedef whose graph's
+    // shader reads the nodedef's interface. The baked inputs used to be dropped (M_default: the shader's
+    // own defaults instead of the nodedef's), and materials with data inputs had no shader at all.
+    Scratch scratch;
+    LoadResult loaded = loadDocument(fs::path(MXKIT_TEST_DATA) / "agreement" / "material_definition_interface.mtlx", SearchPath{});
+    REQUIRE(loaded.document);
+    BakeResult r = bakeMaterial(*loaded.document, scratch.root / "out");
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    REQUIRE(r.document);
+    // The ramp M_graph's tint is connected to is the one image.
+    REQUIRE(r.outputs.size() == 1);
+    CHECK(r.outputs[0].material == "M_graph");
+    CHECK(r.outputs[0].input == "base_color");
+    ReadResult read = readDocumentFromFile(*r.document);
+    REQUIRE(read.document);
+    const Element& root = read.document->root;
+    auto shaderOf = [&](const std::string& material) -> const Element& {
+        const Element* m = root.findChild(material);
+        REQUIRE(m);
+        CHECK(m->category == "surfacematerial");
+        const Element* shader = root.findChild(m->findChild("surfaceshader")->attribute("nodename"));
+        REQUIRE(shader);
+        return *shader;
+    };
+    const Element& byDefault = shaderOf("M_default");
+    const Element& byValue = shaderOf("M_value");
+    const Element& byGraph = shaderOf("M_graph");
+    CHECK(&byDefault != &byValue);
+    CHECK(&byValue != &byGraph);
+    CHECK(byDefault.findChild("base_color")->attribute("value") == "0.2, 0.4, 0.6");
+    CHECK(byDefault.findChild("specular_roughness")->attribute("value") == "0.3");
+    CHECK(byValue.findChild("base_color")->attribute("value") == "0.5, 0.25, 0.125");
+    CHECK(byValue.findChild("specular_roughness")->attribute("value") == "0.3");
+    CHECK(byGraph.findChild("base_color")->hasAttribute("nodename"));
+    CHECK(byGraph.findChild("specular_roughness")->attribute("value") == "0.7");
+    for (const Element* s : {&byDefault, &byValue, &byGraph}) {
+        CHECK_FALSE(s->findChild("base_color")->hasAttribute("interfacename"));
+        CHECK(s->findChild("metalness")->attribute("value") == "0.25");
+    }
+    CHECK(root.childElements("tinted_material").empty());
+    CHECK(root.childElements("nodegraph").empty());
 }

@@ -42,8 +42,8 @@ Document makeBakedDocument(const Document& source, const std::vector<BakedMateri
     for (const BakedShader& s : shaders) taken.insert(std::string(s.shader->name()));
     for (const BakedMaterial& m : materials) taken.insert(m.name);
     // Every shader goes to the top level: the source's top-level shaders keep their names, and one from a
-    // nodegraph keeps its own unless another shader has it.
-    std::map<const Element*, std::string> names;
+    // nodegraph keeps its own unless another shader has it (the same shader of another instance, too).
+    std::vector<std::string> names(shaders.size());
     std::set<std::string> named;
     auto topLevel = [&](const Element* e) {
         for (const Element& c : source.root.children)
@@ -51,15 +51,16 @@ Document makeBakedDocument(const Document& source, const std::vector<BakedMateri
         return false;
     };
     for (bool top : {true, false})
-        for (const BakedShader& s : shaders) {
-            if (topLevel(s.shader) != top) continue;
-            std::string name(s.shader->name());
+        for (std::size_t i = 0; i < shaders.size(); ++i) {
+            if (topLevel(shaders[i].shader) != top) continue;
+            std::string name(shaders[i].shader->name());
             if (!named.insert(name).second) named.insert(name = uniqueName(name, taken));
-            names[s.shader] = name;
+            names[i] = name;
         }
 
-    for (const BakedShader& s : shaders) {
-        const std::string& shaderName = names[s.shader];
+    for (std::size_t index = 0; index < shaders.size(); ++index) {
+        const BakedShader& s = shaders[index];
+        const std::string& shaderName = names[index];
         Element shader = makeElement(s.shader->category);
         for (const Attribute& a : s.shader->attributes) shader.setAttribute(a.name, a.value);
         shader.setAttribute("name", shaderName);
@@ -77,11 +78,13 @@ Document makeBakedDocument(const Document& source, const std::vector<BakedMateri
                     // The shader leaves its graph, or the document's interface (its top-level inputs) is
                     // not carried over: the input takes what the interface input holds (one that is
                     // connected was baked); with nothing there, the input goes and its default applies.
-                    const Element* iface = compoundInterfaceInput(s.graph ? *s.graph : source.root, interfacename);
-                    if (!iface || !iface->hasAttribute("value")) continue;
+                    const ElementPath* holder = nullptr;
+                    for (const ElementPath& p : s.interface)
+                        if (!holder && p.back()->name() == interfacename && p.back()->hasAttribute("value")) holder = &p;
+                    if (!holder) continue;
                     copy.removeAttribute("interfacename");
-                    copy.setAttribute("value", iface->attribute("value"));
-                    from = s.graph ? ElementPath{&source.root, s.graph, iface} : ElementPath{&source.root, iface};
+                    copy.setAttribute("value", holder->back()->attribute("value"));
+                    from = *holder;
                 }
                 std::string_view space = activeColorSpace(from);
                 if (eval::isColorManagedType(in->type()) && copy.hasAttribute("value") && !space.empty() &&
@@ -140,13 +143,13 @@ Document makeBakedDocument(const Document& source, const std::vector<BakedMateri
         for (const Attribute& a : m.node->attributes) material.setAttribute(a.name, a.value);
         material.setAttribute("name", m.name);
         // Each input reaches its shader by name now, wherever the source reached it from.
-        std::map<const Element*, const Element*> shaderOf;
+        std::map<const Element*, std::size_t> shaderOf;
         for (const MaterialShader& ms : materialShaders(*m.node, source.root, nullptr, nullptr, m.graph))
-            shaderOf[ms.input] = ms.shader;
+            for (std::size_t i = 0; i < shaders.size(); ++i)
+                if (shaders[i].shader == ms.shader && shaders[i].instance == m.instance) shaderOf.try_emplace(ms.input, i);
         for (const Element* in : m.node->childElements("input")) {
             Element copy = *in;
-            auto found = shaderOf.find(in);
-            if (found != shaderOf.end() && names.count(found->second)) {
+            if (auto found = shaderOf.find(in); found != shaderOf.end()) {
                 for (const char* a : {"nodename", "nodegraph", "output"}) copy.removeAttribute(a);
                 copy.setAttribute("nodename", names[found->second]);
             }

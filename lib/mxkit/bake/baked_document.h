@@ -2,8 +2,9 @@
 // The document that goes with a material bake: the same materials and shader nodes, each baked input
 // reading its image through a standard <image> node (a relative file path, "<UDIM>" for tiled images, the
 // image's colorspace on colour images), folded inputs holding their constant, an input of a shader moved out
-// of its nodegraph that read the graph's interface holding the interface input's value (or nothing, so that
-// its nodedef default applies), every other input as it was.
+// of its nodegraph that read the graph's interface holding the interface input's value (an implementation
+// graph's: its instance's, else its nodedef's; or nothing, so that the shader's nodedef default applies),
+// every other input as it was.
 // An encoded normal image is decoded by a normalmap node between the image and the input; inputs that
 // share an image connect to the same node.
 // It uses nothing but the standard libraries (no nodegraphs, no custom nodes, no XIncludes), except for
@@ -30,6 +31,14 @@ struct BakedShader {
     const Element* shader = nullptr;  // the source shader node
     const Element* graph = nullptr;   // the source nodegraph holding it; null for a top-level shader
     std::vector<BakedInput> inputs;   // the inputs that were connected to graphs
+    // For a shader of an implementation graph, the material instancing the graph (each instance's shader
+    // is baked apart); null otherwise.
+    const Element* instance = nullptr;
+    // What the shader's interfacenames read, each with its path from the root (for the colour space in
+    // force): the inputs of the graph holding it, or the document's top-level inputs; for a shader of an
+    // implementation graph, its instance's inputs, then its nodedef's. The first of the name holding a value
+    // gives the baked input its value.
+    std::vector<std::vector<const Element*>> interface;
 };
 
 // A material to carry over: its name, and the material node of `source` whose inputs name its shaders
@@ -39,6 +48,7 @@ struct BakedMaterial {
     std::string name;
     const Element* node = nullptr;
     const Element* graph = nullptr;
+    const Element* instance = nullptr;  // as BakedShader::instance for the shaders `node` names
 };
 
 // `materials` are the source materials to carry over (their inputs name shaders among `shaders`).

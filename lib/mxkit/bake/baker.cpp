@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include "mxkit/bake/baked_document.h"
 #include "mxkit/bake/naming.h"
@@ -70,11 +71,20 @@ std::string formatConstant(const std::vector<float>& value, std::string_view typ
 }
 
 // One program to bake: a shader input connected to a graph, or the single element of a node bake.
+// Where a shader is: the graph holding it (the document root, or a top-level nodegraph), and for a shader of
+// an implementation graph the material node instancing that graph (semantics/resolution.h: MaterialShader)
+// with the graph holding that node.
+struct Place {
+    const Element* graph = nullptr;
+    const Element* instance = nullptr;
+    const Element* instanceGraph = nullptr;
+};
+
 struct Item {
     std::string material, input, type;
     std::string output;               // a single bake's output of a multi-output node
     const Element* shader = nullptr;  // null for a single bake
-    const Element* graph = nullptr;   // the graph holding the shader
+    Place place;                      // where the shader is
     SourceLocation location;
     std::optional<eval::Program> program;
     bool folded = false;
@@ -137,15 +147,18 @@ std::string withSuffix(const std::string& name, const std::string& suffix) {
     return dot == std::string::npos ? name + suffix : name.substr(0, dot) + suffix + name.substr(dot);
 }
 
-// What the connection of an input of a shader in `graph` (the document root, or a top-level nodegraph)
-// asks to compile: (element path, output); nothing when it is not connected to a node, a nodegraph output or
-// an output of the document or the graph (semantics/connections.h). An input connected to the interface of
-// its graph (a compound nodegraph's inputs, or the document's top-level inputs) asks for what that interface
-// input is connected to, at the document's level, as MaterialX follows an interface input only when it
-// names a node or nodegraph itself; an interface input holding a value is taken over by makeBakedDocument.
-std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Element& graph,
+
+// What the connection of an input of a shader at `place` asks to compile: (element path, output); nothing
+// when it is not connected to a node, a nodegraph output or an output of the document or the graph
+// (semantics/connections.h). An input connected to the interface of its graph (a compound nodegraph's
+// inputs, or the document's top-level inputs) asks for what that interface input is connected to, at the
+// document's level, as MaterialX follows an interface input only when it names a node or nodegraph itself;
+// in an implementation graph, for what the instance's input of that name is connected to. An interface
+// input holding a value is taken over by makeBakedDocument.
+std::optional<std::pair<std::string, std::string>> compileTarget(const Element& input, const Place& place,
                                                                  const Element& root, const GraphNodes& nodes,
                                                                  bool throughInterface = true) {
+    const Element& graph = *place.graph;
     std::string prefix = &graph == &root ? std::string() : std::string(graph.name()) + "/";
     Connection c = connectionOf(input, graph, root, nodes);
     switch (c.kind) {
@@ -164,19 +177,63 @@ std::optional<std::pair<std::string, std::string>> compileTarget(const Element& 
         }
         case Connection::Kind::Interface:
             if (!throughInterface) return std::nullopt;
+            if (place.instance && graph.hasAttribute("nodedef")) {
+                for (const Element* in : place.instance->childElements("input"))
+                    if (in->name() == c.interfaceName) return compileTarget(*in, Place{place.instanceGraph}, root, nodes);
+                return std::nullopt;
+            }
             if (const Element* iface = nodes.interfaceInput(graph, c.interfaceName))
-                return compileTarget(*iface, root, root, nodes, false);
+                return compileTarget(*iface, Place{&root}, root, nodes, false);
             return std::nullopt;
         default: return std::nullopt;
     }
 }
 
-// A shader to bake: the material it is baked for ($MATERIAL), the node, and the graph holding it.
+// A shader to bake: the material it is baked for ($MATERIAL), the node, and where it is. A shader of an
+// implementation graph is one per instance: each instance binds the graph's interface its own way.
 struct Shader {
     std::string material;
     const Element* shader = nullptr;
-    const Element* graph = nullptr;
+    Place place;
+    bool operator<(const Shader& o) const {
+        return std::tie(shader, place.instance) < std::tie(o.shader, o.place.instance);
+    }
 };
+
+// What the interfacenames of a shader at `place` read (BakedShader::interface): the inputs of the graph
+// holding it (`holder`, its copy in the baked document's source), or of the document for a top-level shader;
+// in an implementation graph, the instance's inputs, then its nodedef's.
+std::vector<ElementPath> interfaceOf(const Place& place, const Element* holder, const Document& document,
+                                     const DocumentDefinitions& definitions) {
+    std::vector<ElementPath> interface;
+    if (place.instance && place.graph->hasAttribute("nodedef")) {
+        ElementPath around{&document.root};
+        if (place.instanceGraph && place.instanceGraph != &document.root) around.push_back(place.instanceGraph);
+        around.push_back(place.instance);
+        for (const Element* in : place.instance->childElements("input")) {
+            interface.push_back(around);
+            interface.back().push_back(in);
+        }
+        std::string why;
+        if (DocumentDefinitions::Found found = definitions.nodedefFor(*place.instance, why))
+            for (const PortDef& p : definitions.allInputs(*found.nodedef)) {
+                if (!p.element) continue;
+                ElementPath path;
+                if (found.set == &definitions.own()) path.push_back(&document.root);
+                path.push_back(found.nodedef->element);
+                path.push_back(p.element);
+                interface.push_back(std::move(path));
+            }
+        return interface;
+    }
+    const Element* graph = place.graph == &document.root ? nullptr : holder;
+    for (const Element& c : graph ? graph->children : document.root.children)
+        if (isInterfacePort(c)) {
+            interface.push_back(graph ? ElementPath{&document.root, graph} : ElementPath{&document.root});
+            interface.back().push_back(&c);
+        }
+    return interface;
+}
 
 // What the baked document takes over from the source, with every filename value made absolute by flatten's
 // rebaseFilenames (fileprefix folded, each value located from the file its element came from), so that it
@@ -298,7 +355,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         if (options.element.find('/') == std::string::npos && top->type() == "material") {
             materials.push_back(top);
         } else if (options.element.find('/') == std::string::npos && isShaderType(top->type())) {
-            shaders.push_back(Shader{std::string(top->name()), top, &document.root});
+            shaders.push_back(Shader{std::string(top->name()), top, Place{&document.root}});
         } else {
             single = true;
             Item item;
@@ -315,14 +372,27 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     // The material node whose inputs name each material's shaders: the material itself, or for a material of
     // a nodedef the document implements with a graph, the material node inside that graph. (Found through
     // definitions indexing the document itself, so that what they give is the document's elements.)
-    std::vector<std::pair<const Element*, const Element*>> materialNodes;  // (node, its graph)
+    struct MaterialNode {
+        const Element* node;
+        const Element* graph;
+        const Element* instance;  // the material instancing the graph that holds `node`, if any
+    };
+    std::vector<MaterialNode> materialNodes;
     const DocumentDefinitions inPlace(document, libraries, DocumentDefinitions::Borrow{});
     for (const Element* m : materials) {
         std::vector<const Element*> unresolved;
-        std::pair<const Element*, const Element*> node{m, &document.root};
+        MaterialNode node{m, &document.root, nullptr};
+        // The material node itself: a material-typed output stands for the node it names.
+        const Element* materialNode = m;
+        if (m->is("output"))
+            if (Connection c = connectionOf(*m, document.root, document.root, GraphNodes{}); c.kind == Connection::Kind::Node)
+                materialNode = c.node;
         for (const MaterialShader& s : materialShaders(*m, document.root, &unresolved, &inPlace)) {
-            shaders.push_back(Shader{std::string(m->name()), s.shader, s.graph});
-            if (node.first == m) node = {s.material, s.materialGraph};
+            // A shader found through the material's implementation graph reads the material's inputs.
+            const Element* instance =
+                s.material != materialNode && s.materialGraph->hasAttribute("nodedef") ? materialNode : nullptr;
+            shaders.push_back(Shader{std::string(m->name()), s.shader, Place{s.graph, instance, &document.root}});
+            if (node.node == m) node = {s.material, s.materialGraph, instance};
         }
         materialNodes.push_back(node);
         for (const Element* in : unresolved)
@@ -331,7 +401,8 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
     }
     bool ownShaders = false;
     std::set<const Element*> rejected;
-    for (const auto& [name, shader, graph] : shaders) {
+    for (const Shader& s : shaders) {
+        const Element* shader = s.shader;
         std::string why;
         DocumentDefinitions::Found found = definitions.nodedefFor(*shader, why);
         if (!found) {
@@ -349,16 +420,19 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             rejected.insert(shader);
         }
     }
-    std::set<const Element*> collected;
+    std::set<Shader> collected;
     GraphNodes nodes;
-    for (const auto& [name, shader, graph] : shaders) {
+    for (const Shader& s : shaders) {
+        const std::string& name = s.material;
+        const Element* shader = s.shader;
+        const Element* graph = s.place.graph;
         // A shader shared by several materials is baked once, named after the first of them.
-        if (rejected.count(shader) || !collected.insert(shader).second) continue;
+        if (rejected.count(shader) || !collected.insert(s).second) continue;
         // Inputs connected to the same output (marble's base_color and subsurface_color) share one image,
         // as MaterialX's baker bakes each connected output once.
         std::map<std::tuple<std::string, std::string, std::string, bool>, std::size_t> baked;
         for (const Element* in : shader->childElements("input")) {
-            auto target = compileTarget(*in, *graph, document.root, nodes);
+            auto target = compileTarget(*in, s.place, document.root, nodes);
             if (!target) {
                 // An interface input with only a defaultgeomprop stands for a geometric node, which nothing
                 // here bakes; leaving it out would give the shader its nodedef default instead.
@@ -378,7 +452,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
             item.input = std::string(in->name());
             item.type = std::string(in->type());
             item.shader = shader;
-            item.graph = graph;
+            item.place = s.place;
             item.location = in->location;
             item.normalMap = item.type == "vector3" && isNormalInput(*shader, item.input, definitions);
             auto [first, fresh] = baked.try_emplace({target->first, target->second, item.type, item.normalMap}, items.size());
@@ -393,7 +467,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         if (item.sharesWith) continue;
         std::string path, output;
         if (item.shader) {
-            auto connection = compileTarget(*item.shader->findChild(item.input), *item.graph, document.root, nodes);
+            auto connection = compileTarget(*item.shader->findChild(item.input), item.place, document.root, nodes);
             path = connection->first;
             output = connection->second;
         } else {
@@ -724,12 +798,12 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         std::set<const Element*> seen;
         // Shaders inside a nodegraph are taken with their graph, so that the copied materials still reach
         // them (materialShaders on the copy); makeBakedDocument moves them to the top level.
-        for (const auto& [name, shader, graph] : shaders) {
-            const Element* copy = graph == &document.root ? shader : graph;
+        for (const Shader& s : shaders) {
+            const Element* copy = s.place.graph == &document.root ? s.shader : s.place.graph;
             if (seen.insert(copy).second) copies.push_back(copy);
         }
-        for (const auto& [node, graph] : materialNodes) {
-            const Element* copy = graph == &document.root ? node : graph;
+        for (const MaterialNode& m : materialNodes) {
+            const Element* copy = m.graph == &document.root ? m.node : m.graph;
             if (seen.insert(copy).second) copies.push_back(copy);
         }
         Document taken = takenFromSource(document, copies, ownShaders, searchPath, result.diagnostics);
@@ -738,19 +812,25 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         // nodedefs, whose node the baked document does not define).
         std::vector<BakedMaterial> takenMaterials;
         for (std::size_t i = 0; i < materials.size(); ++i) {
-            const auto& [node, graph] = materialNodes[i];
+            const auto& [node, graph, instance] = materialNodes[i];
             const Element* holder = graph == &document.root ? &taken.root : taken.root.findChild(graph->name());
             takenMaterials.push_back({std::string(materials[i]->name()), holder ? holder->findChild(node->name()) : nullptr,
-                                      graph == &document.root ? nullptr : holder});
+                                      graph == &document.root ? nullptr : holder, instance});
         }
         std::vector<BakedShader> baked;
-        seen.clear();
-        for (const auto& [name, shader, graph] : shaders) {
-            if (!seen.insert(shader).second) continue;
+        std::set<Shader> bakedShaders;
+        for (const Shader& source : shaders) {
+            if (!bakedShaders.insert(source).second) continue;
+            const Element* shader = source.shader;
+            const Element* graph = source.place.graph;
             const Element* holder = graph == &document.root ? &taken.root : taken.root.findChild(graph->name());
-            BakedShader s{holder ? holder->findChild(shader->name()) : nullptr, graph == &document.root ? nullptr : holder, {}};
+            BakedShader s;
+            s.shader = holder ? holder->findChild(shader->name()) : nullptr;
+            s.graph = graph == &document.root ? nullptr : holder;
+            s.instance = source.place.instance;
+            s.interface = interfaceOf(source.place, holder, document, definitions);
             for (const Item& item : items) {
-                if (item.shader != shader) continue;
+                if (item.shader != shader || item.place.instance != source.place.instance) continue;
                 BakedInput in;
                 in.name = item.input;
                 in.type = item.type;

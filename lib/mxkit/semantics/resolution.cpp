@@ -122,13 +122,10 @@ struct ShaderSearch {
                 material(*behind, *behindGraph);
             return;
         }
-        bool anyInput = false;
-        for (const Element& input : node.children) {
-            if (!input.isElement() || !input.is("input")) continue;
-            anyInput = true;
-            if (isShaderType(input.type())) shaderOf(input, node, graph);
-        }
-        if (!anyInput && definitions) implementation(node);
+        const std::size_t before = shaders.size();
+        for (const Element& input : node.children)
+            if (input.isElement() && input.is("input") && isShaderType(input.type())) shaderOf(input, node, graph);
+        if (shaders.size() == before && definitions) implementation(node);
     }
 
     // The node `port` is connected to: by nodename in `graph`, or through a nodegraph's (or the document's)
@@ -156,8 +153,8 @@ struct ShaderSearch {
         if (!seen) shaders.push_back(found);
     }
 
-    // getShaderNodes' fallback for a material node without inputs: the material nodes its implementation
-    // graph's material-typed outputs reach, upstream through the graph's nodes.
+    // getShaderNodes' fallback for a material node whose inputs reach no shader: the material nodes its
+    // implementation graph's material-typed outputs reach, upstream through the graph's nodes.
     void implementation(const Element& node) {
         std::string why;
         DocumentDefinitions::Found found = definitions->nodedefFor(node, why);

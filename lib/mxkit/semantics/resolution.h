@@ -85,9 +85,10 @@ struct MaterialShader {
 // (by nodename in the material's graph, or through a nodegraph's output to the node behind it), each node
 // once. `root` is the document root; `graph` the graph holding the material (the root when null). An input
 // that names nothing is left out here (spec/invalid-connection reports it); `unresolved` receives it when
-// given. A material node with no input at all, of a nodedef implemented by a nodegraph (a material of the
-// document's own definition), has the shaders of the material nodes upstream of that graph's material
-// outputs, when `definitions` are given to find the graph.
+// given. A material node whose inputs reach no shader (it may have none, or only data inputs), of a nodedef
+// implemented by a nodegraph (a material of the document's own definition), has the shaders of the material
+// nodes upstream of that graph's material outputs, when `definitions` are given to find the graph, as
+// getShaderNodes falls back when it found no shader node.
 std::vector<MaterialShader> materialShaders(const Element& material, const Element& root,
                                             std::vector<const Element*>* unresolved = nullptr,
                                             const DocumentDefinitions* definitions = nullptr,
