@@ -87,7 +87,8 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
 
         {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
-         "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},
+         "the document's '0.5.0' is no number (a real defect; mxlint reports it). MaterialX's reader takes 0.5: "
+         "fromValueString<float> stops its stream at the second '.' and ignores the rest"},
 
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
          "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
