@@ -64,12 +64,25 @@ struct ExpectedFailure {
     const char* reason;
 };
 
+// What MaterialX 1.39.6 does with each, from its validator and GLSL texture baker (TextureBakerGlsl, run on
+// every listed document and on probes wiring a listed output to a shader input through an <output>).
 const char* const kLama =
     "the material's shader takes a closure (BSDF/EDF) from Lama nodes: closures are not data, so there is no image to "
-    "bake; MaterialX's baker cannot either (it copies such an input unbaked, naming a node its baked document lacks)";
+    "bake. MaterialX's baker cannot either: it bakes no image and keeps <input type=\"BSDF\" nodename=\"LamaConductor\"> "
+    "without the node, a baked document its own validator rejects (\"Invalid port connection\")";
 const char* const kClipped =
     "an 8-bit PNG (mxbake's default) holds 0..1: a negative value (a displacement, an emission below 0) is "
-    "refused (bake/range) where MaterialX's 8-bit bakes clip it";
+    "refused (bake/range), and bakes to EXR. MaterialX's baker cannot either: it bakes nothing of this material "
+    "(a displacement shader, or an input wired by nodename= to a node without <output>, is not baked), and wired "
+    "through an <output> its 8-bit image clips the value silently";
+const char* const kNoInteger =
+    "a varying integer cannot be stored in an image. MaterialX's baker cannot either: it captures colour images only, "
+    "and folds an integer or boolean input to value=\"\" (it has no value string for them), which its own validator "
+    "rejects (\"Invalid value\")";
+const char* const kFlakeId =
+    "a varying integer cannot be stored in an image. MaterialX's baker cannot either: the ids clip to 1 in its 8-bit "
+    "capture and fold to value=\"\" (\"Invalid value\"); it fails on this document's own material (\"Given output "
+    "'flakenormal' has no interface valid for shader generation\"), which mxkit bakes";
 
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
@@ -86,22 +99,21 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
 
+        // The one entry MaterialX does evaluate: a defect of the document the issue names, kept for the lead.
         {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
-         "the document's '0.5.0' is no number (a real defect; mxlint reports it). MaterialX's reader takes 0.5: "
-         "fromValueString<float> stops its stream at the second '.' and ignores the rest"},
+         "the document's '0.5.0' is no number (a real defect; mxlint reports it). MaterialX reads it as 0.5 "
+         "(fromValueString<float> stops its stream at the second '.' and checks nothing after) and bakes the "
+         "determinant, 0 (two equal rows)"},
 
-        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes, kNoInteger},
+        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes, kNoInteger},
         {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "srfidval1", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d.id", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d.id", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d.id", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
-         "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
+         "a varying integer cannot be stored in an image. MaterialX cannot bake it either: its own 1.36 upgrade "
+         "writes geomprop as an attribute of <geompropvalue>, which its GLSL generator rejects (\"No 'geomprop' "
+         "parameter found on geompropvalue node 'srfidval1'\")"},
+        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d.id", kBakes, kFlakeId},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d.id", kBakes, kFlakeId},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d.id", kBakes, kFlakeId},
 
         {"TestSuite/pbrlib/displacement/displaced_material.mtlx", "*", kRoundTrips, kClipped},
         {"TestSuite/stdlib/definition/definition_with_enum_interface.mtlx", "Mtl", kRoundTrips, kClipped},
