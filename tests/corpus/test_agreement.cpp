@@ -99,12 +99,6 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
 
-        // The one entry MaterialX does evaluate: a defect of the document the issue names, kept for the lead.
-        {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
-         "the document's '0.5.0' is no number (a real defect; mxlint reports it). MaterialX reads it as 0.5 "
-         "(fromValueString<float> stops its stream at the second '.' and checks nothing after) and bakes the "
-         "determinant, 0 (two equal rows)"},
-
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes, kNoInteger},
         {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes, kNoInteger},
         {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "srfidval1", kBakes,

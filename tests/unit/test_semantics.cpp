@@ -9,6 +9,7 @@
 #include "mxkit/eval/library_lookup.h"
 #include "mxkit/io/reader.h"
 #include "mxkit/lint/context.h"
+#include "mxkit/lint/linter.h"
 #include "mxkit/model/qualified_name.h"
 #include "mxkit/resolve/loader.h"
 #include "mxkit/semantics/connections.h"
@@ -547,6 +548,35 @@ TEST_CASE("flatten --flatten-graphs: a nodegraph nested in a functional graph go
     REQUIRE(flat.document);
     CHECK(evaluate(*flat.document, "scaled_out")[0][0] == doctest::Approx(1.125f));
     CHECK(evaluate(*flat.document, "outer/out", {0.25f, 0.75f})[0][0] == doctest::Approx(1.125f));
+}
+
+// vector_math.mtlx's "0.5.0": no number (mxlint's spec/invalid-value), but MaterialX's reader takes each
+// component's leading number, so its tools evaluate it as 0.5; mxkit's evaluator reads it alike, and warns.
+TEST_CASE("compiler: a component with trailing characters is read as MaterialX reads it, with a warning") {
+    Document doc = parse(R"(
+  <constant name="c" type="vector2"><input name="value" type="vector2" value="0.5.0, 2" /></constant>
+  <constant name="none" type="float"><input name="value" type="float" value="x0.5" /></constant>
+)");
+    CHECK(evaluate(doc, "c") == std::vector<std::vector<float>>{{0.5f, 2.0f}});
+    eval::LibraryLookup lookup(doc, libraries());
+    eval::CompileResult c = eval::compile(doc, "c", "", lookup);
+    REQUIRE_FALSE(c.diagnostics.empty());
+    CHECK(c.diagnostics.front().severity == Severity::Warning);
+    CHECK(c.diagnostics.front().message.find("read as '0.5, 2'") != std::string::npos);
+    // No leading number at all: an error, as before.
+    eval::CompileResult none = eval::compile(doc, "none", "", lookup);
+    CHECK_FALSE(none.program);
+    lint::LintOptions options;
+    options.useConfig = false;
+    lint::Linter linter(options);
+    bool reported = false;
+    for (const lint::Finding& f : linter.lintText("value.mtlx", R"(<?xml version="1.0"?>
+<materialx version="1.39">
+  <constant name="c" type="vector2"><input name="value" type="vector2" value="0.5.0, 2" /></constant>
+</materialx>
+)").findings)
+        reported = reported || f.diagnostic.code == "spec/invalid-value";
+    CHECK(reported);
 }
 
 TEST_CASE("materialShaders: through nodename and nodegraph outputs, each shader once") {

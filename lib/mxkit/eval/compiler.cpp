@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdint>
 #include <deque>
 #include <exception>
@@ -134,6 +135,29 @@ void appendComponents(const Value& value, std::vector<float>& out) {
     out.insert(out.end(), value.floats.begin(), value.floats.end());
     for (int i : value.integers) out.push_back(static_cast<float>(i));
     for (const Value& member : value.members) appendComponents(member, out);
+}
+
+// A float, vector, colour or matrix value as MaterialX's reader takes it when a component is no number:
+// fromValueString<float> reads each component with a stream, which stops at the first character that cannot
+// continue the number and checks nothing after it ("0.5.0" is 0.5). Null when a component has no leading
+// number at all, or when the value is of another type.
+std::optional<std::string> asMaterialXReads(std::string_view type, std::string_view text) {
+    const bool floats = type == "float" || type.rfind("vector", 0) == 0 || type.rfind("color", 0) == 0 ||
+                        type.rfind("matrix", 0) == 0;
+    if (!floats) return std::nullopt;
+    std::string read;
+    for (std::size_t from = 0; from <= text.size();) {
+        std::size_t comma = text.find(',', from);
+        std::string_view token = text.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
+        while (!token.empty() && (token.front() == ' ' || token.front() == '\t')) token.remove_prefix(1);
+        float value = 0.0f;
+        auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value, std::chars_format::general);
+        if (ec != std::errc() || end == token.data()) return std::nullopt;
+        read += (read.empty() ? "" : ", ") + std::string(token.substr(0, static_cast<std::size_t>(end - token.data())));
+        if (comma == std::string_view::npos) break;
+        from = comma + 1;
+    }
+    return read;
 }
 
 // An inline implementation whose sourcecode reads a member of an input ("{{in}}.st_0.ss"), or passes the
@@ -431,6 +455,18 @@ std::optional<Binding> Compiler::valueBinding(const std::string& type, const Ele
         return std::nullopt;
     }
     ValueResult parsed = parseValue(type, text, types_);
+    if (!parsed)
+        if (std::optional<std::string> read = asMaterialXReads(type, text)) {
+            // mxlint reports the defect (spec/invalid-value); the value means what it means to MaterialX.
+            if (ValueResult lenient = parseValue(type, *read, types_)) {
+                result_.diagnostics.push_back(Diagnostic{
+                    Severity::Warning, "eval/value",
+                    "bad " + type + " value '" + std::string(text) + "': read as '" + *read +
+                        "', as MaterialX's reader takes each component's leading number",
+                    holder.location, {}});
+                parsed = std::move(lenient);
+            }
+        }
     if (!parsed) {
         error("bad " + type + " value '" + std::string(text) + "': " + (parsed.error ? parsed.error->message : ""),
               holder.location, "eval/value");
