@@ -1,5 +1,6 @@
-// Agreement of the tools over MaterialX's own documents (every .mtlx below resources/Materials), with the
-// embedded libraries and the corpus's materialx/ folder as search path (the folder MaterialX's own test
+// Agreement of the tools over MaterialX's own documents (every .mtlx below resources/Materials, and the
+// project's own of shapes those lack, in tests/data/agreement), with the embedded libraries and the corpus's
+// materialx/ folder as search path (the folder MaterialX's own test
 // runners resolve "resources/Images/..." against):
 //
 //  * lint clean => eval compiles: a document mxlint finds no xml/ or spec/ error in compiles every material
@@ -63,12 +64,25 @@ struct ExpectedFailure {
     const char* reason;
 };
 
+// What MaterialX 1.39.6 does with each, from its validator and GLSL texture baker (TextureBakerGlsl, run on
+// every listed document and on probes wiring a listed output to a shader input through an <output>).
 const char* const kLama =
     "the material's shader takes a closure (BSDF/EDF) from Lama nodes: closures are not data, so there is no image to "
-    "bake; MaterialX's baker cannot either (it copies such an input unbaked, naming a node its baked document lacks)";
+    "bake. MaterialX's baker cannot either: it bakes no image and keeps <input type=\"BSDF\" nodename=\"LamaConductor\"> "
+    "without the node, a baked document its own validator rejects (\"Invalid port connection\")";
 const char* const kClipped =
     "an 8-bit PNG (mxbake's default) holds 0..1: a negative value (a displacement, an emission below 0) is "
-    "refused (bake/range) where MaterialX's 8-bit bakes clip it";
+    "refused (bake/range), and bakes to EXR. MaterialX's baker cannot either: it bakes nothing of this material "
+    "(a displacement shader, or an input wired by nodename= to a node without <output>, is not baked), and wired "
+    "through an <output> its 8-bit image clips the value silently";
+const char* const kNoInteger =
+    "a varying integer cannot be stored in an image. MaterialX's baker cannot either: it captures colour images only, "
+    "and folds an integer or boolean input to value=\"\" (it has no value string for them), which its own validator "
+    "rejects (\"Invalid value\")";
+const char* const kFlakeId =
+    "a varying integer cannot be stored in an image. MaterialX's baker cannot either: the ids clip to 1 in its 8-bit "
+    "capture and fold to value=\"\" (\"Invalid value\"); it fails on this document's own material (\"Given output "
+    "'flakenormal' has no interface valid for shader generation\"), which mxkit bakes";
 
 const std::vector<ExpectedFailure>& expectedFailures() {
     static const std::vector<ExpectedFailure> list{
@@ -85,21 +99,15 @@ const std::vector<ExpectedFailure>& expectedFailures() {
         {"TestSuite/pbrlib/surfaceshader/lama/lama_sss.mtlx", "*", kCompiles | kBakes, kLama},
         {"TestSuite/pbrlib/surfaceshader/lama/lama_translucent.mtlx", "*", kCompiles | kBakes, kLama},
 
-        {"TestSuite/stdlib/math/vector_math.mtlx", "determinant_matrix44/out", kBakes,
-         "the document's '0.5.0' is no number (a real defect; mxlint reports it)"},
-
-        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
+        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_integer", kBakes, kNoInteger},
+        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes, kNoInteger},
         {"TestSuite/stdlib/upgrade/syntax_1_36.mtlx", "srfidval1", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d.id", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d.id", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d.id", kBakes,
-         "a varying integer cannot be stored in an image (MaterialX's baker captures colour images too)"},
-        {"TestSuite/stdlib/geometric/geompropvalue.mtlx", "geompropvalue_boolean", kBakes,
-         "a varying boolean cannot be stored in an image (MaterialX's baker captures colour images too)"},
+         "a varying integer cannot be stored in an image. MaterialX cannot bake it either: its own 1.36 upgrade "
+         "writes geomprop as an attribute of <geompropvalue>, which its GLSL generator rejects (\"No 'geomprop' "
+         "parameter found on geompropvalue node 'srfidval1'\")"},
+        {"TestSuite/pbrlib/surfaceshader/flake_surfaceshader.mtlx", "flake3d.id", kBakes, kFlakeId},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake2d.id", kBakes, kFlakeId},
+        {"TestSuite/stdlib/procedural/flake.mtlx", "flake3d.id", kBakes, kFlakeId},
 
         {"TestSuite/pbrlib/displacement/displaced_material.mtlx", "*", kRoundTrips, kClipped},
         {"TestSuite/stdlib/definition/definition_with_enum_interface.mtlx", "Mtl", kRoundTrips, kClipped},
@@ -570,6 +578,16 @@ void checkRoundTrip(const DocumentSweep& d, Tally& t) {
     }
 }
 
+// The project's own documents for the sweep: shapes MaterialX's test suite has no document of (a nodegraph
+// nested in another), each found to disagree between the tools once.
+std::vector<fs::path> ownDocuments() {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(MXKIT_SOURCE_DIR) / "tests" / "data" / "agreement"))
+        if (entry.is_regular_file() && entry.path().extension() == ".mtlx") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
 struct Sweep {
     std::size_t documents = 0;
     Tally compiles, flattens, bakes, roundTrips;
@@ -581,11 +599,15 @@ const Sweep& sweep() {
     static const Sweep s = [] {
         auto start = std::chrono::steady_clock::now();
         Sweep out;
-        for (const fs::path& file : corpusDocuments("materialx/resources/Materials")) {
+        // MaterialX's documents, then the project's own of shapes they lack (tests/data/agreement).
+        std::vector<fs::path> files = corpusDocuments("materialx/resources/Materials");
+        for (const fs::path& file : ownDocuments()) files.push_back(file);
+        for (const fs::path& file : files) {
             ++out.documents;
             DocumentSweep d;
             d.file = file;
             d.name = file.lexically_relative(setup().materials).generic_string();
+            if (d.name.rfind("..", 0) == 0) d.name = file.lexically_relative(MXKIT_SOURCE_DIR).generic_string();
             d.lintClean = lintErrors(file).empty();
             LoadResult loaded = loadDocument(file, setup().searchPath);
             if (!loaded.document || hasErrors(loaded.diagnostics)) {
