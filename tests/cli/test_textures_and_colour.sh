@@ -40,6 +40,50 @@ expect_rc 0
 near_half='0\.(4[5-9][0-9]*|5|5[0-4][0-9]*)'
 expect_out "^$near_half, $near_half, $near_half\$"
 
+# UDIM tiles read at a transformed coordinate: the point's uv picks the tile (the MaterialX specification's
+# <UDIM> token), so uv * 4 at (1.5, 0.5) reads tile 1002, not 1027. The tiles are uniform colours baked by
+# mxbake itself.
+for tile in 1001:0.25,0.5,0.75 1002:0.125,0.375,0.625; do
+  cat >"$CASE/flat.mtlx" <<XML
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodegraph name="NG_flat">
+    <constant name="c" type="color3"><input name="value" type="color3" value="${tile#*:}" /></constant>
+    <output name="out" type="color3" nodename="c" />
+  </nodegraph>
+</materialx>
+XML
+  run "tile ${tile%%:*} bakes" mxbake "$CASE/flat.mtlx" NG_flat/out -o "$CASE/flat.${tile%%:*}.exr" --size 4x4 --depth float
+  expect_rc 0
+done
+cat >"$CASE/udim.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodegraph name="NG_udim">
+    <texcoord name="uv" type="vector2" />
+    <multiply name="uv4" type="vector2">
+      <input name="in1" type="vector2" nodename="uv" />
+      <input name="in2" type="float" value="4" />
+    </multiply>
+    <image name="tex" type="color3">
+      <input name="file" type="filename" value="flat.&lt;UDIM&gt;.exr" />
+      <input name="texcoord" type="vector2" nodename="uv4" />
+      <input name="default" type="color3" value="1, 0, 1" />
+    </image>
+    <output name="out" type="color3" nodename="tex" />
+  </nodegraph>
+</materialx>
+XML
+run "uv * 4 at a point of tile 1001 reads tile 1001" mxeval "$CASE/udim.mtlx" NG_udim/out --uv 0.5,0.5
+expect_rc 0
+expect_out '^0\.25, 0\.5, 0\.75$'
+run "uv * 4 at a point of tile 1002 reads tile 1002" mxeval "$CASE/udim.mtlx" NG_udim/out --uv 1.5,0.5
+expect_rc 0
+expect_out '^0\.125, 0\.375, 0\.625$'
+run "a point in tile 1003, which has no file, gets the default" mxeval "$CASE/udim.mtlx" NG_udim/out --uv 2.5,0.5
+expect_rc 0
+expect_out '^1, 0, 1$'
+
 # A colour space of a config the test writes: "doubled" holds half of the reference "lin".
 cat >"$CASE/config.ocio" <<'YAML'
 ocio_profile_version: 1

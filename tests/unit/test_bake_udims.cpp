@@ -1,8 +1,9 @@
-// UDIM tiles: numbering, --udims lists, the document's udimset, tiles found on disk, and the uv range a
-// tile's image covers.
+// UDIM tiles: numbering, --udims lists, the document's udimset, tiles found on disk, the uv range a
+// tile's image covers, and what a tile's image of a <UDIM> texture reads.
 #include "bake_harness.h"
 
 #include "mxkit/bake/udims.h"
+#include "mxkit/eval/colorspace.h"
 
 using namespace mxkit;
 using namespace mxkit::bake;
@@ -118,4 +119,49 @@ TEST_CASE("udims: a shard bakes every N-th image tile") {
     CHECK(scratch.files(scratch.root) == std::vector<std::string>{"uv.1001.exr", "uv.1002.exr", "uv.1003.exr"});
     options.shardIndex = 2;
     CHECK(bake::bake(doc, standardLibraries(), options).status == BakeResult::Status::Usage);
+}
+
+TEST_CASE("udims: the tiled_checker example bakes each tile's own checker, four times over") {
+    // examples/packages/sources/tiled_checker.mtlx looks its <UDIM> checker up at uv * 4: the point's uv picks
+    // the tile, so a 64x64 bake of tile T shows checker.T.png (16x16) four times, one texel per pixel.
+    const fs::path source = fs::path(MXKIT_TEST_DATA).parent_path().parent_path() / "examples/packages/sources";
+    ReadResult read = readDocumentFromFile(source / "tiled_checker.mtlx");
+    REQUIRE(read.document);
+    Scratch scratch;
+    BakeOptions options;
+    options.element = "NG_tiled_checker/base_color";
+    options.output = scratch.root / "checker.<UDIM>.exr";
+    options.width = 64;
+    options.height = 64;
+    options.depth = BitDepth::Float;
+    options.udims = std::vector<int>{1001, 1002};
+    options.threads = 1;
+    BakeResult r = bake::bake(*read.document, standardLibraries(), options);
+    REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
+    // The texture is srgb_texture; the bake holds the working space's (linear Rec.709) values.
+    const eval::ColorTransformResult decode = eval::colorTransform("srgb_texture", "lin_rec709");
+    REQUIRE(decode);
+    for (const char* tile : {"1001", "1002"}) {
+        CAPTURE(tile);
+        const Image texture = readImage(source / "textures" / ("checker." + std::string(tile) + ".png"));
+        const Image baked = readImage(scratch.root / ("checker." + std::string(tile) + ".exr"));
+        REQUIRE(texture.width == 16);
+        REQUIRE(baked.width == 64);
+        // The texels inside a 4x4 check, where the filter footprint stays within one colour.
+        int compared = 0;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                if (x % 4 == 0 || x % 4 == 3 || y % 4 == 0 || y % 4 == 3) continue;
+                float expected[3];
+                for (int c = 0; c < 3; ++c) expected[c] = texture.at(x % 16, y % 16, c);
+                eval::applyColorTransform(*decode.transform, expected, expected, 3, 1, 1);
+                for (int c = 0; c < 3; ++c) {
+                    CAPTURE(x);
+                    CAPTURE(y);
+                    REQUIRE(baked.at(x, y, c) == doctest::Approx(expected[c]).epsilon(0.002));
+                }
+                ++compared;
+            }
+        CHECK(compared == 64 * 64 / 4);
+    }
 }

@@ -81,8 +81,20 @@ struct ImageCall {
     int components = 3;
 };
 
-// Runs mx_image at the given texcoords, one per lane.
-kernel_test::Result image(const ImageCall& c, std::vector<std::vector<float>> uvs) {
+// A batch whose points have the geometric uvs `points` (texcoord set 0), one per lane.
+struct PointsBatch {
+    std::vector<float> texcoord = std::vector<float>(2 * mxkit::eval::kBatchSize, 0.0f);
+    mxkit::eval::GeometryBatch batch;
+    explicit PointsBatch(const std::vector<std::vector<float>>& points) {
+        for (std::size_t i = 0; i < points.size(); ++i)
+            for (std::size_t c = 0; c < 2; ++c) texcoord[c * mxkit::eval::kBatchSize + i] = points[i][c];
+        batch.texcoord = texcoord.data();
+    }
+};
+
+// Runs mx_image at the given texcoords, one per lane, in `geometry` (null: a batch without geometric uv).
+kernel_test::Result imageIn(const ImageCall& c, std::vector<std::vector<float>> uvs,
+                            const mxkit::eval::GeometryBatch* geometry) {
     std::vector<Input> inputs = {Input::string(c.file), Input::string(c.layer), Input({c.fallback}), Input(uvs),
                                  Input::string(c.uaddress), Input::string(c.vaddress), Input::string(c.filter),
                                  Input::string(""), Input({0.0f}), Input::string("constant")};
@@ -91,7 +103,15 @@ kernel_test::Result image(const ImageCall& c, std::vector<std::vector<float>> uv
         named("texcoord", "vector2"), named("uaddressmode", "string", c.uaddress), named("vaddressmode", "string", c.vaddress),
         named("filtertype", "string", c.filter), named("framerange", "string"), named("frameoffset", "integer"),
         named("frameendaction", "string", "constant")};
-    return run("mx_image", inputs, {c.components}, static_cast<int>(uvs.size()), nullptr, prep, {c.type}, c.working);
+    return run("mx_image", inputs, {c.components}, static_cast<int>(uvs.size()), geometry, prep, {c.type}, c.working);
+}
+
+// mx_image at the given texcoords, at points whose geometric uv is `points` (by default the texcoords
+// themselves: an image reading <texcoord> unchanged).
+kernel_test::Result image(const ImageCall& c, std::vector<std::vector<float>> uvs,
+                          std::vector<std::vector<float>> points = {}) {
+    const PointsBatch geometry(points.empty() ? uvs : points);
+    return imageIn(c, std::move(uvs), &geometry.batch);
 }
 
 // Runs mx_image as a bake runs it: every lane's texcoord also one texel further in u and in v (the ports the
@@ -264,6 +284,37 @@ TEST_CASE("image: UDIM tiles picked per lane from the integer parts of uv") {
     checkNear(r.lane(5), {9, 9, 9});              // u < 0: no UDIM tile
 }
 
+TEST_CASE("image: the point's uv picks the UDIM tile, the lookup coordinate the texel within it") {
+    TempFolder dir;
+    // Two tiles of 2x1 texels: 1001 dark left, light right; 1002 red left, green right.
+    writeImage(dir.file("tile.1001.exr"), 2, 1, {"R", "G", "B"}, {0.1f, 0.1f, 0.1f, 0.9f, 0.9f, 0.9f});
+    writeImage(dir.file("tile.1002.exr"), 2, 1, {"R", "G", "B"}, {1, 0, 0, 0, 1, 0});
+    ImageCall c;
+    c.file = dir.file("tile.<UDIM>.exr");
+    c.fallback = {9.0f, 9.0f, 9.0f};
+    c.filter = "closest";
+    // uv * 4 as the lookup: point (0.1, 0.5) looks up (0.4, 2): tile 1001 (not 1001 + 0 + 20), left texel;
+    // point (1.15, 0.5) looks up (4.6, 2), which is (3.6, 2) from tile 1002's corner, periodic: right texel;
+    // point (1.6, 0.2) looks up (6.4, 0.8): tile 1002 at (5.4, 0.8), left texel (not tile 1007).
+    const std::vector<std::vector<float>> points = {{0.1f, 0.5f}, {1.15f, 0.5f}, {1.6f, 0.2f}, {2.5f, 0.5f}};
+    std::vector<std::vector<float>> lookups;
+    for (const auto& p : points) lookups.push_back({4.0f * p[0], 4.0f * p[1]});
+    auto r = image(c, lookups, points);
+    CHECK(warnings(r) == 0);
+    checkNear(r.lane(0), {0.1f, 0.1f, 0.1f});
+    checkNear(r.lane(1), {0, 1, 0});
+    checkNear(r.lane(2), {1, 0, 0});
+    checkNear(r.lane(3), {9, 9, 9});  // the point is in 1003, which has no file, wherever it looks up
+
+    // A lookup far outside the point's tile, at a point in 1001: still 1001, by the address modes.
+    checkNear(image(c, {{-3.75f, 7.5f}}, {{0.5f, 0.5f}}).lane(0), {0.1f, 0.1f, 0.1f});
+    c.uaddress = "constant";
+    checkNear(image(c, {{-3.75f, 7.5f}}, {{0.5f, 0.5f}}).lane(0), {9, 9, 9});
+    // Without geometric uv the point is at (0, 0), as <texcoord> gives: tile 1001, right texel.
+    c.uaddress = "periodic";
+    checkNear(imageIn(c, {{5.75f, 0.5f}}, nullptr).lane(0), {0.9f, 0.9f, 0.9f});
+}
+
 TEST_CASE("image: <UVTILE> names are substituted per tile") {
     TempFolder dir;
     writeImage(dir.file("t_u2_v1.exr"), 1, 1, {"R", "G", "B"}, {0.5f, 0.5f, 0.5f});
@@ -426,6 +477,28 @@ TEST_CASE("hextiledimage: weights sum to one, so a uniform image stays uniform -
     auto m = run("mx_hextiledimage", in, {4}, 3, nullptr, prep, {"color4"});
     for (int l = 0; l < 3; ++l) checkNear(m.lane(l), {0.9f, 0.8f, 0.7f, 0.6f}, 1e-4f);
     CHECK(warnings(m) == 1);
+}
+
+TEST_CASE("hextiledimage: of a UDIM set, the point's uv picks the tile, whatever the tiling does to the lookup") {
+    TempFolder dir;
+    writeImage(dir.file("hex.1001.exr"), 1, 1, {"R", "G", "B"}, {0.25f, 0.5f, 0.75f});
+    writeImage(dir.file("hex.1002.exr"), 1, 1, {"R", "G", "B"}, {0.5f, 0.25f, 0.125f});
+    const std::string file = dir.file("hex.<UDIM>.exr");
+    // Tiling 4: the lookups of points in 1001 land in u up to 4, those in 1002 beyond it.
+    const std::vector<std::vector<float>> points = {{0.6f, 0.3f}, {1.4f, 0.7f}, {1.9f, 0.1f}};
+    auto in = hextileInputs(file, {9, 9, 9}, points);
+    in[3] = {4.0f, 4.0f};
+    in.push_back({0.5f});
+    in.push_back({0.2722287f, 0.6740818f, 0.0536895f});
+    auto prep = hextilePrep(file, "color3");
+    prep.push_back(named("falloffcontrast", "float"));
+    prep.push_back(named("lumacoeffs", "color3"));
+    const PointsBatch geometry(points);
+    auto r = run("mx_hextiledimage", in, {3}, 3, &geometry.batch, prep, {"color3"});
+    CHECK(warnings(r) == 0);
+    checkNear(r.lane(0), {0.25f, 0.5f, 0.75f}, 1e-4f);
+    checkNear(r.lane(1), {0.5f, 0.25f, 0.125f}, 1e-4f);
+    checkNear(r.lane(2), {0.5f, 0.25f, 0.125f}, 1e-4f);
 }
 
 TEST_CASE("hextiledimage: a varying image blends three rotated, scaled, offset samples into its range") {

@@ -30,6 +30,11 @@ TexcoordFootprint texcoordFootprint(const GeometryBatch* geometry, const InPort&
     return {shiftedU->at(0, lane) - u, shiftedU->at(1, lane) - v, shiftedV->at(0, lane) - u, shiftedV->at(1, lane) - v};
 }
 
+PointUv pointUv(const GeometryBatch* geometry, int lane) {
+    if (!geometry || !geometry->texcoord) return {};
+    return {geometry->texcoord[lane], geometry->texcoord[kBatchSize + lane]};
+}
+
 namespace {
 constexpr std::string_view kUsingTheDefault = "; using the default value";
 }  // namespace
@@ -204,8 +209,8 @@ Texture Texture::load(const std::string& filename, const TextureOptions& options
     return texture;
 }
 
-void Texture::sample(float u, float v, const TexcoordFootprint& footprint, const SamplerSettings& settings,
-                     const float* fallback, float* out) const {
+void Texture::sample(PointUv point, float u, float v, const TexcoordFootprint& footprint,
+                     const SamplerSettings& settings, const float* fallback, float* out) const {
     if (files_.empty() || !std::isfinite(u) || !std::isfinite(v)) {
         for (int k = 0; k < 4; ++k) out[k] = fallback[k];
         return;
@@ -214,8 +219,8 @@ void Texture::sample(float u, float v, const TexcoordFootprint& footprint, const
         sampleFile(*files_.front(), u, 1.0f - v, footprint, settings, transform_ ? &*transform_ : nullptr, fallback, out);
         return;
     }
-    const float fu = std::floor(u), fv = std::floor(v);
-    if (fu < 0.0f || fu > 9.0f || fv < 0.0f || fv > 9.0f) {
+    const float fu = std::floor(point.u), fv = std::floor(point.v);
+    if (!(fu >= 0.0f && fu <= 9.0f && fv >= 0.0f && fv <= 9.0f)) {  // also a point uv that is not a number
         for (int k = 0; k < 4; ++k) out[k] = fallback[k];
         return;
     }

@@ -50,6 +50,15 @@ struct TexcoordFootprint {
 TexcoordFootprint texcoordFootprint(const GeometryBatch* geometry, const InPort& texcoord, const InPort* shiftedU,
                                     const InPort* shiftedV, int lane);
 
+// The geometric uv of the point being shaded: texcoord set 0, what a <texcoord> node with index 0 reads
+// there; (0, 0) when the geometry has none, as <texcoord> then gives. It, not the coordinate an image is
+// looked up at, picks the tile of a UDIM set (MaterialX 1.39 specification, the <UDIM> filename token), so
+// that a lookup at a transformed coordinate (uv * 4, a rotation) still reads the tile the point lies in.
+struct PointUv {
+    float u = 0.0f, v = 0.0f;
+};
+PointUv pointUv(const GeometryBatch* geometry, int lane);
+
 // A texture file that cannot be read — not found, not a local file, tokens with no value, not an image,
 // truncated, no such layer, no tile of a UDIM set, an unreadable tile — is said by one diagnostic, whoever
 // finds out (the compiler locating the file, a kernel opening it): a warning at the input naming the file,
@@ -86,10 +95,12 @@ public:
     bool empty() const { return files_.empty(); }
 
     // Samples at texture coordinate (u, v), v = 0 at the bottom of the image (MaterialX's convention),
-    // over `footprint`, into out[0..3]. `fallback` (4 floats) is the value where there is no image, no
+    // over `footprint`, into out[0..3]. Of a UDIM set, the tile is the one `point` lies in (1001 +
+    // floor(u) + 10 floor(v) of the point's uv), and (u, v) is taken relative to that tile's corner
+    // before the address modes apply. `fallback` (4 floats) is the value where there is no image, no
     // tile, or (address mode constant) outside the image; it may be `out`'s storage only if the caller
     // does not need it after.
-    void sample(float u, float v, const TexcoordFootprint& footprint, const SamplerSettings& settings,
+    void sample(PointUv point, float u, float v, const TexcoordFootprint& footprint, const SamplerSettings& settings,
                 const float* fallback, float* out) const;
 
 private:

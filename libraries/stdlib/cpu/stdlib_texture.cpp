@@ -108,7 +108,7 @@ void mx_image(const KernelCall& call) {
         float d[4], rgba[4];
         laneDefault(fallback, i, d);
         const TexcoordFootprint fp = eval::texcoordFootprint(call.geometry, base ? *base : texcoord, du, dv, i);
-        state.texture.sample(texcoord.at(0, i), texcoord.at(1, i), fp, state.sampler, d, rgba);
+        state.texture.sample(eval::pointUv(call.geometry, i), texcoord.at(0, i), texcoord.at(1, i), fp, state.sampler, d, rgba);
         store(out, i, rgba);
     }
 }
@@ -166,7 +166,7 @@ void mx_latlongimage(const KernelCall& call) {
         }
         float d[4], rgba[4];
         laneDefault(fallback, i, d);
-        state.texture.sample(uv.u, uv.v, fp, state.sampler, d, rgba);
+        state.texture.sample(eval::pointUv(call.geometry, i), uv.u, uv.v, fp, state.sampler, d, rgba);
         store(out, i, rgba);
     }
 }
@@ -257,6 +257,7 @@ inline Hextile hextileCoord(V2 coord, float rotation, V2 rotationRange, float sc
 }
 
 struct HextileInputs {
+    eval::PointUv point;  // picks the tile of a UDIM set
     V2 coord;
     V2 ddx{0.0f, 0.0f}, ddy{0.0f, 0.0f};  // the coordinate's change to the neighbours in x and y (a bake)
     float rotation, scale, offset, falloff;
@@ -271,7 +272,7 @@ inline V3 v3(const InPort& p, int i) { return {p.at(0, i), p.at(1, i), p.at(2, i
 // shifted ports.
 inline HextileInputs hextileInputs(const KernelCall& call, int inputs, int i) {
     const V2 uv = v2(call.in(2), i), tiling = v2(call.in(3), i);
-    HextileInputs in{{uv.x * tiling.x, 1.0f - uv.y * tiling.y}, {0.0f, 0.0f}, {0.0f, 0.0f},
+    HextileInputs in{eval::pointUv(call.geometry, i), {uv.x * tiling.x, 1.0f - uv.y * tiling.y}, {0.0f, 0.0f}, {0.0f, 0.0f},
                      call.in(4).at(0, i), call.in(6).at(0, i), call.in(8).at(0, i), call.in(10).at(0, i),
                      v2(call.in(5), i), v2(call.in(7), i), v2(call.in(9), i)};
     const InPort* base = shiftedPort(call, inputs, 2);
@@ -295,7 +296,7 @@ inline void sampleTile(const TextureState& state, const HextileInputs& in, const
     const V2 dx{(in.ddx.x * cr - in.ddx.y * sr) / sc, (in.ddx.x * sr + in.ddx.y * cr) / sc};
     const V2 dy{(in.ddy.x * cr - in.ddy.y * sr) / sc, (in.ddy.x * sr + in.ddy.y * cr) / sc};
     const V2 st = h.coords[k];
-    state.texture.sample(st.x, 1.0f - st.y, TexcoordFootprint{dx.x, -dx.y, dy.x, -dy.y}, state.sampler, fallback, out);
+    state.texture.sample(in.point, st.x, 1.0f - st.y, TexcoordFootprint{dx.x, -dx.y, dy.x, -dy.y}, state.sampler, fallback, out);
 }
 
 std::shared_ptr<const void> prepareHextile(const PrepareContext& context) {
@@ -392,12 +393,14 @@ void mx_hextilednormalmap(const KernelCall& call) {
 }
 
 // Each kernel differentiates the input its texture coordinate comes from (texcoord, or latlongimage's
-// viewdir): in a bake, the lookup's footprint is the change of that coordinate one texel further.
+// viewdir): in a bake, the lookup's footprint is the change of that coordinate one texel further. Each
+// reads the geometry too: the point's uv picks the tile of a UDIM set, so a lookup at a constant
+// coordinate still varies from tile to tile and is never folded.
 const eval::KernelDefinition kKernels[] = {
-    {"mx_image", mx_image, prepareImage, false, 3},
-    {"mx_latlongimage", mx_latlongimage, prepareLatlong, false, 2},
-    {"mx_hextiledimage", mx_hextiledimage, prepareHextile, false, 2},
-    {"mx_hextilednormalmap", mx_hextilednormalmap, prepareHextile, false, 2},
+    {"mx_image", mx_image, prepareImage, true, 3},
+    {"mx_latlongimage", mx_latlongimage, prepareLatlong, true, 2},
+    {"mx_hextiledimage", mx_hextiledimage, prepareHextile, true, 2},
+    {"mx_hextilednormalmap", mx_hextilednormalmap, prepareHextile, true, 2},
 };
 const eval::KernelRegistration kRegistration(kKernels, sizeof(kKernels) / sizeof(kKernels[0]));
 
