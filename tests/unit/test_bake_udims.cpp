@@ -138,13 +138,14 @@ TEST_CASE("udims: the tiled_checker example bakes each tile's own checker, four 
     options.threads = 1;
     BakeResult r = bake::bake(*read.document, standardLibraries(), options);
     REQUIRE_MESSAGE(r.status == BakeResult::Status::Ok, messages(r));
-    // The texture is srgb_texture; the bake holds the working space's (linear Rec.709) values.
+    // The file is srgb_texture; the float bake holds the working space's (lin_rec709, the document naming
+    // none) values.
     const eval::ColorTransformResult decode = eval::colorTransform("srgb_texture", "lin_rec709");
     REQUIRE(decode);
-    for (const char* tile : {"1001", "1002"}) {
+    for (const std::string tile : {"1001", "1002"}) {
         CAPTURE(tile);
-        const Image texture = readImage(source / "textures" / ("checker." + std::string(tile) + ".png"));
-        const Image baked = readImage(scratch.root / ("checker." + std::string(tile) + ".exr"));
+        const Image texture = readImage(source / "textures" / ("checker." + tile + ".png"));
+        const Image baked = readImage(scratch.root / ("checker." + tile + ".exr"));
         REQUIRE(texture.width == 16);
         REQUIRE(baked.width == 64);
         // The texels inside a 4x4 check, where the filter footprint stays within one colour.
@@ -152,14 +153,12 @@ TEST_CASE("udims: the tiled_checker example bakes each tile's own checker, four 
         for (int y = 0; y < 64; ++y)
             for (int x = 0; x < 64; ++x) {
                 if (x % 4 == 0 || x % 4 == 3 || y % 4 == 0 || y % 4 == 3) continue;
+                CAPTURE(x);
+                CAPTURE(y);
                 float expected[3];
                 for (int c = 0; c < 3; ++c) expected[c] = texture.at(x % 16, y % 16, c);
                 eval::applyColorTransform(*decode.transform, expected, expected, 3, 1, 1);
-                for (int c = 0; c < 3; ++c) {
-                    CAPTURE(x);
-                    CAPTURE(y);
-                    REQUIRE(baked.at(x, y, c) == doctest::Approx(expected[c]).epsilon(0.002));
-                }
+                for (int c = 0; c < 3; ++c) REQUIRE(baked.at(x, y, c) == doctest::Approx(expected[c]).epsilon(0.002));
                 ++compared;
             }
         CHECK(compared == 64 * 64 / 4);
