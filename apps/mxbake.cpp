@@ -13,7 +13,6 @@
 #include "mxkit/bake/progress.h"
 #include "mxkit/bake/report.h"
 #include "mxkit/bake/udims.h"
-#include "mxkit/image/image_io.h"
 #include "mxkit/io/writer.h"
 #include "mxkit/resolve/loader.h"
 
@@ -160,9 +159,6 @@ int main(int argc, char** argv) {
     for (const Diagnostic& d : loaded.diagnostics)
         if (d.severity == Severity::Error || verbose) cli::printDiagnostic(stderr, d, color);
     if (!loaded.document || hasErrors(loaded.diagnostics)) return cli::kExitFindings;
-    // A bake writes images: the image plugin loads while the libraries are read and the bake is set up.
-    image::BackgroundLoad pluginLoad;
-    pluginLoad.start();
     LibraryOptions libraryOptions;
     libraryOptions.searchPath = searchPath;
     LibrarySet libraries = loadLibraries(rootOptions, libraryOptions);

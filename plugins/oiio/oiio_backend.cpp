@@ -165,12 +165,34 @@ public:
         if (!out_->write_scanlines(y, y + rows, 0, OIIO::TypeDesc::FLOAT, pixels)) return fail();
         return true;
     }
+    bool writeCodes(int y, int rows, const void* codes) override {
+        if (!out_) return false;
+        if (spec_.depth != PixelDepth::UInt8 && spec_.depth != PixelDepth::UInt16) {
+            error_ = "integer codes given for an image of half or float pixels";
+            return false;
+        }
+        if (!out_->write_scanlines(y, y + rows, 0, typeOf(spec_.depth), codes)) return fail();
+        return true;
+    }
     bool writeTile(int x, int y, const float* pixels) override {
         if (!out_) return false;
         const int t = spec_.tileSize;
         const std::size_t stride = static_cast<std::size_t>(spec_.channels) * sizeof(float);
         if (!out_->write_tile(x, y, 0, OIIO::TypeDesc::FLOAT, pixels, static_cast<OIIO::stride_t>(stride),
                               static_cast<OIIO::stride_t>(stride * static_cast<std::size_t>(t))))
+            return fail();
+        return true;
+    }
+    bool writeTileCodes(int x, int y, const void* codes) override {
+        if (!out_) return false;
+        if (spec_.depth != PixelDepth::UInt8 && spec_.depth != PixelDepth::UInt16) {
+            error_ = "integer codes given for an image of half or float pixels";
+            return false;
+        }
+        const OIIO::TypeDesc type = typeOf(spec_.depth);
+        const std::size_t stride = static_cast<std::size_t>(spec_.channels) * type.size();
+        if (!out_->write_tile(x, y, 0, type, codes, static_cast<OIIO::stride_t>(stride),
+                              static_cast<OIIO::stride_t>(stride * static_cast<std::size_t>(spec_.tileSize))))
             return fail();
         return true;
     }

@@ -10,7 +10,7 @@ current="cmake --install"
 cmake --install "$BUILD_DIR" --prefix "$prefix" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
 for f in bin/mxlint bin/mxflatten bin/mxeval bin/mxbake include/mxkit/mxkit.h include/mxkit/version.h \
-         lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so share/mxkit/libraries/stdlib/stdlib_defs.mtlx \
+         lib/cmake/mxkit/mxkitConfig.cmake lib/libmxkit_oiio.so lib/libmxkit_png.so share/mxkit/libraries/stdlib/stdlib_defs.mtlx \
          share/mxkit/libraries/naming_exceptions.txt share/mxkit/schemas/lint-report.schema.json \
          share/mxkit/docs/lint.md share/mxkit/docs/rules share/doc/mxkit/LICENSE \
          share/man/man1/mxlint.1 share/man/man1/mxflatten.1 share/man/man1/mxeval.1 share/man/man1/mxbake.1 share/man/man1/mxdiff.1 \
@@ -23,7 +23,7 @@ current="the kernels' sources stay out of share/"
 [ -z "$(find "$prefix/share/mxkit/libraries" -name '*.cpp' -o -name '*.h')" ] && ok || fail "kernel sources installed"
 
 # Stripped: no debug sections, no static symbol table (the dynamic one stays).
-for f in "$prefix"/bin/mx* "$prefix"/lib/libmxkit.so.*.* "$prefix"/lib/libmxkit_oiio.so; do
+for f in "$prefix"/bin/mx* "$prefix"/lib/libmxkit.so.*.* "$prefix"/lib/libmxkit_oiio.so "$prefix"/lib/libmxkit_png.so; do
   current="$(basename "$f") is stripped"
   sections=$(readelf -S -W "$f" 2>&1)
   echo "$sections" | grep -qE '\.debug_|\.symtab' && fail "$(echo "$sections" | grep -oE '\.debug_[a-z]+|\.symtab' | sort -u | tr '\n' ' ')" || ok

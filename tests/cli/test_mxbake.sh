@@ -378,4 +378,16 @@ expect_rc 0
 
 run "--library that is not a folder" mxbake "$STUDIO" --library "$WORK/nowhere" -o "$WORK/studio4"
 expect_rc 2
+
+# PNG files are written by libmxkit_png alone: a PNG bake of a procedural material never loads the
+# OpenImageIO plugin (here one that cannot be loaded); an EXR bake needs it, and says so.
+export MXKIT_IMAGE_PLUGIN="$WORK/no-such-plugin.so"
+run "a PNG bake without the OpenImageIO plugin" mxbake "$MAT/marble.mtlx" -o "$WORK/noplugin" --resolution 16
+expect_rc 0
+[ -s "$WORK/noplugin/M_marble_base_color.png" ] && ok || fail "no image written"
+run "an EXR bake needs the OpenImageIO plugin" mxbake "$MAT/marble.mtlx" NG_marble/base_color -o "$WORK/noplugin.exr" --resolution 16
+expect_rc 1
+expect_err "cannot load the image plugin"
+[ -e "$WORK/noplugin.exr" ] && fail "an EXR was written" || ok
+unset MXKIT_IMAGE_PLUGIN
 finish

@@ -440,10 +440,7 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         item.program = std::move(compiled.program);
     }
     if (result.status != BakeResult::Status::Ok) return result;
-    // Images will be written: the image plugin loads while the rest is set up and the first tiles render.
     image::BackgroundLoad pluginLoad;
-    for (const Item& item : items)
-        if (item.program && !item.folded) pluginLoad.start();
     for (Item& item : items)
         if (item.sharesWith) {
             item.folded = items[*item.sharesWith].folded;
@@ -464,6 +461,12 @@ BakeResult bake(const Document& document, const LibrarySet& libraries, const Bak
         return usage(fmt::format("--coverage-mask writes exact 8-bit single-channel images, which {} cannot hold ({}); bake to "
                                  "png or tif",
                                  extensionOf(format), format == ImageFormat::Exr ? "it stores half or float" : "it is lossy"));
+    // Images will be written: the image plugin, when they or the preview need it, loads while the rest is
+    // set up and the first tiles render.
+    for (const Item& item : items)
+        if (item.program && !item.folded &&
+            (image::writesThroughImagePlugin(std::string(extensionOf(format))) || !options.preview.empty()))
+            pluginLoad.start();
     if (!options.preview.empty()) {
         if (options.shardCount > 1)
             return usage("--preview shows the whole bake, but a shard writes only part of it; make the preview in an unsharded run");

@@ -110,7 +110,9 @@ struct ImageWriter::State {
     std::unique_ptr<image::ImageWriter> output;
     ImageSpecification spec;
     bool tiled = false;
-    std::vector<float> strip;  // scanline formats: one row of tiles
+    // Scanline formats: one row of tiles, as integer codes (bytes) for integer depths, else as floats.
+    std::vector<float> strip;
+    std::vector<std::uint8_t> stripCodes;
     int stripRow = -1;
     bool outOfRange = false;
     std::filesystem::path file;
@@ -177,6 +179,10 @@ bool ImageWriter::openOutput(State& s, std::string& error) {
     return s.output != nullptr;
 }
 
+namespace {
+double levelsOf(BitDepth depth) { return depth == BitDepth::Uint8 ? 256.0 : 65536.0; }
+}  // namespace
+
 void ImageWriter::encode(Tile& tile) const {
     const State& s = *state_;
     const int ts = s.spec.tileSize, ch = s.spec.channels;
@@ -194,6 +200,13 @@ void ImageWriter::encode(Tile& tile) const {
     if (s.spec.encodeNormal)
         for (std::size_t t = 0; t < texels.size(); t += static_cast<std::size_t>(ch))
             for (int c = 0; c < std::min(ch, 3); ++c) texels[t + c] = 0.5f * texels[t + c] + 0.5f;
+    // The file's integer codes, made here rather than by the thread writing the file; none for a tile
+    // holding a value they cannot store (writeEncoded then says which).
+    tile.codes.clear();
+    if (isIntegerDepth(s.spec.depth) && !unrepresentable(tile, texels, ts, levelsOf(s.spec.depth))) {
+        tile.codes.resize(texels.size() * static_cast<std::size_t>(bytesPerChannel(s.spec.depth)));
+        image::quantize(texels.data(), texels.size(), pixelDepth(s.spec.depth), tile.codes.data());
+    }
 }
 
 bool ImageWriter::write(const Tile& tile, std::string& error) {
@@ -205,16 +218,18 @@ bool ImageWriter::write(const Tile& tile, std::string& error) {
 bool ImageWriter::writeEncoded(const Tile& tile, std::string& error) {
     State& s = *state_;
     const int ts = s.spec.tileSize, ch = s.spec.channels;
+    const bool integer = isIntegerDepth(s.spec.depth);
+    const std::size_t valueBytes = static_cast<std::size_t>(bytesPerChannel(s.spec.depth));
     if (!s.started) {
         s.tiled = image::supportsTiles(s.out.format);
         if (s.tiled) s.out.tileSize = ts;
+        else if (integer) s.stripCodes.assign(static_cast<std::size_t>(s.spec.width) * ts * ch * valueBytes, 0);
         else s.strip.assign(static_cast<std::size_t>(s.spec.width) * ts * ch, 0.0f);
         s.started = true;
     }
     const std::vector<float>& texels = tile.texels;
-    if (isIntegerDepth(s.spec.depth)) {
-        const double levels = s.spec.depth == BitDepth::Uint8 ? 256.0 : 65536.0;
-        if (auto at = unrepresentable(tile, texels, ts, levels)) {
+    if (integer && tile.codes.empty()) {
+        if (auto at = unrepresentable(tile, texels, ts, levelsOf(s.spec.depth))) {
             const float v = texels[(static_cast<std::size_t>((*at)[1] - tile.y) * ts + ((*at)[0] - tile.x)) * ch + (*at)[2]];
             error = fmt::format("texel ({}, {}) channel {} is {}{}, which {}-bit pixels cannot hold (they store [0, 1]); "
                                 "bake to --depth half or float (exr, tif), or remap the value in the graph",
@@ -223,10 +238,13 @@ bool ImageWriter::writeEncoded(const Tile& tile, std::string& error) {
             s.outOfRange = true;
             return false;
         }
+        error = "a tile reached the image writer without its encoding (ImageWriter::encode)";
+        return false;
     }
     if (!openOutput(s, error)) return false;
     if (s.tiled) {
-        if (!s.output->writeTile(tile.x, tile.y, texels.data())) {
+        if (!(integer ? s.output->writeTileCodes(tile.x, tile.y, tile.codes.data())
+                      : s.output->writeTile(tile.x, tile.y, texels.data()))) {
             error = "cannot write a tile: " + s.output->error();
             return false;
         }
@@ -235,13 +253,19 @@ bool ImageWriter::writeEncoded(const Tile& tile, std::string& error) {
     const int row = tile.y / ts;
     if (row != s.stripRow) {
         std::fill(s.strip.begin(), s.strip.end(), 0.0f);
+        std::fill(s.stripCodes.begin(), s.stripCodes.end(), std::uint8_t(0));
         s.stripRow = row;
     }
+    // One row of the tile at a time into the strip, as bytes of either kind.
+    const auto* from = integer ? tile.codes.data() : reinterpret_cast<const std::uint8_t*>(texels.data());
+    auto* to = integer ? s.stripCodes.data() : reinterpret_cast<std::uint8_t*>(s.strip.data());
+    const std::size_t texelBytes = static_cast<std::size_t>(ch) * (integer ? valueBytes : sizeof(float));
     for (int y = 0; y < tile.height; ++y)
-        std::copy_n(&texels[static_cast<std::size_t>(y) * ts * ch], static_cast<std::size_t>(tile.width) * ch,
-                    &s.strip[(static_cast<std::size_t>(y) * s.spec.width + tile.x) * ch]);
+        std::copy_n(from + static_cast<std::size_t>(y) * ts * texelBytes, static_cast<std::size_t>(tile.width) * texelBytes,
+                    to + (static_cast<std::size_t>(y) * s.spec.width + tile.x) * texelBytes);
     if (tile.x + tile.width >= s.spec.width) {
-        if (!s.output->writeRows(tile.y, tile.height, s.strip.data())) {
+        if (!(integer ? s.output->writeCodes(tile.y, tile.height, s.stripCodes.data())
+                      : s.output->writeRows(tile.y, tile.height, s.strip.data()))) {
             error = "cannot write scanlines: " + s.output->error();
             return false;
         }

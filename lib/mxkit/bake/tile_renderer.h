@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct Tile {
     int width = 0, height = 0;  // the part inside the image
     int components = 0;
     std::vector<float> texels;
+    // The texels as an integer-depth file's codes, laid out as `texels` (ImageWriter::encode makes them on
+    // the rendering thread): a byte each for 8 bits, a native-order uint16 (two bytes) for 16.
+    std::vector<std::uint8_t> codes;
 };
 
 // The surface a bake samples. Both are the plane z = 0 with normal +Z, tangent +X, bitangent +Y over the

@@ -2,6 +2,8 @@
 
 #include "mxkit/archive/file_tree.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -16,46 +18,60 @@
 namespace mxkit::image {
 namespace {
 
+template <class Table>
 struct Loaded {
-    const Backend* backend = nullptr;
+    const Table* backend = nullptr;
     std::string error;
 };
 
-// The plugin lives beside libmxkit (the build tree's lib/, or <prefix>/lib); MXKIT_IMAGE_PLUGIN overrides.
-std::filesystem::path pluginPath() {
-    if (const char* over = std::getenv("MXKIT_IMAGE_PLUGIN"); over && *over) return over;
+// The plugins live beside libmxkit (the build tree's lib/, or <prefix>/lib); `override` (an environment
+// variable) names another file.
+std::filesystem::path pluginPath(const char* file, const char* override) {
+    if (const char* over = std::getenv(override); over && *over) return over;
     Dl_info info{};
     if (dladdr(reinterpret_cast<void*>(&pluginPath), &info) && info.dli_fname)
-        return std::filesystem::path(info.dli_fname).parent_path() / "libmxkit_oiio.so";
-    return "libmxkit_oiio.so";
+        return std::filesystem::path(info.dli_fname).parent_path() / file;
+    return file;
+}
+
+// Opens the plugin and asks its entry point for its function table; the handle stays open for the life of
+// the process.
+template <class Table>
+void load(Loaded<Table>& result, const char* file, const char* override, const char* entryName, const char* what) {
+    std::filesystem::path path = pluginPath(file, override);
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* e = dlerror();
+        result.error = std::string("cannot load the ") + what + " '" + path.string() + "': " + (e ? e : "unknown error");
+        return;
+    }
+    using Entry = const Table* (*)();
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, entryName));
+    if (!entry) {
+        result.error = "'" + path.string() + "' is not mxkit's " + what + " (no " + entryName + ")";
+        return;
+    }
+    result.backend = entry();
 }
 
 // Never destroyed: a load in progress at exit (BackgroundLoad) still writes it.
-Loaded& loadState() {
-    static Loaded* state = new Loaded;
+Loaded<Backend>& loadState() {
+    static Loaded<Backend>* state = new Loaded<Backend>;
     return *state;
 }
 
-const Loaded& loaded() {
+const Loaded<Backend>& loaded() {
     static std::once_flag once;
-    Loaded& result = loadState();
-    std::call_once(once, [&result] {
-        std::filesystem::path path = pluginPath();
-        void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (!handle) {
-            const char* e = dlerror();
-            result.error = "cannot load the image plugin '" + path.string() + "': " + (e ? e : "unknown error");
-            return;
-        }
-        using Entry = const Backend* (*)();
-        auto entry = reinterpret_cast<Entry>(dlsym(handle, "mxkit_image_backend_v4"));
-        if (!entry) {
-            result.error = "'" + path.string() + "' is not mxkit's image plugin (no mxkit_image_backend_v4)";
-            return;
-        }
-        result.backend = entry();  // the handle stays open for the life of the process
-    });
+    Loaded<Backend>& result = loadState();
+    std::call_once(once, [&result] { load(result, "libmxkit_oiio.so", "MXKIT_IMAGE_PLUGIN", "mxkit_image_backend_v4", "image plugin"); });
     return result;
+}
+
+const Loaded<PngBackend>& loadedPng() {
+    static std::once_flag once;
+    static Loaded<PngBackend>* result = new Loaded<PngBackend>;
+    std::call_once(once, [] { load(*result, "libmxkit_png.so", "MXKIT_PNG_PLUGIN", "mxkit_png_backend_v1", "PNG plugin"); });
+    return *result;
 }
 
 std::thread*& backgroundLoader() {
@@ -154,13 +170,13 @@ void BackgroundLoad::start() {
 BackgroundLoad::~BackgroundLoad() { joinBackgroundLoader(); }
 
 bool available(std::string* why) {
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend && why) *why = l.error;
     return l.backend != nullptr;
 }
 
 ReadResult readImage(const std::filesystem::path& path, const std::string& layer) {
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend) return ReadResult{std::nullopt, l.error};
     std::string error;
     std::optional<std::filesystem::path> file = archiveImages().local(path, error);
@@ -185,14 +201,39 @@ std::string checkImageSize(std::int64_t width, std::int64_t height, std::int64_t
     return {};
 }
 
+namespace {
+// Whether a format name ("png") or a file name ("x.png") means PNG, which libmxkit_png writes.
+bool isPng(const std::string& formatOrFile) {
+    auto lower = [](std::string s) {
+        for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return s;
+    };
+    const std::string name = lower(formatOrFile);
+    return name == "png" || lower(std::filesystem::path(formatOrFile).extension().string()) == ".png";
+}
+}  // namespace
+
+void quantize(const float* values, std::size_t count, PixelDepth depth, void* codes) {
+    // Clamped first, so that the conversion to an integer is defined for any value (NaN gives 0), and
+    // written as plain loops that the compiler turns into vector code.
+    if (depth == PixelDepth::UInt16) {
+        auto* out = static_cast<std::uint16_t*>(codes);
+        for (std::size_t i = 0; i < count; ++i) {
+            const float v = std::min(std::max(0.0f, values[i] * 65535.0f + 0.5f), 65535.0f);
+            out[i] = static_cast<std::uint16_t>(static_cast<int>(v));
+        }
+    } else {
+        auto* out = static_cast<std::uint8_t*>(codes);
+        for (std::size_t i = 0; i < count; ++i) {
+            const float v = std::min(std::max(0.0f, values[i] * 255.0f + 0.5f), 255.0f);
+            out[i] = static_cast<std::uint8_t>(static_cast<int>(v));
+        }
+    }
+}
+
 std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, const WriteSpec& spec, std::string& error) {
     if (std::string tooLarge = checkImageSize(spec.width, spec.height, spec.channels); !tooLarge.empty()) {
         error = tooLarge;
-        return nullptr;
-    }
-    const Loaded& l = loaded();
-    if (!l.backend) {
-        error = l.error;
         return nullptr;
     }
     std::random_device rd;
@@ -201,11 +242,27 @@ std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, 
     std::filesystem::path temporary =
         dir / ("." + path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd()) +
                path.extension().string());
+    if (!writesThroughImagePlugin(spec.format.empty() ? path.string() : spec.format)) {
+        const auto& png = loadedPng();
+        if (!png.backend) {
+            error = png.error;
+            return nullptr;
+        }
+        return png.backend->openWriter(path, temporary, spec, error);
+    }
+    const auto& l = loaded();
+    if (!l.backend) {
+        error = l.error;
+        return nullptr;
+    }
     return l.backend->openWriter(path, temporary, spec, error);
 }
 
+bool writesThroughImagePlugin(const std::string& formatOrFile) { return !isPng(formatOrFile); }
+
 bool supportsTiles(const std::string& formatOrFile) {
-    const Loaded& l = loaded();
+    if (!writesThroughImagePlugin(formatOrFile)) return false;  // PNG stores scanlines
+    const auto& l = loaded();
     return l.backend && l.backend->supportsTiles(formatOrFile);
 }
 
@@ -214,7 +271,7 @@ bool supportsTiles(const std::string& formatOrFile) {
 namespace mxkit::image {
 
 TextureOpenResult openTexture(const std::filesystem::path& path, const std::string& layer) {
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend) return TextureOpenResult{nullptr, l.error};
     std::string error;
     std::optional<std::filesystem::path> file = archiveImages().local(path, error);
@@ -225,7 +282,7 @@ TextureOpenResult openTexture(const std::filesystem::path& path, const std::stri
 }
 
 ColorProcessorResult colorProcessor(const std::string& source, const std::string& target) {
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend)
         return ColorProcessorResult{nullptr, "no colour configuration for '" + source + "' to '" + target + "': " + l.error};
     return l.backend->colorProcessor(source, target);
@@ -234,7 +291,7 @@ ColorProcessorResult colorProcessor(const std::string& source, const std::string
 ConfigColorSpace findConfigColorSpace(const std::string& name) {
     const char* ocio = std::getenv("OCIO");
     if (!ocio || !*ocio) return {};
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend) return ConfigColorSpace{false, {}, l.error};
     return l.backend->findConfigColorSpace(name);
 }
@@ -244,13 +301,13 @@ ConfigColorSpace findConfigColorSpace(const std::string& name) {
 namespace mxkit::image {
 
 ReadResult readThumbnail(const std::filesystem::path& path, int maxSide) {
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend) return ReadResult{std::nullopt, l.error};
     return l.backend->thumbnail(path, maxSide);
 }
 
 SheetResult writeContactSheet(const ContactSheet& sheet, const std::filesystem::path& file) {
-    const Loaded& l = loaded();
+    const auto& l = loaded();
     if (!l.backend) return SheetResult{l.error, false};
     return l.backend->contactSheet(sheet, file);
 }

@@ -5,6 +5,12 @@
 // than links: Debian's OpenImageIO pulls in some 260 shared libraries (OpenCV, GDAL, FFmpeg, OpenVDB...)
 // and costs most of a second to start, which every mxlint or mxeval run would otherwise pay before doing
 // anything. Only the processes that really read or write an image load it.
+//
+// PNG files are written by a second plugin (libmxkit_png.so) that links libpng alone: OpenImageIO's
+// format readers and writers are all inside libOpenImageIO.so, so even a PNG written through it costs the
+// whole load (~0.2 s of CPU binding its libraries), as long as the whole render of a 1024x1024 material;
+// libpng (which OpenImageIO's own PNG writer calls) loads in well under a millisecond. A bake that writes
+// PNG and reads no texture never loads OpenImageIO.
 
 #include <cstdint>
 #include <filesystem>
@@ -79,25 +85,40 @@ struct WriteSpec {
     std::vector<std::pair<std::string, std::string>> attributes;  // metadata ("Software", "Compression")
 };
 
+// A value as an integer depth's code: v (max) rounded to the nearest integer, halves up, clamped to
+// [0, max], max = 255 for UInt8 and 65535 for UInt16 (what OpenImageIO's conversion from float gives).
+// Writes `count` codes (bytes, or native-order uint16) to `codes`; `depth` must be an integer depth.
+void quantize(const float* values, std::size_t count, PixelDepth depth, void* codes);
+
 // Writes an image piece by piece: scanline bands, or tiles for a tiled spec. The file appears under its
 // final name only when close() succeeds: it is written beside it under a temporary name and renamed.
 class ImageWriter {
 public:
     virtual ~ImageWriter() = default;
-    // Rows [y, y + rows) of the whole width, `channels` floats per pixel, top row first.
+    // Rows [y, y + rows) of the whole width, `channels` floats per pixel, top row first; an integer depth
+    // stores them as quantize() does.
     virtual bool writeRows(int y, int rows, const float* pixels) = 0;
+    // The same for an integer-depth spec, the values already its codes (quantize): bytes for UInt8,
+    // native-order uint16 for UInt16.
+    virtual bool writeCodes(int y, int rows, const void* codes) = 0;
     // One tile whose top-left texel is (x, y); pixels are tileSize x tileSize (clipped at the edges).
     virtual bool writeTile(int x, int y, const float* pixels) = 0;
+    // The same for an integer-depth spec, as codes (see writeCodes).
+    virtual bool writeTileCodes(int x, int y, const void* codes) = 0;
     // Finishes the file and renames it into place; false (and the temporary file removed) on failure.
     virtual bool close() = 0;
     virtual std::string error() const = 0;
 };
 
-// Opens a writer for `path` (format from its extension). Null, with `error` set, when it cannot.
+// Opens a writer for `path` (format from its extension). Null, with `error` set, when it cannot. PNG
+// (8 or 16 bits; the attributes "png:compressionLevel", "png:filter" and plain text keys such as
+// "Software") goes to libmxkit_png, every other format to OpenImageIO.
 std::unique_ptr<ImageWriter> openImageWriter(const std::filesystem::path& path, const WriteSpec& spec, std::string& error);
 
 // Whether a format ("openexr") or the format of a file name ("x.exr") can be written tile by tile.
 bool supportsTiles(const std::string& formatOrFile);
+// Whether writing it loads the OpenImageIO plugin: every format but PNG.
+bool writesThroughImagePlugin(const std::string& formatOrFile);
 
 // ---------------------------------------------------------------------------------------------------------
 // Filtered texture lookups through OpenImageIO's TextureSystem: one cache per process, shared by every
@@ -214,6 +235,13 @@ SheetResult writeContactSheet(const ContactSheet& sheet, const std::filesystem::
 bool available(std::string* why = nullptr);
 
 // ---------------------------------------------------------------------------------------------------------
+// The PNG plugin's side: what libmxkit_png.so exports (as mxkit_png_backend_v1, with C linkage).
+struct PngBackend {
+    std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
+                                               const std::filesystem::path& temporaryPath, const WriteSpec& spec,
+                                               std::string& error);
+};
+
 // The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v4, with C linkage).
 struct Backend {
     ReadResult (*read)(const std::filesystem::path& path, const std::string& layer);
