@@ -49,8 +49,14 @@ int main(int argc, char** argv) {
     fmt::print("{} {} ({} instructions), kernels on {}\n", file.filename().string(), element, compiled.program->instructions.size(),
                eval::simd::name(eval::simd::active()));
     const int repeat = std::getenv("REPEAT") ? std::max(1, std::atoi(std::getenv("REPEAT"))) : 3;
-    // The image plugin is loaded before the first figure, so that no bake pays for it.
-    image::supportsTiles("png");
+    // The PNG plugin (libpng) is loaded before the first figure, so that no bake pays for it; OpenImageIO's is
+    // not needed for PNG (lib/mxkit/image/image_io.h).
+    {
+        image::WriteSpec spec;
+        spec.width = spec.height = spec.channels = 1;
+        std::string error;
+        image::openImageWriter(scratch / "warm.png", spec, error);  // abandoned: leaves no file
+    }
     std::vector<int> sizes{1024, 2048};
     if (const char* only = std::getenv("MXKIT_BENCH_SIZES")) {
         sizes.clear();
