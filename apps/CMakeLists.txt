@@ -1,14 +1,17 @@
 # The command-line tools: each parses flags, calls the mxkit library and prints.
 add_library(mxkit_cli STATIC common/cli.cpp common/heap.cpp)
 target_include_directories(mxkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mxkit_cli PUBLIC mxkit::mxkit fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The tools call mxkit's internals, which libmxkit does not export: each has them linked in (mxkit_link_core),
+# and so does not load libmxkit at all. mxkit_cli takes only their headers and dependencies, so that the
+# objects are linked into the tools themselves and not into its archive.
+target_include_directories(mxkit_cli PUBLIC $<TARGET_PROPERTY:mxkit_core,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(mxkit_cli PUBLIC fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 set(MXKIT_TOOLS mxlint mxflatten mxeval mxbake mxdiff)
 foreach(tool ${MXKIT_TOOLS})
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE mxkit_cli)
-  # Installed tools find libmxkit in ../lib.
-  set_target_properties(${tool} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  mxkit_link_core(${tool})
   install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 

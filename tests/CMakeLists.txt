@@ -18,7 +18,9 @@ endif()
 # Unit tests: small, self-contained, no corpus.
 file(GLOB MXKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(mxkit_unit_tests ${MXKIT_UNIT_TESTS})
-target_link_libraries(mxkit_unit_tests PRIVATE mxkit::mxkit doctest::doctest nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
+# The tests call the internals: they have them linked in, as the tools do (lib/CMakeLists.txt).
+mxkit_link_core(mxkit_unit_tests)
+target_link_libraries(mxkit_unit_tests PRIVATE doctest::doctest nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 target_compile_definitions(mxkit_unit_tests PRIVATE MXKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # test_api_agreement.cpp runs the tools to compare them with the C++ API.
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_api_agreement.cpp APPEND PROPERTY
@@ -33,7 +35,8 @@ add_test(NAME "unit test names hold no ';'"
 # Corpus tests: one process walks the shared corpus; exit 77 (skipped) when it is absent.
 file(GLOB MXKIT_CORPUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*.cpp)
 add_executable(mxkit_corpus_tests ${MXKIT_CORPUS_TESTS})
-target_link_libraries(mxkit_corpus_tests PRIVATE mxkit::mxkit doctest::doctest)
+mxkit_link_core(mxkit_corpus_tests)
+target_link_libraries(mxkit_corpus_tests PRIVATE doctest::doctest)
 # Some corpus tests check the project's own libraries/ against the official ones.
 target_compile_definitions(mxkit_corpus_tests PRIVATE MXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME "corpus" COMMAND mxkit_corpus_tests)

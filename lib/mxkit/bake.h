@@ -56,7 +56,7 @@ struct Baking {
     std::vector<BakedImage> outputs;
     std::optional<std::filesystem::path> document;  // the baked document, for material bakes
 };
-Baking bakeFile(const std::filesystem::path& file, const std::filesystem::path& output, const BakeSettings& settings,
-                const Libraries& libraries);
+MXKIT_API Baking bakeFile(const std::filesystem::path& file, const std::filesystem::path& output,
+                          const BakeSettings& settings, const Libraries& libraries);
 
 }  // namespace mxkit

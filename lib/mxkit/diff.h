@@ -42,7 +42,7 @@ struct LibraryDiff {
     std::size_t evaluated = 0;          // nodedefs compared by evaluation
 };
 // `oldVersion` and `newVersion` are two .mtlx files, two library folders or two library packages.
-LibraryDiff diffLibraries(const std::filesystem::path& oldVersion, const std::filesystem::path& newVersion,
-                          const DiffSettings& settings = {});
+MXKIT_API LibraryDiff diffLibraries(const std::filesystem::path& oldVersion, const std::filesystem::path& newVersion,
+                                    const DiffSettings& settings = {});
 
 }  // namespace mxkit

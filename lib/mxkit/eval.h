@@ -34,7 +34,7 @@ struct EvalSettings {
 };
 // What `evaluate` refuses before reading anything (an override that is not NODE.INPUT=VALUE, a resolution
 // that is not positive, a transform that places nothing), as mxeval refuses it: the error (code "eval/settings"), or nothing.
-std::optional<Diagnostic> checkEvalSettings(const EvalSettings& settings);
+MXKIT_API std::optional<Diagnostic> checkEvalSettings(const EvalSettings& settings);
 
 struct OutputValue {
     std::string name;
@@ -49,7 +49,7 @@ struct Evaluation {
     std::size_t instructions = 0, registers = 0;  // the size of the compiled program
     bool constant = false;                        // the program reads no geometry
 };
-Evaluation evaluate(const std::filesystem::path& file, std::string_view element, const EvalSettings& settings,
-                    const Libraries& libraries);
+MXKIT_API Evaluation evaluate(const std::filesystem::path& file, std::string_view element, const EvalSettings& settings,
+                              const Libraries& libraries);
 
 }  // namespace mxkit

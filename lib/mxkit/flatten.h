@@ -23,7 +23,7 @@ struct Flattening {
     std::size_t graphsFlattened = 0, definitionsDropped = 0;
 };
 // Nothing is written unless everything succeeds.
-Flattening flattenFile(const std::filesystem::path& input, const std::filesystem::path& output,
-                       const FlattenSettings& settings, const Libraries& libraries);
+MXKIT_API Flattening flattenFile(const std::filesystem::path& input, const std::filesystem::path& output,
+                                 const FlattenSettings& settings, const Libraries& libraries);
 
 }  // namespace mxkit

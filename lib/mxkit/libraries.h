@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mxkit/export.h"
 #include "mxkit/model/diagnostic.h"
 
 namespace mxkit {
@@ -22,17 +23,17 @@ class LibrarySet;
 class SearchPath;
 
 // "0.1.0": the version of libmxkit the program runs with (not the one it was compiled against).
-std::string version();
+MXKIT_API std::string version();
 // "1.39": the MaterialX version mxkit reads and writes.
-std::string materialxVersion();
+MXKIT_API std::string materialxVersion();
 
 // The folder of the embedded standard libraries (stdlib, pbrlib, bxdf, ...) this process uses: an override
 // (setLibrariesFolder, else MXKIT_LIBRARIES), else share/mxkit/libraries beside libmxkit, else the source
 // tree's libraries/ for a libmxkit in a build tree. Nothing when none is there.
-std::optional<std::filesystem::path> librariesFolder();
+MXKIT_API std::optional<std::filesystem::path> librariesFolder();
 // Uses `folder` as the embedded libraries' folder from now on (nothing: back to the search). Call it before
 // loading Libraries.
-void setLibrariesFolder(std::optional<std::filesystem::path> folder);
+MXKIT_API void setLibrariesFolder(std::optional<std::filesystem::path> folder);
 
 // What to load: the embedded libraries unless `useDefaultLibraries` is false, then each of `folders` (a
 // studio's library roots, mxlint's --library), with `searchPaths` (--path) and MATERIALX_SEARCH_PATH for
@@ -49,21 +50,22 @@ struct LibrarySettings {
 // library file) are in diagnostics().
 class Libraries {
 public:
-    explicit Libraries(const LibrarySettings& settings = {});
+    MXKIT_API explicit Libraries(const LibrarySettings& settings = {});
     // Only the library folder `folder`, without the embedded ones.
-    static Libraries fromFolder(const std::filesystem::path& folder);
-    ~Libraries();
-    Libraries(Libraries&&) noexcept;
-    Libraries& operator=(Libraries&&) noexcept;
+    MXKIT_API static Libraries fromFolder(const std::filesystem::path& folder);
+    MXKIT_API ~Libraries();
+    MXKIT_API Libraries(Libraries&&) noexcept;
+    MXKIT_API Libraries& operator=(Libraries&&) noexcept;
 
-    const Diagnostics& diagnostics() const;
+    MXKIT_API const Diagnostics& diagnostics() const;
     // True when nothing at error level happened while loading.
-    bool ok() const;
+    MXKIT_API bool ok() const;
     // The library roots loaded, in order.
-    std::vector<std::filesystem::path> roots() const;
-    const LibrarySettings& settings() const;
+    MXKIT_API std::vector<std::filesystem::path> roots() const;
+    MXKIT_API const LibrarySettings& settings() const;
 
-    // The internal objects, for code built with mxkit's own headers (the tools).
+    // The internal objects, for code built with mxkit's own headers (the tools, which have the internals
+    // compiled in); not exported by libmxkit, whose installed headers do not declare their types.
     const LibrarySet& set() const;
     const SearchPath& searchPath() const;
 
@@ -88,10 +90,10 @@ struct NodeDefInfo {
     SourceLocation location;
 };
 // The nodedef named `name`, or nothing.
-std::optional<NodeDefInfo> findNodeDef(const Libraries& libraries, std::string_view name);
+MXKIT_API std::optional<NodeDefInfo> findNodeDef(const Libraries& libraries, std::string_view name);
 // The nodedef the node at `elementPath` ("n1", "graph1/n1") of `file` resolves to, as every mxkit tool
 // resolves it; nothing with the reason in `diagnostics` when it resolves to none.
-std::optional<NodeDefInfo> resolveNodeDef(const std::filesystem::path& file, std::string_view elementPath,
+MXKIT_API std::optional<NodeDefInfo> resolveNodeDef(const std::filesystem::path& file, std::string_view elementPath,
                                           const Libraries& libraries, Diagnostics& diagnostics);
 
 // A document read with its XIncludes expanded: what is in it at the top level, and every problem reading
@@ -109,7 +111,7 @@ struct DocumentInfo {
     std::vector<TopLevelElement> elements;
     std::vector<std::filesystem::path> files;  // every file read, the top one first
 };
-DocumentInfo readDocument(const std::filesystem::path& file, const Libraries& libraries);
+MXKIT_API DocumentInfo readDocument(const std::filesystem::path& file, const Libraries& libraries);
 
 // Where the point a call evaluates or bakes lies: the plane (u, v, 0), or MaterialX's bake quad
 // (2u - 1, 2v - 1, 0), whose position also moves twice as far per texel for derivative nodes (docs/mxbake.md,

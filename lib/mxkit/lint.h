@@ -31,14 +31,15 @@ struct LintReport {
     std::vector<LintFinding> findings;  // sorted by file, line, column, rule
     // Linting could not run (a bad configuration, the libraries missing): the reason; findings are empty.
     std::optional<Diagnostic> fatal;
-    std::size_t errors() const;
-    std::size_t warnings() const;
+    MXKIT_API std::size_t errors() const;
+    MXKIT_API std::size_t warnings() const;
 };
 // `paths` are files and folders, collected as mxlint collects them (docs/lint.md, "Paths, the project root and
 // what is linted": hidden, git-ignored and excluded entries skipped); package folders get their package check.
-LintReport lintFiles(const std::vector<std::filesystem::path>& paths, const LintSettings& settings = {});
+MXKIT_API LintReport lintFiles(const std::vector<std::filesystem::path>& paths, const LintSettings& settings = {});
 // Lints `text` as if it were the contents of `file` (which need not exist): relative references and the
 // configuration are looked up from the file's folder.
-LintReport lintString(std::string_view text, const std::filesystem::path& file, const LintSettings& settings = {});
+MXKIT_API LintReport lintString(std::string_view text, const std::filesystem::path& file,
+                               const LintSettings& settings = {});
 
 }  // namespace mxkit

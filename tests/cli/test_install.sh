@@ -37,7 +37,7 @@ size=$(du -sk "$prefix" | cut -f1)
 # exactly those, each compiling alone against the install; no internals.
 current="the installed headers are the public ones"
 (cd "$prefix/include" && find mxkit -name '*.h' | sort) >"$WORK/installed"
-printf '%s\n' mxkit/bake.h mxkit/diff.h mxkit/eval.h mxkit/flatten.h mxkit/libraries.h mxkit/lint.h \
+printf '%s\n' mxkit/bake.h mxkit/diff.h mxkit/eval.h mxkit/export.h mxkit/flatten.h mxkit/libraries.h mxkit/lint.h \
   mxkit/model/diagnostic.h mxkit/model/source_location.h mxkit/mxkit.h mxkit/version.h >"$WORK/expected"
 diff "$WORK/expected" "$WORK/installed" >"$WORK/stderr" && ok || fail "installed headers differ: $(tr '\n' ' ' <"$WORK/stderr")"
 current="no internals installed"
@@ -51,11 +51,33 @@ while read -r header; do
   expect_rc 0
 done <"$WORK/installed"
 
-# The installed tool runs from anywhere and uses the installed libraries, not the source tree.
+# The installed tool runs from anywhere and uses the installed libraries, not the source tree; found on
+# PATH too (argv[0] is then a bare name, which says nothing of where the tool is).
 current="installed mxlint"
 (cd "$WORK" && env -u MXKIT_LIBRARIES_DIR "$prefix/bin/mxlint" --print-search-path) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
 expect_rc 0
 expect_out "^$prefix/share/mxkit/libraries	library$"
+current="installed mxlint run from PATH"
+(cd "$WORK" && env -u MXKIT_LIBRARIES -u MXKIT_LIBRARIES_DIR PATH="$prefix/bin:$PATH" mxlint --print-search-path) \
+  >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+expect_rc 0
+expect_out "^$prefix/share/mxkit/libraries	library$"
+# The tools have mxkit's code compiled in (they call internals libmxkit does not export), and the image
+# plugin the few helpers it calls: neither loads libmxkit. The plugin is found beside the tools' folder.
+for f in "$prefix"/bin/mx* "$prefix"/lib/libmxkit_oiio.so; do
+  current="$(basename "$f") does not need libmxkit"
+  readelf -d "$f" >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+  expect_rc 0
+  expect_no_out "NEEDED.*libmxkit"
+done
+current="installed mxbake loads the image plugin"
+printf '%s\n' '<?xml version="1.0"?>' '<materialx version="1.39">' \
+  '  <constant name="c" type="color3"><input name="value" type="color3" value="0.5, 0.25, 1"/></constant>' \
+  '</materialx>' >"$WORK/constant.mtlx"
+(cd "$WORK" && env -u MXKIT_LIBRARIES -u MXKIT_LIBRARIES_DIR PATH="$prefix/bin:$PATH" \
+   mxbake constant.mtlx c -o "$WORK/constant.png" --resolution 4) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+expect_rc 0
+[ -s "$WORK/constant.png" ] && ok || fail "no constant.png written"
 "$prefix/bin/mxlint" --version >"$WORK/stdout" 2>&1; rc=$?
 expect_rc 0
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "mxkit/library/default_libraries.h"
+#include "mxkit/platform/code_location.h"
 #include "mxkit/mxkit.h"
 
 namespace fs = std::filesystem;
@@ -44,17 +45,33 @@ fs::path scratchFolder(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("the embedded libraries are found from libmxkit, not from the program") {
+// The tests have mxkit's code compiled in, as the tools do: it runs from the test program, not from a
+// libmxkit (a program linking libmxkit is cli: test_api_example's and cli: test_install's consumer).
+TEST_CASE("the embedded libraries are found from the file mxkit's code runs from") {
     ScopedEnv a("MXKIT_LIBRARIES", nullptr), b("MXKIT_LIBRARIES_DIR", nullptr);
+    const mxkit::CodeLocation& code = mxkit::codeLocation();
+    CHECK(code.program);
+    CHECK(code.file.is_absolute());
+    CHECK(code.file.filename() == "mxkit_unit_tests");
     mxkit::LibraryRootSearch search = mxkit::findEmbeddedLibraryRoot();
     REQUIRE(search.root);
     REQUIRE(!search.looked.empty());
-    // The first place looked at is beside libmxkit (build/lib/../share/mxkit/libraries), not beside the
-    // test executable in build/tests.
-    CHECK(search.looked.front().why == "beside libmxkit");
+    // The first place looked at is the installed layout's, from the program's folder
+    // (build/tests/../share/mxkit/libraries); in the build tree the source tree's libraries/ follows.
+    CHECK(search.looked.front().why == "beside mxkit_unit_tests");
     CHECK(search.looked.front().folder.parent_path().parent_path().filename() == "share");
     CHECK(search.looked.front().folder.string().find("/tests/") == std::string::npos);
     CHECK(fs::exists(*search.root / "stdlib"));
+}
+
+TEST_CASE("an installed tool looks in share/mxkit/libraries beside its bin folder") {
+    auto candidates = mxkit::libraryRootCandidates("/opt/studio/bin/mxlint", true);
+    REQUIRE(candidates.size() == 1);
+    CHECK(candidates[0].folder == fs::path("/opt/studio/share/mxkit/libraries"));
+    CHECK(candidates[0].why == "beside mxlint");
+    // The image plugin is in the library folder beside it, as the build tree's lib/ is beside apps/.
+    CHECK(mxkit::installedLibraryFolder({"/opt/studio/bin/mxlint", true}) == fs::path("/opt/studio/lib"));
+    CHECK(mxkit::installedLibraryFolder({"/opt/studio/lib/libmxkit.so.0.1", false}) == fs::path("/opt/studio/lib"));
 }
 
 TEST_CASE("an installed libmxkit looks in share/mxkit/libraries beside its lib folder") {

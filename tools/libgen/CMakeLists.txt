@@ -1,6 +1,7 @@
 # mxkit-libgen: expands the compact node tables (*.table) into the .mtlx files of libraries/.
 add_executable(mxkit-libgen main.cpp table.cpp)
-target_link_libraries(mxkit-libgen PRIVATE mxkit::mxkit CLI11::CLI11)
+mxkit_link_core(mxkit-libgen)
+target_link_libraries(mxkit-libgen PRIVATE CLI11::CLI11)
 
 # The tables, in the order the generator reads them (a later table may refer to an earlier one's nodedefs).
 set(MXKIT_LIBGEN_TABLES

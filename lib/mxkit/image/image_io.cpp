@@ -1,6 +1,7 @@
 #include "mxkit/image/image_io.h"
 
 #include "mxkit/archive/file_tree.h"
+#include "mxkit/platform/code_location.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -21,12 +22,12 @@ struct Loaded {
     std::string error;
 };
 
-// The plugin lives beside libmxkit (the build tree's lib/, or <prefix>/lib); MXKIT_IMAGE_PLUGIN overrides.
+// The plugin lives beside libmxkit (the build tree's lib/, or <prefix>/lib), which is beside the tools'
+// folder; MXKIT_IMAGE_PLUGIN overrides.
 std::filesystem::path pluginPath() {
     if (const char* over = std::getenv("MXKIT_IMAGE_PLUGIN"); over && *over) return over;
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<void*>(&pluginPath), &info) && info.dli_fname)
-        return std::filesystem::path(info.dli_fname).parent_path() / "libmxkit_oiio.so";
+    if (const CodeLocation& code = codeLocation(); !code.file.empty())
+        return installedLibraryFolder(code) / "libmxkit_oiio.so";
     return "libmxkit_oiio.so";
 }
 

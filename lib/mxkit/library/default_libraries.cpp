@@ -1,7 +1,8 @@
 #include "mxkit/library/default_libraries.h"
 
+#include "mxkit/platform/code_location.h"
+
 #include <cstdlib>
-#include <dlfcn.h>
 #include <mutex>
 #include <system_error>
 
@@ -20,23 +21,13 @@ bool isInside(const std::filesystem::path& p, const std::filesystem::path& dir) 
     return !ec && !rel.empty() && *rel.begin() != "..";
 }
 
-// The file libmxkit was loaded from: the object holding this very function.
-std::filesystem::path libmxkitFile() {
-    Dl_info info{};
-    if (::dladdr(reinterpret_cast<void*>(&libmxkitFile), &info) == 0 || !info.dli_fname || !*info.dli_fname)
-        return {};
-    std::error_code ec;
-    std::filesystem::path file = std::filesystem::weakly_canonical(info.dli_fname, ec);
-    return ec ? std::filesystem::path(info.dli_fname) : file;
-}
-
 // Where libmxkit is does not change while the process runs: worked out once (the linter asks per file).
 const LibraryRootSearch& searchBesideLibrary() {
     static const LibraryRootSearch search = [] {
         LibraryRootSearch s;
-        std::filesystem::path file = libmxkitFile();
-        if (file.empty()) return s;
-        s.looked = libraryRootCandidates(file);
+        const CodeLocation& code = codeLocation();
+        if (code.file.empty()) return s;
+        s.looked = libraryRootCandidates(code.file, code.program);
         for (const LibraryRootSearch::Candidate& c : s.looked)
             if (isDirectory(c.folder)) {
                 s.root = c.folder;
@@ -52,11 +43,17 @@ std::optional<std::filesystem::path> apiOverride;  // guarded by overrideMutex
 
 }  // namespace
 
-std::vector<LibraryRootSearch::Candidate> libraryRootCandidates(const std::filesystem::path& libraryFile) {
+std::vector<LibraryRootSearch::Candidate> libraryRootCandidates(const std::filesystem::path& libraryFile,
+                                                                bool program) {
     std::vector<LibraryRootSearch::Candidate> candidates;
-    // MXKIT_LIBDIR_TO_LIBRARIES: the installed layout's path from the library folder to the libraries,
-    // worked out by CMake from the install directories ("../share/mxkit/libraries").
-    candidates.push_back({(libraryFile.parent_path() / MXKIT_LIBDIR_TO_LIBRARIES).lexically_normal(), "beside libmxkit"});
+    // MXKIT_LIBDIR_TO_LIBRARIES, MXKIT_BINDIR_TO_LIBRARIES: the installed layout's paths from the library
+    // and the tools' folders to the libraries, worked out by CMake from the install directories
+    // ("../share/mxkit/libraries").
+    if (program)
+        candidates.push_back({(libraryFile.parent_path() / MXKIT_BINDIR_TO_LIBRARIES).lexically_normal(),
+                              "beside " + libraryFile.filename().string()});
+    else
+        candidates.push_back({(libraryFile.parent_path() / MXKIT_LIBDIR_TO_LIBRARIES).lexically_normal(), "beside libmxkit"});
     if (isInside(libraryFile, MXKIT_BUILD_DIR))
         candidates.push_back({std::filesystem::path(MXKIT_SOURCE_LIBRARIES_DIR), "libmxkit's source tree"});
     return candidates;

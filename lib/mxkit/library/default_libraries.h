@@ -2,7 +2,8 @@
 // Where the embedded libraries (the project's libraries/ folder) are on this machine.
 //
 // They are found from libmxkit itself, not from the program that loaded it, so that a studio's own tool
-// linking the library sees the same definitions as mxlint: beside an installed libmxkit,
+// linking the library sees the same definitions as mxlint (whose copy of the code is compiled in, and
+// looks from the tool's folder the same way): beside an installed libmxkit,
 // <prefix>/share/mxkit/libraries; for a libmxkit in the build tree, the source tree's libraries/. An
 // override comes first: setEmbeddedLibraryRoot (the C++ API), else MXKIT_LIBRARIES in the environment
 // (MXKIT_LIBRARIES_DIR, its older spelling, still counts).
@@ -34,9 +35,11 @@ LibraryRootSearch findEmbeddedLibraryRoot();
 // goes back to the search. Meant to be called before any library is loaded.
 void setEmbeddedLibraryRoot(std::optional<std::filesystem::path> folder);
 
-// Where the embedded root is for a libmxkit at `libraryFile`: <libdir>/../share/mxkit/libraries when it
-// is installed, the source tree's libraries/ when it lies in the build tree. In the order looked at.
-std::vector<LibraryRootSearch::Candidate> libraryRootCandidates(const std::filesystem::path& libraryFile);
+// Where the embedded root is for a libmxkit at `libraryFile`, or for a `program` with mxkit compiled in (a
+// tool, platform/code_location.h): <libdir>/../share/mxkit/libraries (<bindir>/../share/...) when it is
+// installed, the source tree's libraries/ when it lies in the build tree. In the order looked at.
+std::vector<LibraryRootSearch::Candidate> libraryRootCandidates(const std::filesystem::path& libraryFile,
+                                                                bool program = false);
 
 // "libraries not found: looked in A (beside libmxkit), B (...)", with how to point mxkit at them: what
 // every tool prints (and exits 2) when the embedded libraries are missing.

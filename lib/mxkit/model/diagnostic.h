@@ -4,13 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "mxkit/export.h"
 #include "mxkit/model/source_location.h"
 
 namespace mxkit {
 
 enum class Severity { Note, Warning, Error };
 
-const char* severityName(Severity severity);
+MXKIT_API const char* severityName(Severity severity);
 
 struct Diagnostic {
     Severity severity = Severity::Error;
@@ -29,9 +30,9 @@ struct Diagnostic {
 
 using Diagnostics = std::vector<Diagnostic>;
 
-bool hasErrors(const Diagnostics& diagnostics);
+MXKIT_API bool hasErrors(const Diagnostics& diagnostics);
 
 // "file:line:col: severity: message [code]", the format every tool prints.
-std::string formatDiagnostic(const Diagnostic& diagnostic);
+MXKIT_API std::string formatDiagnostic(const Diagnostic& diagnostic);
 
 }  // namespace mxkit

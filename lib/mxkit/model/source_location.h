@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "mxkit/export.h"
+
 namespace mxkit {
 
 struct SourceLocation {
@@ -14,10 +16,10 @@ struct SourceLocation {
     std::uint32_t column = 0;  // 1-based, in characters (UTF-8 code points); 0 when unknown
 
     bool known() const { return line != 0; }
-    const std::string& path() const;
+    MXKIT_API const std::string& path() const;
 
     // "file:line:col", "file:line", "file" or "" depending on what is known.
-    std::string str() const;
+    MXKIT_API std::string str() const;
 };
 
 }  // namespace mxkit
