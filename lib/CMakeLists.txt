@@ -1,4 +1,4 @@
-# The mxkit shared library: every layer of the toolchain (model, io, resolve, library, ...).
+# The mxkit library: every layer of the toolchain (model, io, resolve, library, ...).
 file(GLOB_RECURSE MXKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mxkit/*.cpp)
 file(GLOB_RECURSE MXKIT_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mxkit/*.h)
 
@@ -49,9 +49,9 @@ function(mxkit_link_core target)
   target_link_options(${target} PRIVATE LINKER:--gc-sections)
 endfunction()
 
-# The same objects archived, for the image plugin: it takes from them the few helpers it calls (image size
-# limits, colour space names). The process loading it has no libmxkit to lend them when it is a tool, and
-# libmxkit does not export them; archived, only the objects holding them are linked in.
+# The same objects archived, for the image plugin: it takes from them the one internal it calls
+# (image::checkImageSize). The process loading it has no libmxkit to lend it when it is a tool, and libmxkit
+# does not export it; archived, only the objects it needs are linked in.
 add_library(mxkit_core_archive STATIC $<TARGET_OBJECTS:mxkit_core>)
 target_include_directories(mxkit_core_archive PUBLIC $<TARGET_PROPERTY:mxkit_core,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mxkit_core_archive PUBLIC ${MXKIT_CORE_DEPENDENCIES})
