@@ -1,6 +1,7 @@
 #include "mxkit/image/image_io.h"
 
 #include "mxkit/archive/file_tree.h"
+#include "mxkit/platform/code_location.h"
 
 #include <algorithm>
 #include <cctype>
@@ -24,13 +25,11 @@ struct Loaded {
     std::string error;
 };
 
-// The plugins live beside libmxkit (the build tree's lib/, or <prefix>/lib); `override` (an environment
-// variable) names another file.
+// The plugins live in the library folder: beside libmxkit (the build tree's lib/, or <prefix>/lib), which is
+// beside the tools' folder; `override` (an environment variable) names another file.
 std::filesystem::path pluginPath(const char* file, const char* override) {
     if (const char* over = std::getenv(override); over && *over) return over;
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<void*>(&pluginPath), &info) && info.dli_fname)
-        return std::filesystem::path(info.dli_fname).parent_path() / file;
+    if (const CodeLocation& code = codeLocation(); !code.file.empty()) return installedLibraryFolder(code) / file;
     return file;
 }
 
