@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <pugixml.hpp>
 #include <system_error>
 
@@ -154,37 +156,41 @@ private:
     LineTable lines_;
     ReadLimits limits_;
     std::string buffer_;  // the copy pugixml parses in place
+    std::vector<std::pair<const char*, const char*>> attributeScratch_;  // one element's names and values
     ReadResult result_;
     bool reportedRawLt_ = false;
 };
 
 void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Document& doc) {
-    // Sized once: growing the vectors attribute by attribute was a large part of loading the libraries.
-    std::size_t count = 0;
-    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) ++count;
-    element.attributes.reserve(count);
+    // One walk over pugixml's attributes (each step is a call into the shared library), kept in a buffer
+    // the reader reuses, so that the element's vector is sized once: growing it attribute by attribute was
+    // a large part of loading the libraries.
+    attributeScratch_.clear();
+    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute())
+        attributeScratch_.push_back({a.name(), a.value()});
+    element.attributes.reserve(attributeScratch_.size());
     std::size_t children = 0;
     for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) ++children;
     element.children.reserve(children);
-    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+    const char* begin = buffer_.data();
+    const char* end = begin + buffer_.size();
+    for (const auto& [name, v] : attributeScratch_) {
         // Built in place (an attribute moved into the vector cost as much again as building it).
         Attribute& attr = element.attributes.emplace_back();
-        const char* v = a.value();
         std::size_t valueSize = std::strlen(v);
         // (Constructed and moved in: assigning into the empty strings goes through libstdc++'s general,
         // out-of-line replace.)
-        attr.name = std::string(a.name());
+        attr.name = std::string(name, std::strlen(name));
         attr.value = std::string(v, valueSize);
-        attr.location = atPointer(a.name());
+        attr.location = atPointer(name);
         // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
         // A raw '<' survives parsing as '<', so a value without one (nearly all) needs no look at the file.
-        const char* begin = buffer_.data();
-        if (std::memchr(v, '<', valueSize) && v >= begin && v < begin + buffer_.size() && v > begin) {
+        if (std::memchr(v, '<', valueSize) && v > begin && v < end) {
             std::size_t start = static_cast<std::size_t>(v - begin);
             char quote = original_[start - 1];
             if (quote == '"' || quote == '\'') {
-                std::size_t end = original_.find(quote, start);
-                std::size_t lt = original_.substr(0, end).find('<', start);
+                std::size_t close = original_.find(quote, start);
+                std::size_t lt = original_.substr(0, close).find('<', start);
                 if (lt != std::string_view::npos) {
                     note(doc, "xml/raw-lt-in-attribute",
                          "attribute '" + attr.name + "' holds a raw '<', which strict XML forbids (write &lt;)",
@@ -321,7 +327,9 @@ ReadResult Reader::run() {
     doc.root.category = "materialx";
     doc.root.location = atPointer(root.name(), -1);
     convertAttributes(root, doc.root, doc);
-    if (std::size_t dt = text.find("<!DOCTYPE"); dt != std::string_view::npos && dt < static_cast<std::size_t>(root.name() - buffer_.data())) {
+    // Only the prolog, before the root's tag, can hold a DOCTYPE (searching the whole text stopped at every '<').
+    std::string_view prolog = text.substr(0, static_cast<std::size_t>(root.name() - buffer_.data()));
+    if (std::size_t dt = prolog.find("<!DOCTYPE"); dt != std::string_view::npos) {
         result_.diagnostics.push_back(Diagnostic{Severity::Warning, "xml/doctype",
             "a DOCTYPE is ignored: MaterialX documents have none, and the entities it declares are not expanded",
             at(dt), {}});
@@ -390,23 +398,34 @@ ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLim
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: it is a directory", where, {}});
         return r;
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // open, fstat, read, close: a std::ifstream took three seeks and two reads more per file, and a corpus
+    // lint reads a few hundred files.
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
         int err = errno;
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable",
                                            std::string("cannot read: ") + std::strerror(err ? err : ENOENT), where, {}});
         return r;
     }
-    in.seekg(0, std::ios::end);
-    std::streamoff size = in.tellg();
-    in.seekg(0, std::ios::beg);
-    if (size < 0) size = 0;
-    if (static_cast<std::uint64_t>(size) > limits.maxFileBytes) {
-        r.diagnostics.push_back(fileTooLarge(path.string(), static_cast<std::uint64_t>(size), limits));
+    struct FileCloser {
+        int fd;
+        ~FileCloser() { ::close(fd); }
+    } closer{fd};
+    struct stat st;
+    std::uint64_t size = ::fstat(fd, &st) == 0 && st.st_size > 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
+    if (size > limits.maxFileBytes) {
+        r.diagnostics.push_back(fileTooLarge(path.string(), size, limits));
         return r;
     }
     std::string text(static_cast<std::size_t>(size), '\0');
-    if (size > 0 && !in.read(text.data(), size)) {
+    std::size_t got = 0;
+    while (got < text.size()) {
+        ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got += static_cast<std::size_t>(n);
+    }
+    if (got < text.size()) {
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: read failed", where, {}});
         return r;
     }

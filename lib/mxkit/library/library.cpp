@@ -8,6 +8,7 @@
 #include <mutex>
 #include <system_error>
 #include <tuple>
+#include <unordered_map>
 
 #include <sys/stat.h>
 
@@ -83,6 +84,28 @@ std::mutex& cacheMutex() {
     return mutex;
 }
 
+// The index each cached read made of its document, by the document's address: the linter lints a library's
+// own files from their shared read (sharedLibraryRead), and the index of a linted file's own definitions
+// (addBorrowedDocument) is then the one the read made already. The weak pointer tells a document still
+// alive from a new one at the address of a read the cache has since dropped. Guarded by cacheMutex().
+struct IndexOfRead {
+    std::weak_ptr<const Document> document;
+    std::shared_ptr<const DocumentIndex> index;
+};
+std::unordered_map<const Document*, IndexOfRead>& indexesOfReads() {
+    static std::unordered_map<const Document*, IndexOfRead> indexes;
+    return indexes;
+}
+
+std::shared_ptr<const DocumentIndex> indexOfRead(const Document& document) {
+    std::lock_guard<std::mutex> lock(cacheMutex());
+    auto found = indexesOfReads().find(&document);
+    if (found == indexesOfReads().end()) return nullptr;
+    if (found->second.document.lock().get() == &document) return found->second.index;
+    indexesOfReads().erase(found);
+    return nullptr;
+}
+
 std::map<std::string, CachedRead>& cache() {
     static std::map<std::string, CachedRead> entries;
     return entries;
@@ -130,6 +153,10 @@ LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits&
         std::lock_guard<std::mutex> lock(cacheMutex());
         cache().erase(file.string());
         throw;
+    }
+    if (result.read.document && result.index) {
+        std::lock_guard<std::mutex> lock(cacheMutex());
+        indexesOfReads()[result.read.document.get()] = {result.read.document, result.index};
     }
     reading.set_value(result);
     return result;
@@ -224,7 +251,10 @@ void LibrarySet::addDocument(const Document& document) {
     addIndexedDocument(*documents_.back(), indexDocument(*documents_.back()));
 }
 
-void LibrarySet::addBorrowedDocument(const Document& document) { addIndexedDocument(document, indexDocument(document)); }
+void LibrarySet::addBorrowedDocument(const Document& document) {
+    std::shared_ptr<const DocumentIndex> index = indexOfRead(document);
+    addIndexedDocument(document, index ? std::move(index) : indexDocument(document));
+}
 
 void LibrarySet::addIndexedDocument(const Document& doc, std::shared_ptr<const DocumentIndex> index) {
     auto entry = std::make_unique<LibraryFile>();

@@ -133,14 +133,16 @@ bool covers(const Suppression& s, const Finding& finding, const std::string& fil
     return s.toLine == 0 || before(at.line, at.column, s.toLine, s.toColumn);
 }
 
-// True when the document holds an XInclude anywhere, so that expanding its includes would change it.
-bool hasIncludes(const Document& document) {
-    bool found = false;
-    forEachElement(document.root, [&](const Element& e, const std::vector<const Element*>&) {
-        found = found || isIncludeElement(e, document.xincludePrefix);
-    });
-    return found;
+// True when the element holds an XInclude anywhere below it. (A plain walk that stops at the first one:
+// every linted file is asked, and forEachElement keeps an ancestor list this needs not.)
+bool holdsInclude(const Element& parent, std::string_view prefix) {
+    for (const Element& child : parent.children)
+        if (child.isElement() && (isIncludeElement(child, prefix) || holdsInclude(child, prefix))) return true;
+    return false;
 }
+
+// True when the document holds an XInclude anywhere, so that expanding its includes would change it.
+bool hasIncludes(const Document& document) { return holdsInclude(document.root, document.xincludePrefix); }
 
 const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression"); }
 
@@ -512,14 +514,15 @@ FileLint Linter::lint(const fs::path& file, const std::string_view* text) {
     // With XIncludes, expandIncludes upgrades the expanded document from the file as read, so that the
     // file's steps reach what it includes; the file alone (`raw`) is upgraded here.
     std::optional<Document> asRead;
-    if (read.document && hasIncludes(*read.document)) asRead = *read.document;
+    const bool readHasIncludes = read.document && hasIncludes(*read.document);
+    if (readHasIncludes) asRead = *read.document;
     UpgradeResult upgrade;
     if (read.document) upgrade = upgradeDocument(*read.document);
     if (shared && !shared->upgradedFrom.empty()) upgrade = {UpgradeStatus::Upgraded, shared->upgradedFrom, {}};
     if (shared) {
         loaded.diagnostics = shared->diagnostics;
         loaded.files.push_back(shared->document ? fs::path(shared->document->path()) : file);
-    } else if (read.document && !hasIncludes(*read.document)) {
+    } else if (read.document && !readHasIncludes) {
         loaded.document = std::move(read.document);
         loaded.diagnostics = std::move(read.diagnostics);
         loaded.files.push_back(loaded.document->path());
