@@ -63,11 +63,17 @@ std::vector<const NodeDef*> LibrarySet::inheritChain(const NodeDef& nodedef) con
 
 namespace {
 
-std::vector<PortDef> mergePorts(const std::vector<const NodeDef*>& chain, bool inputs) {
+// The chain runs [nearest, farthest): the nodedef itself first, then its bases.
+std::vector<PortDef> mergePorts(const NodeDef* const* nearest, const NodeDef* const* farthest, bool inputs) {
     // Walk from the farthest base to the nodedef itself, so that a nearer definition replaces the port in
-    // place (keeping the base's order) and new ports are appended.
+    // place (keeping the base's order) and new ports are appended. (Sized once: growing the vector copied
+    // every port's strings again.)
+    std::size_t count = 0;
+    for (const NodeDef* const* nd = nearest; nd != farthest; ++nd) count += (inputs ? (*nd)->inputs : (*nd)->outputs).size();
     std::vector<PortDef> merged;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    merged.reserve(count);
+    for (const NodeDef* const* it = farthest; it != nearest;) {
+        --it;
         for (const PortDef& port : inputs ? (*it)->inputs : (*it)->outputs) {
             auto same = std::find_if(merged.begin(), merged.end(),
                                      [&](const PortDef& p) { return p.name == port.name; });
@@ -78,15 +84,21 @@ std::vector<PortDef> mergePorts(const std::vector<const NodeDef*>& chain, bool i
     return merged;
 }
 
+std::vector<PortDef> mergePorts(const std::vector<const NodeDef*>& chain, bool inputs) {
+    return mergePorts(chain.data(), chain.data() + chain.size(), inputs);
+}
+
 }  // namespace
 
-// (Most nodedefs inherit from none: no chain to look up, and no set to build for finding a cycle in it.)
+// (Most nodedefs inherit from none: no chain to look up or build, and no set to build for finding a cycle in it.)
 std::vector<PortDef> LibrarySet::allInputs(const NodeDef& nodedef) const {
-    return mergePorts(nodedef.inherit.empty() ? std::vector<const NodeDef*>{&nodedef} : inheritChain(nodedef), true);
+    const NodeDef* self = &nodedef;
+    return nodedef.inherit.empty() ? mergePorts(&self, &self + 1, true) : mergePorts(inheritChain(nodedef), true);
 }
 
 std::vector<PortDef> LibrarySet::allOutputs(const NodeDef& nodedef) const {
-    return mergePorts(nodedef.inherit.empty() ? std::vector<const NodeDef*>{&nodedef} : inheritChain(nodedef), false);
+    const NodeDef* self = &nodedef;
+    return nodedef.inherit.empty() ? mergePorts(&self, &self + 1, false) : mergePorts(inheritChain(nodedef), false);
 }
 
 std::string LibrarySet::outputType(const NodeDef& nodedef) const {

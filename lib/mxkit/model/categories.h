@@ -46,9 +46,11 @@ inline bool isNonNodeCategory(std::string_view c) {
         default: break;
     }
     if (listed) return true;
-    // An XInclude, whatever its prefix ("xi:include").
-    std::size_t colon = c.find(':');
-    return colon != std::string_view::npos && c.substr(colon) == ":include";
+    // An XInclude, whatever its prefix ("xi:include"): the first colon starts ":include". (The ending is
+    // checked first: node categories, nearly every call, then need no search for a colon.)
+    constexpr std::string_view kInclude = ":include";
+    return c.size() >= kInclude.size() && c.substr(c.size() - kInclude.size()) == kInclude &&
+           c.find(':') == c.size() - kInclude.size();
 }
 
 inline bool isNodeElement(const Element& e) { return e.isElement() && !isNonNodeCategory(e.category); }

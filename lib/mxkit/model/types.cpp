@@ -42,8 +42,11 @@ constexpr std::array<BuiltinName, 23> kBuiltins{{
 }  // namespace
 
 std::optional<TypeKind> builtinType(std::string_view name) {
+    // The last character tells apart the names of one length (color3/color4, vector2/3/4), so that at
+    // most one comparison reaches memcmp: the rules ask about a hundred thousand times in a corpus lint.
+    if (name.empty()) return std::nullopt;
     for (const BuiltinName& b : kBuiltins)
-        if (name == b.name) return b.kind;
+        if (name.size() == b.name.size() && name.back() == b.name.back() && name == b.name) return b.kind;
     return std::nullopt;
 }
 
