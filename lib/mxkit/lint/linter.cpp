@@ -247,12 +247,38 @@ DisplayPaths::DisplayPaths() {
     if (!ec) workingFolder_ = std::move(cwd);
 }
 
+namespace {
+
+// Whether an absolute path is lexically normal already: no empty, "." or ".." names and no trailing '/'.
+bool isPlainAbsolute(std::string_view p) {
+    if (p.size() < 2 || p.front() != '/' || p.back() == '/') return false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p[i] != '/') continue;
+        std::string_view name = p.substr(i + 1, p.find('/', i + 1) - (i + 1));
+        if (name.empty() || name == "." || name == "..") return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 const std::string& DisplayPaths::operator()(const std::string& path) {
     auto [it, inserted] = shown_.try_emplace(path);
     if (!inserted) return it->second;
     it->second = path;
+    if (!workingFolder_) return it->second;
+    // A plain absolute path needs no path arithmetic: below the working folder it is the rest of it, and
+    // elsewhere it stays as given (lexically_relative would start with ".."). A report names every linted
+    // file, and the arithmetic cost more than the rest of reporting it.
+    if (const std::string& cwd = workingFolder_->native(); isPlainAbsolute(path) && isPlainAbsolute(cwd)) {
+        if (path == cwd)
+            it->second = ".";
+        else if (path.size() > cwd.size() + 1 && path.compare(0, cwd.size(), cwd) == 0 && path[cwd.size()] == '/')
+            it->second = path.substr(cwd.size() + 1);
+        return it->second;
+    }
     fs::path p(path);
-    if (!p.is_absolute() || !workingFolder_) return it->second;
+    if (!p.is_absolute()) return it->second;
     fs::path relative = p.lexically_normal().lexically_relative(*workingFolder_);
     if (!relative.empty() && *relative.begin() != "..") it->second = relative.string();
     return it->second;
@@ -464,7 +490,16 @@ Linter::FileSetup Linter::setUp(const fs::path& file) {
         }
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        setup.library = findLibraryContext(file, &libraryContexts_);
+        // (An archive's entry is left to findLibraryContext each time: its library is looked up inside the
+        // archive, which the folder's spelling does not name.)
+        bool inArchive = file.native().find('!') != std::string::npos;
+        auto known = inArchive ? librariesBySpelling_.end() : librariesBySpelling_.find(file.parent_path().native());
+        if (known != librariesBySpelling_.end()) {
+            setup.library = known->second;
+        } else {
+            setup.library = findLibraryContext(file, &libraryContexts_);
+            if (!inArchive) librariesBySpelling_.emplace(file.parent_path().native(), setup.library);
+        }
     }
     setup.libraries = &librariesFor(setup.library, config);
     return setup;
@@ -559,16 +594,16 @@ FileLint Linter::lint(const fs::path& file, const std::string_view* text) {
     std::vector<Finding> findings;
     std::vector<std::string_view> enabled;
     for (const Rule* rule : allRules()) {
-        if (effectiveSeverity(*rule, options_, config, file)) enabled.push_back(rule->id);
-        if (!rule->check) continue;
-        // Only the rules about reading run on a file that could not be read.
-        if (!context.document && rule->family() != "xml" && rule->family() != "xinclude") continue;
         std::optional<Severity> severity = effectiveSeverity(*rule, options_, config, file);
+        if (severity) enabled.push_back(rule->id);
+        if (!rule->check) continue;
+        const bool aboutReading = rule->family() == "xml" || rule->family() == "xinclude";
+        // Only the rules about reading run on a file that could not be read.
+        if (!context.document && !aboutReading) continue;
         if (!severity) continue;
         Findings found(*rule);
         found.setPaths(&paths);
         rule->check(context, found);
-        bool aboutReading = rule->family() == "xml" || rule->family() == "xinclude";
         for (Finding& f : found.items()) {
             // Rules walk the document with its XIncludes expanded, so that names resolve into included
             // files; what they find in an included file is that file's business (it is linted on its own),

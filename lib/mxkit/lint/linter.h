@@ -103,6 +103,9 @@ private:
     std::map<std::filesystem::path, ConfigResult> configs_;
     std::map<LibraryKey, std::unique_ptr<LibrarySlot>> librarySets_;
     LibraryContextCache libraryContexts_;
+    // findLibraryContext's answer by the folder as a file spells it: the files of one folder, most of a
+    // run, need no path arithmetic at all.
+    std::unordered_map<std::string, LibraryContext> librariesBySpelling_;
     std::mutex mutex_;  // guards the caches above while lintFiles runs lintFile on several threads
 };
 
