@@ -21,6 +21,12 @@ namespace {
 // Whether any byte of [p, p + n) is 0x80 or above, eight bytes at a time.
 bool hasHighByte(const char* p, std::size_t n) {
     std::size_t i = 0;
+    // 32 bytes a step while there are that many (the compiler keeps the four words in registers).
+    for (; i + 32 <= n; i += 32) {
+        std::uint64_t w[4];
+        std::memcpy(w, p + i, 32);
+        if ((w[0] | w[1] | w[2] | w[3]) & 0x8080808080808080ull) return true;
+    }
     for (; i + 8 <= n; i += 8) {
         std::uint64_t word;
         std::memcpy(&word, p + i, 8);
@@ -32,7 +38,9 @@ bool hasHighByte(const char* p, std::size_t n) {
 }
 }  // namespace
 
-LineTable::LineTable(std::string_view text) : text_(text), ascii_(!hasHighByte(text.data(), text.size())) {
+LineTable::LineTable(std::string_view text) : LineTable(text, !hasHighByte(text.data(), text.size())) {}
+
+LineTable::LineTable(std::string_view text, bool ascii) : text_(text), ascii_(ascii) {
     lineStarts_.reserve(text.size() / 32 + 1);
     lineStarts_.push_back(0);
     const char* begin = text.data();
@@ -125,7 +133,11 @@ std::size_t findInvalidUtf8(std::string_view text) {
 class Reader {
 public:
     Reader(std::string_view text, const std::string& path, const ReadLimits& limits)
-        : original_(text), file_(std::make_shared<const std::string>(path)), lines_(text), limits_(limits) {}
+        : original_(text),
+          file_(std::make_shared<const std::string>(path)),
+          ascii_(!hasHighByte(text.data(), text.size())),
+          lines_(text, ascii_),
+          limits_(limits) {}
 
     ReadResult run();
 
@@ -153,6 +165,7 @@ private:
 
     std::string_view original_;
     std::shared_ptr<const std::string> file_;
+    bool ascii_;  // no byte of 0x80 or above: then valid UTF-8, and a column is an offset in its line
     LineTable lines_;
     ReadLimits limits_;
     std::string buffer_;  // the copy pugixml parses in place
@@ -268,7 +281,7 @@ ReadResult Reader::run() {
         error("xml/encoding", "the file is UTF-16; MaterialX documents are UTF-8", at(0));
         return std::move(result_);
     }
-    if (std::size_t bad = findInvalidUtf8(text); bad != std::string_view::npos) {
+    if (std::size_t bad = ascii_ ? std::string_view::npos : findInvalidUtf8(text); bad != std::string_view::npos) {
         error("xml/encoding", "invalid UTF-8 (byte 0x" + [&] {
             static const char* hex = "0123456789ABCDEF";
             unsigned char c = static_cast<unsigned char>(text[bad]);

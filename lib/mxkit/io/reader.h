@@ -37,6 +37,8 @@ ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLim
 class LineTable {
 public:
     explicit LineTable(std::string_view text);
+    // When the caller knows already whether every byte is below 0x80 (the reader checks that first).
+    LineTable(std::string_view text, bool ascii);
     struct Position {
         std::uint32_t line;
         std::uint32_t column;
