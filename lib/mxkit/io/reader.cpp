@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <pugixml.hpp>
 #include <system_error>
 
@@ -19,6 +21,12 @@ namespace {
 // Whether any byte of [p, p + n) is 0x80 or above, eight bytes at a time.
 bool hasHighByte(const char* p, std::size_t n) {
     std::size_t i = 0;
+    // 32 bytes a step while there are that many (the compiler keeps the four words in registers).
+    for (; i + 32 <= n; i += 32) {
+        std::uint64_t w[4];
+        std::memcpy(w, p + i, 32);
+        if ((w[0] | w[1] | w[2] | w[3]) & 0x8080808080808080ull) return true;
+    }
     for (; i + 8 <= n; i += 8) {
         std::uint64_t word;
         std::memcpy(&word, p + i, 8);
@@ -30,7 +38,9 @@ bool hasHighByte(const char* p, std::size_t n) {
 }
 }  // namespace
 
-LineTable::LineTable(std::string_view text) : text_(text), ascii_(!hasHighByte(text.data(), text.size())) {
+LineTable::LineTable(std::string_view text) : LineTable(text, !hasHighByte(text.data(), text.size())) {}
+
+LineTable::LineTable(std::string_view text, bool ascii) : text_(text), ascii_(ascii) {
     lineStarts_.reserve(text.size() / 32 + 1);
     lineStarts_.push_back(0);
     const char* begin = text.data();
@@ -123,7 +133,11 @@ std::size_t findInvalidUtf8(std::string_view text) {
 class Reader {
 public:
     Reader(std::string_view text, const std::string& path, const ReadLimits& limits)
-        : original_(text), file_(std::make_shared<const std::string>(path)), lines_(text), limits_(limits) {}
+        : original_(text),
+          file_(std::make_shared<const std::string>(path)),
+          ascii_(!hasHighByte(text.data(), text.size())),
+          lines_(text, ascii_),
+          limits_(limits) {}
 
     ReadResult run();
 
@@ -151,40 +165,45 @@ private:
 
     std::string_view original_;
     std::shared_ptr<const std::string> file_;
+    bool ascii_;  // no byte of 0x80 or above: then valid UTF-8, and a column is an offset in its line
     LineTable lines_;
     ReadLimits limits_;
     std::string buffer_;  // the copy pugixml parses in place
+    std::vector<std::pair<const char*, const char*>> attributeScratch_;  // one element's names and values
     ReadResult result_;
     bool reportedRawLt_ = false;
 };
 
 void Reader::convertAttributes(const pugi::xml_node& node, Element& element, Document& doc) {
-    // Sized once: growing the vectors attribute by attribute was a large part of loading the libraries.
-    std::size_t count = 0;
-    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) ++count;
-    element.attributes.reserve(count);
+    // One walk over pugixml's attributes (each step is a call into the shared library), kept in a buffer
+    // the reader reuses, so that the element's vector is sized once: growing it attribute by attribute was
+    // a large part of loading the libraries.
+    attributeScratch_.clear();
+    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute())
+        attributeScratch_.push_back({a.name(), a.value()});
+    element.attributes.reserve(attributeScratch_.size());
     std::size_t children = 0;
     for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) ++children;
     element.children.reserve(children);
-    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+    const char* begin = buffer_.data();
+    const char* end = begin + buffer_.size();
+    for (const auto& [name, v] : attributeScratch_) {
         // Built in place (an attribute moved into the vector cost as much again as building it).
         Attribute& attr = element.attributes.emplace_back();
-        const char* v = a.value();
         std::size_t valueSize = std::strlen(v);
         // (Constructed and moved in: assigning into the empty strings goes through libstdc++'s general,
         // out-of-line replace.)
-        attr.name = std::string(a.name());
+        attr.name = std::string(name, std::strlen(name));
         attr.value = std::string(v, valueSize);
-        attr.location = atPointer(a.name());
+        attr.location = atPointer(name);
         // Strict XML forbids a raw '<' in an attribute value; MaterialX files use it for <UDIM> tokens.
         // A raw '<' survives parsing as '<', so a value without one (nearly all) needs no look at the file.
-        const char* begin = buffer_.data();
-        if (std::memchr(v, '<', valueSize) && v >= begin && v < begin + buffer_.size() && v > begin) {
+        if (std::memchr(v, '<', valueSize) && v > begin && v < end) {
             std::size_t start = static_cast<std::size_t>(v - begin);
             char quote = original_[start - 1];
             if (quote == '"' || quote == '\'') {
-                std::size_t end = original_.find(quote, start);
-                std::size_t lt = original_.substr(0, end).find('<', start);
+                std::size_t close = original_.find(quote, start);
+                std::size_t lt = original_.substr(0, close).find('<', start);
                 if (lt != std::string_view::npos) {
                     note(doc, "xml/raw-lt-in-attribute",
                          "attribute '" + attr.name + "' holds a raw '<', which strict XML forbids (write &lt;)",
@@ -262,7 +281,7 @@ ReadResult Reader::run() {
         error("xml/encoding", "the file is UTF-16; MaterialX documents are UTF-8", at(0));
         return std::move(result_);
     }
-    if (std::size_t bad = findInvalidUtf8(text); bad != std::string_view::npos) {
+    if (std::size_t bad = ascii_ ? std::string_view::npos : findInvalidUtf8(text); bad != std::string_view::npos) {
         error("xml/encoding", "invalid UTF-8 (byte 0x" + [&] {
             static const char* hex = "0123456789ABCDEF";
             unsigned char c = static_cast<unsigned char>(text[bad]);
@@ -321,7 +340,9 @@ ReadResult Reader::run() {
     doc.root.category = "materialx";
     doc.root.location = atPointer(root.name(), -1);
     convertAttributes(root, doc.root, doc);
-    if (std::size_t dt = text.find("<!DOCTYPE"); dt != std::string_view::npos && dt < static_cast<std::size_t>(root.name() - buffer_.data())) {
+    // Only the prolog, before the root's tag, can hold a DOCTYPE (searching the whole text stopped at every '<').
+    std::string_view prolog = text.substr(0, static_cast<std::size_t>(root.name() - buffer_.data()));
+    if (std::size_t dt = prolog.find("<!DOCTYPE"); dt != std::string_view::npos) {
         result_.diagnostics.push_back(Diagnostic{Severity::Warning, "xml/doctype",
             "a DOCTYPE is ignored: MaterialX documents have none, and the entities it declares are not expanded",
             at(dt), {}});
@@ -390,23 +411,34 @@ ReadResult readDocumentFromFile(const std::filesystem::path& path, const ReadLim
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: it is a directory", where, {}});
         return r;
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // open, fstat, read, close: a std::ifstream took three seeks and two reads more per file, and a corpus
+    // lint reads a few hundred files.
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
         int err = errno;
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable",
                                            std::string("cannot read: ") + std::strerror(err ? err : ENOENT), where, {}});
         return r;
     }
-    in.seekg(0, std::ios::end);
-    std::streamoff size = in.tellg();
-    in.seekg(0, std::ios::beg);
-    if (size < 0) size = 0;
-    if (static_cast<std::uint64_t>(size) > limits.maxFileBytes) {
-        r.diagnostics.push_back(fileTooLarge(path.string(), static_cast<std::uint64_t>(size), limits));
+    struct FileCloser {
+        int fd;
+        ~FileCloser() { ::close(fd); }
+    } closer{fd};
+    struct stat st;
+    std::uint64_t size = ::fstat(fd, &st) == 0 && st.st_size > 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
+    if (size > limits.maxFileBytes) {
+        r.diagnostics.push_back(fileTooLarge(path.string(), size, limits));
         return r;
     }
     std::string text(static_cast<std::size_t>(size), '\0');
-    if (size > 0 && !in.read(text.data(), size)) {
+    std::size_t got = 0;
+    while (got < text.size()) {
+        ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got += static_cast<std::size_t>(n);
+    }
+    if (got < text.size()) {
         r.diagnostics.push_back(Diagnostic{Severity::Error, "io/unreadable", "cannot read: read failed", where, {}});
         return r;
     }

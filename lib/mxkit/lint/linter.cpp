@@ -133,14 +133,16 @@ bool covers(const Suppression& s, const Finding& finding, const std::string& fil
     return s.toLine == 0 || before(at.line, at.column, s.toLine, s.toColumn);
 }
 
-// True when the document holds an XInclude anywhere, so that expanding its includes would change it.
-bool hasIncludes(const Document& document) {
-    bool found = false;
-    forEachElement(document.root, [&](const Element& e, const std::vector<const Element*>&) {
-        found = found || isIncludeElement(e, document.xincludePrefix);
-    });
-    return found;
+// True when the element holds an XInclude anywhere below it. (A plain walk that stops at the first one:
+// every linted file is asked, and forEachElement keeps an ancestor list this needs not.)
+bool holdsInclude(const Element& parent, std::string_view prefix) {
+    for (const Element& child : parent.children)
+        if (child.isElement() && (isIncludeElement(child, prefix) || holdsInclude(child, prefix))) return true;
+    return false;
 }
+
+// True when the document holds an XInclude anywhere, so that expanding its includes would change it.
+bool hasIncludes(const Document& document) { return holdsInclude(document.root, document.xincludePrefix); }
 
 const Rule* unusedSuppressionRule() { return findRule("lint/unused-suppression"); }
 
@@ -245,12 +247,38 @@ DisplayPaths::DisplayPaths() {
     if (!ec) workingFolder_ = std::move(cwd);
 }
 
+namespace {
+
+// Whether an absolute path is lexically normal already: no empty, "." or ".." names and no trailing '/'.
+bool isPlainAbsolute(std::string_view p) {
+    if (p.size() < 2 || p.front() != '/' || p.back() == '/') return false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p[i] != '/') continue;
+        std::string_view name = p.substr(i + 1, p.find('/', i + 1) - (i + 1));
+        if (name.empty() || name == "." || name == "..") return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 const std::string& DisplayPaths::operator()(const std::string& path) {
     auto [it, inserted] = shown_.try_emplace(path);
     if (!inserted) return it->second;
     it->second = path;
+    if (!workingFolder_) return it->second;
+    // A plain absolute path needs no path arithmetic: below the working folder it is the rest of it, and
+    // elsewhere it stays as given (lexically_relative would start with ".."). A report names every linted
+    // file, and the arithmetic cost more than the rest of reporting it.
+    if (const std::string& cwd = workingFolder_->native(); isPlainAbsolute(path) && isPlainAbsolute(cwd)) {
+        if (path == cwd)
+            it->second = ".";
+        else if (path.size() > cwd.size() + 1 && path.compare(0, cwd.size(), cwd) == 0 && path[cwd.size()] == '/')
+            it->second = path.substr(cwd.size() + 1);
+        return it->second;
+    }
     fs::path p(path);
-    if (!p.is_absolute() || !workingFolder_) return it->second;
+    if (!p.is_absolute()) return it->second;
     fs::path relative = p.lexically_normal().lexically_relative(*workingFolder_);
     if (!relative.empty() && *relative.begin() != "..") it->second = relative.string();
     return it->second;
@@ -462,7 +490,16 @@ Linter::FileSetup Linter::setUp(const fs::path& file) {
         }
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        setup.library = findLibraryContext(file, &libraryContexts_);
+        // (An archive's entry is left to findLibraryContext each time: its library is looked up inside the
+        // archive, which the folder's spelling does not name.)
+        bool inArchive = file.native().find('!') != std::string::npos;
+        auto known = inArchive ? librariesBySpelling_.end() : librariesBySpelling_.find(file.parent_path().native());
+        if (known != librariesBySpelling_.end()) {
+            setup.library = known->second;
+        } else {
+            setup.library = findLibraryContext(file, &libraryContexts_);
+            if (!inArchive) librariesBySpelling_.emplace(file.parent_path().native(), setup.library);
+        }
     }
     setup.libraries = &librariesFor(setup.library, config);
     return setup;
@@ -512,14 +549,15 @@ FileLint Linter::lint(const fs::path& file, const std::string_view* text) {
     // With XIncludes, expandIncludes upgrades the expanded document from the file as read, so that the
     // file's steps reach what it includes; the file alone (`raw`) is upgraded here.
     std::optional<Document> asRead;
-    if (read.document && hasIncludes(*read.document)) asRead = *read.document;
+    const bool readHasIncludes = read.document && hasIncludes(*read.document);
+    if (readHasIncludes) asRead = *read.document;
     UpgradeResult upgrade;
     if (read.document) upgrade = upgradeDocument(*read.document);
     if (shared && !shared->upgradedFrom.empty()) upgrade = {UpgradeStatus::Upgraded, shared->upgradedFrom, {}};
     if (shared) {
         loaded.diagnostics = shared->diagnostics;
         loaded.files.push_back(shared->document ? fs::path(shared->document->path()) : file);
-    } else if (read.document && !hasIncludes(*read.document)) {
+    } else if (read.document && !readHasIncludes) {
         loaded.document = std::move(read.document);
         loaded.diagnostics = std::move(read.diagnostics);
         loaded.files.push_back(loaded.document->path());
@@ -556,16 +594,16 @@ FileLint Linter::lint(const fs::path& file, const std::string_view* text) {
     std::vector<Finding> findings;
     std::vector<std::string_view> enabled;
     for (const Rule* rule : allRules()) {
-        if (effectiveSeverity(*rule, options_, config, file)) enabled.push_back(rule->id);
-        if (!rule->check) continue;
-        // Only the rules about reading run on a file that could not be read.
-        if (!context.document && rule->family() != "xml" && rule->family() != "xinclude") continue;
         std::optional<Severity> severity = effectiveSeverity(*rule, options_, config, file);
+        if (severity) enabled.push_back(rule->id);
+        if (!rule->check) continue;
+        const bool aboutReading = rule->family() == "xml" || rule->family() == "xinclude";
+        // Only the rules about reading run on a file that could not be read.
+        if (!context.document && !aboutReading) continue;
         if (!severity) continue;
         Findings found(*rule);
         found.setPaths(&paths);
         rule->check(context, found);
-        bool aboutReading = rule->family() == "xml" || rule->family() == "xinclude";
         for (Finding& f : found.items()) {
             // Rules walk the document with its XIncludes expanded, so that names resolve into included
             // files; what they find in an included file is that file's business (it is linted on its own),
