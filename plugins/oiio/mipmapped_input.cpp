@@ -11,6 +11,15 @@
 #include <vector>
 
 namespace mxkit::oiio {
+
+const OIIO::ImageSpec& straightAlpha() {
+    static const OIIO::ImageSpec config = [] {
+        OIIO::ImageSpec c;
+        c.attribute("oiio:UnassociatedAlpha", 1);
+        return c;
+    }();
+    return config;
+}
 namespace {
 
 constexpr int kTile = 64;
@@ -73,7 +82,7 @@ public:
     int current_miplevel() const override { return miplevel_; }
 
     bool open(const std::string& name, OIIO::ImageSpec& newspec) override {
-        source_ = OIIO::ImageInput::open(name);
+        source_ = OIIO::ImageInput::open(name, &straightAlpha());
         if (!source_) {
             errorfmt("{}", OIIO::geterror());
             return false;

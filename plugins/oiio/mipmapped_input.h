@@ -20,6 +20,12 @@
 
 namespace mxkit::oiio {
 
+// What every reader of the plugin opens a file with: its stored values, alpha not multiplied into colour.
+// OpenImageIO would associate a PNG's (or an unassociated TIFF's) alpha on reading; MaterialX's renderers
+// sample the stored values (stb_image and the GL upload do not multiply), and the last of two or four
+// channels is often data (a vector2's y) rather than coverage. mxbake writes PNGs the same way.
+const OIIO::ImageSpec& straightAlpha();
+
 // Whether `in`'s subimage is one this reader serves: a 2D image without MIP levels and a data window at
 // the origin equal to the display window. Others are read by OpenImageIO's own readers as they are.
 bool wantsMipLevels(OIIO::ImageInput& in, int subimage);

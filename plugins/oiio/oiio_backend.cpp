@@ -106,7 +106,7 @@ bool selectChannels(OIIO::ImageInput& in, const std::string& layer, int& subimag
 ReadResult readWithOiio(const std::filesystem::path& file, const std::string& layer) {
     const std::string path = file.string();
     ReadResult result;
-    auto in = OIIO::ImageInput::open(path);
+    auto in = OIIO::ImageInput::open(path, &mxkit::oiio::straightAlpha());
     if (!in) {
         result.error = takeOiioError(nullptr);
         return result;
@@ -271,6 +271,7 @@ OIIO::TextureSystem& textureSystem() {
     static OIIO::TextureSystem* system = [] {
         OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
         ts->attribute("max_memory_MB", static_cast<float>(kTextureCacheMegabytes));
+        ts->attribute("unassociatedalpha", 1);  // see mxkit::oiio::straightAlpha()
         ts->attribute("automip", 1);         // MIP levels of a file without any, made tile by tile
         ts->attribute("autotile", 64);       // a scanline file is cached in 64 x 64 tiles
         ts->attribute("accept_untiled", 1);
@@ -355,7 +356,7 @@ TextureOpenResult openTextureWithOiio(const std::filesystem::path& file, const s
     int width = 0, height = 0;
     bool makeMipLevels = false;
     {
-        auto in = OIIO::ImageInput::open(path);
+        auto in = OIIO::ImageInput::open(path, &mxkit::oiio::straightAlpha());
         if (!in) {
             result.error = takeOiioError(nullptr);
             return result;
@@ -539,6 +540,7 @@ ReadResult thumbnailWithOiio(const std::filesystem::path& file, int maxSide) {
     static OIIO::ImageCache* const cache = [] {
         OIIO::ImageCache* c = OIIO::ImageCache::create(false);
         c->attribute("max_memory_MB", 16.0f);
+        c->attribute("unassociatedalpha", 1);  // see mxkit::oiio::straightAlpha()
         c->attribute("autotile", 64);
         c->attribute("autoscanline", 1);
         return c;

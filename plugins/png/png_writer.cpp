@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <cstdint>
 #include <cstring>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -140,16 +139,11 @@ public:
         if (!png_ || failed_) return fail("the file is not open");
         if (y != nextRow_) return fail("rows out of order: " + std::to_string(y) + " where " + std::to_string(nextRow_) + " is next");
         if (rows < 0 || y + rows > spec_.height) return fail("rows beyond the image's height");
-        const bool alpha = spec_.channels == 2 || spec_.channels == 4;
+        // The codes are stored as they are, alpha included: the last of two or four channels is a value
+        // like the others (a color4's alpha, a vector2's y), never multiplied into or divided out of them.
         const auto* bytes = static_cast<const unsigned char*>(codes);
         for (int r = 0; r < rows; ++r) {
             const unsigned char* row = bytes + static_cast<std::size_t>(r) * rowBytes_;
-            if (alpha) {
-                unassociated_.assign(row, row + rowBytes_);
-                if (spec_.depth == PixelDepth::UInt16) unassociate(reinterpret_cast<std::uint16_t*>(unassociated_.data()));
-                else unassociate(unassociated_.data());
-                row = unassociated_.data();
-            }
             if (!writeRow(png_, row)) return fail(complaint_.message);
         }
         nextRow_ += rows;
@@ -183,21 +177,6 @@ public:
     std::string error() const override { return error_; }
 
 private:
-    // PNG stores colour unassociated from alpha (the last channel of two or four), and OpenImageIO, which
-    // reads the images mxkit writes back (textures, thumbnails), multiplies it by alpha when it reads one.
-    // So colour is divided by alpha here, in integer codes, clamped to the largest code, and left alone
-    // where alpha is 0: the codes OpenImageIO's own PNG writer stored for mxkit's bakes before this one.
-    template <class Code>
-    void unassociate(Code* row) const {
-        const unsigned max = std::numeric_limits<Code>::max();
-        const int channels = spec_.channels;
-        for (int x = 0; x < spec_.width; ++x, row += channels) {
-            const unsigned alpha = row[channels - 1];
-            if (alpha == 0) continue;
-            for (int c = 0; c < channels - 1; ++c) row[c] = static_cast<Code>(std::min(max, unsigned(row[c]) * max / alpha));
-        }
-    }
-
     bool fail(std::string message) {
         failed_ = true;
         if (error_.empty()) error_ = message.empty() ? "write failed" : std::move(message);
@@ -217,7 +196,6 @@ private:
     Complaint complaint_;
     std::size_t rowBytes_ = 0;
     std::vector<unsigned char> codes_;
-    std::vector<unsigned char> unassociated_;  // a row with alpha, colour divided by it
     int nextRow_ = 0;
     bool failed_ = false;
     std::string error_;

@@ -1,5 +1,5 @@
 // PNG files through libmxkit_png (libpng alone): the codes it stores are those OpenImageIO's conversion
-// from float stores, alpha is handled as OpenImageIO's PNG writer handled it, and what it refuses.
+// from float stores, the alpha channel is stored as it is, and what it refuses.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -91,7 +91,10 @@ TEST_CASE("PNG writer: the codes of OpenImageIO's conversion from float, 8 and 1
     }
 }
 
-TEST_CASE("PNG writer: colour divided by alpha in codes, as OpenImageIO reads it multiplied back") {
+TEST_CASE("PNG writer: the last of two or four channels is stored as it is, and read back so") {
+    // A color4's alpha or a vector2's y is a value like the others: nothing is divided by it when written
+    // or multiplied by it when read (the plugin reads with straight alpha, as MaterialX's renderers do).
+    // Divided, texel 0's 63 would be stored as 69, and a vector2 (0.25, 0.5) as (0.5, 0.5).
     mxkit_test::TempTree dir;
     for (int channels : {2, 4}) {
         CAPTURE(channels);
@@ -100,20 +103,13 @@ TEST_CASE("PNG writer: colour divided by alpha in codes, as OpenImageIO reads it
         spec.height = 1;
         spec.channels = channels;
         spec.depth = PixelDepth::UInt8;
-        // Texel 0: alpha 230, colour 63 (stored as 63 * 255 / 230 = 69); texel 1: alpha 0, colour kept.
         std::vector<std::uint8_t> codes = channels == 4 ? std::vector<std::uint8_t>{63, 89, 124, 230, 13, 26, 51, 0}
-                                                        : std::vector<std::uint8_t>{63, 230, 13, 0};
-        ReadResult r = writeAndRead(dir / "alpha.png", spec, nullptr, codes.data());
+                                                        : std::vector<std::uint8_t>{63, 128, 13, 0};
+        ReadResult r = writeAndRead(dir / ("alpha" + std::to_string(channels) + ".png"), spec, nullptr, codes.data());
         REQUIRE_MESSAGE(r.image, r.error);
-        // OpenImageIO reads a stored code s back as floor(s alpha / 255): 69 -> 62, 98 -> 88, 137 -> 123
-        // (the codes as written, 63, 89 and 124, would read back as 56, 80 and 111).
-        CHECK(r.image->at(0, 0, channels - 1) == doctest::Approx(230.0 / 255.0));
-        CHECK(r.image->at(0, 0, 0) == doctest::Approx(62.0 / 255.0));
-        if (channels == 4) {
-            CHECK(r.image->at(0, 0, 1) == doctest::Approx(88.0 / 255.0));
-            CHECK(r.image->at(0, 0, 2) == doctest::Approx(123.0 / 255.0));
-        }
-        CHECK(r.image->at(1, 0, channels - 1) == 0.0f);
+        for (int x = 0; x < 2; ++x)
+            for (int c = 0; c < channels; ++c)
+                CHECK(r.image->at(x, 0, c) == doctest::Approx(codes[std::size_t(x * channels + c)] / 255.0));
     }
     SUBCASE("16 bits") {
         WriteSpec spec;
@@ -121,10 +117,11 @@ TEST_CASE("PNG writer: colour divided by alpha in codes, as OpenImageIO reads it
         spec.height = 1;
         spec.channels = 2;
         spec.depth = PixelDepth::UInt16;
-        const std::uint16_t codes[] = {30000, 60000};  // stored as 30000 * 65535 / 60000 = 32767
+        const std::uint16_t codes[] = {30000, 60000};
         ReadResult r = writeAndRead(dir / "alpha16.png", spec, nullptr, codes);
         REQUIRE_MESSAGE(r.image, r.error);
-        CHECK(r.image->at(0, 0, 0) * 65535.0f == doctest::Approx(29999.0));  // floor(32767 * 60000 / 65535)
+        CHECK(r.image->at(0, 0, 0) * 65535.0f == doctest::Approx(30000.0));
+        CHECK(r.image->at(0, 0, 1) * 65535.0f == doctest::Approx(60000.0));
     }
 }
 
