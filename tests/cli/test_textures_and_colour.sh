@@ -121,4 +121,26 @@ OCIO="$CASE/bad.ocio" run "an unreadable \$OCIO config is named in the warning" 
 expect_rc 0
 expect_out '^0\.25, 0\.5, 1$'
 expect_err "colour\.mtlx:4:[0-9]+: warning: .*bad\.ocio' cannot be read"
+# The fourth channel is stored and read as it is: a color4 bake to PNG reads back unchanged, not divided by
+# its alpha when written nor multiplied by it when read (as MaterialX's renderers sample a straight PNG).
+cat >"$CASE/color4.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodegraph name="NG">
+    <constant name="k" type="color4"><input name="value" type="color4" value="0.6, 0.2, 0.1, 0.25" /></constant>
+    <output name="out" type="color4" nodename="k" />
+  </nodegraph>
+</materialx>
+XML
+run "a color4 bakes to an RGBA PNG" mxbake "$CASE/color4.mtlx" NG/out -o "$CASE/color4.png" --resolution 4
+expect_rc 0
+cat >"$CASE/read4.mtlx" <<'XML'
+<?xml version="1.0"?>
+<materialx version="1.39">
+  <image name="img" type="color4"><input name="file" type="filename" value="color4.png" colorspace="srgb_texture" /></image>
+</materialx>
+XML
+run "the RGBA PNG reads back as baked, alpha not multiplied into colour" mxeval "$CASE/read4.mtlx" img --uv 0.5,0.5
+expect_rc 0
+expect_out '^0\.(59|60)[0-9]*, 0\.(19|20)[0-9]*, 0\.(09|10)[0-9]*, 0\.25[0-9]*$'
 finish
