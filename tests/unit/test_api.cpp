@@ -74,6 +74,17 @@ TEST_CASE("an installed tool looks in share/mxkit/libraries beside its bin folde
     CHECK(mxkit::installedLibraryFolder({"/opt/studio/lib/libmxkit.so.0.1", false}) == fs::path("/opt/studio/lib"));
 }
 
+TEST_CASE("a program of the build tree finds the build's lib/, wherever in the tree it is") {
+    // The install's library folder may be lib/x86_64-linux-gnu (prefix /usr): a path from bin/ to it means
+    // nothing in the build tree, whose plugins are always in build/lib.
+    const mxkit::CodeLocation& self = mxkit::codeLocation();
+    REQUIRE(self.program);
+    const fs::path buildLib = mxkit::installedLibraryFolder(self);
+    CHECK(fs::exists(buildLib / "libmxkit_oiio.so"));
+    CHECK(fs::exists(buildLib / "libmxkit_png.so"));
+    CHECK(mxkit::installedLibraryFolder({self.file.parent_path() / "deeper" / "still" / "program", true}) == buildLib);
+}
+
 TEST_CASE("an installed libmxkit looks in share/mxkit/libraries beside its lib folder") {
     auto candidates = mxkit::libraryRootCandidates("/opt/studio/lib/libmxkit.so.0.1");
     REQUIRE(candidates.size() == 1);  // outside the build tree: no source tree to fall back on

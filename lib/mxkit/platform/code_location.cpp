@@ -31,6 +31,11 @@ const CodeLocation& codeLocation() {
 std::filesystem::path installedLibraryFolder(const CodeLocation& location) {
     std::filesystem::path folder = location.file.parent_path();
     if (!location.program) return folder;
+    // A program of the build tree (tools, tests, benchmarks, in folders of their own) finds the build's
+    // lib/, whatever the install's library folder is called (lib/x86_64-linux-gnu with prefix /usr).
+    const std::filesystem::path build(MXKIT_BUILD_DIR);
+    const std::filesystem::path inBuild = location.file.lexically_relative(build);
+    if (!inBuild.empty() && *inBuild.begin() != "..") return build / "lib";
     // MXKIT_BINDIR_TO_LIBDIR: the path from the tools' folder to the library folder, worked out by CMake from
     // the install directories ("../lib").
     return (folder / MXKIT_BINDIR_TO_LIBDIR).lexically_normal();
