@@ -663,4 +663,4 @@ const Backend kBackend{&readWithOiio,           &openWithOiio,        &tilesSupp
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v4() { return &kBackend; }
+extern "C" __attribute__((visibility("default"))) const mxkit::image::Backend* mxkit_image_backend_v5() { return &kBackend; }

@@ -62,7 +62,7 @@ Loaded<Backend>& loadState() {
 const Loaded<Backend>& loaded() {
     static std::once_flag once;
     Loaded<Backend>& result = loadState();
-    std::call_once(once, [&result] { load(result, "libmxkit_oiio.so", "MXKIT_IMAGE_PLUGIN", "mxkit_image_backend_v4", "image plugin"); });
+    std::call_once(once, [&result] { load(result, "libmxkit_oiio.so", "MXKIT_IMAGE_PLUGIN", "mxkit_image_backend_v5", "image plugin"); });
     return result;
 }
 

@@ -242,7 +242,7 @@ struct PngBackend {
                                                std::string& error);
 };
 
-// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v4, with C linkage).
+// The plugin's side: what libmxkit_oiio.so exports (as mxkit_image_backend_v5, with C linkage).
 struct Backend {
     ReadResult (*read)(const std::filesystem::path& path, const std::string& layer);
     std::unique_ptr<ImageWriter> (*openWriter)(const std::filesystem::path& finalPath,
