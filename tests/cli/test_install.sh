@@ -70,14 +70,17 @@ for f in "$prefix"/bin/mx* "$prefix"/lib/libmxkit_oiio.so; do
   expect_rc 0
   expect_no_out "NEEDED.*libmxkit"
 done
-current="installed mxbake loads the image plugin"
 printf '%s\n' '<?xml version="1.0"?>' '<materialx version="1.39">' \
   '  <constant name="c" type="color3"><input name="value" type="color3" value="0.5, 0.25, 1"/></constant>' \
   '</materialx>' >"$WORK/constant.mtlx"
-(cd "$WORK" && env -u MXKIT_LIBRARIES -u MXKIT_LIBRARIES_DIR PATH="$prefix/bin:$PATH" \
-   mxbake constant.mtlx c -o "$WORK/constant.png" --resolution 4) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
-expect_rc 0
-[ -s "$WORK/constant.png" ] && ok || fail "no constant.png written"
+# A PNG is written by libmxkit_png, an EXR by libmxkit_oiio: both must be found from the installed tool.
+for ext in png exr; do
+  current="installed mxbake loads the plugin that writes .$ext"
+  (cd "$WORK" && env -u MXKIT_LIBRARIES -u MXKIT_LIBRARIES_DIR -u MXKIT_IMAGE_PLUGIN -u MXKIT_PNG_PLUGIN \
+     PATH="$prefix/bin:$PATH" mxbake constant.mtlx c -o "$WORK/constant.$ext" --resolution 4) >"$WORK/stdout" 2>"$WORK/stderr"; rc=$?
+  expect_rc 0
+  [ -s "$WORK/constant.$ext" ] && ok || fail "no constant.$ext written"
+done
 "$prefix/bin/mxlint" --version >"$WORK/stdout" 2>&1; rc=$?
 expect_rc 0
 
