@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <future>
+#include <iterator>
 #include <mutex>
 #include <system_error>
 #include <tuple>
@@ -156,6 +157,10 @@ LibraryRead readLibraryFile(const std::filesystem::path& file, const ReadLimits&
     }
     if (result.read.document && result.index) {
         std::lock_guard<std::mutex> lock(cacheMutex());
+        // Reads that are gone (replaced in the cache when their file changed) give their indexes back, so a
+        // long-lived process re-reading edited libraries keeps one index per live read.
+        for (auto it = indexesOfReads().begin(); it != indexesOfReads().end();)
+            it = it->second.document.expired() ? indexesOfReads().erase(it) : std::next(it);
         indexesOfReads()[result.read.document.get()] = {result.read.document, result.index};
     }
     reading.set_value(result);
